@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(flexgraph VERSION 0.1.0 LANGUAGES CXX)
+
+# flexgraph: a SOFA-style scene-graph simulation framework for deformable objects.
+# See docs/architecture.md for the layout and README.md for the two commands.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLEXGRAPH_BUILD_TESTS "Build the test suite" ON)
+option(FLEXGRAPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FLEXGRAPH_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+set(FLEXGRAPH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(FLEXGRAPH_SANITIZE)
+  add_compile_options(-fsanitize=${FLEXGRAPH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${FLEXGRAPH_SANITIZE})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Cholmod REQUIRED)
+
+set(FLEXGRAPH_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(framework)
+add_subdirectory(components)
+add_subdirectory(tools)
+if(FLEXGRAPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

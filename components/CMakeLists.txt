@@ -1,0 +1,5 @@
+# The component library: one folder per family.
+file(GLOB_RECURSE COMPONENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(flexgraph_components SHARED ${COMPONENT_SOURCES})
+add_library(flexgraph::components ALIAS flexgraph_components)
+target_link_libraries(flexgraph_components PUBLIC flexgraph_framework)

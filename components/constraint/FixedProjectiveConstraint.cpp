@@ -1,0 +1,62 @@
+/// FixedProjectiveConstraint<Vec3d | Rigid3d> (alias FixedConstraint): holds
+/// chosen points (all their DOFs, rotations included) where they are.
+
+#include "framework/core/Messages.h"
+#include "framework/core/Node.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/MechanicalState.h"
+#include "framework/mechanics/ProjectiveConstraint.h"
+
+namespace flexgraph {
+
+namespace {
+
+template <class Types>
+class FixedProjectiveConstraint final : public ProjectiveConstraint {
+public:
+    Data<std::vector<Index>> d_indices{this, "indices", {0},
+                                       "points to fix; SOFA's default is point 0 alone (a notice says so)"};
+    Data<bool> d_fixAll{this, "fixAll", false, "fix every point"};
+    Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
+                                  "MechanicalState"};
+
+    void init(InitContext& ctx) override {
+        state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
+        if (state_->kind() != Types::kind)
+            throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state_->path());
+        if (!d_indices.isSet() && !d_fixAll.value())
+            ctx.diagnostics().notice(location(), path(), "no indices given: fixing point 0, as SOFA does");
+        for (Index i : d_indices.value())
+            if (static_cast<int>(i) >= state_->size())
+                throw ComponentError("index " + std::to_string(i) + " is out of range: " + state_->path() + " has " +
+                                     std::to_string(state_->size()) + " points");
+    }
+
+    void markFixedDofs(std::vector<std::uint8_t>& fixed) const override {
+        const auto fix = [&](Index i) {
+            const int d = dofIndex<Types>(state_->layout(), i);
+            for (int k = 0; k < Types::dofSize; ++k)
+                fixed[d + k] = 1;
+        };
+        if (d_fixAll.value()) {
+            for (int i = 0; i < state_->size(); ++i)
+                fix(static_cast<Index>(i));
+            return;
+        }
+        for (Index i : d_indices.value())
+            fix(i);
+    }
+
+private:
+    const MechanicalState* state_ = nullptr;
+};
+
+const bool registeredVec3 = registerComponent<FixedProjectiveConstraint<Vec3Types>>(
+    {.tag = "FixedProjectiveConstraint", .description = "Fixes chosen points (all their DOFs)",
+     .templateName = "Vec3d", .aliases = {"FixedConstraint"}});
+const bool registeredRigid3 = registerComponent<FixedProjectiveConstraint<Rigid3Types>>(
+    {.tag = "FixedProjectiveConstraint", .description = "Fixes chosen points (all their DOFs)",
+     .templateName = "Rigid3d", .aliases = {"FixedConstraint"}});
+
+} // namespace
+} // namespace flexgraph

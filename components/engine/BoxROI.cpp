@@ -1,0 +1,143 @@
+/// BoxROI: selects the points, and the elements, that lie inside one or more
+/// axis-aligned boxes (SOFA's tag and fields). Its outputs (indices, ...)
+/// are read by other components through links: indices="@box.indices".
+
+#include "framework/core/Node.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/MechanicalState.h"
+#include "framework/topology/Topology.h"
+
+#include <array>
+
+namespace flexgraph {
+
+namespace {
+
+using Box = std::array<double, 6>;
+
+class BoxROI final : public Component {
+public:
+    Data<std::vector<Box>> d_box{this, "box", {}, "boxes 'xmin ymin zmin xmax ymax zmax' (m)"};
+    Data<std::vector<Vec3>> d_position{this, "position", {},
+                                       "points to test; default: the rest positions of the state in this node"};
+    Data<bool> d_strict{this, "strict", true,
+                        "an element is inside when all its points are (true) or when its centre is (false)"};
+    Link<Topology> l_topology{this, "topology", "elements to test; default: the topology in this node, if any",
+                              "Topology"};
+
+    Data<std::vector<Index>> d_indices{this, "indices", {}, "indices of the points inside", {}, BaseData::Kind::Output};
+    Data<std::vector<Vec3>> d_pointsInROI{this, "pointsInROI", {}, "the points inside", {}, BaseData::Kind::Output};
+    Data<std::vector<Index>> d_edgeIndices{this, "edgeIndices", {}, "indices of the edges inside", {},
+                                           BaseData::Kind::Output};
+    Data<std::vector<Index>> d_triangleIndices{this, "triangleIndices", {}, "indices of the triangles inside", {},
+                                               BaseData::Kind::Output};
+    Data<std::vector<Index>> d_quadIndices{this, "quadIndices", {}, "indices of the quads inside", {},
+                                           BaseData::Kind::Output};
+    Data<std::vector<Index>> d_tetrahedronIndices{this, "tetrahedronIndices", {}, "indices of the tetrahedra inside",
+                                                  {}, BaseData::Kind::Output};
+    Data<std::vector<Index>> d_hexahedronIndices{this, "hexahedronIndices", {}, "indices of the hexahedra inside",
+                                                 {}, BaseData::Kind::Output};
+    Data<std::vector<Edge>> d_edgesInROI{this, "edgesInROI", {}, "the edges inside", {}, BaseData::Kind::Output};
+    Data<std::vector<Triangle>> d_trianglesInROI{this, "trianglesInROI", {}, "the triangles inside", {},
+                                                 BaseData::Kind::Output};
+    Data<std::vector<Tetrahedron>> d_tetrahedraInROI{this, "tetrahedraInROI", {}, "the tetrahedra inside", {},
+                                                     BaseData::Kind::Output};
+    Data<unsigned> d_count{this, "nbIndices", 0, "number of points inside", {}, BaseData::Kind::Output};
+
+    void init(InitContext& ctx) override {
+        if (d_box.value().empty())
+            throw ComponentError("no box given: set box=\"xmin ymin zmin xmax ymax zmax\"");
+        boxes_ = d_box.value();
+        for (Box& b : boxes_)
+            for (int k = 0; k < 3; ++k)
+                if (b[k] > b[k + 3])
+                    std::swap(b[k], b[k + 3]);
+        points_ = d_position.isSet() ? d_position.value() : defaultPoints(ctx);
+        selectPoints();
+        Topology* topology = l_topology.get();
+        if (topology == nullptr)
+            topology = findInContext<Topology>(*node(), "topologies");
+        if (topology != nullptr) {
+            ctx.require(*topology);
+            selectElements(*topology);
+        }
+    }
+
+private:
+    std::vector<Vec3> defaultPoints(InitContext& ctx) {
+        MechanicalState* state = findInContext<MechanicalState>(*node(), "mechanical states");
+        if (state == nullptr)
+            throw ComponentError("no points to test: set position, or put the BoxROI beside a MechanicalObject");
+        ctx.require(*state);
+        return state->restCenters();
+    }
+
+    bool inside(const Vec3& p) const {
+        for (const Box& b : boxes_)
+            if (p.x() >= b[0] && p.y() >= b[1] && p.z() >= b[2] && p.x() <= b[3] && p.y() <= b[4] && p.z() <= b[5])
+                return true;
+        return false;
+    }
+
+    void selectPoints() {
+        std::vector<Index> indices;
+        std::vector<Vec3> inRoi;
+        for (std::size_t i = 0; i < points_.size(); ++i)
+            if (inside(points_[i])) {
+                indices.push_back(static_cast<Index>(i));
+                inRoi.push_back(points_[i]);
+            }
+        d_count.setValue(static_cast<unsigned>(indices.size()));
+        d_indices.setValue(std::move(indices));
+        d_pointsInROI.setValue(std::move(inRoi));
+    }
+
+    template <class Element>
+    bool elementInside(const Element& e) const {
+        Vec3 centre = Vec3::Zero();
+        for (Index i : e) {
+            if (i >= points_.size())
+                throw ComponentError("an element uses point " + std::to_string(i) + " but only " +
+                                     std::to_string(points_.size()) + " points are tested");
+            if (d_strict.value() && !inside(points_[i]))
+                return false;
+            centre += points_[i];
+        }
+        return d_strict.value() || inside(centre / static_cast<double>(e.size()));
+    }
+
+    template <class Element>
+    void select(const std::vector<Element>& elements, Data<std::vector<Index>>& indices,
+                Data<std::vector<Element>>* selected) {
+        std::vector<Index> idx;
+        std::vector<Element> chosen;
+        for (std::size_t k = 0; k < elements.size(); ++k)
+            if (elementInside(elements[k])) {
+                idx.push_back(static_cast<Index>(k));
+                chosen.push_back(elements[k]);
+            }
+        indices.setValue(std::move(idx));
+        if (selected != nullptr)
+            selected->setValue(std::move(chosen));
+    }
+
+    void selectElements(const Topology& t) {
+        select(t.edges(), d_edgeIndices, &d_edgesInROI);
+        select(t.triangles(), d_triangleIndices, &d_trianglesInROI);
+        select<Quad>(t.quads(), d_quadIndices, nullptr);
+        select(t.tetrahedra(), d_tetrahedronIndices, &d_tetrahedraInROI);
+        select<Hexahedron>(t.hexahedra(), d_hexahedronIndices, nullptr);
+    }
+
+    std::vector<Box> boxes_;
+    std::vector<Vec3> points_;
+};
+
+const bool registered = registerComponent<BoxROI>(
+    {.tag = "BoxROI",
+     .description = "Selects the points and elements inside axis-aligned boxes",
+     .templateName = "Vec3d",
+     .templateAliases = {"Rigid3d"}});
+
+} // namespace
+} // namespace flexgraph

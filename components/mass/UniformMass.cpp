@@ -1,0 +1,114 @@
+#include "components/mass/UniformMass.h"
+
+#include "framework/core/Node.h"
+#include "framework/core/ObjectFactory.h"
+
+#include <Eigen/Eigenvalues>
+
+namespace flexgraph {
+
+template <class Types>
+void UniformMass<Types>::init(InitContext& ctx) {
+    state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
+    if (state_->kind() != Types::kind)
+        throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state_->path() +
+                             " (" + state_->templateName() + ")");
+    const bool vertex = d_vertexMass.isSet(), total = d_totalMass.isSet();
+    if (vertex == total)
+        throw ComponentError(vertex ? "give vertexMass or totalMass, not both"
+                                    : "no mass given: set vertexMass or totalMass");
+    if (state_->size() == 0)
+        throw ComponentError("the state " + state_->path() + " has no points");
+    if (total) {
+        mass_.mass = d_totalMass.value() / state_->size();
+        mass_.inertia = mass_.mass * Mat3::Identity();
+    } else if constexpr (Types::kind == StateKind::Vec3) {
+        if (!(d_vertexMass.value() > 0))
+            throw ComponentError("vertexMass must be > 0");
+        mass_.mass = d_vertexMass.value();
+    } else {
+        mass_.mass = d_vertexMass.value().mass;
+        mass_.inertia = d_vertexMass.value().mass * d_vertexMass.value().inertia;
+        if (Eigen::SelfAdjointEigenSolver<Mat3>(mass_.inertia).eigenvalues().minCoeff() <= 0)
+            throw ComponentError("the inertia tensor must be positive definite");
+    }
+    gravity_ = node()->gravity();
+}
+
+template <class Types>
+double UniformMass<Types>::energy(const Configuration& q) const {
+    const StateLayout& l = state_->layout();
+    double e = 0;
+    for (int i = 0; i < l.size; ++i)
+        e -= mass_.mass * gravity_.dot(Types::center(q.get<Types>(l, static_cast<Index>(i))));
+    return e;
+}
+
+template <class Types>
+void UniformMass<Types>::addForce(const Configuration&, DofVector& f) const {
+    const StateLayout& l = state_->layout();
+    const Vec3 weight = mass_.mass * gravity_;
+    for (int i = 0; i < l.size; ++i)
+        f.segment<3>(dofIndex<Types>(l, static_cast<Index>(i))) += weight;
+}
+
+template <class Types>
+Mat3 UniformMass<Types>::worldInertia(const Configuration& q, Index i) const {
+    const Mat3 r = q.frame(state_->layout(), i).orientation.toRotationMatrix();
+    return r * mass_.inertia * r.transpose();
+}
+
+template <class Types>
+void UniformMass<Types>::addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const {
+    const StateLayout& l = state_->layout();
+    const Mat3 translational = scale * mass_.mass * Mat3::Identity();
+    for (int i = 0; i < l.size; ++i) {
+        const int d = dofIndex<Types>(l, static_cast<Index>(i));
+        M.addBlock(d, d, translational);
+        if constexpr (Types::kind == StateKind::Rigid3)
+            M.addBlock(d + 3, d + 3, scale * worldInertia(q, static_cast<Index>(i)));
+    }
+}
+
+template <class Types>
+double UniformMass<Types>::kineticEnergy(const Configuration& q, const DofVector& v) const {
+    const StateLayout& l = state_->layout();
+    double e = 0;
+    for (int i = 0; i < l.size; ++i) {
+        const int d = dofIndex<Types>(l, static_cast<Index>(i));
+        e += 0.5 * mass_.mass * v.segment<3>(d).squaredNorm();
+        if constexpr (Types::kind == StateKind::Rigid3) {
+            const Vec3 w = v.segment<3>(d + 3);
+            e += 0.5 * w.dot(worldInertia(q, static_cast<Index>(i)) * w);
+        }
+    }
+    return e;
+}
+
+template <class Types>
+void UniformMass<Types>::addInertialForce(const Configuration& q, const DofVector& v, DofVector& f) const {
+    if constexpr (Types::kind == StateKind::Rigid3) {
+        const StateLayout& l = state_->layout();
+        for (int i = 0; i < l.size; ++i) {
+            const int d = dofIndex<Types>(l, static_cast<Index>(i)) + 3;
+            const Vec3 w = v.segment<3>(d);
+            f.segment<3>(d) -= w.cross(worldInertia(q, static_cast<Index>(i)) * w);
+        }
+    } else {
+        (void)q, (void)v, (void)f;
+    }
+}
+
+template class UniformMass<Vec3Types>;
+template class UniformMass<Rigid3Types>;
+
+namespace {
+const bool registeredVec3 = registerComponent<UniformMass<Vec3Types>>(
+    {.tag = "UniformMass", .description = "Equal mass on every point or frame; gravity as its potential",
+     .templateName = "Vec3d"});
+const bool registeredRigid3 = registerComponent<UniformMass<Rigid3Types>>(
+    {.tag = "UniformMass", .description = "Equal mass on every point or frame; gravity as its potential",
+     .templateName = "Rigid3d"});
+} // namespace
+
+} // namespace flexgraph

@@ -1,0 +1,54 @@
+#pragma once
+/// UniformMass<Vec3d | Rigid3d>: the same mass on every point of a state
+/// (SOFA's tag). Its potential energy is the weight, E = -sum_i m g . x_i,
+/// with g the node's gravity. On rigid frames the mass matrix also holds the
+/// rotational inertia in world axes, R (m I) R^T, and the inertial force is
+/// the gyroscopic torque -w x (I_w w). Units: kg, kg m^2.
+
+#include "framework/core/Data.h"
+#include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/MechanicalState.h"
+
+namespace flexgraph {
+
+template <class Types>
+class UniformMass final : public Mass {
+public:
+    /// Vec3: a mass (kg). Rigid3: SOFA's RigidMass "mass volume [inertia per unit mass]".
+    using VertexMass = std::conditional_t<Types::kind == StateKind::Vec3, double, RigidMass>;
+
+    Data<VertexMass> d_vertexMass{this, "vertexMass", VertexMass{},
+                                  Types::kind == StateKind::Vec3
+                                      ? "mass of each point (kg); give this or totalMass"
+                                      : "mass of each frame: 'mass volume [I00 I01 I02,I10 ...]', inertia per "
+                                        "unit mass (m^2) in body axes; give this or totalMass"};
+    Data<double> d_totalMass{this, "totalMass", 0.0,
+                             "mass of the whole object (kg), shared equally; give this or vertexMass. On "
+                             "rigid frames the inertia per unit mass is the identity (m^2), as in SOFA",
+                             rules::positive<double>()};
+    Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
+                                  "MechanicalState"};
+
+    void init(InitContext& ctx) override;
+
+    double energy(const Configuration& q) const override;
+    void addForce(const Configuration& q, DofVector& f) const override;
+    void addStiffness(const Configuration&, MatrixAccumulator&, double) const override {}
+    void addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const override;
+    double kineticEnergy(const Configuration& q, const DofVector& v) const override;
+    void addInertialForce(const Configuration& q, const DofVector& v, DofVector& f) const override;
+    std::vector<const MechanicalState*> states() const override { return {state_}; }
+
+    /// The mass of each point (kg).
+    double pointMass() const { return mass_.mass; }
+
+private:
+    /// World-frame inertia of frame i at q.
+    Mat3 worldInertia(const Configuration& q, Index i) const;
+
+    const MechanicalState* state_ = nullptr;
+    RigidMass mass_; ///< for points only .mass is used; inertia is mass * (per-unit-mass tensor)
+    Vec3 gravity_ = Vec3::Zero();
+};
+
+} // namespace flexgraph

@@ -1,0 +1,76 @@
+#include "components/mechanicalload/ConstantForceField.h"
+
+#include "framework/core/Node.h"
+#include "framework/core/ObjectFactory.h"
+
+namespace flexgraph {
+
+template <class Types>
+void ConstantForceField<Types>::init(InitContext& ctx) {
+    state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
+    if (state_->kind() != Types::kind)
+        throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state_->path());
+    const int n = state_->size();
+    points_ = d_indices.value();
+    if (points_.empty())
+        for (int i = 0; i < n; ++i)
+            points_.push_back(static_cast<Index>(i));
+    for (Index& i : points_) {
+        if (static_cast<int>(i) >= n)
+            throw ComponentError("index " + std::to_string(i) + " is out of range: " + state_->path() + " has " +
+                                 std::to_string(n) + " points");
+        if (d_indexFromEnd.value())
+            i = static_cast<Index>(n - 1 - static_cast<int>(i));
+    }
+    const int given = d_forces.isSet() + d_force.isSet() + d_totalForce.isSet();
+    if (given != 1)
+        throw ComponentError(given == 0 ? "no force given: set forces, force or totalForce"
+                                        : "give only one of forces, force and totalForce");
+    std::vector<Deriv> perPoint;
+    if (d_forces.isSet()) {
+        perPoint = d_forces.value();
+        if (perPoint.size() != points_.size())
+            throw ComponentError(std::to_string(perPoint.size()) + " forces for " + std::to_string(points_.size()) +
+                                 " indices");
+    } else if (d_force.isSet()) {
+        perPoint.assign(points_.size(), d_force.value());
+    } else {
+        perPoint.assign(points_.size(), d_totalForce.value() / static_cast<double>(points_.size()));
+    }
+    forces_.clear();
+    for (const Deriv& f : perPoint) {
+        if constexpr (Types::kind == StateKind::Rigid3)
+            if (f.template tail<3>().squaredNorm() != 0)
+                throw ComponentError("a constant torque is not supported: it has no potential energy on "
+                                     "rotations; give forces with zero torque");
+        forces_.push_back(f.template head<3>());
+    }
+}
+
+template <class Types>
+double ConstantForceField<Types>::energy(const Configuration& q) const {
+    double e = 0;
+    for (std::size_t k = 0; k < points_.size(); ++k)
+        e -= forces_[k].dot(Types::center(q.get<Types>(state_->layout(), points_[k])));
+    return e;
+}
+
+template <class Types>
+void ConstantForceField<Types>::addForce(const Configuration&, DofVector& f) const {
+    for (std::size_t k = 0; k < points_.size(); ++k)
+        f.segment<3>(dofIndex<Types>(state_->layout(), points_[k])) += forces_[k];
+}
+
+template class ConstantForceField<Vec3Types>;
+template class ConstantForceField<Rigid3Types>;
+
+namespace {
+const bool registeredVec3 = registerComponent<ConstantForceField<Vec3Types>>(
+    {.tag = "ConstantForceField", .description = "Constant force on chosen points (an external load)",
+     .templateName = "Vec3d"});
+const bool registeredRigid3 = registerComponent<ConstantForceField<Rigid3Types>>(
+    {.tag = "ConstantForceField", .description = "Constant force on chosen points (an external load)",
+     .templateName = "Rigid3d"});
+} // namespace
+
+} // namespace flexgraph

@@ -1,0 +1,40 @@
+#pragma once
+/// ConstantForceField<Vec3d | Rigid3d>: a constant force on chosen points
+/// (SOFA's tag), an external load with potential E = -sum_i f_i . x_i (J).
+/// On rigid frames the force acts at the frame's origin; a constant torque
+/// has no potential energy on rotations, so torques must be zero.
+
+#include "framework/core/Data.h"
+#include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/MechanicalState.h"
+
+namespace flexgraph {
+
+template <class Types>
+class ConstantForceField final : public ForceField {
+public:
+    using Deriv = typename Types::Deriv;
+
+    Data<std::vector<Index>> d_indices{this, "indices", {}, "points receiving the force; default: all"};
+    Data<std::vector<Deriv>> d_forces{this, "forces", {}, "one force per index (N)"};
+    Data<Deriv> d_force{this, "force", Deriv::Zero(), "the same force on every index (N)"};
+    Data<Deriv> d_totalForce{this, "totalForce", Deriv::Zero(), "a total force shared equally by the indices (N)"};
+    Data<bool> d_indexFromEnd{this, "indexFromEnd", false, "index i means point N-1-i"};
+    Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
+                                  "MechanicalState"};
+
+    void init(InitContext& ctx) override;
+
+    double energy(const Configuration& q) const override;
+    void addForce(const Configuration& q, DofVector& f) const override;
+    void addStiffness(const Configuration&, MatrixAccumulator&, double) const override {}
+    LoadKind loadKind() const override { return LoadKind::External; }
+    std::vector<const MechanicalState*> states() const override { return {state_}; }
+
+private:
+    const MechanicalState* state_ = nullptr;
+    std::vector<Index> points_;
+    std::vector<Vec3> forces_; ///< per point of points_ (N)
+};
+
+} // namespace flexgraph

@@ -1,0 +1,64 @@
+#pragma once
+/// The physics shared by the spring force fields: a set of linear springs
+/// between points of two Vec3 states (possibly the same one).
+///
+/// A spring of stiffness ks (N/m) and rest length L (m) between x_a and x_b
+/// stores E = 1/2 ks (d - L)^2 with d = |x_b - x_a|; with elongationOnly, only
+/// while d > L. Its stiffness block is ks u u^T + ks (1 - L/d) (I - u u^T),
+/// u = (x_b - x_a) / d. Its damping kd (N s/m) acts along the spring, C = kd
+/// u u^T, and is integrated implicitly (SOFA applies it explicitly).
+
+#include "framework/core/ValueTraits.h"
+#include "framework/linalg/MatrixAccumulator.h"
+#include "framework/mechanics/Configuration.h"
+
+#include <vector>
+
+namespace flexgraph {
+
+/// SOFA's LinearSpring text: "i j ks kd L".
+struct LinearSpring {
+    Index a = 0, b = 0;
+    double stiffness = 0, damping = 0, restLength = 0;
+    bool operator==(const LinearSpring&) const = default;
+};
+
+namespace detail {
+template <>
+struct Tuple<LinearSpring> {
+    static constexpr int size = 5;
+    static constexpr const char* name = "Spring (i j ks kd L)";
+    static void set(LinearSpring& s, int k, std::string_view tok);
+    static void print(const LinearSpring& s, std::string& out);
+    static void finish(LinearSpring& s);
+};
+} // namespace detail
+
+class SpringNetwork {
+public:
+    struct Spring {
+        Index a, b;
+        double stiffness, damping, restLength;
+        bool elongationOnly;
+    };
+
+    void set(const StateLayout* first, const StateLayout* second, std::vector<Spring> springs) {
+        first_ = first;
+        second_ = second;
+        springs_ = std::move(springs);
+    }
+    const std::vector<Spring>& springs() const { return springs_; }
+
+    double energy(const Configuration& q) const;
+    void addForce(const Configuration& q, DofVector& f) const;
+    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const;
+    void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const;
+    bool hasDamping() const;
+
+private:
+    const StateLayout* first_ = nullptr;
+    const StateLayout* second_ = nullptr;
+    std::vector<Spring> springs_;
+};
+
+} // namespace flexgraph

@@ -1,0 +1,10 @@
+# The core library: scene graph, Data, links, factory, loader, mechanical
+# system, solvers, simulation.
+file(GLOB_RECURSE FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(flexgraph_framework SHARED ${FRAMEWORK_SOURCES})
+add_library(flexgraph::framework ALIAS flexgraph_framework)
+target_include_directories(flexgraph_framework PUBLIC $<BUILD_INTERFACE:${FLEXGRAPH_ROOT}>)
+target_link_libraries(flexgraph_framework
+  PUBLIC Eigen3::Eigen
+  PRIVATE tinyxml2::tinyxml2 Cholmod::Cholmod nlohmann_json::nlohmann_json)
+target_compile_definitions(flexgraph_framework PUBLIC FLEXGRAPH_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,108 @@
+#include "framework/core/Node.h"
+
+#include <filesystem>
+
+namespace flexgraph {
+
+Node::Node(std::string name) { setName(std::move(name)); }
+
+Node& Node::root() {
+    Node* n = this;
+    while (n->parent_ != nullptr)
+        n = n->parent_;
+    return *n;
+}
+
+const Node& Node::root() const {
+    const Node* n = this;
+    while (n->parent_ != nullptr)
+        n = n->parent_;
+    return *n;
+}
+
+void Node::checkNameFree(const std::string& name) const {
+    if (child(name) != nullptr)
+        throw ComponentError("the name '" + name + "' is already used by a child node of " + path());
+    if (component(name) != nullptr)
+        throw ComponentError("the name '" + name + "' is already used by a component of " + path());
+}
+
+Node& Node::addChild(std::unique_ptr<Node> c) {
+    checkNameFree(c->name());
+    c->parent_ = this;
+    children_.push_back(std::move(c));
+    return *children_.back();
+}
+
+Component& Node::addComponent(std::unique_ptr<Component> c) {
+    if (c->name().empty()) {
+        // SOFA names an unnamed object after its class; add a number if taken.
+        std::string base = c->tag().empty() ? std::string("component") : c->tag();
+        std::string candidate = base;
+        for (int k = 2; child(candidate) != nullptr || component(candidate) != nullptr; ++k)
+            candidate = base + std::to_string(k);
+        c->setName(candidate);
+    } else {
+        checkNameFree(c->name());
+    }
+    c->node_ = this;
+    components_.push_back(std::move(c));
+    return *components_.back();
+}
+
+Node* Node::child(std::string_view n) const {
+    for (const auto& c : children_)
+        if (c->name() == n)
+            return c.get();
+    return nullptr;
+}
+
+Component* Node::component(std::string_view n) const {
+    for (const auto& c : components_)
+        if (c->name() == n)
+            return c.get();
+    return nullptr;
+}
+
+std::string Node::path() const {
+    if (parent_ == nullptr)
+        return "/" + name();
+    return parent_->path() + "/" + name();
+}
+
+double Node::dt() const {
+    for (const Node* n = this; n != nullptr; n = n->parent_)
+        if (n->d_dt.isSet())
+            return n->d_dt.value();
+    return d_dt.defaultValue();
+}
+
+Vec3 Node::gravity() const {
+    for (const Node* n = this; n != nullptr; n = n->parent_)
+        if (n->d_gravity.isSet())
+            return n->d_gravity.value();
+    return d_gravity.defaultValue();
+}
+
+bool Node::isActive() const {
+    for (const Node* n = this; n != nullptr; n = n->parent_)
+        if (!n->d_activated.value())
+            return false;
+    return true;
+}
+
+std::string Component::path() const {
+    if (node_ == nullptr)
+        return name();
+    return node_->path() + "/" + name();
+}
+
+std::string Component::resolveFile(const FilePath& file) const {
+    namespace fs = std::filesystem;
+    const fs::path p(file.text);
+    if (p.is_absolute() || !location().known())
+        return p.lexically_normal().string();
+    return (fs::path(location().file).parent_path() / p).lexically_normal().string();
+}
+
+} // namespace flexgraph

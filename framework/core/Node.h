@@ -1,0 +1,99 @@
+#pragma once
+/// A node of the scene graph: a named container of components and child nodes
+/// that carries context data (time step, gravity) inherited down the tree.
+
+#include "framework/core/Base.h"
+#include "framework/core/Component.h"
+#include "framework/math/Types.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flexgraph {
+
+class Node final : public Base {
+public:
+    explicit Node(std::string name);
+
+    Node* parent() const { return parent_; }
+    Node& root();
+    const Node& root() const;
+    const std::vector<std::unique_ptr<Node>>& children() const { return children_; }
+    const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
+
+    /// Adds a child; names must be unique within a node (throws ComponentError).
+    Node& addChild(std::unique_ptr<Node> child);
+    /// Adds a component; an unnamed one is named after its tag.
+    Component& addComponent(std::unique_ptr<Component> component);
+
+    Node* child(std::string_view name) const;
+    Component* component(std::string_view name) const;
+
+    std::string path() const override;
+
+    /// Context data: the value set on this node or the nearest ancestor that
+    /// sets it, else the root default (dt = 0.01 s, gravity = (0, -9.81, 0) m/s^2).
+    double dt() const;
+    Vec3 gravity() const;
+    /// False when this node or an ancestor has activated="false".
+    bool isActive() const;
+
+    Data<double> d_dt{this, "dt", 0.01, "time step (s), inherited by child nodes", rules::positive<double>()};
+    Data<Vec3> d_gravity{this, "gravity", Vec3(0, -9.81, 0),
+                         "gravity acceleration (m/s^2), inherited by child nodes"};
+    Data<bool> d_animate{this, "animate", false, "SOFA's start-animating flag; runs are driven by 'flexgraph run'"};
+    Data<bool> d_activated{this, "activated", true,
+                           "when false, this node and its subtree take no part in the simulation"};
+
+private:
+    void checkNameFree(const std::string& name) const;
+
+    Node* parent_ = nullptr;
+    std::vector<std::unique_ptr<Node>> children_;
+    std::vector<std::unique_ptr<Component>> components_;
+};
+
+/// Context lookup, as SOFA does it: the components of type T in `start`, else
+/// in its parent, and so on up to the root. Returns nullptr when there is none;
+/// throws ComponentError when the nearest node holding one holds several,
+/// because the choice would then be arbitrary.
+template <class T>
+T* findInContext(const Node& start, std::string_view what) {
+    for (const Node* n = &start; n != nullptr; n = n->parent()) {
+        T* found = nullptr;
+        std::string names;
+        int count = 0;
+        for (const auto& c : n->components()) {
+            if (auto* t = dynamic_cast<T*>(c.get())) {
+                if (count++ == 0)
+                    found = t;
+                names += (names.empty() ? "" : ", ") + c->name();
+            }
+        }
+        if (count > 1)
+            throw ComponentError("node " + n->path() + " holds several " + std::string(what) + " (" +
+                                 names + "); name the one to use with a link");
+        if (found != nullptr)
+            return found;
+    }
+    return nullptr;
+}
+
+/// Resolves a component's dependency: the object named by `link` if the scene
+/// wrote one, else the context lookup above. Initialises it first. Throws
+/// ComponentError naming what is missing.
+template <class T>
+T& resolveDependency(InitContext& ctx, const Component& self, const Link<T>& link, std::string_view what) {
+    T* target = link.get();
+    if (target == nullptr)
+        target = findInContext<T>(*self.node(), what);
+    if (target == nullptr)
+        throw ComponentError("no " + std::string(what) + " found in node " + self.node()->path() +
+                             " or its ancestors; add one or set '" + link.name() + "'");
+    if (auto* component = dynamic_cast<Component*>(target); component != nullptr && component != &self)
+        ctx.require(*component);
+    return *target;
+}
+
+} // namespace flexgraph

@@ -1,0 +1,31 @@
+#pragma once
+/// Resolution of the paths written in links. The forms are SOFA's:
+///
+///   @/child/comp       absolute, from the root (the root's own name may be
+///                      written first: @/root/child/comp)
+///   @../sibling/comp   relative to the node holding the link's owner
+///   @child/comp        relative, going down
+///   @name              a component or child node named `name` in the owner's
+///                      node, else in the nearest ancestor that has one
+///   @path.field        a Data field of the object named by `path`
+
+#include <string>
+#include <string_view>
+
+namespace flexgraph {
+
+class Base;
+class BaseData;
+class Node;
+
+namespace paths {
+
+/// The node or component that `path` (without '@') names, seen from `from`;
+/// nullptr with `why` set when there is none.
+Base* findObject(const Node& from, std::string_view path, std::string& why);
+
+/// The Data field that `path` ("obj.field", without '@') names; nullptr with `why` set.
+BaseData* findField(const Node& from, std::string_view path, std::string& why);
+
+} // namespace paths
+} // namespace flexgraph

@@ -1,0 +1,43 @@
+#pragma once
+/// Text helpers shared by Data parsing and the loader: strict number parsing,
+/// shortest round-trip number printing, tokenising and closest-name suggestions.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flexgraph::text {
+
+/// Splits on white space and commas (SOFA writes white space; commas are
+/// tolerated because people type them).
+std::vector<std::string_view> tokens(std::string_view s);
+
+/// Parses a whole token as a finite double; nullopt on trailing junk, nan or inf.
+std::optional<double> parseDouble(std::string_view token);
+/// Parses a whole token as an integer within [lo, hi].
+std::optional<std::int64_t> parseInteger(std::string_view token, std::int64_t lo, std::int64_t hi);
+/// Accepts 1/0, true/false, yes/no, on/off (case-insensitive).
+std::optional<bool> parseBool(std::string_view token);
+
+/// Shortest text that reads back to the same double (std::to_chars), so that
+/// printed values are deterministic and lossless.
+std::string formatDouble(double v);
+void appendDouble(std::string& out, double v);
+
+std::string_view trim(std::string_view s);
+std::string toLower(std::string_view s);
+
+/// Damerau-free Levenshtein distance, case-insensitive.
+int editDistance(std::string_view a, std::string_view b);
+
+/// The candidate closest to `word`, or nothing when none is plausibly meant.
+std::optional<std::string> closestName(std::string_view word,
+                                       std::span<const std::string> candidates);
+
+/// "; did you mean 'x'?" or "".
+std::string suggestion(std::string_view word, std::span<const std::string> candidates);
+
+} // namespace flexgraph::text

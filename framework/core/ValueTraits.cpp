@@ -1,0 +1,203 @@
+#include "framework/core/ValueTraits.h"
+
+namespace flexgraph {
+
+namespace detail {
+
+std::string quoteToken(std::string_view token) {
+    constexpr std::size_t limit = 40;
+    if (token.size() > limit)
+        return "'" + std::string(token.substr(0, limit)) + "...'";
+    return "'" + std::string(token) + "'";
+}
+
+double parseNumber(std::string_view token) {
+    if (const auto v = text::parseDouble(token))
+        return *v;
+    throw ParseError("bad number " + quoteToken(token));
+}
+
+std::int64_t parseIntegerToken(std::string_view token, std::int64_t lo, std::int64_t hi) {
+    if (const auto v = text::parseInteger(token, lo, hi))
+        return *v;
+    throw ParseError("bad integer " + quoteToken(token) + " (expected " + std::to_string(lo) +
+                     " to " + std::to_string(hi) + ")");
+}
+
+void Tuple<Vec3>::print(const Vec3& t, std::string& out) {
+    for (int i = 0; i < 3; ++i) {
+        if (i)
+            out += ' ';
+        text::appendDouble(out, t[i]);
+    }
+}
+
+void Tuple<Vec6>::print(const Vec6& t, std::string& out) {
+    for (int i = 0; i < 6; ++i) {
+        if (i)
+            out += ' ';
+        text::appendDouble(out, t[i]);
+    }
+}
+
+void Tuple<Rigid3>::set(Rigid3& t, int i, std::string_view tok) {
+    const double v = parseNumber(tok);
+    if (i < 3)
+        t.center[i] = v;
+    else
+        t.orientation.coeffs()[i - 3] = v; // Eigen stores (x, y, z, w), as SOFA writes
+}
+
+void Tuple<Rigid3>::print(const Rigid3& t, std::string& out) {
+    for (int i = 0; i < 3; ++i) {
+        if (i)
+            out += ' ';
+        text::appendDouble(out, t.center[i]);
+    }
+    for (int i = 0; i < 4; ++i) {
+        out += ' ';
+        text::appendDouble(out, t.orientation.coeffs()[i]);
+    }
+}
+
+void Tuple<Rigid3>::finish(Rigid3& t) {
+    const double n = t.orientation.norm();
+    if (std::abs(n - 1.0) > 1e-3)
+        throw ParseError("quaternion (qx qy qz qw) has norm " + text::formatDouble(n) +
+                         "; a Rigid3 orientation must be a unit quaternion");
+    t.orientation.normalize();
+}
+
+} // namespace detail
+
+double ValueTraits<double>::parse(std::string_view s) {
+    const auto toks = text::tokens(s);
+    if (toks.size() != 1)
+        throw ParseError("expected one number, got " + std::to_string(toks.size()) + " values");
+    return detail::parseNumber(toks[0]);
+}
+
+int ValueTraits<int>::parse(std::string_view s) {
+    const auto toks = text::tokens(s);
+    if (toks.size() != 1)
+        throw ParseError("expected one integer, got " + std::to_string(toks.size()) + " values");
+    return static_cast<int>(detail::parseIntegerToken(toks[0], std::numeric_limits<int>::min(),
+                                                      std::numeric_limits<int>::max()));
+}
+
+unsigned ValueTraits<unsigned>::parse(std::string_view s) {
+    const auto toks = text::tokens(s);
+    if (toks.size() != 1)
+        throw ParseError("expected one integer, got " + std::to_string(toks.size()) + " values");
+    return static_cast<unsigned>(
+        detail::parseIntegerToken(toks[0], 0, std::numeric_limits<unsigned>::max()));
+}
+
+bool ValueTraits<bool>::parse(std::string_view s) {
+    const std::string_view t = text::trim(s);
+    if (const auto v = text::parseBool(t))
+        return *v;
+    throw ParseError("bad boolean " + detail::quoteToken(t) + " (expected 0/1 or true/false)");
+}
+
+FilePath ValueTraits<FilePath>::parse(std::string_view s) {
+    const std::string_view t = text::trim(s);
+    if (t.empty())
+        throw ParseError("empty file path");
+    return FilePath{std::string(t)};
+}
+
+void ValueTraits<RigidMass>::print(const RigidMass& v, std::string& out) {
+    text::appendDouble(out, v.mass);
+    out += " 1 ["; // volume, kept for SOFA's format
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            if (r + c > 0)
+                out += c == 0 ? ',' : ' ';
+            text::appendDouble(out, v.inertia(r, c));
+        }
+    out += ']';
+}
+
+RigidMass ValueTraits<RigidMass>::parse(std::string_view s) {
+    // SOFA's Rigid3dMass text is "mass volume [I00 I01 I02,I10 ...]" (row
+    // major); the inertia is per unit mass there, as here: the tensor is mass * I.
+    std::string plain(s);
+    for (char& c : plain)
+        if (c == '[' || c == ']')
+            c = ' ';
+    const auto toks = text::tokens(plain);
+    RigidMass m;
+    if (toks.size() == 1) {
+        m.mass = detail::parseNumber(toks[0]);
+    } else if (toks.size() == 11) {
+        m.mass = detail::parseNumber(toks[0]);
+        detail::parseNumber(toks[1]); // volume: validated, not used by the dynamics
+        for (int k = 0; k < 9; ++k)
+            m.inertia(k / 3, k % 3) = detail::parseNumber(toks[2 + k]);
+        if (!m.inertia.isApprox(m.inertia.transpose(), 1e-9))
+            throw ParseError("the inertia matrix of a RigidMass must be symmetric");
+    } else {
+        throw ParseError("expected 'mass' or 'mass volume I00 I01 I02 I10 I11 I12 I20 I21 I22', got " +
+                         std::to_string(toks.size()) + " values");
+    }
+    if (!(m.mass > 0))
+        throw ParseError("a rigid mass must be positive");
+    return m;
+}
+
+void ValueTraits<std::vector<std::string>>::print(const std::vector<std::string>& v,
+                                                  std::string& out) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i)
+            out += ' ';
+        out += v[i];
+    }
+}
+
+std::vector<std::string> ValueTraits<std::vector<std::string>>::parse(std::string_view s) {
+    std::vector<std::string> out;
+    for (const std::string_view t : text::tokens(s))
+        out.emplace_back(t);
+    return out;
+}
+
+void ValueTraits<std::vector<Index>>::print(const std::vector<Index>& v, std::string& out) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i)
+            out += ' ';
+        out += std::to_string(v[i]);
+    }
+}
+
+std::vector<Index> ValueTraits<std::vector<Index>>::parse(std::string_view s) {
+    // SOFA also reads ranges: "A-B" is A..B inclusive, "A-B-step" with a step.
+    constexpr std::int64_t maxIndex = std::numeric_limits<Index>::max() - 1;
+    constexpr std::size_t maxCount = 100'000'000;
+    std::vector<Index> out;
+    for (const std::string_view t : text::tokens(s)) {
+        const std::size_t dash = t.find('-', 1);
+        if (dash == std::string_view::npos) {
+            out.push_back(static_cast<Index>(detail::parseIntegerToken(t, 0, maxIndex)));
+            continue;
+        }
+        const std::size_t dash2 = t.find('-', dash + 2);
+        const std::int64_t a = detail::parseIntegerToken(t.substr(0, dash), 0, maxIndex);
+        const std::string_view bText =
+            t.substr(dash + 1, dash2 == std::string_view::npos ? std::string_view::npos : dash2 - dash - 1);
+        const std::int64_t b = detail::parseIntegerToken(bText, 0, maxIndex);
+        std::int64_t step = 1;
+        if (dash2 != std::string_view::npos)
+            step = detail::parseIntegerToken(t.substr(dash2 + 1), -maxIndex, maxIndex);
+        if (step == 0)
+            throw ParseError("index range " + detail::quoteToken(t) + " has a zero step");
+        step = (b >= a) == (step > 0) ? step : -step;
+        if (static_cast<std::size_t>((b > a ? b - a : a - b) / (step > 0 ? step : -step)) > maxCount)
+            throw ParseError("index range " + detail::quoteToken(t) + " is too long");
+        for (std::int64_t i = a; step > 0 ? i <= b : i >= b; i += step)
+            out.push_back(static_cast<Index>(i));
+    }
+    return out;
+}
+
+} // namespace flexgraph

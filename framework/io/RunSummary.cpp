@@ -1,0 +1,81 @@
+#include "framework/io/RunSummary.h"
+
+#include "framework/mechanics/MechanicalState.h"
+
+#include <nlohmann/json.hpp>
+
+namespace flexgraph {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+void collectStates(const Node& node, Json& out) {
+    for (const auto& c : node.components()) {
+        const auto* state = dynamic_cast<const MechanicalState*>(c.get());
+        if (state == nullptr)
+            continue;
+        const int per = coordSize(state->kind());
+        std::vector<double> q(static_cast<std::size_t>(state->coordCount()));
+        state->writePositions(q.data());
+        Json points = Json::array();
+        for (int i = 0; i < state->size(); ++i)
+            points.push_back(std::vector<double>(q.begin() + per * i, q.begin() + per * (i + 1)));
+        out[state->path()] = std::move(points);
+    }
+    for (const auto& child : node.children())
+        collectStates(*child, out);
+}
+
+Json states(const Simulation& sim) {
+    Json out = Json::object();
+    collectStates(sim.root(), out);
+    return out;
+}
+
+/// Pretty JSON, but one line per point: "states" stays readable for large meshes.
+std::string compactStates(const Json& states, const std::string& indent) {
+    std::string out = "{";
+    bool firstState = true;
+    for (const auto& [path, points] : states.items()) {
+        out += (firstState ? "\n" : ",\n") + indent + "  " + Json(path).dump() + ": [";
+        firstState = false;
+        for (std::size_t i = 0; i < points.size(); ++i)
+            out += (i ? ",\n" : "\n") + indent + "    " + points[i].dump();
+        out += "\n" + indent + "  ]";
+    }
+    return out + "\n" + indent + "}";
+}
+
+} // namespace
+
+std::string statesJson(const Simulation& simulation) { return compactStates(states(simulation), "") + "\n"; }
+
+std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
+    const RunStatistics& s = sim.statistics();
+    Json j;
+    j["flexgraph"] = FLEXGRAPH_VERSION;
+    j["scene"] = info.scene;
+    j["steps"] = s.steps;
+    j["simulatedTime"] = sim.time();
+    j["dt"] = sim.dt();
+    j["wallTime"] = info.wallSeconds;
+    j["newtonIterations"] = {{"total", s.newtonIterations}, {"maxPerStep", s.maxNewtonIterations}};
+    j["linearSolves"] = s.linearSolves;
+    j["subSteps"] = s.subSteps;
+    j["loadIncrements"] = s.loadIncrements;
+    double potential = 0, kinetic = 0;
+    Configuration q;
+    DofVector v;
+    for (const auto& system : sim.compiled().systems) {
+        system->gather(q, v);
+        potential += system->potentialEnergy(q);
+        kinetic += system->kineticEnergy(q, v);
+    }
+    j["finalEnergy"] = {{"potential", potential}, {"kinetic", kinetic}, {"total", potential + kinetic}};
+    std::string text = j.dump(2);
+    text.pop_back(); // the closing brace: "states" follows, one point per line
+    return text + ",\n  \"states\": " + compactStates(states(sim), "  ") + "\n}\n";
+}
+
+} // namespace flexgraph

@@ -1,0 +1,329 @@
+#include "framework/io/SceneLoader.h"
+
+#include "framework/core/DisplayOnly.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+#include "framework/mechanics/MechanicalState.h"
+
+#include <tinyxml2.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace flexgraph {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int maxIncludeDepth = 32;
+constexpr std::uintmax_t maxSceneBytes = 256u << 20;
+
+class Loader {
+public:
+    explicit Loader(Diagnostics& d)
+        : diagnostics_(d) {}
+
+    std::unique_ptr<Node> loadFile(const std::string& file) {
+        std::string text;
+        if (!readFile(file, {}, text))
+            return nullptr;
+        return loadText(text, file);
+    }
+
+    std::unique_ptr<Node> loadText(std::string_view xml, const std::string& file) {
+        includeStack_.push_back(canonical(file));
+        tinyxml2::XMLDocument doc;
+        if (!parse(doc, xml, file))
+            return nullptr;
+        const tinyxml2::XMLElement* rootElement = doc.RootElement();
+        if (rootElement == nullptr || std::string_view(rootElement->Name()) != "Node") {
+            diagnostics_.error({file, rootElement ? rootElement->GetLineNum() : 1}, "",
+                               "the root element of a scene must be <Node>, not <" +
+                                   std::string(rootElement ? rootElement->Name() : "") + ">");
+            return nullptr;
+        }
+        auto root = std::make_unique<Node>("root");
+        root->setLocation({file, rootElement->GetLineNum()});
+        setAttributes(*root, *rootElement, file, {"name"});
+        if (const char* n = rootElement->Attribute("name"))
+            root->setName(n);
+        readChildren(*root, *rootElement, file);
+        return root;
+    }
+
+private:
+    static std::string canonical(const std::string& file) {
+        std::error_code ec;
+        const fs::path p = fs::weakly_canonical(fs::path(file), ec);
+        return ec ? file : p.string();
+    }
+
+    bool readFile(const std::string& file, const SourceLocation& from, std::string& text) {
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec)) {
+            diagnostics_.error(from.known() ? from : SourceLocation{file, 0}, "",
+                               "cannot open scene file '" + file + "': " +
+                                   (fs::exists(file, ec) ? "not a regular file" : "no such file"));
+            return false;
+        }
+        if (fs::file_size(file, ec) > maxSceneBytes) {
+            diagnostics_.error({file, 0}, "", "scene file is larger than 256 MiB");
+            return false;
+        }
+        std::ifstream in(file, std::ios::binary);
+        std::ostringstream buffer;
+        buffer << in.rdbuf();
+        if (!in.good() && !in.eof()) {
+            diagnostics_.error(from.known() ? from : SourceLocation{file, 0}, "", "cannot read '" + file + "'");
+            return false;
+        }
+        text = buffer.str();
+        return true;
+    }
+
+    bool parse(tinyxml2::XMLDocument& doc, std::string_view xml, const std::string& file) {
+        if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+            std::string why = doc.ErrorStr() ? doc.ErrorStr() : "parse error";
+            // tinyxml2 prefixes "Error=XML_ERROR_... ErrorID=N (0xN) Line number=L: "; keep the tail.
+            if (const auto colon = why.find(": "); colon != std::string::npos)
+                why = why.substr(colon + 2);
+            diagnostics_.error({file, std::max(1, doc.ErrorLineNum())}, "", "malformed XML: " + why);
+            return false;
+        }
+        return true;
+    }
+
+    void readChildren(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
+        for (const tinyxml2::XMLElement* child = element.FirstChildElement(); child != nullptr;
+             child = child->NextSiblingElement()) {
+            const std::string_view tag = child->Name();
+            if (tag == "Node")
+                readNode(node, *child, file);
+            else if (tag == "include")
+                readInclude(node, *child, file);
+            else
+                readComponent(node, *child, file);
+        }
+    }
+
+    void readNode(Node& parent, const tinyxml2::XMLElement& element, const std::string& file) {
+        const char* name = element.Attribute("name");
+        auto node = std::make_unique<Node>(name ? name : "");
+        node->setLocation({file, element.GetLineNum()});
+        if (node->name().empty()) {
+            diagnostics_.error(node->location(), parent.path() + "/?", "a <Node> needs a name");
+            return;
+        }
+        setAttributes(*node, element, file, {"name"});
+        try {
+            Node& added = parent.addChild(std::move(node));
+            readChildren(added, element, file);
+        } catch (const ComponentError& e) {
+            diagnostics_.error({file, element.GetLineNum()}, parent.path(), e.what());
+        }
+    }
+
+    void readInclude(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
+        const SourceLocation here{file, element.GetLineNum()};
+        const char* href = element.Attribute("href");
+        if (href == nullptr || *href == '\0') {
+            diagnostics_.error(here, node.path(), "<include> needs an href attribute");
+            return;
+        }
+        for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a; a = a->Next())
+            if (std::string_view(a->Name()) != "href")
+                diagnostics_.error(here, node.path(),
+                                   "unknown attribute '" + std::string(a->Name()) + "' of <include>");
+        const fs::path target = fs::path(href).is_absolute() ? fs::path(href) : fs::path(file).parent_path() / href;
+        const std::string targetFile = target.lexically_normal().string();
+        const std::string key = canonical(targetFile);
+        for (const std::string& open : includeStack_)
+            if (open == key) {
+                diagnostics_.error(here, node.path(), "cyclic include of '" + std::string(href) + "'");
+                return;
+            }
+        if (includeStack_.size() >= maxIncludeDepth) {
+            diagnostics_.error(here, node.path(), "includes nested more than 32 deep");
+            return;
+        }
+        std::string text;
+        if (!readFile(targetFile, here, text))
+            return;
+        tinyxml2::XMLDocument doc;
+        if (!parse(doc, text, targetFile))
+            return;
+        const tinyxml2::XMLElement* root = doc.RootElement();
+        if (root == nullptr || std::string_view(root->Name()) != "Node") {
+            diagnostics_.error({targetFile, root ? root->GetLineNum() : 1}, node.path(),
+                               "an included file's root element must be <Node>");
+            return;
+        }
+        for (const tinyxml2::XMLAttribute* a = root->FirstAttribute(); a; a = a->Next())
+            if (std::string_view(a->Name()) != "name")
+                diagnostics_.error({targetFile, root->GetLineNum()}, node.path(),
+                                   "the root <Node> of an included file takes no attributes but 'name' "
+                                   "(its children are inserted into " + node.path() + ")");
+        includeStack_.push_back(key);
+        readChildren(node, *root, targetFile);
+        includeStack_.pop_back();
+    }
+
+    /// The variant to create: the template written, else the one matching
+    /// the nearest state in context (as SOFA deduces it), else the first.
+    const ObjectFactory::Entry* chooseVariant(const std::string& tag, const char* templ, const Node& node,
+                                              const SourceLocation& where, const std::string& path) {
+        const auto variants = ObjectFactory::instance().variants(tag);
+        if (variants.empty()) {
+            diagnostics_.error(where, path,
+                               "unknown component <" + tag + ">" +
+                                   text::suggestion(tag, ObjectFactory::instance().tagsAndAliases()));
+            return nullptr;
+        }
+        if (templ != nullptr) {
+            for (const auto* v : variants)
+                if (v->acceptsTemplate(templ))
+                    return v;
+            std::string known;
+            for (const auto* v : variants)
+                known += (known.empty() ? "" : ", ") + (v->info.templateName.empty() ? "(none)" : v->info.templateName);
+            diagnostics_.error(where, path,
+                               "template '" + std::string(templ) + "' is not available for <" + tag +
+                                   ">; available: " + known);
+            return nullptr;
+        }
+        if (variants.size() > 1)
+            if (const MechanicalState* state = nearestState(node))
+                for (const auto* v : variants)
+                    if (v->acceptsTemplate(state->templateName()))
+                        return v;
+        return variants.front();
+    }
+
+    static const MechanicalState* nearestState(const Node& node) {
+        for (const Node* n = &node; n != nullptr; n = n->parent())
+            for (const auto& c : n->components())
+                if (const auto* s = dynamic_cast<const MechanicalState*>(c.get()))
+                    return s;
+        return nullptr;
+    }
+
+    void readComponent(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
+        std::string tag = element.Name();
+        const SourceLocation where{file, element.GetLineNum()};
+        const char* nameAttr = element.Attribute("name");
+        const std::string path = node.path() + "/" + (nameAttr ? nameAttr : tag);
+        if (tag == "Object") {
+            // SOFA's old syntax: <Object type="MechanicalObject" .../>.
+            const char* type = element.Attribute("type");
+            if (type == nullptr) {
+                diagnostics_.error(where, path, "<Object> needs a type attribute");
+                return;
+            }
+            tag = type;
+        }
+        if (display::isDisplayTag(tag)) {
+            diagnostics_.notice(where, path, "<" + tag + "> is display-only in SOFA; ignored");
+            return;
+        }
+        const ObjectFactory::Entry* entry = chooseVariant(tag, element.Attribute("template"), node, where, path);
+        if (entry == nullptr)
+            return;
+        std::unique_ptr<Component> component = ObjectFactory::instance().create(*entry);
+        component->setLocation(where);
+        if (nameAttr != nullptr)
+            component->setName(nameAttr);
+        Component* added = nullptr;
+        try {
+            added = &node.addComponent(std::move(component));
+        } catch (const ComponentError& e) {
+            diagnostics_.error(where, path, e.what());
+            return;
+        }
+        const int errorsBefore = diagnostics_.errorCount();
+        setAttributes(*added, element, file, {"name", "template", "type"});
+        if (diagnostics_.errorCount() == errorsBefore)
+            added->parsed(diagnostics_);
+    }
+
+    void setAttributes(Base& object, const tinyxml2::XMLElement& element, const std::string& file,
+                       std::initializer_list<std::string_view> consumed) {
+        const SourceLocation where{file, element.GetLineNum()};
+        for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
+            const std::string_view name = a->Name();
+            if (std::find(consumed.begin(), consumed.end(), name) != consumed.end())
+                continue;
+            BaseData* field = object.findField(name);
+            if (field == nullptr) {
+                reportUnknownAttribute(object, element, where, name);
+                continue;
+            }
+            if (field->kind() == BaseData::Kind::Output) {
+                diagnostics_.error(where, object.path(),
+                                   "'" + std::string(name) + "' is an output of " + element.Name() +
+                                       " and cannot be set");
+                continue;
+            }
+            setField(object, *field, a->Value(), where);
+        }
+    }
+
+    void reportUnknownAttribute(Base& object, const tinyxml2::XMLElement& element, const SourceLocation& where,
+                                std::string_view name) {
+        if (display::isDisplayAttribute(name)) {
+            diagnostics_.notice(where, object.path(),
+                                "'" + std::string(name) + "' is a display-only attribute; ignored");
+            return;
+        }
+        if (display::isInertSofaAttribute(name)) {
+            diagnostics_.notice(where, object.path(),
+                                "'" + std::string(name) + "' has no effect in flexgraph; ignored");
+            return;
+        }
+        diagnostics_.error(where, object.path(),
+                           "unknown attribute '" + std::string(name) + "' of <" + element.Name() + ">" +
+                               text::suggestion(name, object.fieldNames()));
+    }
+
+    void setField(Base& object, BaseData& field, std::string_view value, const SourceLocation& where) {
+        const std::string_view trimmed = text::trim(value);
+        try {
+            if (field.asLink() == nullptr && !trimmed.empty() && trimmed.front() == '@')
+                field.setLinkText(std::string(trimmed));
+            else
+                field.parse(value);
+        } catch (const ParseError& e) {
+            diagnostics_.error(where, object.path(),
+                               "bad value for '" + field.name() + "' (" + field.typeName() + "): " + e.what());
+        }
+    }
+
+    Diagnostics& diagnostics_;
+    std::vector<std::string> includeStack_;
+};
+
+} // namespace
+
+std::unique_ptr<Node> loadScene(const std::string& file, Diagnostics& notices) {
+    Diagnostics diagnostics;
+    std::unique_ptr<Node> root = Loader(diagnostics).loadFile(file);
+    for (const Diagnostic& d : diagnostics.all())
+        if (d.severity != Severity::Error)
+            notices.add(d);
+    diagnostics.throwIfErrors();
+    return root;
+}
+
+std::unique_ptr<Node> loadSceneFromText(std::string_view xml, const std::string& fileName, Diagnostics& notices) {
+    Diagnostics diagnostics;
+    std::unique_ptr<Node> root = Loader(diagnostics).loadText(xml, fileName);
+    for (const Diagnostic& d : diagnostics.all())
+        if (d.severity != Severity::Error)
+            notices.add(d);
+    diagnostics.throwIfErrors();
+    return root;
+}
+
+} // namespace flexgraph

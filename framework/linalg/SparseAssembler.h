@@ -1,0 +1,76 @@
+#pragma once
+/// Assembles a symmetric sparse matrix (lower triangle, compressed columns)
+/// without allocating once its pattern is known.
+///
+/// The first assembly records the sequence of (row, col) keys the components
+/// write and builds the pattern from it, with a slot per key. Later assemblies
+/// replay the sequence: each add stores its value by position, and `finish`
+/// scatters the values into their slots in one pass. If the sequence differs
+/// (contacts appeared, a constraint switched), the pattern is rebuilt and
+/// `patternVersion()` changes, which tells linear solvers to redo the
+/// symbolic analysis. Sums happen in a fixed order, so results are bitwise
+/// reproducible.
+///
+/// DOFs marked fixed (projective constraints) are eliminated: their rows and
+/// columns are dropped and their diagonal is 1.
+
+#include "framework/linalg/MatrixAccumulator.h"
+
+#include <Eigen/SparseCore>
+
+#include <cstdint>
+#include <vector>
+
+namespace flexgraph {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+class SparseAssembler final : public MatrixAccumulator {
+public:
+    /// Sets the size and the fixed-DOF mask; changing either rebuilds the pattern.
+    void configure(int size, const std::vector<std::uint8_t>& fixedDofs);
+
+    void begin();
+    void add(int row, int col, double value) override;
+    void addBlock(int row, int col, const Mat3& block) override;
+    /// Adds `value` to every diagonal entry of a free DOF (a regularising shift).
+    /// Call between begin() and finish() or after finish().
+    void addToDiagonal(const DofVector& values);
+    void finish();
+
+    /// The lower triangle (with the diagonal) of the assembled matrix.
+    const SparseMatrix& matrix() const { return matrix_; }
+    /// Changes whenever the sparsity pattern is rebuilt.
+    std::uint64_t patternVersion() const { return patternVersion_; }
+    int size() const { return size_; }
+
+    /// y = A x using the symmetric matrix stored as its lower triangle.
+    void multiply(const DofVector& x, DofVector& y) const;
+
+private:
+    static std::uint64_t key(int row, int col) {
+        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(col)) << 32) |
+               static_cast<std::uint32_t>(row);
+    }
+    void rebuildPattern();
+
+    int size_ = 0;
+    std::vector<std::uint8_t> fixed_;
+    SparseMatrix matrix_;
+    std::uint64_t patternVersion_ = 0;
+    bool patternValid_ = false;
+
+    // This pass: the keys and values in call order.
+    std::vector<std::uint64_t> keys_;
+    std::vector<double> values_;
+    std::size_t cursor_ = 0;
+    bool matchesPattern_ = true;
+    bool assembling_ = false;
+
+    // The recorded pattern: expected keys and their slots in matrix_.
+    std::vector<std::uint64_t> patternKeys_;
+    std::vector<int> slots_;
+    std::vector<int> diagonalSlots_;
+};
+
+} // namespace flexgraph

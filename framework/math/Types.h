@@ -1,0 +1,48 @@
+#pragma once
+/// Basic geometric types, all in double precision and SI units.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+
+namespace flexgraph {
+
+using Vec3 = Eigen::Vector3d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix3d;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Quat = Eigen::Quaterniond;
+using DofVector = Eigen::VectorXd;
+
+/// Index of a point (node) within one state.
+using Index = std::uint32_t;
+
+using Edge = std::array<Index, 2>;
+using Triangle = std::array<Index, 3>;
+using Quad = std::array<Index, 4>;
+using Tetrahedron = std::array<Index, 4>;
+using Hexahedron = std::array<Index, 8>;
+
+/// A rigid frame: position of its origin (m) and orientation as a unit
+/// quaternion. Text form, as in SOFA: "x y z qx qy qz qw".
+struct Rigid3 {
+    Vec3 center = Vec3::Zero();
+    Quat orientation = Quat::Identity();
+
+    bool operator==(const Rigid3& o) const {
+        return center == o.center && orientation.coeffs() == o.orientation.coeffs();
+    }
+};
+
+/// Mass properties of one rigid node: mass (kg) and inertia tensor about the
+/// node's origin in the body frame (kg m^2).
+struct RigidMass {
+    double mass = 1.0;
+    Mat3 inertia = Mat3::Identity();
+
+    bool operator==(const RigidMass& o) const { return mass == o.mass && inertia == o.inertia; }
+};
+
+} // namespace flexgraph

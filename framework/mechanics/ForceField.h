@@ -1,0 +1,74 @@
+#pragma once
+/// The one interface of everything that produces force: elastic force fields,
+/// loads, contact penalties, hand springs, and (for gravity) masses.
+///
+/// The three parts must be consistent, and the finite-difference harness
+/// (framework/testing/ForceFieldChecker.h) checks that they are:
+///   energy(q)                 E, the potential energy (J)
+///   addForce(q, f)            f -= dE/dq          (N, and N m on rotations)
+///   addStiffness(q, K, s)     K += s * d2E/dq2    (N/m, symmetric)
+/// Derivatives are with respect to the DOF increments of StateTypes.h: point
+/// displacements, and world-frame rotation vectors on Rigid3 frames.
+///
+/// Implementations are const and keep no per-configuration cache, so they can
+/// be evaluated at any configuration, in any order, from several threads.
+
+#include "framework/core/Component.h"
+#include "framework/linalg/MatrixAccumulator.h"
+#include "framework/mechanics/Configuration.h"
+
+#include <limits>
+#include <vector>
+
+namespace flexgraph {
+
+class MechanicalState;
+
+class ForceField : public Component {
+public:
+    /// Internal forces depend on the configuration only; external loads are
+    /// scaled by the static solver's load factor when it steps the load.
+    enum class LoadKind { Internal, External };
+
+    virtual double energy(const Configuration& q) const = 0;
+    virtual void addForce(const Configuration& q, DofVector& f) const = 0;
+    virtual void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const = 0;
+
+    /// Linear viscous damping C (N s/m) at q, added as K += scale * C: the
+    /// dissipation potential 1/2 v^T C v. Most force fields have none.
+    virtual void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const {
+        (void)q, (void)C, (void)scale;
+    }
+    virtual bool hasDamping() const { return false; }
+
+    virtual LoadKind loadKind() const { return LoadKind::Internal; }
+
+    /// The states this force field reads and writes.
+    virtual std::vector<const MechanicalState*> states() const = 0;
+
+    void compileInto(SystemBuilder& builder) override;
+
+    /// Energy returned for a configuration the model cannot evaluate (an
+    /// inverted element): line searches back off from it.
+    static constexpr double invalidEnergy = std::numeric_limits<double>::infinity();
+};
+
+/// A mass: the inertia of the states it acts on, and the weight of gravity as
+/// its potential energy (E = -sum m g . x, an external load).
+class Mass : public ForceField {
+public:
+    /// M (kg, and kg m^2 on rotations), added as K += scale * M.
+    virtual void addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const = 0;
+    /// 1/2 v^T M v.
+    virtual double kineticEnergy(const Configuration& q, const DofVector& v) const = 0;
+    /// Velocity-dependent inertial forces (gyroscopic torque -w x (I w) on
+    /// rigid frames), added to f. Zero for points.
+    virtual void addInertialForce(const Configuration& q, const DofVector& v, DofVector& f) const {
+        (void)q, (void)v, (void)f;
+    }
+
+    LoadKind loadKind() const override { return LoadKind::External; }
+    void compileInto(SystemBuilder& builder) override;
+};
+
+} // namespace flexgraph

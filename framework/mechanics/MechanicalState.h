@@ -1,0 +1,43 @@
+#pragma once
+/// The positions and velocities of a set of points or rigid frames: the base of
+/// MechanicalObject. The state's Data fields hold the authored values and, after
+/// every step, the current ones; solvers work on the system's flat vectors.
+
+#include "framework/core/Component.h"
+#include "framework/mechanics/StateTypes.h"
+
+#include <vector>
+
+namespace flexgraph {
+
+class MechanicalState : public Component {
+public:
+    virtual StateKind kind() const = 0;
+    /// Number of points (Vec3) or frames (Rigid3).
+    virtual int size() const = 0;
+    int coordCount() const { return size() * coordSize(kind()); }
+    int dofCount() const { return size() * dofSize(kind()); }
+
+    const StateLayout& layout() const { return layout_; }
+    void setLayout(StateLayout l) { layout_ = l; }
+
+    /// Current positions into q (at the layout's offset) and back.
+    virtual void writePositions(double* q) const = 0;
+    virtual void readPositions(const double* q) = 0;
+    /// Rest positions into q.
+    virtual void writeRestPositions(double* q) const = 0;
+    /// Velocities into v (at the DOF offset) and back.
+    virtual void writeVelocities(double* v) const = 0;
+    virtual void readVelocities(const double* v) = 0;
+
+    /// The points' current (or rest) positions; a Rigid3 frame gives its origin.
+    virtual std::vector<Vec3> centers() const = 0;
+    virtual std::vector<Vec3> restCenters() const = 0;
+
+    void compileInto(SystemBuilder& builder) override;
+
+private:
+    StateLayout layout_;
+};
+
+} // namespace flexgraph

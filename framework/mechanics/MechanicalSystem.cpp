@@ -1,0 +1,179 @@
+#include "framework/mechanics/MechanicalSystem.h"
+
+#include <algorithm>
+
+namespace flexgraph {
+
+void MechanicalSystem::finalize() {
+    coordCount_ = 0;
+    dofCount_ = 0;
+    for (MechanicalState* s : states) {
+        s->setLayout({coordCount_, dofCount_, s->size()});
+        coordCount_ += s->coordCount();
+        dofCount_ += s->dofCount();
+    }
+    fixedDofs_.assign(dofCount_, 0);
+    for (const ProjectiveConstraint* c : constraints)
+        c->markFixedDofs(fixedDofs_);
+}
+
+int MechanicalSystem::freeDofCount() const {
+    return static_cast<int>(std::count(fixedDofs_.begin(), fixedDofs_.end(), 0));
+}
+
+void MechanicalSystem::gather(Configuration& q, DofVector& v) const {
+    q.q.resize(coordCount_);
+    v.resize(dofCount_);
+    for (const MechanicalState* s : states) {
+        s->writePositions(q.q.data() + s->layout().coordOffset);
+        s->writeVelocities(v.data() + s->layout().dofOffset);
+    }
+}
+
+void MechanicalSystem::publish(const Configuration& q, const DofVector& v) const {
+    for (MechanicalState* s : states) {
+        s->readPositions(q.q.data() + s->layout().coordOffset);
+        s->readVelocities(v.data() + s->layout().dofOffset);
+    }
+}
+
+void MechanicalSystem::restConfiguration(Configuration& q) const {
+    q.q.resize(coordCount_);
+    for (const MechanicalState* s : states)
+        s->writeRestPositions(q.q.data() + s->layout().coordOffset);
+}
+
+namespace {
+
+template <class Types>
+void retractState(const StateLayout& l, const Configuration& q, const DofVector& dx, double alpha,
+                  Configuration& out) {
+    for (int i = 0; i < l.size; ++i) {
+        const auto c = q.get<Types>(l, static_cast<Index>(i));
+        out.set<Types>(l, static_cast<Index>(i),
+                       Types::retract(c, dx.data() + l.dofOffset + Types::dofSize * i, alpha));
+    }
+}
+
+} // namespace
+
+void MechanicalSystem::retract(const Configuration& q, const DofVector& dx, double alpha,
+                               Configuration& out) const {
+    out.q.resize(q.q.size());
+    for (const MechanicalState* s : states) {
+        if (s->kind() == StateKind::Vec3)
+            retractState<Vec3Types>(s->layout(), q, dx, alpha, out);
+        else
+            retractState<Rigid3Types>(s->layout(), q, dx, alpha, out);
+    }
+}
+
+void MechanicalSystem::difference(const Configuration& a, const Configuration& b, DofVector& d,
+                                  std::vector<Mat3>* jacobians) const {
+    d.resize(dofCount_);
+    if (jacobians != nullptr)
+        jacobians->clear();
+    for (const MechanicalState* s : states) {
+        const StateLayout& l = s->layout();
+        for (int i = 0; i < l.size; ++i) {
+            const auto k = static_cast<Index>(i);
+            if (s->kind() == StateKind::Vec3) {
+                d.segment<3>(l.dofOffset + 3 * i) = a.point(l, k) - b.point(l, k);
+                continue;
+            }
+            const Rigid3 ra = a.frame(l, k), rb = b.frame(l, k);
+            const Vec3 theta = rotation::logMap(ra.orientation * rb.orientation.conjugate());
+            d.segment<3>(l.dofOffset + 6 * i) = ra.center - rb.center;
+            d.segment<3>(l.dofOffset + 6 * i + 3) = theta;
+            if (jacobians != nullptr)
+                jacobians->push_back(rotation::invLeftJacobian(theta));
+        }
+    }
+}
+
+double MechanicalSystem::potentialEnergy(const Configuration& q, double loadFactor) const {
+    double e = 0;
+    for (const ForceField* f : forceFields) {
+        const double scale = f->loadKind() == ForceField::LoadKind::External ? loadFactor : 1.0;
+        if (scale != 0.0)
+            e += scale * f->energy(q);
+    }
+    return e;
+}
+
+void MechanicalSystem::addForce(const Configuration& q, DofVector& f, double loadFactor) const {
+    for (const ForceField* ff : forceFields) {
+        if (ff->loadKind() == ForceField::LoadKind::External && loadFactor != 1.0) {
+            if (loadFactor == 0.0)
+                continue;
+            // Only while the static solver steps the load: a temporary for the scaled share.
+            DofVector part = DofVector::Zero(f.size());
+            ff->addForce(q, part);
+            f += loadFactor * part;
+        } else {
+            ff->addForce(q, f);
+        }
+    }
+}
+
+void MechanicalSystem::addStiffness(const Configuration& q, MatrixAccumulator& K, double scale,
+                                    double loadFactor) const {
+    for (const ForceField* f : forceFields) {
+        const double s = f->loadKind() == ForceField::LoadKind::External ? scale * loadFactor : scale;
+        if (s != 0.0)
+            f->addStiffness(q, K, s);
+    }
+}
+
+void MechanicalSystem::addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const {
+    for (const ForceField* f : forceFields)
+        if (f->hasDamping())
+            f->addDamping(q, C, scale);
+}
+
+bool MechanicalSystem::hasDamping() const {
+    return std::any_of(forceFields.begin(), forceFields.end(),
+                       [](const ForceField* f) { return f->hasDamping(); });
+}
+
+void MechanicalSystem::addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const {
+    for (const Mass* m : masses)
+        m->addMassMatrix(q, M, scale);
+}
+
+double MechanicalSystem::kineticEnergy(const Configuration& q, const DofVector& v) const {
+    double e = 0;
+    for (const Mass* m : masses)
+        e += m->kineticEnergy(q, v);
+    return e;
+}
+
+void MechanicalSystem::addInertialForce(const Configuration& q, const DofVector& v, DofVector& f) const {
+    for (const Mass* m : masses)
+        m->addInertialForce(q, v, f);
+}
+
+void MechanicalSystem::projectToFree(DofVector& v) const {
+    for (int d = 0; d < dofCount_; ++d)
+        if (fixedDofs_[d])
+            v[d] = 0.0;
+}
+
+const MechanicalState* MechanicalSystem::stateOfDof(int dof) const {
+    for (const MechanicalState* s : states)
+        if (dof >= s->layout().dofOffset && dof < s->layout().dofOffset + s->dofCount())
+            return s;
+    return nullptr;
+}
+
+std::string MechanicalSystem::describeDof(int dof) const {
+    const MechanicalState* s = stateOfDof(dof);
+    if (s == nullptr)
+        return "dof " + std::to_string(dof);
+    const int local = dof - s->layout().dofOffset;
+    const int per = dofSize(s->kind());
+    static const char* const names[] = {"x", "y", "z", "rx", "ry", "rz"};
+    return s->path() + " point " + std::to_string(local / per) + ", " + names[local % per];
+}
+
+} // namespace flexgraph

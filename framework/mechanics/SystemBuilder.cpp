@@ -1,0 +1,123 @@
+#include "framework/mechanics/SystemBuilder.h"
+
+#include "framework/core/Node.h"
+#include "framework/mechanics/Controller.h"
+#include "framework/simulation/AnimationLoop.h"
+#include "framework/solvers/OdeSolver.h"
+
+#include <algorithm>
+
+namespace flexgraph {
+
+void MechanicalState::compileInto(SystemBuilder& b) { b.addState(*this); }
+void ForceField::compileInto(SystemBuilder& b) { b.addForceField(*this); }
+void Mass::compileInto(SystemBuilder& b) { b.addMass(*this); }
+void ProjectiveConstraint::compileInto(SystemBuilder& b) { b.addProjectiveConstraint(*this); }
+void Controller::compileInto(SystemBuilder& b) { b.addController(*this); }
+
+CompiledScene SystemBuilder::compile(Node& root) {
+    scene_ = CompiledScene{};
+    solverNodes_.clear();
+    visit(root);
+    for (auto& s : scene_.systems) {
+        for (const ForceField* f : s->forceFields)
+            checkForceFieldStates(*f);
+        s->finalize();
+    }
+    return std::move(scene_);
+}
+
+void SystemBuilder::visit(Node& node) {
+    if (!node.isActive())
+        return;
+    // Solvers first, so that every component of the node finds its system.
+    for (const auto& c : node.components())
+        if (auto* solver = dynamic_cast<OdeSolver*>(c.get())) {
+            current_ = c.get();
+            addOdeSolver(*solver);
+        }
+    for (const auto& c : node.components()) {
+        if (dynamic_cast<OdeSolver*>(c.get()) != nullptr)
+            continue;
+        current_ = c.get();
+        c->compileInto(*this);
+    }
+    for (const auto& child : node.children())
+        visit(*child);
+}
+
+MechanicalSystem* SystemBuilder::systemFor(const Component& c) {
+    for (const Node* n = c.node(); n != nullptr; n = n->parent())
+        for (const auto& [solverNode, system] : solverNodes_)
+            if (solverNode == n)
+                return system;
+    return nullptr;
+}
+
+void SystemBuilder::addOdeSolver(OdeSolver& solver) {
+    for (const auto& entry : solverNodes_)
+        if (entry.first == solver.node())
+            throw SceneError(solver.location(), solver.path(),
+                             "node " + solver.node()->path() +
+                                 " already has an ODE solver; use one per node");
+    auto system = std::make_unique<MechanicalSystem>();
+    system->solver = &solver;
+    solverNodes_.emplace_back(solver.node(), system.get());
+    scene_.systems.push_back(std::move(system));
+}
+
+void SystemBuilder::addState(MechanicalState& state) {
+    if (MechanicalSystem* s = systemFor(state)) {
+        s->states.push_back(&state);
+        return;
+    }
+    diagnostics_.notice(state.location(), state.path(),
+                        "no ODE solver in this node or its ancestors: the state will not move");
+}
+
+void SystemBuilder::addForceField(const ForceField& f) {
+    if (MechanicalSystem* s = systemFor(f))
+        s->forceFields.push_back(&f);
+    else
+        diagnostics_.notice(f.location(), f.path(),
+                            "no ODE solver in this node or its ancestors: the force field is inactive");
+}
+
+void SystemBuilder::addMass(const Mass& m) {
+    if (MechanicalSystem* s = systemFor(m)) {
+        s->forceFields.push_back(&m);
+        s->masses.push_back(&m);
+    }
+}
+
+void SystemBuilder::addProjectiveConstraint(const ProjectiveConstraint& c) {
+    if (MechanicalSystem* s = systemFor(c))
+        s->constraints.push_back(&c);
+}
+
+void SystemBuilder::addController(Controller& c) { scene_.controllers.push_back(&c); }
+
+void SystemBuilder::setAnimationLoop(AnimationLoop& loop) {
+    if (scene_.animationLoop != nullptr)
+        throw SceneError(loop.location(), loop.path(),
+                         "the scene already has an animation loop at " + scene_.animationLoop->path());
+    if (loop.node()->parent() != nullptr)
+        throw SceneError(loop.location(), loop.path(), "an animation loop belongs in the root node");
+    scene_.animationLoop = &loop;
+}
+
+void SystemBuilder::checkForceFieldStates(const ForceField& f) {
+    // Every state a force field acts on must be solved by the same system.
+    const MechanicalSystem* own = nullptr;
+    for (const auto& s : scene_.systems)
+        if (std::find(s->forceFields.begin(), s->forceFields.end(), &f) != s->forceFields.end())
+            own = s.get();
+    for (const MechanicalState* st : f.states()) {
+        if (std::find(own->states.begin(), own->states.end(), st) == own->states.end())
+            throw SceneError(f.location(), f.path(),
+                             "acts on " + st->path() +
+                                 ", which another ODE solver (or none) animates; put both under one solver");
+    }
+}
+
+} // namespace flexgraph

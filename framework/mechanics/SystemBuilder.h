@@ -1,0 +1,56 @@
+#pragma once
+/// Compiles a scene graph into flat mechanical systems, one per ODE solver.
+///
+/// The graph is visited once, depth first. Each component declares its roles
+/// through Component::compileInto; the builder files it under the system of
+/// the nearest ODE solver in its node or an ancestor (SOFA's rule: a solver
+/// animates its node's subtree).
+
+#include "framework/core/Error.h"
+#include "framework/mechanics/MechanicalSystem.h"
+
+#include <memory>
+#include <vector>
+
+namespace flexgraph {
+
+class Node;
+class Controller;
+class OdeSolver;
+class AnimationLoop;
+
+/// The compiled scene.
+struct CompiledScene {
+    std::vector<std::unique_ptr<MechanicalSystem>> systems;
+    std::vector<Controller*> controllers;
+    AnimationLoop* animationLoop = nullptr;
+};
+
+class SystemBuilder {
+public:
+    explicit SystemBuilder(Diagnostics& diagnostics)
+        : diagnostics_(diagnostics) {}
+
+    /// Visits the active part of the graph under `root`.
+    CompiledScene compile(Node& root);
+
+    void addState(MechanicalState& state);
+    void addForceField(const ForceField& forceField);
+    void addMass(const Mass& mass);
+    void addProjectiveConstraint(const ProjectiveConstraint& constraint);
+    void addController(Controller& controller);
+    void addOdeSolver(OdeSolver& solver);
+    void setAnimationLoop(AnimationLoop& loop);
+
+private:
+    void visit(Node& node);
+    MechanicalSystem* systemFor(const Component& c);
+    void checkForceFieldStates(const ForceField& f);
+
+    Diagnostics& diagnostics_;
+    CompiledScene scene_;
+    const Component* current_ = nullptr;
+    std::vector<std::pair<const Node*, MechanicalSystem*>> solverNodes_;
+};
+
+} // namespace flexgraph

@@ -1,0 +1,258 @@
+#include "framework/simulation/Simulation.h"
+
+#include "framework/core/Messages.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/PathResolver.h"
+#include "framework/simulation/AnimationLoop.h"
+
+#include <map>
+#include <thread>
+
+namespace flexgraph {
+
+void AnimationLoop::compileInto(SystemBuilder& b) { b.setAnimationLoop(*this); }
+
+/// Initialises components in declaration order, but each one after the
+/// components it depends on (link targets, required context objects).
+class Simulation::Initializer final : public InitContext {
+public:
+    explicit Initializer(Diagnostics& diagnostics)
+        : diagnostics_(diagnostics) {}
+
+    void run(Node& node) {
+        if (!node.isActive())
+            return;
+        resolveLinks(node, node);
+        for (const auto& c : node.components())
+            initialize(*c);
+        for (const auto& child : node.children())
+            run(*child);
+    }
+
+    void require(Component& other) override {
+        const State s = stateOf(other);
+        if (s == State::Failed)
+            throw DependencyFailed{};
+        if (s == State::InProgress)
+            throw ComponentError("circular dependency: " + other.path() + " needs a component that needs it");
+        initialize(other);
+        if (stateOf(other) == State::Failed)
+            throw DependencyFailed{};
+    }
+
+    Diagnostics& diagnostics() override { return diagnostics_; }
+
+private:
+    enum class State { NotStarted, InProgress, Done, Failed };
+    /// Thrown when a dependency failed: its own error is already reported.
+    struct DependencyFailed {};
+
+    State stateOf(const Component& c) const {
+        const auto it = states_.find(&c);
+        return it == states_.end() ? State::NotStarted : it->second;
+    }
+
+    void initialize(Component& c) {
+        if (stateOf(c) != State::NotStarted)
+            return;
+        states_[&c] = State::InProgress;
+        try {
+            resolveLinks(c, *c.node());
+            c.init(*this);
+            states_[&c] = State::Done;
+        } catch (const DependencyFailed&) {
+            states_[&c] = State::Failed;
+        } catch (const ComponentError& e) {
+            fail(c, e.what());
+        } catch (const ParseError& e) {
+            fail(c, e.what());
+        } catch (const SceneError& e) {
+            diagnostics_.append(e);
+            states_[&c] = State::Failed;
+        }
+    }
+
+    void fail(Component& c, const std::string& why) {
+        diagnostics_.error(c.location(), c.path(), c.tag() + ": " + why);
+        states_[&c] = State::Failed;
+    }
+
+    /// Binds the object links and value links written on `owner`.
+    void resolveLinks(Base& owner, const Node& from) {
+        for (BaseData* field : owner.fields()) {
+            if (BaseLink* link = field->asLink()) {
+                if (!link->empty())
+                    bindObjectLink(owner, *link, from);
+            } else if (field->hasLink()) {
+                bindValueLink(owner, *field, from);
+            }
+        }
+    }
+
+    void bindObjectLink(Base& owner, BaseLink& link, const Node& from) {
+        std::string why;
+        Base* target = paths::findObject(from, link.path(), why);
+        if (target == nullptr)
+            throw ComponentError("unresolved link " + link.name() + "=\"" + link.text() + "\": " + why);
+        link.bind(target);
+        if (link.role() != BaseLink::Role::Source)
+            return;
+        // src="@loader": every unset field with a name the target also has follows it.
+        if (auto* component = dynamic_cast<Component*>(target))
+            require(*component);
+        for (BaseData* f : owner.fields()) {
+            if (f == &link || f == &owner.d_name || f->isSet() || f->asLink() != nullptr)
+                continue;
+            if (f->name() == "filename" || f->name() == "printLog" || f->name() == "tags")
+                continue;
+            if (const BaseData* source = target->findField(f->name()))
+                if (source->asLink() == nullptr)
+                    f->linkTo(*source);
+        }
+    }
+
+    void bindValueLink(Base& owner, BaseData& field, const Node& from) {
+        std::string path = field.linkText().substr(1);
+        std::string why;
+        BaseData* source = paths::findField(from, path, why);
+        if (source == nullptr)
+            throw ComponentError("unresolved link " + field.name() + "=\"" + field.linkText() + "\": " + why);
+        if (source->owner() == &owner && source == &field)
+            throw ComponentError("field '" + field.name() + "' is linked to itself");
+        // The source's owner computes its outputs in init: run it first.
+        if (auto* component = dynamic_cast<Component*>(source->owner()); component && component != &owner)
+            require(*component);
+        field.linkTo(*source);
+    }
+
+    Diagnostics& diagnostics_;
+    std::map<const Component*, State> states_;
+};
+
+namespace {
+
+/// SOFA's default loop: controllers, then every system's solver, then the clock.
+class DefaultAnimationLoop final : public AnimationLoop {
+public:
+    Data<bool> d_parallelODESolving{this, "parallelODESolving", false,
+                                    "solve the independent systems (one per ODE solver) in parallel "
+                                    "threads; results are the same as in sequence"};
+
+    void step(Simulation& sim, double dt) override {
+        StepInfo begin = sim.stepInfo(dt);
+        for (Controller* c : sim.compiled().controllers)
+            c->onBeginStep(begin);
+        const auto& systems = sim.compiled().systems;
+        std::vector<StepReport> reports(systems.size());
+        const auto solveOne = [&](std::size_t i) { reports[i] = systems[i]->solver->solve(sim.time(), dt); };
+        if (d_parallelODESolving.value() && systems.size() > 1) {
+            std::vector<std::thread> threads;
+            for (std::size_t i = 1; i < systems.size(); ++i)
+                threads.emplace_back(solveOne, i);
+            solveOne(0);
+            for (std::thread& t : threads)
+                t.join();
+        } else {
+            for (std::size_t i = 0; i < systems.size(); ++i)
+                solveOne(i);
+        }
+        for (std::size_t i = 0; i < systems.size(); ++i) {
+            sim.recordStep(reports[i]);
+            if (!reports[i].converged)
+                throw SceneError(systems[i]->solver->location(), systems[i]->solver->path(),
+                                 "step " + std::to_string(sim.statistics().steps + 1) + " at t = " +
+                                     text::formatDouble(sim.time()) + " s: " + reports[i].failure);
+        }
+        sim.advanceClock(dt);
+        const StepInfo end = sim.stepInfo(dt);
+        for (Controller* c : sim.compiled().controllers)
+            c->onEndStep(end);
+    }
+};
+
+const bool registered = registerComponent<DefaultAnimationLoop>(
+    {.tag = "DefaultAnimationLoop",
+     .description = "Each step: controllers, then every ODE solver in scene order, then the clock"});
+
+} // namespace
+
+Simulation::Simulation(std::unique_ptr<Node> root)
+    : root_(std::move(root)) {}
+
+Simulation::~Simulation() = default;
+
+void Simulation::init() {
+    if (initialized_)
+        return;
+    Initializer initializer(diagnostics_);
+    initializer.run(*root_);
+    diagnostics_.throwIfErrors();
+
+    SystemBuilder builder(diagnostics_);
+    compiled_ = builder.compile(*root_);
+    if (compiled_.animationLoop == nullptr) {
+        const auto variants = ObjectFactory::instance().variants("DefaultAnimationLoop");
+        defaultLoop_.reset(static_cast<AnimationLoop*>(ObjectFactory::instance().create(*variants.front()).release()));
+        compiled_.animationLoop = defaultLoop_.get();
+        diagnostics_.notice(root_->location(), root_->path(),
+                            "no animation loop in the scene: using DefaultAnimationLoop, as SOFA does");
+    }
+    for (const auto& system : compiled_.systems) {
+        if (system->states.empty())
+            diagnostics_.warning(system->solver->location(), system->solver->path(),
+                                 "this solver has no mechanical state to advance");
+        system->solver->setup(*system);
+    }
+    for (const Diagnostic& d : diagnostics_.all())
+        messages::emit(d);
+
+    initialized_ = true;
+    const StepInfo info = stepInfo(dt());
+    for (Controller* c : compiled_.controllers)
+        c->onSimulationStart(info);
+}
+
+void Simulation::step() {
+    if (!initialized_)
+        throw std::logic_error("Simulation::step before init");
+    compiled_.animationLoop->step(*this, dt());
+}
+
+void Simulation::finish() {
+    if (!initialized_ || finished_)
+        return;
+    finished_ = true;
+    const StepInfo info = stepInfo(dt());
+    for (Controller* c : compiled_.controllers)
+        c->onSimulationEnd(info);
+}
+
+double Simulation::totalEnergy() const {
+    double e = 0;
+    Configuration q;
+    DofVector v;
+    for (const auto& system : compiled_.systems) {
+        system->gather(q, v);
+        e += system->potentialEnergy(q) + system->kineticEnergy(q, v);
+    }
+    return e;
+}
+
+StepInfo Simulation::stepInfo(double dt) const {
+    return StepInfo{time_, dt, statistics_.steps, outputDirectory_};
+}
+
+void Simulation::recordStep(const StepReport& r) {
+    statistics_.newtonIterations += r.newtonIterations;
+    statistics_.maxNewtonIterations = std::max(statistics_.maxNewtonIterations, r.newtonIterations);
+    statistics_.linearSolves += r.linearSolves;
+    statistics_.subSteps += r.subSteps;
+    statistics_.loadIncrements += r.loadIncrements;
+}
+
+void Simulation::advanceClock(double dt) {
+    time_ += dt;
+    ++statistics_.steps;
+}
+
+} // namespace flexgraph

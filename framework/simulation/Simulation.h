@@ -1,0 +1,82 @@
+#pragma once
+/// A loaded scene and its compiled form, and the clock that advances it.
+///
+///     Simulation sim(loadScene("scene.xml"));
+///     sim.init();            // links, component init, compile; throws SceneError
+///     for (...) sim.step();  // throws SceneError when a solver fails
+
+#include "framework/core/Error.h"
+#include "framework/core/Node.h"
+#include "framework/mechanics/Controller.h"
+#include "framework/mechanics/SystemBuilder.h"
+#include "framework/solvers/OdeSolver.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace flexgraph {
+
+class AnimationLoop;
+
+/// Totals over the steps run so far.
+struct RunStatistics {
+    long steps = 0;
+    long newtonIterations = 0;
+    int maxNewtonIterations = 0; ///< in one step of one system
+    long linearSolves = 0;
+    long subSteps = 0;
+    long loadIncrements = 0;
+};
+
+class Simulation {
+public:
+    explicit Simulation(std::unique_ptr<Node> root);
+    ~Simulation();
+
+    Node& root() { return *root_; }
+    const Node& root() const { return *root_; }
+
+    /// Resolves links, initialises every component and compiles the graph.
+    /// Collects all problems, then throws one SceneError listing them.
+    void init();
+    bool initialized() const { return initialized_; }
+
+    /// One animation step of the root's dt.
+    void step();
+    /// Tells the controllers that the run ended (exporters write their last files).
+    void finish();
+
+    double time() const { return time_; }
+    double dt() const { return root_->dt(); }
+    const RunStatistics& statistics() const { return statistics_; }
+    const CompiledScene& compiled() const { return compiled_; }
+    const std::vector<Diagnostic>& notices() const { return diagnostics_.all(); }
+
+    /// Folder where controllers (exporters) write; "" writes nothing.
+    void setOutputDirectory(std::string dir) { outputDirectory_ = std::move(dir); }
+    const std::string& outputDirectory() const { return outputDirectory_; }
+
+    /// Potential plus kinetic energy of every system, at the current state.
+    double totalEnergy() const;
+
+    // For animation loops.
+    StepInfo stepInfo(double dt) const;
+    void recordStep(const StepReport& report);
+    void advanceClock(double dt);
+
+private:
+    class Initializer;
+
+    std::unique_ptr<Node> root_;
+    CompiledScene compiled_;
+    std::unique_ptr<AnimationLoop> defaultLoop_;
+    Diagnostics diagnostics_;
+    RunStatistics statistics_;
+    double time_ = 0;
+    bool initialized_ = false;
+    bool finished_ = false;
+    std::string outputDirectory_;
+};
+
+} // namespace flexgraph

@@ -1,0 +1,110 @@
+/// CGLinearSolver: preconditioned conjugate gradient on the assembled matrix,
+/// with SOFA's stopping rules: at most `iterations` steps, stop when
+/// |r| / |b| <= tolerance, or when the curvature p^T A p falls to `threshold`
+/// (the step would be meaningless).
+
+#include "framework/core/ObjectFactory.h"
+#include "framework/solvers/LinearSolver.h"
+
+#include <cmath>
+
+namespace flexgraph {
+
+namespace {
+
+class CGLinearSolver final : public LinearSolver {
+public:
+    Data<unsigned> d_iterations{this, "iterations", 25, "maximum number of iterations",
+                                rules::positive<unsigned>()};
+    Data<double> d_tolerance{this, "tolerance", 1e-5, "stop when |r| / |b| falls below this",
+                             rules::positive<double>()};
+    Data<double> d_threshold{this, "threshold", 1e-5,
+                             "stop when the curvature p^T A p falls below this (breakdown guard)",
+                             rules::positive<double>()};
+    Data<bool> d_warmStart{this, "warmStart", false, "start from the previous solution"};
+    Data<std::string> d_preconditioner{this, "preconditioner", "jacobi",
+                                       "jacobi (diagonal) or none; flexgraph addition",
+                                       rules::oneOf({"jacobi", "none"})};
+
+    bool needsPositiveDefinite() const override { return true; }
+
+    Status factorize(const SparseMatrix& a, std::uint64_t) override {
+        ++factorizationCount_;
+        matrix_ = &a;
+        inverseDiagonal_ = a.diagonal();
+        const bool jacobi = d_preconditioner.value() == "jacobi";
+        for (int i = 0; i < inverseDiagonal_.size(); ++i) {
+            const double d = inverseDiagonal_[i];
+            if (!(d > 0)) {
+                lastMessage_ = "non-positive diagonal at row " + std::to_string(i);
+                return Status::NotPositiveDefinite;
+            }
+            inverseDiagonal_[i] = jacobi ? 1.0 / d : 1.0;
+        }
+        return Status::Ok;
+    }
+
+    Status solve(const DofVector& b, DofVector& x) override {
+        const auto a = matrix_->selfadjointView<Eigen::Lower>();
+        if (!d_warmStart.value() || previous_.size() != b.size())
+            x.setZero(b.size());
+        else
+            x = previous_;
+        const double bNorm = b.norm();
+        lastIterations_ = 0;
+        if (bNorm == 0) {
+            x.setZero(b.size());
+            return Status::Ok;
+        }
+        r_ = b - a * x;
+        z_ = inverseDiagonal_.cwiseProduct(r_);
+        p_ = z_;
+        double rz = r_.dot(z_);
+        Status status = Status::NotConverged;
+        for (unsigned k = 0; k < d_iterations.value(); ++k) {
+            if (r_.norm() <= d_tolerance.value() * bNorm) {
+                status = Status::Ok;
+                break;
+            }
+            ap_ = a * p_;
+            const double curvature = p_.dot(ap_);
+            if (curvature <= 0) {
+                lastMessage_ = "negative curvature: matrix not positive definite";
+                return Status::NotPositiveDefinite;
+            }
+            if (curvature <= d_threshold.value())
+                break;
+            const double alpha = rz / curvature;
+            x += alpha * p_;
+            r_ -= alpha * ap_;
+            z_ = inverseDiagonal_.cwiseProduct(r_);
+            const double rzNext = r_.dot(z_);
+            p_ = z_ + (rzNext / rz) * p_;
+            rz = rzNext;
+            ++lastIterations_;
+        }
+        if (r_.norm() <= d_tolerance.value() * bNorm)
+            status = Status::Ok;
+        previous_ = x;
+        if (status != Status::Ok)
+            lastMessage_ = "CG stopped after " + std::to_string(lastIterations_) + " iterations at |r|/|b| = " +
+                           std::to_string(r_.norm() / bNorm);
+        return status;
+    }
+
+private:
+    const SparseMatrix* matrix_ = nullptr;
+    DofVector inverseDiagonal_, r_, z_, p_, ap_, previous_;
+    unsigned lastIterations_ = 0;
+};
+
+const bool registered = registerComponent<CGLinearSolver>(
+    {.tag = "CGLinearSolver",
+     .description = "Jacobi-preconditioned conjugate gradient on the assembled matrix",
+     .templateName = "CompressedRowSparseMatrixd",
+     .aliases = {"CGSolver", "ConjugateGradient"},
+     .templateAliases = {"GraphScattered", "SparseMatrix", "CompressedRowSparseMatrix",
+                         "CompressedRowSparseMatrixMat3x3d", "CompressedRowSparseMatrixMat3x3"}});
+
+} // namespace
+} // namespace flexgraph

@@ -1,0 +1,105 @@
+/// EulerImplicitSolver: backward Euler, solved to convergence by Newton on
+/// the incremental potential (Objectives.h) rather than SOFA's single
+/// linearisation, with Rayleigh damping. A step whose Newton solve fails is
+/// split in two, recursively, up to maxSubSteps pieces.
+
+#include "framework/core/ObjectFactory.h"
+#include "framework/solvers/NewtonSolverBase.h"
+#include "framework/solvers/Objectives.h"
+
+#include <cmath>
+
+namespace flexgraph {
+
+namespace {
+
+Rule<bool> unsupported(const char* what) {
+    return {"must be 0", [what](const bool& v) {
+                return v ? std::string(what) + " is not supported by flexgraph's EulerImplicitSolver"
+                         : std::string();
+            }};
+}
+
+class EulerImplicitSolver final : public NewtonSolverBase {
+public:
+    Data<double> d_rayleighStiffness{this, "rayleighStiffness", 0.0,
+                                     "Rayleigh damping proportional to stiffness, beta (s)",
+                                     rules::nonNegative<double>()};
+    Data<double> d_rayleighMass{this, "rayleighMass", 0.0, "Rayleigh damping proportional to mass, alpha (1/s)",
+                                rules::nonNegative<double>()};
+    Data<double> d_vdamping{this, "vdamping", 0.0, "velocity decay rate: v *= exp(-dt vdamping) after each step (1/s)",
+                            rules::nonNegative<double>()};
+    Data<unsigned> d_maxSubSteps{this, "maxSubSteps", 64,
+                                 "a step whose Newton solve fails is halved until it converges, up to this "
+                                 "many pieces (flexgraph)",
+                                 rules::positive<unsigned>()};
+    Data<bool> d_firstOrder{this, "firstOrder", false, "SOFA's first-order scheme (not supported)",
+                            unsupported("firstOrder")};
+    Data<bool> d_trapezoidal{this, "trapezoidalScheme", false, "SOFA's trapezoidal variant (not supported)",
+                             unsupported("trapezoidalScheme")};
+    Data<bool> d_solveConstraint{this, "solveConstraint", false, "SOFA's constraint correction (not supported)",
+                                 unsupported("solveConstraint")};
+
+    void setup(MechanicalSystem& system) override {
+        NewtonSolverBase::setup(system);
+        objective_ = std::make_unique<IncrementalPotential>(system);
+    }
+
+    StepReport solve(double, double dt) override {
+        system_->gather(q_, v_);
+        StepReport report;
+        report.subSteps = 0;
+        report.converged = advance(dt, 0, report);
+        system_->publish(q_, v_);
+        return report;
+    }
+
+private:
+    /// Advances q_, v_ by h; on failure tries two halves (depth-limited).
+    bool advance(double h, int depth, StepReport& report) {
+        qStart_.q = q_.q;
+        vStart_ = v_;
+        if (step(h, report)) {
+            ++report.subSteps;
+            return true;
+        }
+        if ((2u << depth) > d_maxSubSteps.value())
+            return false;
+        q_.q = qStart_.q;
+        v_ = vStart_;
+        return advance(0.5 * h, depth + 1, report) && advance(0.5 * h, depth + 1, report);
+    }
+
+    bool step(double h, StepReport& report) {
+        objective_->beginStep(q_, v_, h, {d_rayleighMass.value(), d_rayleighStiffness.value()});
+        // Start from the explicit prediction q0 (+) h v0 when the model accepts it.
+        system_->retract(q_, v_, h, guess_);
+        if (std::isfinite(objective_->value(guess_)))
+            q_.q.swap(guess_.q);
+        const NewtonReport r = runNewton(*objective_, q_);
+        report.newtonIterations += r.iterations;
+        report.linearSolves += r.linearSolves;
+        report.residual = r.finalResidual;
+        if (!r.converged) {
+            report.failure = r.failure + " (step " + text::formatDouble(h) + " s)";
+            return false;
+        }
+        report.failure.clear();
+        objective_->velocity(q_, v_);
+        if (d_vdamping.value() > 0)
+            v_ *= std::exp(-h * d_vdamping.value());
+        return true;
+    }
+
+    std::unique_ptr<IncrementalPotential> objective_;
+    Configuration q_, qStart_, guess_;
+    DofVector v_, vStart_;
+};
+
+const bool registered = registerComponent<EulerImplicitSolver>(
+    {.tag = "EulerImplicitSolver",
+     .description = "Backward Euler with a Newton loop per step, Rayleigh damping and automatic step splitting",
+     .aliases = {"EulerImplicit", "ImplicitEulerSolver", "ImplicitEuler", "EulerImplicitIntegrationScheme"}});
+
+} // namespace
+} // namespace flexgraph

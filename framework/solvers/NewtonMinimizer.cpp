@@ -1,0 +1,188 @@
+#include "framework/solvers/NewtonMinimizer.h"
+
+#include "framework/core/Text.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flexgraph {
+
+const char* toString(LinearSolver::Status s) {
+    switch (s) {
+    case LinearSolver::Status::Ok:
+        return "ok";
+    case LinearSolver::Status::NotPositiveDefinite:
+        return "matrix not positive definite";
+    case LinearSolver::Status::Singular:
+        return "matrix singular";
+    case LinearSolver::Status::NotConverged:
+        return "iterative solve did not converge";
+    }
+    return "unknown";
+}
+
+double NewtonMinimizer::freeNorm(const DofVector& v) const {
+    const auto& fixed = system_.fixedDofs();
+    double s = 0;
+    for (int i = 0; i < v.size(); ++i)
+        if (!fixed[i])
+            s += v[i] * v[i];
+    return std::sqrt(s);
+}
+
+NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q,
+                                       const NewtonSettings& settings) {
+    NewtonReport report;
+    hessian_.configure(system_.dofCount(), system_.fixedDofs());
+    gradient_.resize(system_.dofCount());
+    if (settings.restoreOnFailure)
+        start_.q = q.q;
+    const auto fail = [&](const std::string& why) {
+        report.failure = failureReport(objective, q, why);
+        if (settings.restoreOnFailure)
+            q.q = start_.q;
+        return report;
+    };
+
+    double value = objective.value(q);
+    if (!std::isfinite(value))
+        return fail("the starting configuration is invalid (infinite energy)");
+    objective.gradient(q, gradient_);
+    system_.projectToFree(gradient_);
+    double residual = freeNorm(gradient_);
+    report.initialResidual = report.finalResidual = residual;
+    report.residualHistory.push_back(residual);
+    if (residual <= settings.absoluteResidual) {
+        report.converged = true;
+        return report;
+    }
+
+    travelled_.setZero(system_.dofCount());
+    double mu = 0;
+    while (report.iterations < settings.maxIterations) {
+        ++report.iterations;
+        hessian_.begin();
+        objective.hessian(q, hessian_);
+        hessian_.finish();
+        const SparseMatrix& h = hessian_.matrix();
+        hessianValues_.assign(h.valuePtr(), h.valuePtr() + h.nonZeros());
+
+        StepResult result = StepResult::Rejected;
+        for (int attempt = 0; attempt < 14 && result == StepResult::Rejected; ++attempt) {
+            result = tryStep(objective, q, value, mu, settings, report);
+            if (result != StepResult::Rejected)
+                break;
+            if (!settings.regularize) {
+                result = StepResult::Failed;
+                break;
+            }
+            mu = mu == 0 ? 1e-8 : mu * 10;
+            ++report.regularizedSteps;
+        }
+        if (result != StepResult::Accepted)
+            return fail("no step reduces the energy, even regularised");
+        mu = mu < 1e-7 ? 0 : mu * 0.1;
+
+        const double previous = residual;
+        objective.gradient(q, gradient_);
+        system_.projectToFree(gradient_);
+        residual = freeNorm(gradient_);
+        report.finalResidual = residual;
+        report.residualHistory.push_back(residual);
+
+        if (converged(residual, previous, settings, report)) {
+            report.converged = true;
+            return report;
+        }
+        if (settings.failOnResidualGrowth && residual > previous)
+            return fail("the residual grew from " + text::formatDouble(previous) + " to " +
+                        text::formatDouble(residual));
+    }
+    return fail("not converged in " + std::to_string(settings.maxIterations) + " iterations");
+}
+
+bool NewtonMinimizer::converged(double residual, double previous, const NewtonSettings& s,
+                                const NewtonReport& report) const {
+    if (residual <= s.absoluteResidual)
+        return true;
+    if (s.relativeInitialResidual > 0 && residual <= s.relativeInitialResidual * report.initialResidual)
+        return true;
+    if (s.relativeSuccessiveResidual > 0 && residual <= s.relativeSuccessiveResidual * previous)
+        return true;
+    const double correction = freeNorm(step_);
+    if (s.absoluteCorrection > 0 && correction <= s.absoluteCorrection)
+        return true;
+    return s.relativeCorrection > 0 && correction <= s.relativeCorrection * freeNorm(travelled_);
+}
+
+NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Configuration& q,
+                                                     double& value, double mu,
+                                                     const NewtonSettings& settings,
+                                                     NewtonReport& report) {
+    SparseMatrix& h = const_cast<SparseMatrix&>(hessian_.matrix());
+    std::copy(hessianValues_.begin(), hessianValues_.end(), h.valuePtr());
+    if (mu > 0) {
+        // Marquardt's scaling by |H_ii|, floored so that zero-stiffness DOFs move too.
+        diagonal_ = h.diagonal().cwiseAbs();
+        const double floor = 1e-8 * std::max(diagonal_.maxCoeff(), 1e-300);
+        shift_ = mu * diagonal_.cwiseMax(floor);
+        hessian_.addToDiagonal(shift_);
+    }
+
+    const LinearSolver::Status fs = linearSolver_.factorize(h, hessian_.patternVersion());
+    if (fs != LinearSolver::Status::Ok)
+        return StepResult::Rejected;
+    rhs_ = -gradient_;
+    step_.setZero(rhs_.size());
+    const LinearSolver::Status ss = linearSolver_.solve(rhs_, step_);
+    ++report.linearSolves;
+    if (ss != LinearSolver::Status::Ok && ss != LinearSolver::Status::NotConverged)
+        return StepResult::Rejected;
+    system_.projectToFree(step_);
+
+    const double slope = gradient_.dot(step_);
+    if (!(slope < 0))
+        return StepResult::Rejected; // not a descent direction: H is indefinite here
+
+    // Backtracking: halve the step until the energy decreases enough.
+    double alpha = 1.0;
+    const double roundoff = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(value));
+    for (int k = 0; k < settings.maxLineSearchIterations; ++k, alpha *= settings.lineSearchShrink) {
+        system_.retract(q, step_, alpha, trial_);
+        const double trialValue = objective.value(trial_);
+        if (!std::isfinite(trialValue))
+            continue;
+        bool accept = trialValue <= value + settings.armijoCoefficient * alpha * slope;
+        if (!accept && std::abs(trialValue - value) <= roundoff) {
+            // Near the minimum the energy change drowns in round-off; accept if the residual falls.
+            objective.gradient(trial_, trialGradient_);
+            system_.projectToFree(trialGradient_);
+            accept = freeNorm(trialGradient_) < freeNorm(gradient_);
+        }
+        if (accept) {
+            travelled_ += alpha * step_;
+            step_ *= alpha;
+            q.q.swap(trial_.q);
+            value = trialValue;
+            return StepResult::Accepted;
+        }
+    }
+    return StepResult::Rejected;
+}
+
+std::string NewtonMinimizer::failureReport(Objective& objective, const Configuration& q,
+                                           const std::string& why) {
+    objective.gradient(q, gradient_);
+    system_.projectToFree(gradient_);
+    int worst = 0;
+    for (int i = 0; i < gradient_.size(); ++i)
+        if (std::abs(gradient_[i]) > std::abs(gradient_[worst]))
+            worst = i;
+    std::string text = why + "; residual " + text::formatDouble(freeNorm(gradient_));
+    if (gradient_.size() > 0)
+        text += "; largest at " + system_.describeDof(worst) + " (" +
+                text::formatDouble(gradient_[worst]) + "): " + objective.explainResidual(q, worst);
+    return text;
+}
+
+} // namespace flexgraph

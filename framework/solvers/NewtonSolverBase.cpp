@@ -1,0 +1,38 @@
+#include "framework/solvers/NewtonSolverBase.h"
+
+#include "framework/core/Messages.h"
+
+namespace flexgraph {
+
+void NewtonSolverBase::init(InitContext& ctx) {
+    linearSolver_ = &resolveDependency(ctx, *this, l_linearSolver, "linear solver");
+    newton_ = l_newton.get();
+    if (newton_ == nullptr)
+        newton_ = findInContext<NewtonRaphsonSolver>(*node(), "NewtonRaphsonSolver components");
+    if (newton_ != nullptr)
+        ctx.require(*newton_);
+    settings_ = newtonSettings();
+}
+
+void NewtonSolverBase::setup(MechanicalSystem& system) {
+    system_ = &system;
+    minimizer_ = std::make_unique<NewtonMinimizer>(system, *linearSolver_);
+}
+
+NewtonSettings NewtonSolverBase::newtonSettings() const {
+    if (newton_ != nullptr)
+        return newton_->settings();
+    return NewtonRaphsonSolver().settings();
+}
+
+NewtonReport NewtonSolverBase::runNewton(Objective& objective, Configuration& q) {
+    NewtonReport r = minimizer_->minimize(objective, q, settings_);
+    const bool warnLineSearch = newton_ == nullptr || newton_->d_warnWhenLineSearchFails.value();
+    if (r.regularizedSteps > 0 && warnLineSearch && d_printLog.value())
+        messages::emit({Severity::Warning, location(), path(),
+                        "Newton needed " + std::to_string(r.regularizedSteps) +
+                            " regularised retries (line search failed or matrix indefinite)"});
+    return r;
+}
+
+} // namespace flexgraph

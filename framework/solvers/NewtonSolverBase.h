@@ -1,0 +1,42 @@
+#pragma once
+/// What StaticSolver and EulerImplicitSolver share: the link to their linear
+/// solver and Newton settings, and the Newton loop itself.
+
+#include "framework/core/Node.h"
+#include "framework/solvers/LinearSolver.h"
+#include "framework/solvers/NewtonMinimizer.h"
+#include "framework/solvers/NewtonRaphsonSolver.h"
+#include "framework/solvers/OdeSolver.h"
+
+#include <memory>
+
+namespace flexgraph {
+
+class NewtonSolverBase : public OdeSolver {
+public:
+    Link<LinearSolver> l_linearSolver{this, "linearSolver",
+                                      "linear solver for the Newton steps; default: the one in this "
+                                      "node or the nearest ancestor",
+                                      "LinearSolver"};
+    Link<NewtonRaphsonSolver> l_newton{this, "newtonSolver",
+                                       "Newton settings; default: a NewtonRaphsonSolver in this node or "
+                                       "an ancestor, else built-in defaults",
+                                       "NewtonRaphsonSolver"};
+
+    void init(InitContext& ctx) override;
+    void setup(MechanicalSystem& system) override;
+
+protected:
+    /// Newton settings from the linked component, or the defaults; read once at init.
+    virtual NewtonSettings newtonSettings() const;
+    /// Runs Newton and emits the warnings the settings ask for.
+    NewtonReport runNewton(Objective& objective, Configuration& q);
+
+    MechanicalSystem* system_ = nullptr;
+    LinearSolver* linearSolver_ = nullptr;
+    NewtonRaphsonSolver* newton_ = nullptr;
+    std::unique_ptr<NewtonMinimizer> minimizer_;
+    NewtonSettings settings_;
+};
+
+} // namespace flexgraph

@@ -1,0 +1,25 @@
+#pragma once
+/// A function that a Newton solve minimises over configurations: the total
+/// potential energy for statics, the incremental potential for a backward
+/// Euler step. Gradients are in DOF space (see StateTypes.h).
+
+#include "framework/linalg/SparseAssembler.h"
+#include "framework/mechanics/Configuration.h"
+
+#include <string>
+
+namespace flexgraph {
+
+class Objective {
+public:
+    virtual ~Objective() = default;
+    virtual double value(const Configuration& q) = 0;
+    /// g = dF/dq (the negative residual force), fixed DOFs included (the solver zeroes them).
+    virtual void gradient(const Configuration& q, DofVector& g) = 0;
+    /// Assembles the Hessian (or a positive approximation of it) into H, between begin and finish.
+    virtual void hessian(const Configuration& q, SparseAssembler& H) = 0;
+    /// Which terms make up the residual at one DOF, for failure reports.
+    virtual std::string explainResidual(const Configuration& q, int dof) = 0;
+};
+
+} // namespace flexgraph

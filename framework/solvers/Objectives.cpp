@@ -1,0 +1,143 @@
+#include "framework/solvers/Objectives.h"
+
+#include "framework/core/Text.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flexgraph {
+
+std::string explainForces(const MechanicalSystem& system, const Configuration& q, int dof,
+                          double loadFactor) {
+    std::vector<std::pair<double, std::string>> parts;
+    DofVector f(system.dofCount());
+    for (const ForceField* ff : system.forceFields) {
+        f.setZero();
+        ff->addForce(q, f);
+        const double scale = ff->loadKind() == ForceField::LoadKind::External ? loadFactor : 1.0;
+        if (f[dof] != 0)
+            parts.emplace_back(scale * f[dof], ff->path());
+    }
+    std::sort(parts.begin(), parts.end(),
+              [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+    std::string text = "force there from";
+    if (parts.empty())
+        return text + " no force field";
+    for (std::size_t i = 0; i < parts.size() && i < 4; ++i)
+        text += (i ? ", " : " ") + parts[i].second + " " + text::formatDouble(parts[i].first);
+    return text;
+}
+
+double StaticObjective::value(const Configuration& q) { return system_.potentialEnergy(q, loadFactor_); }
+
+void StaticObjective::gradient(const Configuration& q, DofVector& g) {
+    g.setZero(system_.dofCount());
+    system_.addForce(q, g, loadFactor_);
+    g = -g;
+}
+
+void StaticObjective::hessian(const Configuration& q, SparseAssembler& H) {
+    system_.addStiffness(q, H, 1.0, loadFactor_);
+}
+
+std::string StaticObjective::explainResidual(const Configuration& q, int dof) {
+    return explainForces(system_, q, dof, loadFactor_);
+}
+
+void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v0, double h,
+                                     Damping damping) {
+    q0_.q = q0.q;
+    v0_ = v0;
+    h_ = h;
+    damping_ = damping;
+    const int n = system_.dofCount();
+    // The mass and damping operators keep fixed DOFs (no mask): the
+    // solver zeroes those components of the gradient.
+    const std::vector<std::uint8_t> none(n, 0);
+    mass_.configure(n, none);
+    mass_.begin();
+    system_.addMassMatrix(q0_, mass_, 1.0);
+    mass_.finish();
+
+    hasDampingMatrix_ = damping.rayleighMass != 0 || damping.rayleighStiffness != 0 || system_.hasDamping();
+    if (hasDampingMatrix_) {
+        damping_matrix_.configure(n, none);
+        damping_matrix_.begin();
+        if (damping.rayleighMass != 0)
+            system_.addMassMatrix(q0_, damping_matrix_, damping.rayleighMass);
+        if (damping.rayleighStiffness != 0)
+            system_.addStiffness(q0_, damping_matrix_, damping.rayleighStiffness);
+        system_.addDamping(q0_, damping_matrix_, 1.0);
+        damping_matrix_.finish();
+    }
+    inertialForce_.setZero(n);
+    system_.addInertialForce(q0_, v0_, inertialForce_);
+}
+
+void IncrementalPotential::updateDifference(const Configuration& q) {
+    system_.difference(q, q0_, d_, &jacobians_);
+    y_ = d_ - h_ * v0_;
+}
+
+void IncrementalPotential::velocity(const Configuration& q, DofVector& v) {
+    system_.difference(q, q0_, v);
+    v /= h_;
+    system_.projectToFree(v);
+}
+
+double IncrementalPotential::value(const Configuration& q) {
+    const double potential = system_.potentialEnergy(q);
+    if (!std::isfinite(potential))
+        return potential;
+    updateDifference(q);
+    mass_.multiply(y_, my_);
+    double phi = 0.5 / (h_ * h_) * y_.dot(my_) - d_.dot(inertialForce_) + potential;
+    if (hasDampingMatrix_) {
+        damping_matrix_.multiply(d_, cd_);
+        phi += 0.5 / h_ * d_.dot(cd_);
+    }
+    return phi;
+}
+
+void IncrementalPotential::gradient(const Configuration& q, DofVector& g) {
+    updateDifference(q);
+    mass_.multiply(y_, my_);
+    a_ = my_ / (h_ * h_) - inertialForce_;
+    if (hasDampingMatrix_) {
+        damping_matrix_.multiply(d_, cd_);
+        a_ += cd_ / h_;
+    }
+    // Chain rule through d = q (-) q0: identity on points and translations,
+    // the inverse left Jacobian on rotation vectors.
+    std::size_t k = 0;
+    for (const MechanicalState* s : system_.states) {
+        if (s->kind() != StateKind::Rigid3)
+            continue;
+        for (int i = 0; i < s->size(); ++i, ++k) {
+            const int r = s->layout().dofOffset + 6 * i + 3;
+            a_.segment<3>(r) = jacobians_[k].transpose() * a_.segment<3>(r);
+        }
+    }
+    forces_.setZero(a_.size());
+    system_.addForce(q, forces_);
+    g = a_ - forces_;
+}
+
+void IncrementalPotential::hessian(const Configuration& q, SparseAssembler& H) {
+    system_.addMassMatrix(q0_, H, 1.0 / (h_ * h_));
+    if (damping_.rayleighMass != 0)
+        system_.addMassMatrix(q0_, H, damping_.rayleighMass / h_);
+    if (damping_.rayleighStiffness != 0)
+        system_.addStiffness(q0_, H, damping_.rayleighStiffness / h_);
+    system_.addDamping(q0_, H, 1.0 / h_);
+    system_.addStiffness(q, H, 1.0);
+}
+
+std::string IncrementalPotential::explainResidual(const Configuration& q, int dof) {
+    updateDifference(q);
+    mass_.multiply(y_, my_);
+    return "inertia " + text::formatDouble(my_[dof] / (h_ * h_)) + "; " +
+           explainForces(system_, q, dof, 1.0);
+}
+
+} // namespace flexgraph

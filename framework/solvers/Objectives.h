@@ -1,0 +1,77 @@
+#pragma once
+/// The two objectives the ODE solvers minimise.
+///
+/// StaticObjective: the total potential energy Pi(q) = sum of force-field
+/// energies, external loads scaled by a load factor.
+///
+/// IncrementalPotential: one backward Euler step from (q0, v0) over h is the
+/// minimiser of
+///     Phi(q) = 1/(2 h^2) |d - h v0|^2_M + 1/(2 h) |d|^2_C - d . f_in + Pi(q),
+/// with d = q (-) q0 (rotation vectors on rigid frames), M the mass matrix and
+/// C = alpha M + beta K + C_ff the damping (Rayleigh plus the force fields'
+/// own viscosity), both frozen at q0, and f_in the gyroscopic force at (q0, v0).
+/// Its stationarity condition is M (v1 - v0) / h = f(q1) - C v1 + f_in, with
+/// v1 = d / h. The Hessian used is M/h^2 + C/h + K(q), exact for points and
+/// exact to first order in the step's rotation for rigid frames.
+
+#include "framework/mechanics/MechanicalSystem.h"
+#include "framework/solvers/Objective.h"
+
+namespace flexgraph {
+
+/// "force at this DOF: /root/springs -12.3, /root/mass 9.81" for failure reports.
+std::string explainForces(const MechanicalSystem& system, const Configuration& q, int dof,
+                          double loadFactor);
+
+class StaticObjective final : public Objective {
+public:
+    explicit StaticObjective(const MechanicalSystem& system)
+        : system_(system) {}
+    void setLoadFactor(double lambda) { loadFactor_ = lambda; }
+
+    double value(const Configuration& q) override;
+    void gradient(const Configuration& q, DofVector& g) override;
+    void hessian(const Configuration& q, SparseAssembler& H) override;
+    std::string explainResidual(const Configuration& q, int dof) override;
+
+private:
+    const MechanicalSystem& system_;
+    double loadFactor_ = 1.0;
+};
+
+class IncrementalPotential final : public Objective {
+public:
+    struct Damping {
+        double rayleighMass = 0;      ///< alpha (1/s)
+        double rayleighStiffness = 0; ///< beta (s)
+    };
+
+    explicit IncrementalPotential(const MechanicalSystem& system)
+        : system_(system) {}
+
+    /// Freezes the step's start, mass and damping matrices.
+    void beginStep(const Configuration& q0, const DofVector& v0, double h, Damping damping);
+    /// v1 = (q (-) q0) / h, zero on fixed DOFs.
+    void velocity(const Configuration& q, DofVector& v);
+
+    double value(const Configuration& q) override;
+    void gradient(const Configuration& q, DofVector& g) override;
+    void hessian(const Configuration& q, SparseAssembler& H) override;
+    std::string explainResidual(const Configuration& q, int dof) override;
+
+private:
+    /// d = q (-) q0 and, for rigid frames, the Jacobians of d.
+    void updateDifference(const Configuration& q);
+
+    const MechanicalSystem& system_;
+    Configuration q0_;
+    DofVector v0_, inertialForce_;
+    double h_ = 0;
+    Damping damping_;
+    SparseAssembler mass_, damping_matrix_;
+    bool hasDampingMatrix_ = false;
+    DofVector d_, y_, my_, cd_, a_, forces_;
+    std::vector<Mat3> jacobians_;
+};
+
+} // namespace flexgraph

@@ -1,0 +1,4 @@
+add_subdirectory(flexgraph)
+if(FLEXGRAPH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

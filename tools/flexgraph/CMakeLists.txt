@@ -1,0 +1,2 @@
+add_executable(flexgraph main.cpp RunCommand.cpp DocCommand.cpp)
+target_link_libraries(flexgraph PRIVATE flexgraph_components CLI11::CLI11)

@@ -1,0 +1,71 @@
+#include "Commands.h"
+#include "framework/core/Link.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+
+#include <cstdio>
+
+namespace flexgraph::cli {
+
+namespace {
+
+void listComponents() {
+    const ObjectFactory& factory = ObjectFactory::instance();
+    for (const std::string& tag : factory.tags()) {
+        const auto variants = factory.variants(tag);
+        std::string templates;
+        for (const auto* v : variants)
+            if (!v->info.templateName.empty() && v->info.tag == tag)
+                templates += (templates.empty() ? "" : "|") + v->info.templateName;
+        std::printf("%-34s %s%s\n", tag.c_str(), variants.front()->info.description.c_str(),
+                    templates.empty() ? "" : ("  [" + templates + "]").c_str());
+    }
+}
+
+void describeVariant(const ObjectFactory::Entry& entry) {
+    const auto component = ObjectFactory::instance().create(entry);
+    std::printf("%s%s — %s\n", entry.info.tag.c_str(),
+                entry.info.templateName.empty() ? "" : ("<" + entry.info.templateName + ">").c_str(),
+                entry.info.description.c_str());
+    if (!entry.info.aliases.empty()) {
+        std::string a;
+        for (const auto& s : entry.info.aliases)
+            a += (a.empty() ? "" : ", ") + s;
+        std::printf("  also written: %s\n", a.c_str());
+    }
+    std::printf("  from: %s\n", entry.info.origin.c_str());
+    for (const BaseData* f : component->fields()) {
+        const bool output = f->kind() == BaseData::Kind::Output;
+        std::string line = "  " + f->name() + " (" + f->typeName() + (output ? ", output" : "") + ")";
+        const std::string def = f->defaultText();
+        if (!output && !def.empty())
+            line += " = " + (def.size() > 40 ? def.substr(0, 40) + "..." : def);
+        if (!f->ruleText().empty())
+            line += "  [" + f->ruleText() + "]";
+        std::printf("%s\n      %s\n", line.c_str(), f->help().c_str());
+    }
+    for (const auto& [alias, field] : component->aliases())
+        std::printf("  %s: another name for %s\n", alias.c_str(), field->name().c_str());
+}
+
+} // namespace
+
+int doc(const std::string& tag) {
+    if (tag.empty()) {
+        listComponents();
+        return 0;
+    }
+    const auto variants = ObjectFactory::instance().variants(tag);
+    if (variants.empty()) {
+        std::fprintf(stderr, "flexgraph: error: unknown component '%s'%s\n", tag.c_str(),
+                     text::suggestion(tag, ObjectFactory::instance().tagsAndAliases()).c_str());
+        return 1;
+    }
+    for (const auto* v : variants) {
+        describeVariant(*v);
+        std::printf("\n");
+    }
+    return 0;
+}
+
+} // namespace flexgraph::cli

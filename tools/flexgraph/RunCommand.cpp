@@ -1,0 +1,109 @@
+#include "Commands.h"
+#include "framework/core/Messages.h"
+#include "framework/io/AtomicFile.h"
+#include "framework/io/RunSummary.h"
+#include "framework/io/SceneLoader.h"
+#include "framework/simulation/Simulation.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace flexgraph::cli {
+
+namespace {
+
+void printErrors(const SceneError& e) {
+    for (const Diagnostic& d : e.diagnostics())
+        std::fprintf(stderr, "%s\n", d.format().c_str());
+}
+
+/// A progress line on a terminal, redrawn in place; nothing when redirected.
+class Progress {
+public:
+    explicit Progress(long total)
+        : total_(total)
+        , enabled_(::isatty(STDERR_FILENO) != 0) {}
+    void update(long step, double time) {
+        if (!enabled_ || (step % 10 != 0 && step != total_))
+            return;
+        std::fprintf(stderr, "\rstep %ld/%ld  t = %.4g s", step, total_, time);
+        std::fflush(stderr);
+    }
+    void done() {
+        if (enabled_)
+            std::fprintf(stderr, "\n");
+    }
+
+private:
+    long total_;
+    bool enabled_;
+};
+
+std::unique_ptr<Simulation> loadAndInit(const std::string& scene) {
+    Diagnostics notices;
+    auto root = loadScene(scene, notices);
+    for (const Diagnostic& d : notices.all())
+        messages::emit(d);
+    auto simulation = std::make_unique<Simulation>(std::move(root));
+    simulation->init();
+    return simulation;
+}
+
+} // namespace
+
+int run(const RunOptions& options) {
+    if (options.quiet)
+        messages::setMinimumSeverity(Severity::Warning);
+    try {
+        // The output folder is checked first: no simulation time is spent on a run that cannot be saved.
+        ensureWritableDirectory(options.output);
+        const std::string summaryPath = (std::filesystem::path(options.output) / "summary.json").string();
+        std::filesystem::remove(summaryPath); // a failed run must not leave an old summary behind
+
+        const auto start = std::chrono::steady_clock::now();
+        std::unique_ptr<Simulation> sim = loadAndInit(options.scene);
+        sim->setOutputDirectory(options.output);
+        Progress progress(options.steps);
+        for (long k = 1; k <= options.steps; ++k) {
+            sim->step();
+            progress.update(k, sim->time());
+        }
+        sim->finish();
+        progress.done();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        writeFileAtomically(summaryPath, runSummaryJson(*sim, {options.scene, wall}));
+        if (!options.quiet)
+            std::fprintf(stderr, "%ld steps, t = %g s, %ld Newton iterations; wrote %s\n", sim->statistics().steps,
+                         sim->time(), sim->statistics().newtonIterations, summaryPath.c_str());
+        return 0;
+    } catch (const SceneError& e) {
+        printErrors(e);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "flexgraph: error: %s\n", e.what());
+    }
+    return 1;
+}
+
+int check(const std::string& scene, bool quiet) {
+    if (quiet)
+        messages::setMinimumSeverity(Severity::Warning);
+    try {
+        std::unique_ptr<Simulation> sim = loadAndInit(scene);
+        int dofs = 0;
+        for (const auto& s : sim->compiled().systems)
+            dofs += s->dofCount();
+        std::printf("%s: OK: %zu mechanical system(s), %d DOFs\n", scene.c_str(), sim->compiled().systems.size(),
+                    dofs);
+        return 0;
+    } catch (const SceneError& e) {
+        printErrors(e);
+        std::fprintf(stderr, "%s: %zu error(s)\n", scene.c_str(), e.diagnostics().size());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "flexgraph: error: %s\n", e.what());
+    }
+    return 1;
+}
+
+} // namespace flexgraph::cli

@@ -1,0 +1,54 @@
+/// flexgraph: run, check and document scenes.
+///
+///   flexgraph run SCENE [--steps N] [--output DIR]
+///   flexgraph check SCENE
+///   flexgraph doc [TAG]
+///   flexgraph --version
+
+#include "Commands.h"
+#include "components/BuiltinComponents.h"
+#include "framework/core/ObjectFactory.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    using namespace flexgraph;
+    if (builtinComponentCount() == 0 || !ObjectFactory::instance().registrationErrors().empty()) {
+        for (const std::string& e : ObjectFactory::instance().registrationErrors())
+            std::fprintf(stderr, "flexgraph: %s\n", e.c_str());
+        return 1;
+    }
+
+    CLI::App app{"flexgraph: scene-graph simulation of deformable objects"};
+    app.set_version_flag("--version", std::string("flexgraph ") + FLEXGRAPH_VERSION);
+    app.require_subcommand(1);
+
+    cli::RunOptions runOptions;
+    CLI::App* runCommand = app.add_subcommand("run", "run a scene headless and write DIR/summary.json");
+    runCommand->add_option("scene", runOptions.scene, "scene file (.xml or .scn)")->required();
+    runCommand->add_option("--steps", runOptions.steps, "number of animation steps (default 1)")
+        ->check(CLI::PositiveNumber);
+    runCommand->add_option("--output", runOptions.output, "output folder (default ./output)");
+    runCommand->add_flag("--quiet", runOptions.quiet, "print errors only");
+
+    std::string checkScene;
+    bool checkQuiet = false;
+    CLI::App* checkCommand = app.add_subcommand("check", "load and initialise a scene, report every problem");
+    checkCommand->add_option("scene", checkScene, "scene file")->required();
+    checkCommand->add_flag("--quiet", checkQuiet, "print errors only");
+
+    std::string docTag;
+    CLI::App* docCommand = app.add_subcommand("doc", "list the components, or one component's fields");
+    docCommand->add_option("tag", docTag, "component tag");
+
+    CLI11_PARSE(app, argc, argv);
+    if (runCommand->parsed())
+        return cli::run(runOptions);
+    if (checkCommand->parsed())
+        return cli::check(checkScene, checkQuiet);
+    if (docCommand->parsed())
+        return cli::doc(docTag);
+    return 2;
+}
