@@ -1,1 +1,27 @@
-# tests
+# Tests. Every tests/<area>/test_*.cpp becomes one GoogleTest program; its
+# tests are registered with ctest under "<area>.<Suite>.<Test>".
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(flexgraph_test_support STATIC support/TestScene.cpp)
+target_include_directories(flexgraph_test_support PUBLIC ${FLEXGRAPH_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(flexgraph_test_support PUBLIC flexgraph_components GTest::gtest)
+target_compile_definitions(flexgraph_test_support PUBLIC
+  FLEXGRAPH_SOURCE_DIR="${FLEXGRAPH_ROOT}"
+  FLEXGRAPH_BINARY="$<TARGET_FILE:flexgraph>")
+
+foreach(area unit verification cli)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/test_*.cpp)
+  foreach(source ${tests})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${area}_${name} ${source})
+    target_link_libraries(${area}_${name} PRIVATE flexgraph_test_support GTest::gtest_main)
+    add_dependencies(${area}_${name} flexgraph)
+    gtest_discover_tests(${area}_${name} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
+endforeach()
+
+if(FLEXGRAPH_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -74,7 +74,8 @@ std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
     }
     j["finalEnergy"] = {{"potential", potential}, {"kinetic", kinetic}, {"total", potential + kinetic}};
     std::string text = j.dump(2);
-    text.pop_back(); // the closing brace: "states" follows, one point per line
+    while (!text.empty() && (text.back() == '}' || text.back() == '\n'))
+        text.pop_back(); // the closing brace: "states" follows, one point per line
     return text + ",\n  \"states\": " + compactStates(states(sim), "  ") + "\n}\n";
 }
 

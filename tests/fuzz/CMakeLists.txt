@@ -1,0 +1,1 @@
+# fuzz targets (FLEXGRAPH_BUILD_FUZZERS)

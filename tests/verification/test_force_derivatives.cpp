@@ -1,0 +1,85 @@
+// Every force field of the framework issue against finite differences of its
+// own energy (force) and force (stiffness), at perturbed configurations.
+
+#include "framework/testing/ForceFieldChecker.h"
+#include "support/TestScene.h"
+
+#include <gtest/gtest.h>
+
+namespace flexgraph {
+namespace {
+
+/// Runs the harness on every force field of the scene's first system.
+void expectAllForceFieldsConsistent(const std::string& xml, double amplitude, int expectedCount) {
+    auto sim = test::makeSimulation(xml);
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    ASSERT_EQ(static_cast<int>(system.forceFields.size()), expectedCount);
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+        const Configuration qp = testing::perturbed(system, q, amplitude, seed);
+        for (const ForceField* ff : system.forceFields) {
+            const testing::DerivativeCheck r = testing::checkForceField(*ff, system, qp);
+            EXPECT_TRUE(r.passed) << ff->path() << " (" << ff->tag() << "<" << ff->templateName() << ">)"
+                                  << " seed " << seed << ": force error " << r.forceError << ", stiffness error "
+                                  << r.stiffnessError << ", asymmetry " << r.symmetryError << "; worst " << r.worst;
+        }
+    }
+}
+
+TEST(ForceDerivatives, Vec3ForceFields) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root" gravity="0.3 -9.81 1.2">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0  1 1 0  0 1 0.2  0.5 0.5 1"/>
+  <UniformMass totalMass="2.5"/>
+  <ConstantForceField indices="1 3" forces="1 2 3  -4 0.5 0"/>
+  <RestShapeSpringsForceField points="0 2" stiffness="30 7"/>
+  <SpringForceField spring="0 1 100 0 1  1 2 55 0 0.5  2 4 10 0 1.5"/>
+  <SpringForceField name="slack" spring="3 4 80 0 0.1" elongationOnly="1"/>
+  <MeshTopology tetrahedra="0 1 2 4  0 2 3 4"/>
+  <MeshSpringForceField name="mesh" stiffness="12" tetrahedraStiffness="40"/>
+</Node>)",
+                                   0.05, 6);
+}
+
+TEST(ForceDerivatives, Rigid3ForceFields) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root" gravity="0 0 -9.81">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" name="frames"
+      position="0 0 0 0 0 0 1   1 0 0 0.3826834 0 0 0.9238795   0 2 1 0.5 0.5 0.5 0.5"/>
+  <UniformMass vertexMass="2 1 [0.1 0 0,0 0.2 0,0 0 0.3]"/>
+  <ConstantForceField force="1 -2 3 0 0 0"/>
+  <RestShapeSpringsForceField stiffness="50" angularStiffness="9 4 2"/>
+</Node>)",
+                                   0.4, 3);
+}
+
+TEST(ForceDerivatives, SpringsBetweenTwoStates) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <Node name="a"><MechanicalObject name="dofs" position="0 0 0  1 0 0"/></Node>
+  <Node name="b"><MechanicalObject name="dofs" position="0 1 0  1 1 0.5"/></Node>
+  <SpringForceField object1="@a/dofs" object2="@b/dofs" indices1="0 1" indices2="1 0" stiffness="25"/>
+</Node>)",
+                                   0.1, 1);
+}
+
+// Large rotations: the rotational spring far from rest (near pi) still has a
+// consistent energy, force and stiffness.
+TEST(ForceDerivatives, RigidSpringAtLargeRotation) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" rest_position="0 0 0 0 0 0 1"
+                    position="0 0 0 0.8660254 0 0.3535534 0.3535534"/>
+  <RestShapeSpringsForceField stiffness="5" angularStiffness="3"/>
+</Node>)",
+                                   0.05, 1);
+}
+
+} // namespace
+} // namespace flexgraph
