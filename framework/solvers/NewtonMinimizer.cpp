@@ -30,6 +30,13 @@ double NewtonMinimizer::freeNorm(const DofVector& v) const {
     return std::sqrt(s);
 }
 
+bool NewtonMinimizer::atRoundoff(const DofVector& dx, const Configuration& q) const {
+    double scale = 1.0;
+    for (double c : q.q)
+        scale = std::max(scale, std::abs(c));
+    return dx.lpNorm<Eigen::Infinity>() <= 64 * std::numeric_limits<double>::epsilon() * scale;
+}
+
 NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q,
                                        const NewtonSettings& settings) {
     NewtonReport report;
@@ -78,6 +85,10 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q,
             }
             mu = mu == 0 ? 1e-8 : mu * 10;
             ++report.regularizedSteps;
+        }
+        if (result == StepResult::AtRoundoff) {
+            report.converged = true;
+            return report;
         }
         if (result != StepResult::Accepted)
             return fail("no step reduces the energy, even regularised");
@@ -139,6 +150,8 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     if (ss != LinearSolver::Status::Ok && ss != LinearSolver::Status::NotConverged)
         return StepResult::Rejected;
     system_.projectToFree(step_);
+    if (mu == 0 && atRoundoff(step_, q))
+        return StepResult::AtRoundoff;
 
     const double slope = gradient_.dot(step_);
     if (!(slope < 0))

@@ -15,6 +15,9 @@
 /// relativeInitial |g0|; |g_k| <= relativeSuccessive |g_(k-1)|; |dx| <=
 /// absoluteCorrection; |dx| <= relativeCorrection |q (-) q_start|. The norms
 /// are Euclidean over the free DOFs, so they mix N and N m on rigid frames.
+/// Also converged: a Newton correction at the round-off level of q, since no
+/// further iterate can differ (with small time steps the residual's own
+/// round-off, eps |q| M / h^2, may exceed any fixed force threshold).
 
 #include "framework/mechanics/MechanicalSystem.h"
 #include "framework/solvers/LinearSolver.h"
@@ -61,7 +64,7 @@ public:
     NewtonReport minimize(Objective& objective, Configuration& q, const NewtonSettings& settings);
 
 private:
-    enum class StepResult { Accepted, Rejected, Failed };
+    enum class StepResult { Accepted, Rejected, Failed, AtRoundoff };
 
     /// Tries one regularised Newton step at q; on success q holds the new iterate.
     StepResult tryStep(Objective& objective, Configuration& q, double& value, double mu,
@@ -69,6 +72,8 @@ private:
     bool converged(double residual, double previous, const NewtonSettings& settings,
                    const NewtonReport& report) const;
     double freeNorm(const DofVector& v) const;
+    /// True when |dx| is below what q can resolve in floating point.
+    bool atRoundoff(const DofVector& dx, const Configuration& q) const;
     std::string failureReport(Objective& objective, const Configuration& q, const std::string& why);
 
     const MechanicalSystem& system_;
