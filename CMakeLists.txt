@@ -19,6 +19,10 @@ option(FLEXGRAPH_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(FLEXGRAPH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105651).
+  add_compile_options(-Wno-restrict)
+endif()
 if(FLEXGRAPH_SANITIZE)
   add_compile_options(-fsanitize=${FLEXGRAPH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${FLEXGRAPH_SANITIZE})

@@ -56,7 +56,7 @@ public:
         selectPoints();
         Topology* topology = l_topology.get();
         if (topology == nullptr)
-            topology = findInContext<Topology>(*node(), "topologies");
+            topology = findInContext<Topology>(*node(), "topology");
         if (topology != nullptr) {
             ctx.require(*topology);
             selectElements(*topology);
@@ -65,7 +65,7 @@ public:
 
 private:
     std::vector<Vec3> defaultPoints(InitContext& ctx) {
-        MechanicalState* state = findInContext<MechanicalState>(*node(), "mechanical states");
+        MechanicalState* state = findInContext<MechanicalState>(*node(), "mechanical state");
         if (state == nullptr)
             throw ComponentError("no points to test: set position, or put the BoxROI beside a MechanicalObject");
         ctx.require(*state);

@@ -59,7 +59,7 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
     if (positions.empty()) {
         Topology* topology = l_topology.get();
         if (topology == nullptr)
-            topology = findInContext<Topology>(*node(), "topologies");
+            topology = findInContext<Topology>(*node(), "topology");
         if (topology != nullptr && topology->node() == node()) {
             ctx.require(*topology);
             if constexpr (Types::kind == StateKind::Vec3)

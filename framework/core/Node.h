@@ -72,8 +72,8 @@ T* findInContext(const Node& start, std::string_view what) {
             }
         }
         if (count > 1)
-            throw ComponentError("node " + n->path() + " holds several " + std::string(what) + " (" +
-                                 names + "); name the one to use with a link");
+            throw ComponentError("node " + n->path() + " has more than one " + std::string(what) + " (" + names +
+                                 "); choose one with a link");
         if (found != nullptr)
             return found;
     }

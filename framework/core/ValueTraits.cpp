@@ -170,32 +170,49 @@ void ValueTraits<std::vector<Index>>::print(const std::vector<Index>& v, std::st
     }
 }
 
+namespace {
+
+constexpr std::int64_t maxIndex = std::numeric_limits<Index>::max() - 1;
+// Ranges let a few characters stand for many indices: one list holds at most this many.
+constexpr std::size_t maxIndexCount = 10'000'000;
+
+/// Appends SOFA's range "A-B" (A..B inclusive) or "A-B-step"; `dash` is the first separator.
+void appendRange(std::string_view t, std::size_t dash, std::vector<Index>& out) {
+    const std::size_t dash2 = t.find('-', dash + 2);
+    std::int64_t a = 0, b = 0, step = 1;
+    try {
+        a = detail::parseIntegerToken(t.substr(0, dash), 0, maxIndex);
+        const std::size_t bEnd = dash2 == std::string_view::npos ? t.size() : dash2;
+        b = detail::parseIntegerToken(t.substr(dash + 1, bEnd - dash - 1), 0, maxIndex);
+        if (dash2 != std::string_view::npos)
+            step = detail::parseIntegerToken(t.substr(dash2 + 1), -maxIndex, maxIndex);
+    } catch (const ParseError& e) {
+        throw ParseError("bad index range " + detail::quoteToken(t) + " (expected A-B or A-B-step): " + e.what());
+    }
+    if (step == 0)
+        throw ParseError("index range " + detail::quoteToken(t) + " has a zero step");
+    step = (b >= a) == (step > 0) ? step : -step;
+    const auto count = static_cast<std::size_t>((b > a ? b - a : a - b) / (step > 0 ? step : -step)) + 1;
+    if (count > maxIndexCount - out.size())
+        throw ParseError("index range " + detail::quoteToken(t) + " makes the list longer than " +
+                         std::to_string(maxIndexCount) + " indices");
+    for (std::int64_t i = a; step > 0 ? i <= b : i >= b; i += step)
+        out.push_back(static_cast<Index>(i));
+}
+
+} // namespace
+
 std::vector<Index> ValueTraits<std::vector<Index>>::parse(std::string_view s) {
     // SOFA also reads ranges: "A-B" is A..B inclusive, "A-B-step" with a step.
-    constexpr std::int64_t maxIndex = std::numeric_limits<Index>::max() - 1;
-    constexpr std::size_t maxCount = 100'000'000;
     std::vector<Index> out;
     for (const std::string_view t : text::tokens(s)) {
         const std::size_t dash = t.find('-', 1);
-        if (dash == std::string_view::npos) {
+        if (dash != std::string_view::npos)
+            appendRange(t, dash, out);
+        else if (out.size() < maxIndexCount)
             out.push_back(static_cast<Index>(detail::parseIntegerToken(t, 0, maxIndex)));
-            continue;
-        }
-        const std::size_t dash2 = t.find('-', dash + 2);
-        const std::int64_t a = detail::parseIntegerToken(t.substr(0, dash), 0, maxIndex);
-        const std::string_view bText =
-            t.substr(dash + 1, dash2 == std::string_view::npos ? std::string_view::npos : dash2 - dash - 1);
-        const std::int64_t b = detail::parseIntegerToken(bText, 0, maxIndex);
-        std::int64_t step = 1;
-        if (dash2 != std::string_view::npos)
-            step = detail::parseIntegerToken(t.substr(dash2 + 1), -maxIndex, maxIndex);
-        if (step == 0)
-            throw ParseError("index range " + detail::quoteToken(t) + " has a zero step");
-        step = (b >= a) == (step > 0) ? step : -step;
-        if (static_cast<std::size_t>((b > a ? b - a : a - b) / (step > 0 ? step : -step)) > maxCount)
-            throw ParseError("index range " + detail::quoteToken(t) + " is too long");
-        for (std::int64_t i = a; step > 0 ? i <= b : i >= b; i += step)
-            out.push_back(static_cast<Index>(i));
+        else
+            throw ParseError("more than " + std::to_string(maxIndexCount) + " indices in one list");
     }
     return out;
 }

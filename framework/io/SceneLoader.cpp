@@ -7,6 +7,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,10 +40,14 @@ public:
         if (!parse(doc, xml, file))
             return nullptr;
         const tinyxml2::XMLElement* rootElement = doc.RootElement();
-        if (rootElement == nullptr || std::string_view(rootElement->Name()) != "Node") {
-            diagnostics_.error({file, rootElement ? rootElement->GetLineNum() : 1}, "",
+        if (rootElement == nullptr) {
+            diagnostics_.error({file, 1}, "", "the scene holds no element: its root element must be <Node>");
+            return nullptr;
+        }
+        if (std::string_view(rootElement->Name()) != "Node") {
+            diagnostics_.error({file, rootElement->GetLineNum()}, "",
                                "the root element of a scene must be <Node>, not <" +
-                                   std::string(rootElement ? rootElement->Name() : "") + ">");
+                                   std::string(rootElement->Name()) + ">");
             return nullptr;
         }
         auto root = std::make_unique<Node>("root");
@@ -84,16 +89,61 @@ private:
         return true;
     }
 
+    /// Parses `xml` into `doc`, which must hold exactly one top-level element.
     bool parse(tinyxml2::XMLDocument& doc, std::string_view xml, const std::string& file) {
+        if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos) {
+            // tinyxml2 would silently stop reading there.
+            const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + nul, '\n'));
+            diagnostics_.error({file, line}, "", "malformed XML: the file contains a NUL byte");
+            return false;
+        }
+        if (xml.empty()) // tinyxml2 reads one byte even when told the text is empty
+            return true;
         if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
-            std::string why = doc.ErrorStr() ? doc.ErrorStr() : "parse error";
-            // tinyxml2 prefixes "Error=XML_ERROR_... ErrorID=N (0xN) Line number=L: "; keep the tail.
-            if (const auto colon = why.find(": "); colon != std::string::npos)
-                why = why.substr(colon + 2);
-            diagnostics_.error({file, std::max(1, doc.ErrorLineNum())}, "", "malformed XML: " + why);
+            diagnostics_.error({file, std::max(1, doc.ErrorLineNum())}, "", "malformed XML: " + describeError(doc));
+            return false;
+        }
+        const tinyxml2::XMLElement* root = doc.RootElement();
+        if (root != nullptr && root->NextSiblingElement() != nullptr) {
+            const tinyxml2::XMLElement* second = root->NextSiblingElement();
+            diagnostics_.error({file, second->GetLineNum()}, "",
+                               "malformed XML: a second top-level element <" + std::string(second->Name()) +
+                                   ">; a scene file has one root <Node>");
             return false;
         }
         return true;
+    }
+
+    /// tinyxml2's error in the scene author's words, e.g. "bad attribute in <MechanicalObject>".
+    static std::string describeError(const tinyxml2::XMLDocument& doc) {
+        std::string what;
+        switch (doc.ErrorID()) {
+        case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+            what = "bad attribute (write name=\"value\", with quotes)";
+            break;
+        case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+            what = "bad element tag";
+            break;
+        case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+            what = "closing tag does not match the open element";
+            break;
+        case tinyxml2::XML_ERROR_PARSING_COMMENT:
+            what = "unterminated comment";
+            break;
+        case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+            what = "the file is empty";
+            break;
+        case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+            what = "elements nested too deep";
+            break;
+        default:
+            what = "not well-formed (stray text, or an element that is never closed)";
+        }
+        // tinyxml2's detail, if any, ends with "XMLElement name=TAG": say which element.
+        const std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
+        if (const auto name = detail.rfind("name="); name != std::string::npos)
+            what += " in <" + detail.substr(name + 5) + ">";
+        return what;
     }
 
     void readChildren(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
@@ -224,6 +274,8 @@ private:
             }
             tag = type;
         }
+        if (!holdsOnlyAttributes(element, file, path))
+            return;
         if (display::isDisplayTag(tag)) {
             diagnostics_.notice(where, path, "<" + tag + "> is display-only in SOFA; ignored");
             return;
@@ -246,6 +298,26 @@ private:
         setAttributes(*added, element, file, {"name", "template", "type"});
         if (diagnostics_.errorCount() == errorsBefore)
             added->parsed(diagnostics_);
+    }
+
+    /// A component is written with attributes only. Anything inside its element
+    /// is an error: it is usually a missing '/>' that swallowed the tags after it.
+    bool holdsOnlyAttributes(const tinyxml2::XMLElement& element, const std::string& file, const std::string& path) {
+        const std::string tag = element.Name();
+        for (const tinyxml2::XMLNode* n = element.FirstChild(); n != nullptr; n = n->NextSibling()) {
+            if (const tinyxml2::XMLElement* inner = n->ToElement()) {
+                diagnostics_.error({file, inner->GetLineNum()}, path,
+                                   "<" + std::string(inner->Name()) + "> is inside <" + tag +
+                                       ">, which cannot hold elements (end <" + tag + "> with '/>')");
+                return false;
+            }
+            if (n->ToText() != nullptr && !text::trim(n->Value()).empty()) {
+                diagnostics_.error({file, n->GetLineNum()}, path,
+                                   "<" + tag + "> holds text; values are written as attributes");
+                return false;
+            }
+        }
+        return true;
     }
 
     void setAttributes(Base& object, const tinyxml2::XMLElement& element, const std::string& file,

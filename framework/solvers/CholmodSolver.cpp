@@ -41,7 +41,7 @@ public:
     void init(InitContext& ctx) override {
         OrderingMethod* ordering = l_ordering.get();
         if (ordering == nullptr)
-            ordering = findInContext<OrderingMethod>(*node(), "ordering methods");
+            ordering = findInContext<OrderingMethod>(*node(), "ordering method");
         if (ordering != nullptr) {
             ctx.require(*ordering);
             common_.nmethods = 1;

@@ -8,7 +8,7 @@ void NewtonSolverBase::init(InitContext& ctx) {
     linearSolver_ = &resolveDependency(ctx, *this, l_linearSolver, "linear solver");
     newton_ = l_newton.get();
     if (newton_ == nullptr)
-        newton_ = findInContext<NewtonRaphsonSolver>(*node(), "NewtonRaphsonSolver components");
+        newton_ = findInContext<NewtonRaphsonSolver>(*node(), "NewtonRaphsonSolver");
     if (newton_ != nullptr)
         ctx.require(*newton_);
     settings_ = newtonSettings();

@@ -27,7 +27,7 @@ public:
     void init(InitContext& ctx) override {
         OrderingMethod* ordering = l_ordering.get();
         if (ordering == nullptr)
-            ordering = findInContext<OrderingMethod>(*node(), "ordering methods");
+            ordering = findInContext<OrderingMethod>(*node(), "ordering method");
         if (ordering != nullptr)
             ctx.require(*ordering);
         natural_ = ordering != nullptr && ordering->kind() == OrderingMethod::Kind::Natural;

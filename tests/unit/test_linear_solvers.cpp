@@ -1,0 +1,118 @@
+// The three linear solvers against each other and against a dense solve, on
+// one assembled stiffness; symbolic analysis reuse; indefinite matrices.
+
+#include "framework/linalg/SparseAssembler.h"
+#include "framework/solvers/LinearSolver.h"
+#include "framework/testing/ForceFieldChecker.h"
+#include "support/TestScene.h"
+
+#include <gtest/gtest.h>
+
+namespace flexgraph {
+namespace {
+
+/// A small 3D spring lattice (3 x 3 x 3 points, edges and face diagonals), one face fixed.
+std::string latticeScene() {
+    std::string positions, edges;
+    const auto id = [](int i, int j, int k) { return i + 3 * (j + 3 * k); };
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 3; ++i) {
+                positions += std::to_string(i) + " " + std::to_string(j) + " " + std::to_string(k) + "  ";
+                if (i < 2)
+                    edges += std::to_string(id(i, j, k)) + " " + std::to_string(id(i + 1, j, k)) + "  ";
+                if (j < 2)
+                    edges += std::to_string(id(i, j, k)) + " " + std::to_string(id(i, j + 1, k)) + "  ";
+                if (k < 2)
+                    edges += std::to_string(id(i, j, k)) + " " + std::to_string(id(i, j, k + 1)) + "  ";
+                if (i < 2 && j < 2)
+                    edges += std::to_string(id(i, j, k)) + " " + std::to_string(id(i + 1, j + 1, k)) + "  ";
+                if (j < 2 && k < 2)
+                    edges += std::to_string(id(i, j, k)) + " " + std::to_string(id(i, j + 1, k + 1)) + "  ";
+                if (i < 2 && k < 2)
+                    edges += std::to_string(id(i, j, k)) + " " + std::to_string(id(i + 1, j, k + 1)) + "  ";
+            }
+    return R"(<Node name="root">
+  <StaticSolver linearSolver="@ldl"/>
+  <SparseLDLSolver name="ldl"/>
+  <CholmodSolver name="cholmod"/>
+  <CholmodSolver name="simplicial" method="simplicial"/>
+  <CGLinearSolver name="cg" iterations="2000" tolerance="1e-13" threshold="1e-300"/>
+  <MechanicalObject name="dofs" position=")" +
+           positions + R"("/>
+  <MeshTopology edges=")" +
+           edges + R"("/>
+  <MeshSpringForceField stiffness="100"/>
+  <BoxROI name="face" box="-0.1 -0.1 -0.1 0.1 2.1 2.1"/>
+  <FixedProjectiveConstraint indices="@face.indices"/>
+</Node>)";
+}
+
+class LinearSolvers : public ::testing::Test {
+protected:
+    void SetUp() override {
+        sim = test::makeSimulation(latticeScene());
+        system = &test::firstSystem(*sim);
+        Configuration q0;
+        DofVector v;
+        system->gather(q0, v);
+        q = testing::perturbed(*system, q0, 0.2, 7);
+        assembler.configure(system->dofCount(), system->fixedDofs());
+        assembler.begin();
+        system->addStiffness(q, assembler, 1.0);
+        assembler.finish();
+        rhs = DofVector::LinSpaced(system->dofCount(), -1, 1);
+        system->projectToFree(rhs);
+    }
+    LinearSolver& solver(const std::string& name) { return test::componentAt<LinearSolver>(*sim, "/" + name); }
+
+    std::unique_ptr<Simulation> sim;
+    MechanicalSystem* system = nullptr;
+    Configuration q;
+    SparseAssembler assembler;
+    DofVector rhs;
+};
+
+TEST_F(LinearSolvers, AllAgreeWithADenseSolve) {
+    const Eigen::MatrixXd dense = Eigen::MatrixXd(assembler.matrix()).selfadjointView<Eigen::Lower>();
+    const DofVector reference = dense.ldlt().solve(rhs);
+    ASSERT_GT(system->freeDofCount(), 50);
+    for (const std::string name : {"ldl", "cholmod", "simplicial", "cg"}) {
+        LinearSolver& s = solver(name);
+        ASSERT_EQ(s.factorize(assembler.matrix(), assembler.patternVersion()), LinearSolver::Status::Ok) << name;
+        DofVector x;
+        ASSERT_EQ(s.solve(rhs, x), LinearSolver::Status::Ok) << name << ": " << s.lastMessage();
+        EXPECT_LT((x - reference).norm(), 1e-10 * reference.norm()) << name;
+    }
+}
+
+TEST_F(LinearSolvers, SymbolicAnalysisIsReusedWhileThePatternHolds) {
+    for (const std::string name : {"ldl", "cholmod"}) {
+        LinearSolver& s = solver(name);
+        for (int k = 0; k < 4; ++k) {
+            assembler.begin();
+            system->addStiffness(q, assembler, 1.0 + k);
+            assembler.finish();
+            ASSERT_EQ(s.factorize(assembler.matrix(), assembler.patternVersion()), LinearSolver::Status::Ok);
+        }
+        EXPECT_EQ(s.analysisCount(), 1) << name;
+        EXPECT_EQ(s.factorizationCount(), 4) << name;
+    }
+}
+
+TEST_F(LinearSolvers, CholmodRejectsAnIndefiniteMatrixAndLdlSolvesIt) {
+    DofVector shift = DofVector::Constant(system->dofCount(), -1e5);
+    assembler.addToDiagonal(shift); // now negative definite on the free DOFs
+    EXPECT_EQ(solver("cholmod").factorize(assembler.matrix(), assembler.patternVersion()),
+              LinearSolver::Status::NotPositiveDefinite);
+    LinearSolver& ldl = solver("ldl");
+    ASSERT_EQ(ldl.factorize(assembler.matrix(), assembler.patternVersion()), LinearSolver::Status::Ok);
+    DofVector x;
+    ASSERT_EQ(ldl.solve(rhs, x), LinearSolver::Status::Ok);
+    DofVector residual;
+    assembler.multiply(x, residual);
+    EXPECT_LT((residual - rhs).norm(), 1e-9 * rhs.norm());
+}
+
+} // namespace
+} // namespace flexgraph
