@@ -4,6 +4,7 @@
 #include "framework/core/Messages.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
 
@@ -21,9 +22,7 @@ public:
                                   "MechanicalState"};
 
     void init(InitContext& ctx) override {
-        state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
-        if (state_->kind() != Types::kind)
-            throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state_->path());
+        state_ = &resolveState<Types>(ctx, *this, l_state);
         if (!d_indices.isSet() && !d_fixAll.value())
             ctx.diagnostics().notice(location(), path(), "no indices given: fixing point 0, as SOFA does");
         for (Index i : d_indices.value())
@@ -51,12 +50,9 @@ private:
     const MechanicalState* state_ = nullptr;
 };
 
-const bool registeredVec3 = registerComponent<FixedProjectiveConstraint<Vec3Types>>(
+const bool registered = registerForStateTypes<FixedProjectiveConstraint>(
     {.tag = "FixedProjectiveConstraint", .description = "Fixes chosen points (all their DOFs)",
-     .templateName = "Vec3d", .aliases = {"FixedConstraint"}});
-const bool registeredRigid3 = registerComponent<FixedProjectiveConstraint<Rigid3Types>>(
-    {.tag = "FixedProjectiveConstraint", .description = "Fixes chosen points (all their DOFs)",
-     .templateName = "Rigid3d", .aliases = {"FixedConstraint"}});
+     .aliases = {"FixedConstraint"}});
 
 } // namespace
 } // namespace flexgraph

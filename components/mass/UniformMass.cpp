@@ -2,6 +2,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/StateComponent.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -9,10 +10,7 @@ namespace flexgraph {
 
 template <class Types>
 void UniformMass<Types>::init(InitContext& ctx) {
-    state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
-    if (state_->kind() != Types::kind)
-        throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state_->path() +
-                             " (" + state_->templateName() + ")");
+    state_ = &resolveState<Types>(ctx, *this, l_state);
     const bool vertex = d_vertexMass.isSet(), total = d_totalMass.isSet();
     if (vertex == total)
         throw ComponentError(vertex ? "give vertexMass or totalMass, not both"
@@ -103,12 +101,8 @@ template class UniformMass<Vec3Types>;
 template class UniformMass<Rigid3Types>;
 
 namespace {
-const bool registeredVec3 = registerComponent<UniformMass<Vec3Types>>(
-    {.tag = "UniformMass", .description = "Equal mass on every point or frame; gravity as its potential",
-     .templateName = "Vec3d"});
-const bool registeredRigid3 = registerComponent<UniformMass<Rigid3Types>>(
-    {.tag = "UniformMass", .description = "Equal mass on every point or frame; gravity as its potential",
-     .templateName = "Rigid3d"});
+const bool registered = registerForStateTypes<UniformMass>(
+    {.tag = "UniformMass", .description = "Equal mass on every point or frame; gravity as its potential"});
 } // namespace
 
 } // namespace flexgraph

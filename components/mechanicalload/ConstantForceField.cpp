@@ -2,14 +2,13 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/StateComponent.h"
 
 namespace flexgraph {
 
 template <class Types>
 void ConstantForceField<Types>::init(InitContext& ctx) {
-    state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
-    if (state_->kind() != Types::kind)
-        throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state_->path());
+    state_ = &resolveState<Types>(ctx, *this, l_state);
     const int n = state_->size();
     points_ = d_indices.value();
     if (points_.empty())
@@ -65,12 +64,8 @@ template class ConstantForceField<Vec3Types>;
 template class ConstantForceField<Rigid3Types>;
 
 namespace {
-const bool registeredVec3 = registerComponent<ConstantForceField<Vec3Types>>(
-    {.tag = "ConstantForceField", .description = "Constant force on chosen points (an external load)",
-     .templateName = "Vec3d"});
-const bool registeredRigid3 = registerComponent<ConstantForceField<Rigid3Types>>(
-    {.tag = "ConstantForceField", .description = "Constant force on chosen points (an external load)",
-     .templateName = "Rigid3d"});
+const bool registered = registerForStateTypes<ConstantForceField>(
+    {.tag = "ConstantForceField", .description = "Constant force on chosen points (an external load)"});
 } // namespace
 
 } // namespace flexgraph

@@ -18,7 +18,7 @@ namespace flexgraph {
 
 namespace {
 
-class MeshSpringForceField final : public ForceField {
+class MeshSpringForceField final : public SpringNetworkForceField {
 public:
     Data<double> d_stiffness{this, "stiffness", 0.0, "stiffness of every element type (N; per spring: / length)",
                              rules::nonNegative<double>()};
@@ -87,18 +87,9 @@ public:
 
     void compileInto(SystemBuilder& builder) override {
         network_.set(&state_->layout(), &state_->layout(), springs_);
-        ForceField::compileInto(builder);
+        SpringNetworkForceField::compileInto(builder);
     }
 
-    double energy(const Configuration& q) const override { return network_.energy(q); }
-    void addForce(const Configuration& q, DofVector& f) const override { network_.addForce(q, f); }
-    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
-        network_.addStiffness(q, K, scale);
-    }
-    void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const override {
-        network_.addDamping(q, C, scale);
-    }
-    bool hasDamping() const override { return network_.hasDamping(); }
     std::vector<const MechanicalState*> states() const override { return {state_}; }
 
 private:
@@ -129,7 +120,6 @@ private:
     std::vector<Vec3> rest_;
     std::set<std::pair<Index, Index>> pairs_;
     std::vector<SpringNetwork::Spring> springs_;
-    SpringNetwork network_;
 };
 
 const bool registered = registerComponent<MeshSpringForceField>(

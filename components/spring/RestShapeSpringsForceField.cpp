@@ -7,6 +7,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
 
@@ -35,9 +36,7 @@ public:
     RestShapeSpringsForceField() { addAlias(d_points, "indices"); }
 
     void init(InitContext& ctx) override {
-        state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
-        if (state_->kind() != Types::kind)
-            throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state_->path());
+        state_ = &resolveState<Types>(ctx, *this, l_state);
         points_ = d_points.value();
         if (points_.empty())
             for (int i = 0; i < state_->size(); ++i)
@@ -138,12 +137,8 @@ private:
     std::vector<typename Types::Coord> anchors_;
 };
 
-const bool registeredVec3 = registerComponent<RestShapeSpringsForceField<Vec3Types>>(
-    {.tag = "RestShapeSpringsForceField", .description = "Springs pulling points back to their rest shape",
-     .templateName = "Vec3d"});
-const bool registeredRigid3 = registerComponent<RestShapeSpringsForceField<Rigid3Types>>(
-    {.tag = "RestShapeSpringsForceField", .description = "Springs pulling points back to their rest shape",
-     .templateName = "Rigid3d"});
+const bool registered = registerForStateTypes<RestShapeSpringsForceField>(
+    {.tag = "RestShapeSpringsForceField", .description = "Springs pulling points back to their rest shape"});
 
 } // namespace
 } // namespace flexgraph

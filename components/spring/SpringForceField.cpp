@@ -13,7 +13,7 @@ namespace flexgraph {
 
 namespace {
 
-class SpringForceField final : public ForceField {
+class SpringForceField final : public SpringNetworkForceField {
 public:
     Data<std::vector<LinearSpring>> d_springs{this, "spring", {},
                                               "springs as 'i j ks kd L' (indices in object1 and object2, "
@@ -64,18 +64,9 @@ public:
         for (const LinearSpring& s : springs_)
             springs.push_back({s.a, s.b, s.stiffness, s.damping, s.restLength, d_elongationOnly.value()});
         network_.set(&first_->layout(), &second_->layout(), std::move(springs));
-        ForceField::compileInto(builder);
+        SpringNetworkForceField::compileInto(builder);
     }
 
-    double energy(const Configuration& q) const override { return network_.energy(q); }
-    void addForce(const Configuration& q, DofVector& f) const override { network_.addForce(q, f); }
-    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
-        network_.addStiffness(q, K, scale);
-    }
-    void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const override {
-        network_.addDamping(q, C, scale);
-    }
-    bool hasDamping() const override { return network_.hasDamping(); }
     std::vector<const MechanicalState*> states() const override {
         if (first_ == second_)
             return {first_};
@@ -115,7 +106,6 @@ private:
     MechanicalState* first_ = nullptr;
     MechanicalState* second_ = nullptr;
     std::vector<LinearSpring> springs_;
-    SpringNetwork network_;
 };
 
 const bool registered = registerComponent<SpringForceField>(

@@ -11,6 +11,7 @@
 #include "framework/core/ValueTraits.h"
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/mechanics/Configuration.h"
+#include "framework/mechanics/ForceField.h"
 
 #include <vector>
 
@@ -59,6 +60,23 @@ private:
     const StateLayout* first_ = nullptr;
     const StateLayout* second_ = nullptr;
     std::vector<Spring> springs_;
+};
+
+/// A force field whose energy is a SpringNetwork's; subclasses build the springs.
+class SpringNetworkForceField : public ForceField {
+public:
+    double energy(const Configuration& q) const override { return network_.energy(q); }
+    void addForce(const Configuration& q, DofVector& f) const override { network_.addForce(q, f); }
+    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
+        network_.addStiffness(q, K, scale);
+    }
+    void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const override {
+        network_.addDamping(q, C, scale);
+    }
+    bool hasDamping() const override { return network_.hasDamping(); }
+
+protected:
+    SpringNetwork network_;
 };
 
 } // namespace flexgraph

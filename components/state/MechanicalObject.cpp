@@ -2,6 +2,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/StateTypes.h"
 
 #include <numbers>
@@ -158,14 +159,8 @@ template class MechanicalObject<Vec3Types>;
 template class MechanicalObject<Rigid3Types>;
 
 namespace {
-const bool registeredVec3 = registerComponent<MechanicalObject3>(
-    {.tag = "MechanicalObject",
-     .description = "Positions and velocities of points (Vec3d) or rigid frames (Rigid3d)",
-     .templateName = "Vec3d"});
-const bool registeredRigid3 = registerComponent<MechanicalObjectRigid3>(
-    {.tag = "MechanicalObject",
-     .description = "Positions and velocities of points (Vec3d) or rigid frames (Rigid3d)",
-     .templateName = "Rigid3d"});
+const bool registered = registerForStateTypes<MechanicalObject>(
+    {.tag = "MechanicalObject", .description = "Positions and velocities of points (Vec3d) or rigid frames (Rigid3d)"});
 } // namespace
 
 } // namespace flexgraph

@@ -1,0 +1,33 @@
+#pragma once
+/// Helpers for components templated on the state type (Vec3Types, Rigid3Types).
+
+#include "framework/core/Node.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/MechanicalState.h"
+
+#include <string>
+
+namespace flexgraph {
+
+/// The component's state: the linked one, else the one in its node or an
+/// ancestor; it must be of the component's template (throws ComponentError).
+template <class Types>
+MechanicalState& resolveState(InitContext& ctx, const Component& self, const Link<MechanicalState>& link) {
+    MechanicalState& state = resolveDependency(ctx, self, link, "mechanical state");
+    if (state.kind() != Types::kind)
+        throw ComponentError("template " + std::string(Types::name) + " does not match the state " + state.path() +
+                             " (" + state.templateName() + ")");
+    return state;
+}
+
+/// Registers the Vec3d and Rigid3d variants of a component template in one statement.
+template <template <class> class C>
+bool registerForStateTypes(ComponentInfo info) {
+    ComponentInfo rigid = info;
+    info.templateName = Vec3Types::name;
+    rigid.templateName = Rigid3Types::name;
+    const bool vec3 = registerComponent<C<Vec3Types>>(std::move(info));
+    return registerComponent<C<Rigid3Types>>(std::move(rigid)) && vec3;
+}
+
+} // namespace flexgraph
