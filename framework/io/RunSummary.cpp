@@ -74,8 +74,9 @@ std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
     }
     j["finalEnergy"] = {{"potential", potential}, {"kinetic", kinetic}, {"total", potential + kinetic}};
     std::string text = j.dump(2);
-    while (!text.empty() && (text.back() == '}' || text.back() == '\n'))
-        text.pop_back(); // the closing brace: "states" follows, one point per line
+    text.erase(text.find_last_of('}')); // reopen the object: "states" follows, one point per line
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        text.pop_back();
     return text + ",\n  \"states\": " + compactStates(states(sim), "  ") + "\n}\n";
 }
 

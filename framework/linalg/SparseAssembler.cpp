@@ -99,8 +99,23 @@ void SparseAssembler::rebuildPattern() {
     ++patternVersion_;
 }
 
-void SparseAssembler::multiply(const DofVector& x, DofVector& y) const {
-    y = matrix_.selfadjointView<Eigen::Lower>() * x;
+void SparseAssembler::multiply(const DofVector& x, DofVector& y) const { multiplySymmetricLower(matrix_, x, y); }
+
+void multiplySymmetricLower(const SparseMatrix& a, const DofVector& x, DofVector& y) {
+    y.setZero(a.rows());
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
+    const double* values = a.valuePtr();
+    for (int col = 0; col < a.cols(); ++col) {
+        double sum = 0;
+        for (int k = outer[col]; k < outer[col + 1]; ++k) {
+            const int row = inner[k];
+            y[row] += values[k] * x[col];
+            if (row != col)
+                sum += values[k] * x[row]; // the mirrored upper entry (col, row)
+        }
+        y[col] += sum;
+    }
 }
 
 } // namespace flexgraph

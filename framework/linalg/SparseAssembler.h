@@ -25,6 +25,10 @@ namespace flexgraph {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+/// y = A x for a symmetric A stored as its lower triangle; y is resized, and
+/// nothing else is allocated.
+void multiplySymmetricLower(const SparseMatrix& lower, const DofVector& x, DofVector& y);
+
 class SparseAssembler final : public MatrixAccumulator {
 public:
     /// Sets the size and the fixed-DOF mask; changing either rebuilds the pattern.

@@ -143,7 +143,8 @@ public:
         for (Controller* c : sim.compiled().controllers)
             c->onBeginStep(begin);
         const auto& systems = sim.compiled().systems;
-        std::vector<StepReport> reports(systems.size());
+        reports_.resize(systems.size());
+        std::vector<StepReport>& reports = reports_;
         const auto solveOne = [&](std::size_t i) { reports[i] = systems[i]->solver->solve(sim.time(), dt); };
         if (d_parallelODESolving.value() && systems.size() > 1) {
             std::vector<std::thread> threads;
@@ -168,6 +169,9 @@ public:
         for (Controller* c : sim.compiled().controllers)
             c->onEndStep(end);
     }
+
+private:
+    std::vector<StepReport> reports_; ///< one per system, reused every step
 };
 
 const bool registered = registerComponent<DefaultAnimationLoop>(
@@ -207,19 +211,22 @@ void Simulation::init() {
         messages::emit(d);
 
     initialized_ = true;
-    const StepInfo info = stepInfo(dt());
-    for (Controller* c : compiled_.controllers)
-        c->onSimulationStart(info);
 }
 
 void Simulation::step() {
     if (!initialized_)
         throw std::logic_error("Simulation::step before init");
+    if (!started_) {
+        started_ = true;
+        const StepInfo info = stepInfo(dt());
+        for (Controller* c : compiled_.controllers)
+            c->onSimulationStart(info);
+    }
     compiled_.animationLoop->step(*this, dt());
 }
 
 void Simulation::finish() {
-    if (!initialized_ || finished_)
+    if (!initialized_ || !started_ || finished_)
         return;
     finished_ = true;
     const StepInfo info = stepInfo(dt());
@@ -251,8 +258,9 @@ void Simulation::recordStep(const StepReport& r) {
 }
 
 void Simulation::advanceClock(double dt) {
-    time_ += dt;
+    // Counted, not summed: after 10 steps of 0.01 s the time is 0.1 s exactly as printed.
     ++statistics_.steps;
+    time_ = static_cast<double>(statistics_.steps) * dt;
 }
 
 } // namespace flexgraph

@@ -42,7 +42,8 @@ public:
     void init();
     bool initialized() const { return initialized_; }
 
-    /// One animation step of the root's dt.
+    /// One animation step of the root's dt. The first step first tells the
+    /// controllers that the run starts (exporters write their initial files).
     void step();
     /// Tells the controllers that the run ended (exporters write their last files).
     void finish();
@@ -75,6 +76,7 @@ private:
     RunStatistics statistics_;
     double time_ = 0;
     bool initialized_ = false;
+    bool started_ = false;
     bool finished_ = false;
     std::string outputDirectory_;
 };

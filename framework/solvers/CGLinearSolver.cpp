@@ -4,6 +4,7 @@
 /// (the step would be meaningless).
 
 #include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
 #include "framework/solvers/LinearSolver.h"
 
 #include <cmath>
@@ -45,18 +46,19 @@ public:
     }
 
     Status solve(const DofVector& b, DofVector& x) override {
-        const auto a = matrix_->selfadjointView<Eigen::Lower>();
         if (!d_warmStart.value() || previous_.size() != b.size())
             x.setZero(b.size());
         else
             x = previous_;
         const double bNorm = b.norm();
         lastIterations_ = 0;
+        lastMessage_.clear();
         if (bNorm == 0) {
             x.setZero(b.size());
             return Status::Ok;
         }
-        r_ = b - a * x;
+        multiplySymmetricLower(*matrix_, x, ap_);
+        r_ = b - ap_;
         z_ = inverseDiagonal_.cwiseProduct(r_);
         p_ = z_;
         double rz = r_.dot(z_);
@@ -66,7 +68,7 @@ public:
                 status = Status::Ok;
                 break;
             }
-            ap_ = a * p_;
+            multiplySymmetricLower(*matrix_, p_, ap_);
             const double curvature = p_.dot(ap_);
             if (curvature <= 0) {
                 lastMessage_ = "negative curvature: matrix not positive definite";
@@ -86,16 +88,22 @@ public:
         if (r_.norm() <= d_tolerance.value() * bNorm)
             status = Status::Ok;
         previous_ = x;
-        if (status != Status::Ok)
-            lastMessage_ = "CG stopped after " + std::to_string(lastIterations_) + " iterations at |r|/|b| = " +
-                           std::to_string(r_.norm() / bNorm);
+        lastRelativeResidual_ = r_.norm() / bNorm;
         return status;
+    }
+
+    std::string lastMessage() const override {
+        if (!lastMessage_.empty())
+            return lastMessage_;
+        return "CG stopped after " + std::to_string(lastIterations_) + " iterations at |r|/|b| = " +
+               text::formatDouble(lastRelativeResidual_);
     }
 
 private:
     const SparseMatrix* matrix_ = nullptr;
     DofVector inverseDiagonal_, r_, z_, p_, ap_, previous_;
     unsigned lastIterations_ = 0;
+    double lastRelativeResidual_ = 0;
 };
 
 const bool registered = registerComponent<CGLinearSolver>(

@@ -22,8 +22,9 @@ public:
     /// True when factorize fails on matrices that are not positive definite.
     virtual bool needsPositiveDefinite() const = 0;
 
-    /// What went wrong in the last call, for reports.
-    const std::string& lastMessage() const { return lastMessage_; }
+    /// What went wrong in the last call, for reports (composed on demand, so
+    /// that a solve that merely stops early allocates nothing).
+    virtual std::string lastMessage() const { return lastMessage_; }
     /// Statistics for reports and benchmarks.
     int analysisCount() const { return analysisCount_; }
     int factorizationCount() const { return factorizationCount_; }

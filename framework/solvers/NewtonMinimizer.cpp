@@ -42,6 +42,7 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q,
     NewtonReport report;
     hessian_.configure(system_.dofCount(), system_.fixedDofs());
     gradient_.resize(system_.dofCount());
+    residualHistory_.clear();
     if (settings.restoreOnFailure)
         start_.q = q.q;
     const auto fail = [&](const std::string& why) {
@@ -58,7 +59,7 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q,
     system_.projectToFree(gradient_);
     double residual = freeNorm(gradient_);
     report.initialResidual = report.finalResidual = residual;
-    report.residualHistory.push_back(residual);
+    residualHistory_.push_back(residual);
     if (residual <= settings.absoluteResidual) {
         report.converged = true;
         return report;
@@ -99,7 +100,7 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q,
         system_.projectToFree(gradient_);
         residual = freeNorm(gradient_);
         report.finalResidual = residual;
-        report.residualHistory.push_back(residual);
+        residualHistory_.push_back(residual);
 
         if (converged(residual, previous, settings, report)) {
             report.converged = true;

@@ -50,7 +50,6 @@ struct NewtonReport {
     int regularizedSteps = 0;
     double initialResidual = 0;
     double finalResidual = 0;
-    std::vector<double> residualHistory;
     std::string failure; ///< empty when converged
 };
 
@@ -62,6 +61,9 @@ public:
 
     /// Minimises from q (updated in place: the last accepted iterate).
     NewtonReport minimize(Objective& objective, Configuration& q, const NewtonSettings& settings);
+
+    /// |g| at the start and after each iteration of the last minimize call.
+    const std::vector<double>& residualHistory() const { return residualHistory_; }
 
 private:
     enum class StepResult { Accepted, Rejected, Failed, AtRoundoff };
@@ -82,6 +84,7 @@ private:
     std::vector<double> hessianValues_; ///< the unregularised values, to retry with another mu
     DofVector gradient_, step_, rhs_, diagonal_, shift_, trialGradient_, travelled_;
     Configuration trial_, start_;
+    std::vector<double> residualHistory_; ///< reused between calls: no allocation per step
 };
 
 } // namespace flexgraph

@@ -53,15 +53,15 @@ void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v
     const int n = system_.dofCount();
     // The mass and damping operators keep fixed DOFs (no mask): the
     // solver zeroes those components of the gradient.
-    const std::vector<std::uint8_t> none(n, 0);
-    mass_.configure(n, none);
+    noneFixed_.assign(n, 0);
+    mass_.configure(n, noneFixed_);
     mass_.begin();
     system_.addMassMatrix(q0_, mass_, 1.0);
     mass_.finish();
 
     hasDampingMatrix_ = damping.rayleighMass != 0 || damping.rayleighStiffness != 0 || system_.hasDamping();
     if (hasDampingMatrix_) {
-        damping_matrix_.configure(n, none);
+        damping_matrix_.configure(n, noneFixed_);
         damping_matrix_.begin();
         if (damping.rayleighMass != 0)
             system_.addMassMatrix(q0_, damping_matrix_, damping.rayleighMass);

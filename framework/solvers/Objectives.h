@@ -72,6 +72,7 @@ private:
     bool hasDampingMatrix_ = false;
     DofVector d_, y_, my_, cd_, a_, forces_;
     std::vector<Mat3> jacobians_;
+    std::vector<std::uint8_t> noneFixed_;
 };
 
 } // namespace flexgraph

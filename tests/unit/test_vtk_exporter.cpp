@@ -1,6 +1,7 @@
 // VTKExporter: the files it writes (names, VTK XML and legacy contents, the
 // .pvd collection), checked against the state of a running simulation, and
-// its errors for bad input.
+// its errors for bad input. The suite is named in lower case so that
+// `ctest -R vtk` selects it.
 
 #include <algorithm>
 #include <cctype>
@@ -24,9 +25,10 @@ namespace fs = std::filesystem;
 /// Five points, two edges and two tetrahedra, falling under gravity. The
 /// exporter writes the state's positions and velocities, a scalar and a Vec3
 /// point field and an index cell field (2 edges + 2 tetras = 4 cells).
-std::string scene(const std::string& exporterAttributes) {
+std::string scene(const std::string& exporterAttributes, const std::string& filename = "out") {
     return R"(
 <Node name="root" dt="0.01" gravity="0 -9.81 0">
+  <DefaultAnimationLoop/>
   <EulerImplicitSolver rayleighMass="0.1"/>
   <SparseLDLSolver/>
   <MechanicalObject name="dofs" position="0 0 0  1 0 0  0 1 0  0 0 1  1 1 1"/>
@@ -36,14 +38,26 @@ std::string scene(const std::string& exporterAttributes) {
   <MeshSpringForceField stiffness="50"/>
   <RestShapeSpringsForceField name="anchor" points="0 1 2 3 4" stiffness="1 2 3 4 5"/>
   <ConstantForceField name="load" indices="1 2 3 4" force="0 0 0.5"/>
-  <VTKExporter name="vtk" filename="out" )" +
-           exporterAttributes + R"(/>
+  <VTKExporter name="vtk" filename=")" +
+           filename + "\" " + exporterAttributes + R"(/>
 </Node>)";
 }
 
 const std::string fields =
     R"(tetras="1" pointsDataFields="k=@anchor.stiffness dofs.rest_position" )"
     R"(cellsDataFields="ids=load.indices")";
+
+/// A fresh temporary folder, removed at the end of the test.
+struct Folder {
+    const std::string path = test::temporaryFolder("vtk");
+    Folder() = default;
+    Folder(const Folder&) = delete;
+    Folder& operator=(const Folder&) = delete;
+    ~Folder() {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+    }
+};
 
 /// The state after a step: simulated time, positions and velocities, flat.
 struct Frame {
@@ -149,8 +163,9 @@ std::vector<double> legacySection(const std::string& text, const std::string& ke
 const std::vector<double> expectedConnectivity{0, 1, 3, 4, 0, 1, 2, 3, 1, 2, 3, 4};
 const std::vector<double> restPositions{0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1};
 
-TEST(VTKExporter, WritesNumberedVtuFilesMatchingTheState) {
-    const std::string dir = test::temporaryFolder("vtk");
+TEST(vtkExporter, WritesNumberedVtuFilesMatchingTheState) {
+    const Folder folder;
+    const std::string& dir = folder.path;
     const auto frames = run(scene(fields + R"( exportEveryNumberOfSteps="2")"), dir, 6);
     for (int n = 0; n < 3; ++n) {
         const std::string file = dir + "/out" + std::to_string(n) + ".vtu";
@@ -178,8 +193,9 @@ TEST(VTKExporter, WritesNumberedVtuFilesMatchingTheState) {
     EXPECT_NE(frames[6].velocities, std::vector<double>(15, 0.0));
 }
 
-TEST(VTKExporter, CollectionListsEveryFileWithItsTime) {
-    const std::string dir = test::temporaryFolder("vtk");
+TEST(vtkExporter, CollectionListsEveryFileWithItsTime) {
+    const Folder folder;
+    const std::string& dir = folder.path;
     const auto frames = run(scene(R"(exportEveryNumberOfSteps="2" exportAtEnd="1")"), dir, 6);
     const auto entries = collection(test::readFile(dir + "/out.pvd"));
     ASSERT_EQ(entries.size(), 4u);
@@ -193,9 +209,10 @@ TEST(VTKExporter, CollectionListsEveryFileWithItsTime) {
         EXPECT_TRUE(fs::exists(dir + "/" + file)) << file;
 }
 
-TEST(VTKExporter, ExportAtBeginWritesTheInitialState) {
-    const std::string dir = test::temporaryFolder("vtk");
-    const auto frames = run(scene(R"(exportAtBegin="1" filename="sub/start.vtu")"), dir, 3);
+TEST(vtkExporter, ExportAtBeginWritesTheInitialState) {
+    const Folder folder;
+    const std::string& dir = folder.path;
+    const auto frames = run(scene(R"(exportAtBegin="1")", "sub/start.vtu"), dir, 3);
     const std::string vtu = test::readFile(dir + "/sub/start0.vtu");
     EXPECT_EQ(dataArray(vtu, "Points"), restPositions);
     EXPECT_EQ(dataArray(vtu, "Points"), frames[0].positions);
@@ -207,8 +224,9 @@ TEST(VTKExporter, ExportAtBeginWritesTheInitialState) {
     EXPECT_FALSE(fs::exists(dir + "/sub/start1.vtu"));
 }
 
-TEST(VTKExporter, LegacyFormat) {
-    const std::string dir = test::temporaryFolder("vtk");
+TEST(vtkExporter, LegacyFormat) {
+    const Folder folder;
+    const std::string& dir = folder.path;
     const auto frames =
         run(scene(fields + R"( XMLformat="0" exportEveryNumberOfSteps="3")"), dir, 6);
     EXPECT_FALSE(fs::exists(dir + "/out_2.vtk"));
@@ -224,13 +242,12 @@ TEST(VTKExporter, LegacyFormat) {
         EXPECT_NE(vtk.find("\nCELLS 4 16\n2 0 1\n2 3 4\n4 0 1 2 3\n4 1 2 3 4\n"),
                   std::string::npos);
         EXPECT_EQ(legacySection(vtk, "CELL_TYPES 4"), (std::vector<double>{3, 3, 10, 10}));
-        EXPECT_NE(vtk.find("\nPOINT_DATA 5\nVECTORS velocity double\n"), std::string::npos);
-        EXPECT_EQ(legacySection(vtk, "VECTORS velocity double"), frame.velocities);
-        EXPECT_EQ(legacySection(vtk, "SCALARS k double 1\nLOOKUP_TABLE default"),
-                  (std::vector<double>{1, 2, 3, 4, 5}));
-        EXPECT_EQ(legacySection(vtk, "VECTORS rest_position double"), restPositions);
-        EXPECT_NE(vtk.find("\nCELL_DATA 4\nSCALARS ids unsigned_int 1\nLOOKUP_TABLE default\n"
-                           "1\n2\n3\n4\n"),
+        EXPECT_NE(vtk.find("\nPOINT_DATA 5\nFIELD FieldData 3\nvelocity 3 5 double\n"),
+                  std::string::npos);
+        EXPECT_EQ(legacySection(vtk, "velocity 3 5 double"), frame.velocities);
+        EXPECT_EQ(legacySection(vtk, "k 1 5 double"), (std::vector<double>{1, 2, 3, 4, 5}));
+        EXPECT_EQ(legacySection(vtk, "rest_position 3 5 double"), restPositions);
+        EXPECT_NE(vtk.find("\nCELL_DATA 4\nFIELD FieldData 1\nids 1 4 unsigned_int\n1\n2\n3\n4\n"),
                   std::string::npos);
     }
     EXPECT_EQ(collection(test::readFile(dir + "/out.pvd")),
@@ -238,8 +255,9 @@ TEST(VTKExporter, LegacyFormat) {
                                                            {"out_1.vtk", frames[6].time}}));
 }
 
-TEST(VTKExporter, OverwriteWritesOneFile) {
-    const std::string dir = test::temporaryFolder("vtk");
+TEST(vtkExporter, OverwriteWritesOneFile) {
+    const Folder folder;
+    const std::string& dir = folder.path;
     const auto frames = run(scene(R"(overwrite="1" exportEveryNumberOfSteps="1")"), dir, 4);
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(dir))
@@ -251,23 +269,27 @@ TEST(VTKExporter, OverwriteWritesOneFile) {
               (std::vector<std::pair<std::string, double>>{{"out.vtu", frames[4].time}}));
 }
 
-TEST(VTKExporter, SameRunGivesByteIdenticalFiles) {
-    const std::string a = test::temporaryFolder("vtk-a"), b = test::temporaryFolder("vtk-b");
+TEST(vtkExporter, SameRunGivesByteIdenticalFiles) {
+    const Folder first, second;
+    const std::string &a = first.path, &b = second.path;
     const std::string xml = scene(fields + R"( exportEveryNumberOfSteps="2" exportAtBegin="1")");
     run(xml, a, 4);
     run(xml, b, 4);
-    int compared = 0;
-    for (const char* name : {"out0.vtu", "out1.vtu", "out2.vtu", "out.pvd"}) {
-        const std::string first = test::readFile(a + "/" + name);
-        EXPECT_FALSE(first.empty()) << name;
-        EXPECT_EQ(first, test::readFile(b + "/" + std::string(name))) << name;
-        ++compared;
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(a)) {
+        const std::string name = entry.path().filename().string();
+        names.push_back(name);
+        const std::string content = test::readFile(a + "/" + name);
+        EXPECT_FALSE(content.empty()) << name;
+        EXPECT_EQ(content, test::readFile(b + "/" + name)) << name;
     }
-    EXPECT_EQ(compared, 4);
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"out.pvd", "out0.vtu", "out1.vtu", "out2.vtu"}));
 }
 
-TEST(VTKExporter, RigidFramesGiveTheirOrigins) {
-    const std::string dir = test::temporaryFolder("vtk");
+TEST(vtkExporter, RigidFramesGiveTheirOrigins) {
+    const Folder folder;
+    const std::string& dir = folder.path;
     Diagnostics notices;
     Simulation sim(loadSceneFromText(R"(
 <Node name="root">
@@ -278,12 +300,23 @@ TEST(VTKExporter, RigidFramesGiveTheirOrigins) {
                                      "rigid.xml", notices));
     sim.setOutputDirectory(dir);
     sim.init();
+    sim.step(); // the run starts: exportAtBegin writes the initial state
     const std::string vtu = test::readFile(dir + "/frames0.vtu");
     EXPECT_EQ(dataArray(vtu, "Points"), (std::vector<double>{1, 2, 3, -4, 5.5, 0.25}));
     EXPECT_EQ(vtu.find("velocity"), std::string::npos); // velocities are written for Vec3 states
 }
 
-TEST(VTKExporter, UnresolvedFieldPathIsAnError) {
+TEST(vtkExporter, PositionOverridesTheState) {
+    const Folder folder;
+    const std::string& dir = folder.path;
+    run(scene(R"(position="0 0 0  2 0 0  0 2 0  0 0 2  2 2 2" exportAtEnd="1")"), dir, 2);
+    const std::string vtu = test::readFile(dir + "/out0.vtu");
+    EXPECT_EQ(dataArray(vtu, "Points"),
+              (std::vector<double>{0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0, 2, 2, 2, 2}));
+    EXPECT_EQ(vtu.find("velocity"), std::string::npos); // the points are not the state's
+}
+
+TEST(vtkExporter, UnresolvedFieldPathIsAnError) {
     const std::string noField = initError(scene(R"(pointsDataFields="dofs.nosuchfield")"));
     EXPECT_NE(noField.find("pointsDataFields entry 'dofs.nosuchfield'"), std::string::npos)
         << noField;
@@ -293,7 +326,7 @@ TEST(VTKExporter, UnresolvedFieldPathIsAnError) {
         << noObject;
 }
 
-TEST(VTKExporter, FieldOfWrongSizeOrTypeIsAnError) {
+TEST(vtkExporter, FieldOfWrongSizeOrTypeIsAnError) {
     const std::string size = initError(scene(R"(cellsDataFields="anchor.stiffness")"));
     EXPECT_NE(size.find("5 values but 2 cells"), std::string::npos) << size;
     const std::string type = initError(scene(R"(pointsDataFields="dofs.translation")"));
@@ -302,7 +335,7 @@ TEST(VTKExporter, FieldOfWrongSizeOrTypeIsAnError) {
     EXPECT_NE(twice.find("another point array is named 'velocity'"), std::string::npos) << twice;
 }
 
-TEST(VTKExporter, ElementBeyondThePointsIsAnError) {
+TEST(vtkExporter, ElementBeyondThePointsIsAnError) {
     const std::string xml = R"(
 <Node name="root">
   <MechanicalObject position="0 0 0  1 0 0  0 1 0"/>
@@ -322,8 +355,9 @@ TEST(VTKExporter, ElementBeyondThePointsIsAnError) {
               "");
 }
 
-TEST(VTKExporter, UnwritableOutputFolderIsAnError) {
-    const std::string dir = test::temporaryFolder("vtk");
+TEST(vtkExporter, UnwritableOutputFolderIsAnError) {
+    const Folder folder;
+    const std::string& dir = folder.path;
     test::writeFile(dir + "/file", "not a folder");
     try {
         run(scene(R"(exportEveryNumberOfSteps="1")"), dir + "/file/sub", 1);

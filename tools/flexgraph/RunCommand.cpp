@@ -41,12 +41,14 @@ private:
     bool enabled_;
 };
 
-std::unique_ptr<Simulation> loadAndInit(const std::string& scene) {
+/// Loads and initialises; `outputDirectory` is where exporters will write ("" for none).
+std::unique_ptr<Simulation> loadAndInit(const std::string& scene, const std::string& outputDirectory) {
     Diagnostics notices;
     auto root = loadScene(scene, notices);
     for (const Diagnostic& d : notices.all())
         messages::emit(d);
     auto simulation = std::make_unique<Simulation>(std::move(root));
+    simulation->setOutputDirectory(outputDirectory);
     simulation->init();
     return simulation;
 }
@@ -63,8 +65,7 @@ int run(const RunOptions& options) {
         std::filesystem::remove(summaryPath); // a failed run must not leave an old summary behind
 
         const auto start = std::chrono::steady_clock::now();
-        std::unique_ptr<Simulation> sim = loadAndInit(options.scene);
-        sim->setOutputDirectory(options.output);
+        std::unique_ptr<Simulation> sim = loadAndInit(options.scene, options.output);
         Progress progress(options.steps);
         for (long k = 1; k <= options.steps; ++k) {
             sim->step();
@@ -90,7 +91,7 @@ int check(const std::string& scene, bool quiet) {
     if (quiet)
         messages::setMinimumSeverity(Severity::Warning);
     try {
-        std::unique_ptr<Simulation> sim = loadAndInit(scene);
+        std::unique_ptr<Simulation> sim = loadAndInit(scene, "");
         int dofs = 0;
         for (const auto& s : sim->compiled().systems)
             dofs += s->dofCount();
