@@ -75,9 +75,14 @@ int run(const RunOptions& options) {
         progress.done();
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         writeFileAtomically(summaryPath, runSummaryJson(*sim, {options.scene, wall}));
-        if (!options.quiet)
-            std::fprintf(stderr, "%ld steps, t = %g s, %ld Newton iterations; wrote %s\n", sim->statistics().steps,
-                         sim->time(), sim->statistics().newtonIterations, summaryPath.c_str());
+        if (!options.quiet) {
+            const RunStatistics& s = sim->statistics();
+            std::fprintf(stderr,
+                         "%ld steps, t = %g s in %.3g s wall; Newton iterations %ld (at most %d per step); "
+                         "energy %.6g J\nwrote %s\n",
+                         s.steps, sim->time(), wall, s.newtonIterations, s.maxNewtonIterations, sim->totalEnergy(),
+                         summaryPath.c_str());
+        }
         return 0;
     } catch (const SceneError& e) {
         printErrors(e);
