@@ -4,9 +4,9 @@
 #include "framework/core/Messages.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
-#include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
+#include "framework/mechanics/StateComponent.h"
 
 namespace flexgraph {
 
@@ -15,8 +15,8 @@ namespace {
 template <class Types>
 class FixedProjectiveConstraint final : public ProjectiveConstraint {
 public:
-    Data<std::vector<Index>> d_indices{this, "indices", {0},
-                                       "points to fix; SOFA's default is point 0 alone (a notice says so)"};
+    Data<std::vector<Index>> d_indices{
+        this, "indices", {0}, "points to fix; SOFA's default is point 0 alone (a notice says so)"};
     Data<bool> d_fixAll{this, "fixAll", false, "fix every point"};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
@@ -50,9 +50,10 @@ private:
     const MechanicalState* state_ = nullptr;
 };
 
-const bool registered = registerForStateTypes<FixedProjectiveConstraint>(
-    {.tag = "FixedProjectiveConstraint", .description = "Fixes chosen points (all their DOFs)",
-     .aliases = {"FixedConstraint"}});
+const bool registered =
+    registerForStateTypes<FixedProjectiveConstraint>({.tag = "FixedProjectiveConstraint",
+                                                      .description = "Fixes chosen points (all their DOFs)",
+                                                      .aliases = {"FixedConstraint"}});
 
 } // namespace
 } // namespace flexgraph

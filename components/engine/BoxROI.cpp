@@ -2,12 +2,12 @@
 /// axis-aligned boxes (SOFA's tag and fields). Its outputs (indices, ...)
 /// are read by other components through links: indices="@box.indices".
 
+#include <array>
+
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/Topology.h"
-
-#include <array>
 
 namespace flexgraph {
 
@@ -18,8 +18,8 @@ using Box = std::array<double, 6>;
 class BoxROI final : public Component {
 public:
     Data<std::vector<Box>> d_box{this, "box", {}, "boxes 'xmin ymin zmin xmax ymax zmax' (m)"};
-    Data<std::vector<Vec3>> d_position{this, "position", {},
-                                       "points to test; default: the rest positions of the state in this node"};
+    Data<std::vector<Vec3>> d_position{
+        this, "position", {}, "points to test; default: the rest positions of the state in this node"};
     Data<bool> d_strict{this, "strict", true,
                         "an element is inside when all its points are (true) or when its centre is (false)"};
     Link<Topology> l_topology{this, "topology", "elements to test; default: the topology in this node, if any",
@@ -27,21 +27,21 @@ public:
 
     Data<std::vector<Index>> d_indices{this, "indices", {}, "indices of the points inside", {}, BaseData::Kind::Output};
     Data<std::vector<Vec3>> d_pointsInROI{this, "pointsInROI", {}, "the points inside", {}, BaseData::Kind::Output};
-    Data<std::vector<Index>> d_edgeIndices{this, "edgeIndices", {}, "indices of the edges inside", {},
-                                           BaseData::Kind::Output};
-    Data<std::vector<Index>> d_triangleIndices{this, "triangleIndices", {}, "indices of the triangles inside", {},
-                                               BaseData::Kind::Output};
-    Data<std::vector<Index>> d_quadIndices{this, "quadIndices", {}, "indices of the quads inside", {},
-                                           BaseData::Kind::Output};
-    Data<std::vector<Index>> d_tetrahedronIndices{this, "tetrahedronIndices", {}, "indices of the tetrahedra inside",
-                                                  {}, BaseData::Kind::Output};
-    Data<std::vector<Index>> d_hexahedronIndices{this, "hexahedronIndices", {}, "indices of the hexahedra inside",
-                                                 {}, BaseData::Kind::Output};
+    Data<std::vector<Index>> d_edgeIndices{this, "edgeIndices",         {}, "indices of the edges inside",
+                                           {},   BaseData::Kind::Output};
+    Data<std::vector<Index>> d_triangleIndices{this, "triangleIndices",     {}, "indices of the triangles inside",
+                                               {},   BaseData::Kind::Output};
+    Data<std::vector<Index>> d_quadIndices{this, "quadIndices",         {}, "indices of the quads inside",
+                                           {},   BaseData::Kind::Output};
+    Data<std::vector<Index>> d_tetrahedronIndices{this, "tetrahedronIndices",  {}, "indices of the tetrahedra inside",
+                                                  {},   BaseData::Kind::Output};
+    Data<std::vector<Index>> d_hexahedronIndices{this, "hexahedronIndices",   {}, "indices of the hexahedra inside",
+                                                 {},   BaseData::Kind::Output};
     Data<std::vector<Edge>> d_edgesInROI{this, "edgesInROI", {}, "the edges inside", {}, BaseData::Kind::Output};
-    Data<std::vector<Triangle>> d_trianglesInROI{this, "trianglesInROI", {}, "the triangles inside", {},
-                                                 BaseData::Kind::Output};
-    Data<std::vector<Tetrahedron>> d_tetrahedraInROI{this, "tetrahedraInROI", {}, "the tetrahedra inside", {},
-                                                     BaseData::Kind::Output};
+    Data<std::vector<Triangle>> d_trianglesInROI{this, "trianglesInROI",      {}, "the triangles inside",
+                                                 {},   BaseData::Kind::Output};
+    Data<std::vector<Tetrahedron>> d_tetrahedraInROI{this, "tetrahedraInROI",     {}, "the tetrahedra inside",
+                                                     {},   BaseData::Kind::Output};
     Data<unsigned> d_count{this, "nbIndices", 0, "number of points inside", {}, BaseData::Kind::Output};
 
     void init(InitContext& ctx) override {
@@ -133,11 +133,11 @@ private:
     std::vector<Vec3> points_;
 };
 
-const bool registered = registerComponent<BoxROI>(
-    {.tag = "BoxROI",
-     .description = "Selects the points and elements inside axis-aligned boxes",
-     .templateName = "Vec3d",
-     .templateAliases = {"Rigid3d"}});
+const bool registered =
+    registerComponent<BoxROI>({.tag = "BoxROI",
+                               .description = "Selects the points and elements inside axis-aligned boxes",
+                               .templateName = "Vec3d",
+                               .templateAliases = {"Rigid3d"}});
 
 } // namespace
 } // namespace flexgraph

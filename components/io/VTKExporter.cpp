@@ -132,14 +132,13 @@ struct Cells {
 };
 
 template <class Element>
-void addCells(Cells& cells, const std::vector<Element>& elements, std::uint8_t type,
-              const char* what, std::size_t points) {
+void addCells(Cells& cells, const std::vector<Element>& elements, std::uint8_t type, const char* what,
+              std::size_t points) {
     for (std::size_t k = 0; k < elements.size(); ++k) {
         for (Index i : elements[k]) {
             if (i >= points)
-                throw ComponentError(std::string(what) + ": element " + std::to_string(k) +
-                                     " uses point " + std::to_string(i) + " but only " +
-                                     std::to_string(points) + " points are written");
+                throw ComponentError(std::string(what) + ": element " + std::to_string(k) + " uses point " +
+                                     std::to_string(i) + " but only " + std::to_string(points) + " points are written");
             cells.connectivity.push_back(i);
             cells.pointsUsed = std::max<std::size_t>(cells.pointsUsed, i + 1);
         }
@@ -162,8 +161,7 @@ std::string xmlEscaped(std::string_view s) {
 }
 
 void appendDataArray(std::string& out, const Array& a) {
-    out += "        <DataArray type=\"" + std::string(a.xmlType) + "\" Name=\"" +
-           xmlEscaped(a.name) + "\"";
+    out += "        <DataArray type=\"" + std::string(a.xmlType) + "\" Name=\"" + xmlEscaped(a.name) + "\"";
     if (a.components > 1)
         out += " NumberOfComponents=\"" + std::to_string(a.components) + "\"";
     out += " format=\"ascii\">\n" + a.values + "        </DataArray>\n";
@@ -182,8 +180,8 @@ std::string vtuText(const Snapshot& s, const Cells& c) {
     std::string out = "<?xml version=\"1.0\"?>\n"
                       "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
                       "byte_order=\"LittleEndian\">\n  <UnstructuredGrid>\n";
-    out += "    <Piece NumberOfPoints=\"" + std::to_string(s.points.size()) +
-           "\" NumberOfCells=\"" + std::to_string(c.types.size()) + "\">\n";
+    out += "    <Piece NumberOfPoints=\"" + std::to_string(s.points.size()) + "\" NumberOfCells=\"" +
+           std::to_string(c.types.size()) + "\">\n";
     appendXmlSection(out, "PointData", s.pointData);
     appendXmlSection(out, "CellData", s.cellData);
     out += "      <Points>\n";
@@ -197,26 +195,24 @@ std::string vtuText(const Snapshot& s, const Cells& c) {
 }
 
 /// As FIELD arrays, which readers load all of (they load one SCALARS and one VECTORS by default).
-void appendLegacyData(std::string& out, const char* section, std::size_t count,
-                      const std::vector<Array>& arrays) {
+void appendLegacyData(std::string& out, const char* section, std::size_t count, const std::vector<Array>& arrays) {
     if (arrays.empty())
         return;
-    out += std::string(section) + " " + std::to_string(count) + "\nFIELD FieldData " +
-           std::to_string(arrays.size()) + "\n";
+    out += std::string(section) + " " + std::to_string(count) + "\nFIELD FieldData " + std::to_string(arrays.size()) +
+           "\n";
     for (const Array& a : arrays)
-        out += a.name + " " + std::to_string(a.components) + " " + std::to_string(a.count) + " " +
-               a.legacyType + "\n" + a.values;
+        out += a.name + " " + std::to_string(a.components) + " " + std::to_string(a.count) + " " + a.legacyType + "\n" +
+               a.values;
 }
 
 std::string legacyText(const Snapshot& s, const Cells& c, double time) {
     std::string out = "# vtk DataFile Version 3.0\nflexgraph VTKExporter, t = ";
     text::appendDouble(out, time);
-    out += " s\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " + std::to_string(s.points.size()) +
-           " double\n" + makeArray("", s.points).values;
+    out += " s\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " + std::to_string(s.points.size()) + " double\n" +
+           makeArray("", s.points).values;
     const std::size_t n = c.types.size();
     if (n > 0) {
-        out +=
-            "CELLS " + std::to_string(n) + " " + std::to_string(n + c.connectivity.size()) + "\n";
+        out += "CELLS " + std::to_string(n) + " " + std::to_string(n + c.connectivity.size()) + "\n";
         for (std::size_t k = 0; k < n; ++k) {
             const std::int64_t begin = k == 0 ? 0 : c.offsets[k - 1];
             out += std::to_string(c.offsets[k] - begin);
@@ -240,8 +236,8 @@ std::string pvdText(const Collection& entries, const fs::path& folder) {
     for (const auto& [file, time] : entries) {
         out += "    <DataSet timestep=\"";
         text::appendDouble(out, time);
-        out += "\" group=\"\" part=\"0\" file=\"" +
-               xmlEscaped(file.lexically_relative(folder).generic_string()) + "\"/>\n";
+        out += "\" group=\"\" part=\"0\" file=\"" + xmlEscaped(file.lexically_relative(folder).generic_string()) +
+               "\"/>\n";
     }
     out += "  </Collection>\n</VTKFile>\n";
     return out;
@@ -253,9 +249,8 @@ public:
     Data<FilePath> d_filename{this, "filename", FilePath(),
                               "output base name ('.vtu'/'.vtk' dropped), taken in the run's output "
                               "folder when relative; default: the component's name"};
-    Data<bool> d_xmlFormat{
-        this, "XMLformat", true,
-        "true: VTK XML UnstructuredGrid (.vtu), false: legacy VTK (.vtk); ASCII"};
+    Data<bool> d_xmlFormat{this, "XMLformat", true,
+                           "true: VTK XML UnstructuredGrid (.vtu), false: legacy VTK (.vtk); ASCII"};
     Data<std::vector<Vec3>> d_position{this, "position", std::vector<Vec3>(),
                                        "points to write (m); default: the state's positions"};
     Data<bool> d_edges{this, "edges", true, "write the topology's edges (VTK lines)"};
@@ -269,16 +264,13 @@ public:
     Data<std::vector<std::string>> d_cellsDataFields{
         this, "cellsDataFields", std::vector<std::string>(),
         "cell data, '[name=]object.field', one value per cell (edges ... hexas, in that order)"};
-    Data<unsigned> d_exportEvery{this, "exportEveryNumberOfSteps", 0,
-                                 "write a file every N steps (0: never)"};
+    Data<unsigned> d_exportEvery{this, "exportEveryNumberOfSteps", 0, "write a file every N steps (0: never)"};
     Data<bool> d_exportAtBegin{this, "exportAtBegin", false, "write a file when the run starts"};
     Data<bool> d_exportAtEnd{this, "exportAtEnd", false, "write a file when the run ends"};
     Data<bool> d_overwrite{this, "overwrite", false, "write every export to one unnumbered file"};
-    Link<MechanicalState> l_state{this, "mstate",
-                                  "state giving points and velocities; default: the one in context",
+    Link<MechanicalState> l_state{this, "mstate", "state giving points and velocities; default: the one in context",
                                   "MechanicalState"};
-    Link<Topology> l_topology{this, "topology",
-                              "topology giving the cells; default: the one in context", "Topology"};
+    Link<Topology> l_topology{this, "topology", "topology giving the cells; default: the one in context", "Topology"};
 
     void init(InitContext& ctx) override {
         (void)baseName(); // checks the file name
@@ -323,17 +315,15 @@ private:
             state_ = findInContext<MechanicalState>(*node(), "mechanical state");
         if (state_ != nullptr)
             ctx.require(*state_);
-        if (!usePosition_ && state_ == nullptr &&
-            (topology_ == nullptr || topology_->points().empty()))
+        if (!usePosition_ && state_ == nullptr && (topology_ == nullptr || topology_->points().empty()))
             throw ComponentError("no points to write: set position, or put the exporter beside a "
                                  "MechanicalObject or a topology with points");
         writesVelocity_ = !usePosition_ && state_ != nullptr && state_->kind() == StateKind::Vec3;
-        const bool anyCells = d_edges.value() || d_triangles.value() || d_quads.value() ||
-                              d_tetras.value() || d_hexas.value();
+        const bool anyCells =
+            d_edges.value() || d_triangles.value() || d_quads.value() || d_tetras.value() || d_hexas.value();
         if (topology_ == nullptr && anyCells)
-            ctx.diagnostics().notice(
-                location(), path(),
-                "no topology in this node or its ancestors: writing points only");
+            ctx.diagnostics().notice(location(), path(),
+                                     "no topology in this node or its ancestors: writing points only");
     }
 
     std::vector<Vec3> currentPoints() const {
@@ -377,14 +367,12 @@ private:
             throw ComponentError(f.where + ": " + why);
         if (f.name.empty())
             f.name = path.substr(path.rfind('.') + 1); // SOFA: the field's name
-        if (auto* owner = dynamic_cast<Component*>(field->owner());
-            owner != nullptr && owner != this)
+        if (auto* owner = dynamic_cast<Component*>(field->owner()); owner != nullptr && owner != this)
             ctx.require(*owner); // its outputs are computed in its init
         if (!bindReader<double>(*field, f.read) && !bindReader<Vec3>(*field, f.read) &&
             !bindReader<Index>(*field, f.read) && !bindReader<int>(*field, f.read))
-            throw ComponentError(
-                f.where + ": '" + field->name() + "' is a " + field->typeName() +
-                "; only lists of scalars, Vec3, indices or integers can be written");
+            throw ComponentError(f.where + ": '" + field->name() + "' is a " + field->typeName() +
+                                 "; only lists of scalars, Vec3, indices or integers can be written");
         return f;
     }
 
@@ -412,8 +400,8 @@ private:
     static Array readField(const ExportedField& f, std::size_t expected, const char* what) {
         Array a = f.read(f.name);
         if (a.count != expected)
-            throw ComponentError(f.where + ": " + std::to_string(a.count) + " values but " +
-                                 std::to_string(expected) + " " + what + " are written");
+            throw ComponentError(f.where + ": " + std::to_string(a.count) + " values but " + std::to_string(expected) +
+                                 " " + what + " are written");
         return a;
     }
 
@@ -422,9 +410,8 @@ private:
         Snapshot s;
         s.points = currentPoints();
         if (s.points.size() < cells_.pointsUsed)
-            throw ComponentError("the cells use " + std::to_string(cells_.pointsUsed) +
-                                 " points but only " + std::to_string(s.points.size()) +
-                                 " points are written");
+            throw ComponentError("the cells use " + std::to_string(cells_.pointsUsed) + " points but only " +
+                                 std::to_string(s.points.size()) + " points are written");
         if (writesVelocity_)
             s.pointData.push_back(velocities());
         for (const ExportedField& f : pointFields_)
@@ -470,8 +457,7 @@ private:
         const fs::path base = basePath(info);
         ensureWritableDirectory(base.parent_path().string());
         const fs::path file = dataFile(base);
-        writeFileAtomically(file.string(), d_xmlFormat.value() ? vtuText(s, cells_)
-                                                               : legacyText(s, cells_, info.time));
+        writeFileAtomically(file.string(), d_xmlFormat.value() ? vtuText(s, cells_) : legacyText(s, cells_, info.time));
         ++fileCount_;
         if (d_overwrite.value())
             collection_.clear();

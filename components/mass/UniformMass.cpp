@@ -1,10 +1,10 @@
 #include "components/mass/UniformMass.h"
 
+#include <Eigen/Eigenvalues>
+
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/StateComponent.h"
-
-#include <Eigen/Eigenvalues>
 
 namespace flexgraph {
 

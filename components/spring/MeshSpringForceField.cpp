@@ -5,14 +5,14 @@
 /// (so the value given is in N), likewise damping. `stiffness` and
 /// `damping` set every element type, as in SOFA. Physics: SpringNetwork.h.
 
+#include <set>
+
 #include "components/spring/SpringNetwork.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/Topology.h"
-
-#include <set>
 
 namespace flexgraph {
 
@@ -24,8 +24,10 @@ public:
                              rules::nonNegative<double>()};
     Data<double> d_damping{this, "damping", 0.0, "damping of every element type (N s; per spring: / length)",
                            rules::nonNegative<double>()};
-    Data<double> d_linesStiffness{this, "linesStiffness", 0.0, "stiffness of edge springs (N)", rules::nonNegative<double>()};
-    Data<double> d_linesDamping{this, "linesDamping", 0.0, "damping of edge springs (N s)", rules::nonNegative<double>()};
+    Data<double> d_linesStiffness{this, "linesStiffness", 0.0, "stiffness of edge springs (N)",
+                                  rules::nonNegative<double>()};
+    Data<double> d_linesDamping{this, "linesDamping", 0.0, "damping of edge springs (N s)",
+                                rules::nonNegative<double>()};
     Data<double> d_trianglesStiffness{this, "trianglesStiffness", 0.0, "stiffness of triangle edges (N)",
                                       rules::nonNegative<double>()};
     Data<double> d_trianglesDamping{this, "trianglesDamping", 0.0, "damping of triangle edges (N s)",

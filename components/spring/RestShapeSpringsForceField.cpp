@@ -7,9 +7,9 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
-#include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
+#include "framework/mechanics/StateComponent.h"
 
 namespace flexgraph {
 
@@ -19,14 +19,19 @@ template <class Types>
 class RestShapeSpringsForceField final : public ForceField {
 public:
     Data<std::vector<Index>> d_points{this, "points", {}, "points held by springs; default: all"};
-    Data<std::vector<double>> d_stiffness{this, "stiffness", {100.0},
+    Data<std::vector<double>> d_stiffness{this,
+                                          "stiffness",
+                                          {100.0},
                                           "spring stiffness (N/m): one value for all points, or one per point",
                                           rules::allNonNegative<double>()};
     Data<std::vector<double>> d_angularStiffness{
-        this, "angularStiffness", {}, "Rigid3d: angular stiffness (N m/rad), one or one per point; default: stiffness",
+        this,
+        "angularStiffness",
+        {},
+        "Rigid3d: angular stiffness (N m/rad), one or one per point; default: stiffness",
         rules::allNonNegative<double>()};
-    Data<std::vector<Index>> d_externalPoints{this, "external_points", {},
-                                              "indices in external_rest_shape of each point's anchor; default: points"};
+    Data<std::vector<Index>> d_externalPoints{
+        this, "external_points", {}, "indices in external_rest_shape of each point's anchor; default: points"};
     Link<MechanicalState> l_external{this, "external_rest_shape",
                                      "state whose current positions are the anchors; default: own rest_position",
                                      "MechanicalState"};

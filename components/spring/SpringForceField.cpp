@@ -15,12 +15,16 @@ namespace {
 
 class SpringForceField final : public SpringNetworkForceField {
 public:
-    Data<std::vector<LinearSpring>> d_springs{this, "spring", {},
+    Data<std::vector<LinearSpring>> d_springs{this,
+                                              "spring",
+                                              {},
                                               "springs as 'i j ks kd L' (indices in object1 and object2, "
                                               "stiffness N/m, damping N s/m, rest length m)"};
     Data<std::vector<Index>> d_indices1{this, "springsIndices1", {}, "first end of each spring, in object1"};
     Data<std::vector<Index>> d_indices2{this, "springsIndices2", {}, "second end of each spring, in object2"};
-    Data<std::vector<double>> d_lengths{this, "lengths", {},
+    Data<std::vector<double>> d_lengths{this,
+                                        "lengths",
+                                        {},
                                         "rest length of each spring (m); one value is shared; default: the "
                                         "distance at rest",
                                         rules::allNonNegative<double>()};
@@ -89,7 +93,7 @@ private:
         for (std::size_t k = 0; k < i1.size(); ++k) {
             checkIndex(*first_, i1[k]);
             checkIndex(*second_, i2[k]);
-            const double length = lengths.empty()      ? (restB[i2[k]] - restA[i1[k]]).norm()
+            const double length = lengths.empty()       ? (restB[i2[k]] - restA[i1[k]]).norm()
                                   : lengths.size() == 1 ? lengths[0]
                                                         : lengths[k];
             out.push_back({i1[k], i2[k], d_stiffness.value(), d_damping.value(), length});

@@ -8,12 +8,12 @@
 /// u = (x_b - x_a) / d. Its damping kd (N s/m) acts along the spring, C = kd
 /// u u^T, and is integrated implicitly (SOFA applies it explicitly).
 
+#include <vector>
+
 #include "framework/core/ValueTraits.h"
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/mechanics/Configuration.h"
 #include "framework/mechanics/ForceField.h"
-
-#include <vector>
 
 namespace flexgraph {
 

@@ -1,11 +1,11 @@
 #include "components/state/MechanicalObject.h"
 
+#include <numbers>
+
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/StateTypes.h"
-
-#include <numbers>
 
 namespace flexgraph {
 

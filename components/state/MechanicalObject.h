@@ -4,11 +4,11 @@
 /// Units: m, m/s; rotations as unit quaternions, angular velocity in rad/s
 /// about world axes.
 
+#include <vector>
+
 #include "framework/core/Data.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/Topology.h"
-
-#include <vector>
 
 namespace flexgraph {
 
@@ -19,18 +19,17 @@ public:
     using Deriv = typename Types::Deriv;
 
     Data<std::vector<Coord>> d_position{this, "position", {}, "current positions"};
-    Data<std::vector<Deriv>> d_velocity{this, "velocity", {},
-                                        "velocities; one value is used for every point"};
-    Data<std::vector<Coord>> d_restPosition{this, "rest_position", {},
-                                            "rest positions; default: the initial positions"};
+    Data<std::vector<Deriv>> d_velocity{this, "velocity", {}, "velocities; one value is used for every point"};
+    Data<std::vector<Coord>> d_restPosition{
+        this, "rest_position", {}, "rest positions; default: the initial positions"};
     Data<int> d_size{this, "size", 0, "number of points, when no positions are given", rules::nonNegative<int>()};
     Data<Vec3> d_translation{this, "translation", Vec3::Zero(), "translation applied to the initial positions (m)"};
     Data<Vec3> d_rotation{this, "rotation", Vec3::Zero(),
                           "rotation applied to the initial positions: Euler angles in degrees, "
                           "about x, then y, then z (fixed axes), as in SOFA"};
     Data<Vec3> d_scale{this, "scale3d", Vec3::Ones(), "scale applied to the initial positions (first)"};
-    Link<Base> l_src{this, "src", "copy same-named fields (position, ...) from this object, e.g. a loader",
-                     "object", BaseLink::Role::Source};
+    Link<Base> l_src{this, "src", "copy same-named fields (position, ...) from this object, e.g. a loader", "object",
+                     BaseLink::Role::Source};
     Link<Topology> l_topology{this, "topology",
                               "topology giving the initial positions when none are written; "
                               "default: one in this node",

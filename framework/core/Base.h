@@ -1,13 +1,13 @@
 #pragma once
 /// Anything with Data fields and a place in a scene: a Node or a Component.
 
-#include "framework/core/Data.h"
-#include "framework/core/Error.h"
-
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "framework/core/Data.h"
+#include "framework/core/Error.h"
 
 namespace flexgraph {
 
@@ -39,9 +39,7 @@ public:
 
 protected:
     /// Lets a field also be written under another name (SOFA's addAlias).
-    void addAlias(BaseData& field, std::string alias) {
-        aliases_.emplace_back(std::move(alias), &field);
-    }
+    void addAlias(BaseData& field, std::string alias) { aliases_.emplace_back(std::move(alias), &field); }
 
 private:
     // Declared before d_name: d_name registers itself in fields_.

@@ -6,10 +6,10 @@
 /// declares its roles (state, force field, mass, ...) to the flat mechanical
 /// system. Components never walk the graph after init.
 
+#include <string>
+
 #include "framework/core/Base.h"
 #include "framework/core/Link.h"
-
-#include <string>
 
 namespace flexgraph {
 

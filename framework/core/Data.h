@@ -5,13 +5,13 @@
 ///     Data<double> d_totalMass{this, "totalMass", 0.0, "mass of the whole object (kg)",
 ///                              rules::positive<double>()};
 
-#include "framework/core/BaseData.h"
-#include "framework/core/Error.h"
-#include "framework/core/ValueTraits.h"
-
 #include <functional>
 #include <string>
 #include <utility>
+
+#include "framework/core/BaseData.h"
+#include "framework/core/Error.h"
+#include "framework/core/ValueTraits.h"
 
 namespace flexgraph {
 
@@ -26,8 +26,7 @@ struct Rule {
 template <class T>
 class Data final : public BaseData {
 public:
-    Data(Base* owner, std::string name, T defaultValue, std::string help, Rule<T> rule = {},
-         Kind kind = Kind::Input)
+    Data(Base* owner, std::string name, T defaultValue, std::string help, Rule<T> rule = {}, Kind kind = Kind::Input)
         : BaseData(owner, std::move(name), std::move(help), kind)
         , value_(defaultValue)
         , default_(std::move(defaultValue))
@@ -93,8 +92,8 @@ private:
     void copyFrom(const BaseData& source) const override {
         const auto* same = dynamic_cast<const Data<T>*>(&source);
         if (same == nullptr)
-            throw ComponentError("field '" + name() + "' (" + typeName() + ") cannot follow '" + source.name() +
-                                 "' (" + source.typeName() + "): the types differ");
+            throw ComponentError("field '" + name() + "' (" + typeName() + ") cannot follow '" + source.name() + "' (" +
+                                 source.typeName() + "): the types differ");
         value_ = same->value();
         if (rule_.violation) {
             if (std::string why = rule_.violation(value_); !why.empty())
@@ -112,19 +111,24 @@ namespace rules {
 
 template <class T>
 Rule<T> positive() {
-    return {"> 0", [](const T& v) { return v > T(0) ? std::string() : std::string("must be > 0"); }};
+    return {"> 0", [](const T& v) {
+                return v > T(0) ? std::string() : std::string("must be > 0");
+            }};
 }
 
 template <class T>
 Rule<T> nonNegative() {
-    return {">= 0",
-            [](const T& v) { return v >= T(0) ? std::string() : std::string("must be >= 0"); }};
+    return {">= 0", [](const T& v) {
+                return v >= T(0) ? std::string() : std::string("must be >= 0");
+            }};
 }
 
 template <class T>
 Rule<T> inRange(T lo, T hi) {
     const std::string d = "in [" + printValue(lo) + ", " + printValue(hi) + "]";
-    return {d, [lo, hi, d](const T& v) { return v >= lo && v <= hi ? std::string() : "must be " + d; }};
+    return {d, [lo, hi, d](const T& v) {
+                return v >= lo && v <= hi ? std::string() : "must be " + d;
+            }};
 }
 
 /// Every element of a list is >= 0.

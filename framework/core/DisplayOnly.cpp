@@ -26,19 +26,22 @@ bool isDisplayAttribute(std::string_view a) {
 }
 
 bool isDisplayTag(std::string_view t) {
-    static constexpr std::array<std::string_view, 18> tags = {
-        "VisualStyle",     "DefaultVisualManagerLoop", "LightManager",      "DirectionalLight",
-        "SpotLight",       "PositionalLight",          "InteractiveCamera", "OglSceneFrame",
-        "OglLabel",        "OglGrid",                  "BackgroundSetting", "ClipPlane",
-        "OglLineAxis",     "VisualGrid",               "OglColorMap",       "OglViewport",
-        "ViewerSetting",   "VisualManagerPass"};
+    static constexpr std::array<std::string_view, 18> tags = {"VisualStyle",       "DefaultVisualManagerLoop",
+                                                              "LightManager",      "DirectionalLight",
+                                                              "SpotLight",         "PositionalLight",
+                                                              "InteractiveCamera", "OglSceneFrame",
+                                                              "OglLabel",          "OglGrid",
+                                                              "BackgroundSetting", "ClipPlane",
+                                                              "OglLineAxis",       "VisualGrid",
+                                                              "OglColorMap",       "OglViewport",
+                                                              "ViewerSetting",     "VisualManagerPass"};
     return contains(tags, t);
 }
 
 bool isInertSofaAttribute(std::string_view a) {
     static constexpr std::array<std::string_view, 9> inert = {
-        "bbox",    "componentState", "threadSafeVisitor", "computeBoundingBox",    "reserve",
-        "listening", "printLog",     "sleeping",          "canChangeSleepingState"};
+        "bbox",      "componentState", "threadSafeVisitor", "computeBoundingBox",    "reserve",
+        "listening", "printLog",       "sleeping",          "canChangeSleepingState"};
     return contains(inert, a);
 }
 

@@ -50,11 +50,13 @@ std::string Diagnostic::format() const {
 
 SceneError::SceneError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(joinMessages(diagnostics))
-    , diagnostics_(std::move(diagnostics)) {}
+    , diagnostics_(std::move(diagnostics)) {
+}
 
 SceneError::SceneError(SourceLocation where, std::string componentPath, std::string message)
     : SceneError(std::vector<Diagnostic>{
-          Diagnostic{Severity::Error, std::move(where), std::move(componentPath), std::move(message)}}) {}
+          Diagnostic{Severity::Error, std::move(where), std::move(componentPath), std::move(message)}}) {
+}
 
 void Diagnostics::add(Diagnostic d) {
     if (d.severity == Severity::Error)
@@ -66,13 +68,11 @@ void Diagnostics::error(const SourceLocation& where, const std::string& path, st
     add({Severity::Error, where, path, std::move(message)});
 }
 
-void Diagnostics::warning(const SourceLocation& where, const std::string& path,
-                          std::string message) {
+void Diagnostics::warning(const SourceLocation& where, const std::string& path, std::string message) {
     add({Severity::Warning, where, path, std::move(message)});
 }
 
-void Diagnostics::notice(const SourceLocation& where, const std::string& path,
-                         std::string message) {
+void Diagnostics::notice(const SourceLocation& where, const std::string& path, std::string message) {
     add({Severity::Notice, where, path, std::move(message)});
 }
 

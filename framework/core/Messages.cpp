@@ -9,7 +9,9 @@ namespace {
 
 struct State {
     std::mutex mutex;
-    Sink sink = [](const Diagnostic& d) { std::fprintf(stderr, "%s\n", d.format().c_str()); };
+    Sink sink = [](const Diagnostic& d) {
+        std::fprintf(stderr, "%s\n", d.format().c_str());
+    };
     Severity minimum = Severity::Notice;
 };
 

@@ -2,9 +2,9 @@
 /// Where notices and warnings go while a scene loads and runs. The default
 /// sink prints to standard error; tests and tools may replace it.
 
-#include "framework/core/Error.h"
-
 #include <functional>
+
+#include "framework/core/Error.h"
 
 namespace flexgraph::messages {
 

@@ -4,7 +4,9 @@
 
 namespace flexgraph {
 
-Node::Node(std::string name) { setName(std::move(name)); }
+Node::Node(std::string name) {
+    setName(std::move(name));
+}
 
 Node& Node::root() {
     Node* n = this;

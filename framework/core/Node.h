@@ -2,13 +2,13 @@
 /// A node of the scene graph: a named container of components and child nodes
 /// that carries context data (time step, gravity) inherited down the tree.
 
-#include "framework/core/Base.h"
-#include "framework/core/Component.h"
-#include "framework/math/Types.h"
-
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "framework/core/Base.h"
+#include "framework/core/Component.h"
+#include "framework/math/Types.h"
 
 namespace flexgraph {
 
@@ -40,8 +40,7 @@ public:
     bool isActive() const;
 
     Data<double> d_dt{this, "dt", 0.01, "time step (s), inherited by child nodes", rules::positive<double>()};
-    Data<Vec3> d_gravity{this, "gravity", Vec3(0, -9.81, 0),
-                         "gravity acceleration (m/s^2), inherited by child nodes"};
+    Data<Vec3> d_gravity{this, "gravity", Vec3(0, -9.81, 0), "gravity acceleration (m/s^2), inherited by child nodes"};
     Data<bool> d_animate{this, "animate", false, "SOFA's start-animating flag; runs are driven by 'flexgraph run'"};
     Data<bool> d_activated{this, "activated", true,
                            "when false, this node and its subtree take no part in the simulation"};

@@ -28,13 +28,12 @@ ObjectFactory& ObjectFactory::instance() {
 bool ObjectFactory::add(ComponentInfo info, Creator create) {
     info.origin = currentOrigin_;
     for (const auto& e : entries_) {
-        const bool sameTag = e->info.tag == info.tag ||
-                             std::find(e->info.aliases.begin(), e->info.aliases.end(), info.tag) !=
-                                 e->info.aliases.end();
+        const bool sameTag = e->info.tag == info.tag || std::find(e->info.aliases.begin(), e->info.aliases.end(),
+                                                                  info.tag) != e->info.aliases.end();
         if (sameTag && canonicalTemplate(e->info.templateName) == canonicalTemplate(info.templateName)) {
-            registrationErrors_.push_back(
-                "component '" + info.tag + (info.templateName.empty() ? "" : "<" + info.templateName + ">") +
-                "' from " + info.origin + " is already registered by " + e->info.origin);
+            registrationErrors_.push_back("component '" + info.tag +
+                                          (info.templateName.empty() ? "" : "<" + info.templateName + ">") + "' from " +
+                                          info.origin + " is already registered by " + e->info.origin);
             return false;
         }
     }

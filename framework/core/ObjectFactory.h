@@ -5,13 +5,13 @@
 ///     const bool registered = registerComponent<UniformMass<Vec3Types>>(
 ///         {.tag = "UniformMass", .description = "...", .templateName = "Vec3d"});
 
-#include "framework/core/Component.h"
-
 #include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "framework/core/Component.h"
 
 namespace flexgraph {
 

@@ -106,7 +106,7 @@ BaseData* findField(const Node& from, std::string_view path, std::string& why) {
     const bool hasField = dot != std::string_view::npos &&
                           (slash == std::string_view::npos || dot > slash) && dot + 1 < path.size() &&
                           path.substr(slash == std::string_view::npos ? 0 : slash + 1) != "..";
-    if (!hasField) {
+    if (!hasField || dot == 0 || path[dot - 1] == '/') {
         why = "a link to a value is written '@object.field' (e.g. '@box.indices')";
         return nullptr;
     }

@@ -1,8 +1,8 @@
 #include "framework/io/RunSummary.h"
 
-#include "framework/mechanics/MechanicalState.h"
-
 #include <nlohmann/json.hpp>
+
+#include "framework/mechanics/MechanicalState.h"
 
 namespace flexgraph {
 
@@ -49,7 +49,9 @@ std::string compactStates(const Json& states, const std::string& indent) {
 
 } // namespace
 
-std::string statesJson(const Simulation& simulation) { return compactStates(states(simulation), "") + "\n"; }
+std::string statesJson(const Simulation& simulation) {
+    return compactStates(states(simulation), "") + "\n";
+}
 
 std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
     const RunStatistics& s = sim.statistics();

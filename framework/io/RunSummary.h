@@ -4,9 +4,9 @@
 /// written with shortest round-trip numbers, so that the same scene and build
 /// give byte-identical "states".
 
-#include "framework/simulation/Simulation.h"
-
 #include <string>
+
+#include "framework/simulation/Simulation.h"
 
 namespace flexgraph {
 

@@ -7,12 +7,12 @@
 /// or attribute (with the closest known name), a bad value, a missing or
 /// cyclic include. Nothing is half-built on error.
 
-#include "framework/core/Error.h"
-#include "framework/core/Node.h"
-
 #include <memory>
 #include <string>
 #include <string_view>
+
+#include "framework/core/Error.h"
+#include "framework/core/Node.h"
 
 namespace flexgraph {
 
@@ -21,7 +21,6 @@ std::unique_ptr<Node> loadScene(const std::string& file, Diagnostics& notices);
 
 /// Loads a scene from text; `fileName` names it in messages and anchors
 /// relative paths (includes, meshes).
-std::unique_ptr<Node> loadSceneFromText(std::string_view xml, const std::string& fileName,
-                                        Diagnostics& notices);
+std::unique_ptr<Node> loadSceneFromText(std::string_view xml, const std::string& fileName, Diagnostics& notices);
 
 } // namespace flexgraph

@@ -99,7 +99,9 @@ void SparseAssembler::rebuildPattern() {
     ++patternVersion_;
 }
 
-void SparseAssembler::multiply(const DofVector& x, DofVector& y) const { multiplySymmetricLower(matrix_, x, y); }
+void SparseAssembler::multiply(const DofVector& x, DofVector& y) const {
+    multiplySymmetricLower(matrix_, x, y);
+}
 
 void multiplySymmetricLower(const SparseMatrix& a, const DofVector& x, DofVector& y) {
     y.setZero(a.rows());

@@ -14,12 +14,12 @@
 /// DOFs marked fixed (projective constraints) are eliminated: their rows and
 /// columns are dropped and their diagonal is 1.
 
-#include "framework/linalg/MatrixAccumulator.h"
+#include <cstdint>
+#include <vector>
 
 #include <Eigen/SparseCore>
 
-#include <cstdint>
-#include <vector>
+#include "framework/linalg/MatrixAccumulator.h"
 
 namespace flexgraph {
 
@@ -53,8 +53,7 @@ public:
 
 private:
     static std::uint64_t key(int row, int col) {
-        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(col)) << 32) |
-               static_cast<std::uint32_t>(row);
+        return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(col)) << 32) | static_cast<std::uint32_t>(row);
     }
     void rebuildPattern();
 

@@ -30,7 +30,9 @@ Vec3 logMap(const Quat& qIn) {
     return (angle / s) * v;
 }
 
-Quat retract(const Quat& q, const Vec3& w) { return (expMap(w) * q).normalized(); }
+Quat retract(const Quat& q, const Vec3& w) {
+    return (expMap(w) * q).normalized();
+}
 
 Mat3 invLeftJacobian(const Vec3& theta) {
     const double a = theta.norm();

@@ -1,11 +1,11 @@
 #pragma once
 /// Basic geometric types, all in double precision and SI units.
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
 #include <array>
 #include <cstdint>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace flexgraph {
 

@@ -4,9 +4,9 @@
 /// layout, so one force field can be evaluated at many configurations (the
 /// finite-difference harness, line searches, the planner's time samples).
 
-#include "framework/mechanics/StateTypes.h"
-
 #include <vector>
+
+#include "framework/mechanics/StateTypes.h"
 
 namespace flexgraph {
 

@@ -2,16 +2,16 @@
 /// A component called around each animation step: controllers that update
 /// references, exporters and monitors that record results.
 
-#include "framework/core/Component.h"
-
 #include <string>
+
+#include "framework/core/Component.h"
 
 namespace flexgraph {
 
 struct StepInfo {
-    double time = 0;  ///< simulated time (s) at the call
-    double dt = 0;    ///< the step size (s)
-    long step = 0;    ///< number of steps completed
+    double time = 0;             ///< simulated time (s) at the call
+    double dt = 0;               ///< the step size (s)
+    long step = 0;               ///< number of steps completed
     std::string outputDirectory; ///< where run outputs go ("" when not writing)
 };
 

@@ -13,12 +13,12 @@
 /// Implementations are const and keep no per-configuration cache, so they can
 /// be evaluated at any configuration, in any order, from several threads.
 
+#include <limits>
+#include <vector>
+
 #include "framework/core/Component.h"
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/mechanics/Configuration.h"
-
-#include <limits>
-#include <vector>
 
 namespace flexgraph {
 

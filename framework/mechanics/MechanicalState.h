@@ -3,10 +3,10 @@
 /// MechanicalObject. The state's Data fields hold the authored values and, after
 /// every step, the current ones; solvers work on the system's flat vectors.
 
+#include <vector>
+
 #include "framework/core/Component.h"
 #include "framework/mechanics/StateTypes.h"
-
-#include <vector>
 
 namespace flexgraph {
 

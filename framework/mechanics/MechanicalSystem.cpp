@@ -46,8 +46,7 @@ void MechanicalSystem::restConfiguration(Configuration& q) const {
 namespace {
 
 template <class Types>
-void retractState(const StateLayout& l, const Configuration& q, const DofVector& dx, double alpha,
-                  Configuration& out) {
+void retractState(const StateLayout& l, const Configuration& q, const DofVector& dx, double alpha, Configuration& out) {
     for (int i = 0; i < l.size; ++i) {
         const auto c = q.get<Types>(l, static_cast<Index>(i));
         out.set<Types>(l, static_cast<Index>(i),
@@ -57,8 +56,7 @@ void retractState(const StateLayout& l, const Configuration& q, const DofVector&
 
 } // namespace
 
-void MechanicalSystem::retract(const Configuration& q, const DofVector& dx, double alpha,
-                               Configuration& out) const {
+void MechanicalSystem::retract(const Configuration& q, const DofVector& dx, double alpha, Configuration& out) const {
     out.q.resize(q.q.size());
     for (const MechanicalState* s : states) {
         if (s->kind() == StateKind::Vec3)
@@ -132,8 +130,7 @@ void MechanicalSystem::addDamping(const Configuration& q, MatrixAccumulator& C, 
 }
 
 bool MechanicalSystem::hasDamping() const {
-    return std::any_of(forceFields.begin(), forceFields.end(),
-                       [](const ForceField* f) { return f->hasDamping(); });
+    return std::any_of(forceFields.begin(), forceFields.end(), [](const ForceField* f) { return f->hasDamping(); });
 }
 
 void MechanicalSystem::addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const {

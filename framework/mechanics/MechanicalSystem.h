@@ -7,15 +7,15 @@
 /// The system is the model (what acts on what); the configuration and DOF
 /// vectors are the data. Operations below take the data explicitly.
 
+#include <cstdint>
+#include <string>
+#include <vector>
+
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/mechanics/Configuration.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
-
-#include <cstdint>
-#include <string>
-#include <vector>
 
 namespace flexgraph {
 
@@ -53,8 +53,7 @@ public:
     /// Potential energy: internal terms plus loadFactor times external loads.
     double potentialEnergy(const Configuration& q, double loadFactor = 1.0) const;
     void addForce(const Configuration& q, DofVector& f, double loadFactor = 1.0) const;
-    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale,
-                      double loadFactor = 1.0) const;
+    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale, double loadFactor = 1.0) const;
     void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const;
     bool hasDamping() const;
     void addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const;

@@ -3,11 +3,11 @@
 /// removes DOFs from the solve. Fixed DOFs keep their value; their rows and
 /// columns leave the linear systems.
 
-#include "framework/core/Component.h"
-#include "framework/mechanics/Configuration.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "framework/core/Component.h"
+#include "framework/mechanics/Configuration.h"
 
 namespace flexgraph {
 

@@ -1,11 +1,11 @@
 #pragma once
 /// Helpers for components templated on the state type (Vec3Types, Rigid3Types).
 
+#include <string>
+
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/MechanicalState.h"
-
-#include <string>
 
 namespace flexgraph {
 

@@ -71,7 +71,11 @@ struct Rigid3Types {
     }
 };
 
-inline int coordSize(StateKind k) { return k == StateKind::Vec3 ? 3 : 7; }
-inline int dofSize(StateKind k) { return k == StateKind::Vec3 ? 3 : 6; }
+inline int coordSize(StateKind k) {
+    return k == StateKind::Vec3 ? 3 : 7;
+}
+inline int dofSize(StateKind k) {
+    return k == StateKind::Vec3 ? 3 : 6;
+}
 
 } // namespace flexgraph

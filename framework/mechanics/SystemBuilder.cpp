@@ -1,19 +1,29 @@
 #include "framework/mechanics/SystemBuilder.h"
 
+#include <algorithm>
+
 #include "framework/core/Node.h"
 #include "framework/mechanics/Controller.h"
 #include "framework/simulation/AnimationLoop.h"
 #include "framework/solvers/OdeSolver.h"
 
-#include <algorithm>
-
 namespace flexgraph {
 
-void MechanicalState::compileInto(SystemBuilder& b) { b.addState(*this); }
-void ForceField::compileInto(SystemBuilder& b) { b.addForceField(*this); }
-void Mass::compileInto(SystemBuilder& b) { b.addMass(*this); }
-void ProjectiveConstraint::compileInto(SystemBuilder& b) { b.addProjectiveConstraint(*this); }
-void Controller::compileInto(SystemBuilder& b) { b.addController(*this); }
+void MechanicalState::compileInto(SystemBuilder& b) {
+    b.addState(*this);
+}
+void ForceField::compileInto(SystemBuilder& b) {
+    b.addForceField(*this);
+}
+void Mass::compileInto(SystemBuilder& b) {
+    b.addMass(*this);
+}
+void ProjectiveConstraint::compileInto(SystemBuilder& b) {
+    b.addProjectiveConstraint(*this);
+}
+void Controller::compileInto(SystemBuilder& b) {
+    b.addController(*this);
+}
 
 CompiledScene SystemBuilder::compile(Node& root) {
     scene_ = CompiledScene{};
@@ -58,8 +68,7 @@ void SystemBuilder::addOdeSolver(OdeSolver& solver) {
     for (const auto& entry : solverNodes_)
         if (entry.first == solver.node())
             throw SceneError(solver.location(), solver.path(),
-                             "node " + solver.node()->path() +
-                                 " already has an ODE solver; use one per node");
+                             "node " + solver.node()->path() + " already has an ODE solver; use one per node");
     auto system = std::make_unique<MechanicalSystem>();
     system->solver = &solver;
     solverNodes_.emplace_back(solver.node(), system.get());
@@ -95,7 +104,9 @@ void SystemBuilder::addProjectiveConstraint(const ProjectiveConstraint& c) {
         s->constraints.push_back(&c);
 }
 
-void SystemBuilder::addController(Controller& c) { scene_.controllers.push_back(&c); }
+void SystemBuilder::addController(Controller& c) {
+    scene_.controllers.push_back(&c);
+}
 
 void SystemBuilder::setAnimationLoop(AnimationLoop& loop) {
     if (scene_.animationLoop != nullptr)

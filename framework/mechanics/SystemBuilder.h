@@ -6,11 +6,11 @@
 /// the nearest ODE solver in its node or an ancestor (SOFA's rule: a solver
 /// animates its node's subtree).
 
-#include "framework/core/Error.h"
-#include "framework/mechanics/MechanicalSystem.h"
-
 #include <memory>
 #include <vector>
+
+#include "framework/core/Error.h"
+#include "framework/mechanics/MechanicalSystem.h"
 
 namespace flexgraph {
 

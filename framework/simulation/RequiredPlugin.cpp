@@ -10,12 +10,11 @@ namespace flexgraph {
 
 bool isSofaModuleName(std::string_view name) {
     return name == "Sofa" || name.rfind("Sofa.", 0) == 0 || name == "SofaComponentAll" ||
-           name.rfind("SofaBase", 0) == 0 || name.rfind("SofaGeneral", 0) == 0 ||
-           name.rfind("SofaCommon", 0) == 0 || name == "SofaOpenglVisual" || name == "SofaSparseSolver" ||
-           name == "SofaImplicitOdeSolver" || name == "SofaBoundaryCondition" || name == "SofaSimpleFem" ||
-           name == "SofaDeformable" || name == "SofaMiscForceField" || name == "SofaEngine" ||
-           name == "SofaLoader" || name == "SofaExporter" || name == "SofaTopologyMapping" ||
-           name == "SofaMeshCollision" || name == "SofaRigid" || name == "SofaMiscFem";
+           name.rfind("SofaBase", 0) == 0 || name.rfind("SofaGeneral", 0) == 0 || name.rfind("SofaCommon", 0) == 0 ||
+           name == "SofaOpenglVisual" || name == "SofaSparseSolver" || name == "SofaImplicitOdeSolver" ||
+           name == "SofaBoundaryCondition" || name == "SofaSimpleFem" || name == "SofaDeformable" ||
+           name == "SofaMiscForceField" || name == "SofaEngine" || name == "SofaLoader" || name == "SofaExporter" ||
+           name == "SofaTopologyMapping" || name == "SofaMeshCollision" || name == "SofaRigid" || name == "SofaMiscFem";
 }
 
 std::vector<std::string> RequiredPlugin::requestedNames() const {
@@ -32,8 +31,9 @@ void RequiredPlugin::parsed(Diagnostics& diagnostics) {
             continue;
         }
         diagnostics.error(location(), path(),
-                          "plugin '" + plugin + "' not found: it is neither a SOFA module name nor a "
-                          "flexgraph plugin available to this build");
+                          "plugin '" + plugin +
+                              "' not found: it is neither a SOFA module name nor a "
+                              "flexgraph plugin available to this build");
     }
 }
 

@@ -2,11 +2,11 @@
 /// RequiredPlugin (SOFA's tag): loads the plugins a scene names, while the
 /// scene is read, so that the tags after it are known.
 
-#include "framework/core/Component.h"
-
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "framework/core/Component.h"
 
 namespace flexgraph {
 
@@ -15,8 +15,8 @@ bool isSofaModuleName(std::string_view name);
 
 class RequiredPlugin final : public Component {
 public:
-    Data<std::vector<std::string>> d_pluginName{this, "pluginName", {},
-                                                "plugins to load; when empty, the component's name is used"};
+    Data<std::vector<std::string>> d_pluginName{
+        this, "pluginName", {}, "plugins to load; when empty, the component's name is used"};
 
     /// The plugin names asked for: pluginName, else the name.
     std::vector<std::string> requestedNames() const;

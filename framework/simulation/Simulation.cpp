@@ -1,16 +1,18 @@
 #include "framework/simulation/Simulation.h"
 
+#include <map>
+#include <thread>
+
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/PathResolver.h"
 #include "framework/simulation/AnimationLoop.h"
 
-#include <map>
-#include <thread>
-
 namespace flexgraph {
 
-void AnimationLoop::compileInto(SystemBuilder& b) { b.setAnimationLoop(*this); }
+void AnimationLoop::compileInto(SystemBuilder& b) {
+    b.setAnimationLoop(*this);
+}
 
 /// Initialises components in declaration order, but each one after the
 /// components it depends on (link targets, required context objects).
@@ -145,7 +147,9 @@ public:
         const auto& systems = sim.compiled().systems;
         reports_.resize(systems.size());
         std::vector<StepReport>& reports = reports_;
-        const auto solveOne = [&](std::size_t i) { reports[i] = systems[i]->solver->solve(sim.time(), dt); };
+        const auto solveOne = [&](std::size_t i) {
+            reports[i] = systems[i]->solver->solve(sim.time(), dt);
+        };
         if (d_parallelODESolving.value() && systems.size() > 1) {
             std::vector<std::thread> threads;
             for (std::size_t i = 1; i < systems.size(); ++i)
@@ -161,8 +165,8 @@ public:
             sim.recordStep(reports[i]);
             if (!reports[i].converged)
                 throw SceneError(systems[i]->solver->location(), systems[i]->solver->path(),
-                                 "step " + std::to_string(sim.statistics().steps + 1) + " at t = " +
-                                     text::formatDouble(sim.time()) + " s: " + reports[i].failure);
+                                 "step " + std::to_string(sim.statistics().steps + 1) +
+                                     " at t = " + text::formatDouble(sim.time()) + " s: " + reports[i].failure);
         }
         sim.advanceClock(dt);
         const StepInfo end = sim.stepInfo(dt);
@@ -181,7 +185,8 @@ const bool registered = registerComponent<DefaultAnimationLoop>(
 } // namespace
 
 Simulation::Simulation(std::unique_ptr<Node> root)
-    : root_(std::move(root)) {}
+    : root_(std::move(root)) {
+}
 
 Simulation::~Simulation() = default;
 

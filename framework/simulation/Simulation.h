@@ -5,15 +5,15 @@
 ///     sim.init();            // links, component init, compile; throws SceneError
 ///     for (...) sim.step();  // throws SceneError when a solver fails
 
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "framework/core/Error.h"
 #include "framework/core/Node.h"
 #include "framework/mechanics/Controller.h"
 #include "framework/mechanics/SystemBuilder.h"
 #include "framework/solvers/OdeSolver.h"
-
-#include <memory>
-#include <string>
-#include <vector>
 
 namespace flexgraph {
 

@@ -3,11 +3,11 @@
 /// |r| / |b| <= tolerance, or when the curvature p^T A p falls to `threshold`
 /// (the step would be meaningless).
 
+#include <cmath>
+
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/solvers/LinearSolver.h"
-
-#include <cmath>
 
 namespace flexgraph {
 
@@ -15,8 +15,7 @@ namespace {
 
 class CGLinearSolver final : public LinearSolver {
 public:
-    Data<unsigned> d_iterations{this, "iterations", 25, "maximum number of iterations",
-                                rules::positive<unsigned>()};
+    Data<unsigned> d_iterations{this, "iterations", 25, "maximum number of iterations", rules::positive<unsigned>()};
     Data<double> d_tolerance{this, "tolerance", 1e-5, "stop when |r| / |b| falls below this",
                              rules::positive<double>()};
     Data<double> d_threshold{this, "threshold", 1e-5,
@@ -95,8 +94,8 @@ public:
     std::string lastMessage() const override {
         if (!lastMessage_.empty())
             return lastMessage_;
-        return "CG stopped after " + std::to_string(lastIterations_) + " iterations at |r|/|b| = " +
-               text::formatDouble(lastRelativeResidual_);
+        return "CG stopped after " + std::to_string(lastIterations_) +
+               " iterations at |r|/|b| = " + text::formatDouble(lastRelativeResidual_);
     }
 
 private:

@@ -3,14 +3,14 @@
 /// solver for large positive definite systems; reports matrices that are not
 /// positive definite so that Newton regularises them.
 
+#include <cstring>
+
+#include <suitesparse/cholmod.h>
+
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/OrderingMethod.h"
-
-#include <suitesparse/cholmod.h>
-
-#include <cstring>
 
 namespace flexgraph {
 

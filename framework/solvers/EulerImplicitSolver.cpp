@@ -3,11 +3,11 @@
 /// linearisation, with Rayleigh damping. A step whose Newton solve fails is
 /// split in two, recursively, up to maxSubSteps pieces.
 
+#include <cmath>
+
 #include "framework/core/ObjectFactory.h"
 #include "framework/solvers/NewtonSolverBase.h"
 #include "framework/solvers/Objectives.h"
-
-#include <cmath>
 
 namespace flexgraph {
 
@@ -15,8 +15,7 @@ namespace {
 
 Rule<bool> unsupported(const char* what) {
     return {"must be 0", [what](const bool& v) {
-                return v ? std::string(what) + " is not supported by flexgraph's EulerImplicitSolver"
-                         : std::string();
+                return v ? std::string(what) + " is not supported by flexgraph's EulerImplicitSolver" : std::string();
             }};
 }
 

@@ -3,11 +3,11 @@
 /// given as its lower triangle (SparseAssembler). A solver keeps its symbolic
 /// analysis while the assembler's pattern version is unchanged.
 
-#include "framework/core/Component.h"
-#include "framework/linalg/SparseAssembler.h"
-
 #include <cstdint>
 #include <string>
+
+#include "framework/core/Component.h"
+#include "framework/linalg/SparseAssembler.h"
 
 namespace flexgraph {
 

@@ -1,9 +1,9 @@
 #include "framework/solvers/NewtonMinimizer.h"
 
-#include "framework/core/Text.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "framework/core/Text.h"
 
 namespace flexgraph {
 
@@ -37,8 +37,7 @@ bool NewtonMinimizer::atRoundoff(const DofVector& dx, const Configuration& q) co
     return dx.lpNorm<Eigen::Infinity>() <= 64 * std::numeric_limits<double>::epsilon() * scale;
 }
 
-NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q,
-                                       const NewtonSettings& settings) {
+NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, const NewtonSettings& settings) {
     NewtonReport report;
     hessian_.configure(system_.dofCount(), system_.fixedDofs());
     gradient_.resize(system_.dofCount());
@@ -127,10 +126,8 @@ bool NewtonMinimizer::converged(double residual, double previous, const NewtonSe
     return s.relativeCorrection > 0 && correction <= s.relativeCorrection * freeNorm(travelled_);
 }
 
-NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Configuration& q,
-                                                     double& value, double mu,
-                                                     const NewtonSettings& settings,
-                                                     NewtonReport& report) {
+NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Configuration& q, double& value, double mu,
+                                                     const NewtonSettings& settings, NewtonReport& report) {
     SparseMatrix& h = const_cast<SparseMatrix&>(hessian_.matrix());
     std::copy(hessianValues_.begin(), hessianValues_.end(), h.valuePtr());
     if (mu > 0) {
@@ -184,8 +181,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     return StepResult::Rejected;
 }
 
-std::string NewtonMinimizer::failureReport(Objective& objective, const Configuration& q,
-                                           const std::string& why) {
+std::string NewtonMinimizer::failureReport(Objective& objective, const Configuration& q, const std::string& why) {
     objective.gradient(q, gradient_);
     system_.projectToFree(gradient_);
     int worst = 0;
@@ -194,8 +190,8 @@ std::string NewtonMinimizer::failureReport(Objective& objective, const Configura
             worst = i;
     std::string text = why + "; residual " + text::formatDouble(freeNorm(gradient_));
     if (gradient_.size() > 0)
-        text += "; largest at " + system_.describeDof(worst) + " (" +
-                text::formatDouble(gradient_[worst]) + "): " + objective.explainResidual(q, worst);
+        text += "; largest at " + system_.describeDof(worst) + " (" + text::formatDouble(gradient_[worst]) +
+                "): " + objective.explainResidual(q, worst);
     return text;
 }
 

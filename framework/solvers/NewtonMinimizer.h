@@ -19,12 +19,12 @@
 /// further iterate can differ (with small time steps the residual's own
 /// round-off, eps |q| M / h^2, may exceed any fixed force threshold).
 
+#include <string>
+#include <vector>
+
 #include "framework/mechanics/MechanicalSystem.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/Objective.h"
-
-#include <string>
-#include <vector>
 
 namespace flexgraph {
 
@@ -34,10 +34,10 @@ struct NewtonSettings {
     double relativeInitialResidual = 1e-10;
     double relativeSuccessiveResidual = 0; ///< stop when |g_k| / |g_(k-1)| falls below (0: off)
     double absoluteCorrection = 0;         ///< stop when |dx| falls below (0: off)
-    double relativeCorrection = 0; ///< stop when |dx| <= this * |q (-) q_start| (0: off)
-    bool failOnResidualGrowth = false; ///< fail as soon as an iteration raises |g|
+    double relativeCorrection = 0;         ///< stop when |dx| <= this * |q (-) q_start| (0: off)
+    bool failOnResidualGrowth = false;     ///< fail as soon as an iteration raises |g|
     int maxLineSearchIterations = 12;
-    double lineSearchShrink = 0.5;  ///< step factor between line-search trials
+    double lineSearchShrink = 0.5;   ///< step factor between line-search trials
     double armijoCoefficient = 1e-4; ///< sufficient-decrease factor
     bool regularize = true;
     bool restoreOnFailure = false; ///< on failure return the start instead of the last iterate
@@ -69,10 +69,9 @@ private:
     enum class StepResult { Accepted, Rejected, Failed, AtRoundoff };
 
     /// Tries one regularised Newton step at q; on success q holds the new iterate.
-    StepResult tryStep(Objective& objective, Configuration& q, double& value, double mu,
-                       const NewtonSettings& settings, NewtonReport& report);
-    bool converged(double residual, double previous, const NewtonSettings& settings,
-                   const NewtonReport& report) const;
+    StepResult tryStep(Objective& objective, Configuration& q, double& value, double mu, const NewtonSettings& settings,
+                       NewtonReport& report);
+    bool converged(double residual, double previous, const NewtonSettings& settings, const NewtonReport& report) const;
     double freeNorm(const DofVector& v) const;
     /// True when |dx| is below what q can resolve in floating point.
     bool atRoundoff(const DofVector& dx, const Configuration& q) const;

@@ -24,17 +24,16 @@ public:
                                       "stop when |residual| / |previous residual| falls below this; 0 is off "
                                       "(SOFA: 1e-5)",
                                       rules::nonNegative<double>()};
-    Data<double> d_absoluteEstimateDifference{
-        this, "absoluteEstimateDifferenceThreshold", 0.0,
-        "stop when the Newton correction |dx| falls below this; 0 is off", rules::nonNegative<double>()};
+    Data<double> d_absoluteEstimateDifference{this, "absoluteEstimateDifferenceThreshold", 0.0,
+                                              "stop when the Newton correction |dx| falls below this; 0 is off",
+                                              rules::nonNegative<double>()};
     Data<double> d_relativeEstimateDifference{
         this, "relativeEstimateDifferenceThreshold", 0.0,
         "stop when |dx| / |displacement since the solve began| falls below this; 0 is off "
         "(SOFA divides by |x|, which depends on where the origin is)",
         rules::nonNegative<double>()};
     Data<unsigned> d_maxLineSearch{this, "maxNbIterationsLineSearch", 12,
-                                   "maximum step reductions per line search (SOFA: 5)",
-                                   rules::positive<unsigned>()};
+                                   "maximum step reductions per line search (SOFA: 5)", rules::positive<unsigned>()};
     Data<double> d_lineSearchCoefficient{this, "lineSearchCoefficient", 0.5,
                                          "step reduction factor between line-search trials",
                                          rules::inRange(0.01, 0.99)};

@@ -2,13 +2,13 @@
 /// What StaticSolver and EulerImplicitSolver share: the link to their linear
 /// solver and Newton settings, and the Newton loop itself.
 
+#include <memory>
+
 #include "framework/core/Node.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/NewtonMinimizer.h"
 #include "framework/solvers/NewtonRaphsonSolver.h"
 #include "framework/solvers/OdeSolver.h"
-
-#include <memory>
 
 namespace flexgraph {
 

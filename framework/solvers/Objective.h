@@ -3,10 +3,10 @@
 /// potential energy for statics, the incremental potential for a backward
 /// Euler step. Gradients are in DOF space (see StateTypes.h).
 
+#include <string>
+
 #include "framework/linalg/SparseAssembler.h"
 #include "framework/mechanics/Configuration.h"
-
-#include <string>
 
 namespace flexgraph {
 

@@ -1,14 +1,13 @@
 #include "framework/solvers/Objectives.h"
 
-#include "framework/core/Text.h"
-
 #include <algorithm>
 #include <cmath>
 
+#include "framework/core/Text.h"
+
 namespace flexgraph {
 
-std::string explainForces(const MechanicalSystem& system, const Configuration& q, int dof,
-                          double loadFactor) {
+std::string explainForces(const MechanicalSystem& system, const Configuration& q, int dof, double loadFactor) {
     std::vector<std::pair<double, std::string>> parts;
     DofVector f(system.dofCount());
     for (const ForceField* ff : system.forceFields) {
@@ -28,7 +27,9 @@ std::string explainForces(const MechanicalSystem& system, const Configuration& q
     return text;
 }
 
-double StaticObjective::value(const Configuration& q) { return system_.potentialEnergy(q, loadFactor_); }
+double StaticObjective::value(const Configuration& q) {
+    return system_.potentialEnergy(q, loadFactor_);
+}
 
 void StaticObjective::gradient(const Configuration& q, DofVector& g) {
     g.setZero(system_.dofCount());
@@ -44,8 +45,7 @@ std::string StaticObjective::explainResidual(const Configuration& q, int dof) {
     return explainForces(system_, q, dof, loadFactor_);
 }
 
-void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v0, double h,
-                                     Damping damping) {
+void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v0, double h, Damping damping) {
     q0_.q = q0.q;
     v0_ = v0;
     h_ = h;
@@ -136,8 +136,7 @@ void IncrementalPotential::hessian(const Configuration& q, SparseAssembler& H) {
 std::string IncrementalPotential::explainResidual(const Configuration& q, int dof) {
     updateDifference(q);
     mass_.multiply(y_, my_);
-    return "inertia " + text::formatDouble(my_[dof] / (h_ * h_)) + "; " +
-           explainForces(system_, q, dof, 1.0);
+    return "inertia " + text::formatDouble(my_[dof] / (h_ * h_)) + "; " + explainForces(system_, q, dof, 1.0);
 }
 
 } // namespace flexgraph

@@ -20,8 +20,7 @@
 namespace flexgraph {
 
 /// "force at this DOF: /root/springs -12.3, /root/mass 9.81" for failure reports.
-std::string explainForces(const MechanicalSystem& system, const Configuration& q, int dof,
-                          double loadFactor);
+std::string explainForces(const MechanicalSystem& system, const Configuration& q, int dof, double loadFactor);
 
 class StaticObjective final : public Objective {
 public:

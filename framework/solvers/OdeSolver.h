@@ -2,10 +2,10 @@
 /// An ODE solver advances the mechanical system of its node's subtree by one
 /// step: StaticSolver (equilibrium) or EulerImplicitSolver (backward Euler).
 
+#include <string>
+
 #include "framework/core/Component.h"
 #include "framework/mechanics/MechanicalSystem.h"
-
-#include <string>
 
 namespace flexgraph {
 

@@ -2,14 +2,14 @@
 /// Handles symmetric indefinite matrices with non-zero pivots, and reports
 /// whether the matrix was positive definite.
 
+#include <memory>
+
+#include <Eigen/SparseCholesky>
+
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/OrderingMethod.h"
-
-#include <Eigen/SparseCholesky>
-
-#include <memory>
 
 namespace flexgraph {
 

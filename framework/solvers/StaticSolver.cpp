@@ -4,13 +4,13 @@
 /// applied in increments chosen automatically, as CalculiX does: the user
 /// needs no load stepping of their own.
 
+#include <algorithm>
+#include <array>
+
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/solvers/NewtonSolverBase.h"
 #include "framework/solvers/Objectives.h"
-
-#include <algorithm>
-#include <array>
 
 namespace flexgraph {
 
@@ -82,7 +82,9 @@ protected:
         if (newton_ != nullptr)
             return NewtonSolverBase::newtonSettings();
         NewtonSettings s = NewtonSolverBase::newtonSettings();
-        const auto threshold = [](double v) { return v > 0 ? v : 0.0; };
+        const auto threshold = [](double v) {
+            return v > 0 ? v : 0.0;
+        };
         s.maxIterations = static_cast<int>(d_newtonIterations.value());
         s.absoluteResidual = threshold(d_absResidual.value());
         s.relativeInitialResidual = threshold(d_relResidual.value());
@@ -94,9 +96,8 @@ protected:
 
 private:
     bool hasExternalLoads() const {
-        return std::any_of(system_->forceFields.begin(), system_->forceFields.end(), [](const ForceField* f) {
-            return f->loadKind() == ForceField::LoadKind::External;
-        });
+        return std::any_of(system_->forceFields.begin(), system_->forceFields.end(),
+                           [](const ForceField* f) { return f->loadKind() == ForceField::LoadKind::External; });
     }
 
     static void accumulate(StepReport& step, const NewtonReport& r) {

@@ -1,15 +1,17 @@
 #include "framework/testing/ForceFieldChecker.h"
 
-#include "framework/core/Text.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "framework/core/Text.h"
 
 namespace flexgraph::testing {
 
 namespace {
 
-double maxAbs(const Eigen::MatrixXd& m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff(); }
+double maxAbs(const Eigen::MatrixXd& m) {
+    return m.size() == 0 ? 0.0 : m.cwiseAbs().maxCoeff();
+}
 
 Configuration moved(const MechanicalSystem& system, const Configuration& q, int dof, double h) {
     DofVector e = DofVector::Zero(system.dofCount());
@@ -51,10 +53,10 @@ DerivativeCheck checkForceField(const ForceField& ff, const MechanicalSystem& sy
     r.forceError = n ? (f - forceFd).cwiseAbs().maxCoeff(&fi) / fScale : 0.0;
     r.stiffnessError = n ? (k - symmetricFd).cwiseAbs().maxCoeff(&ki, &kj) / kScale : 0.0;
     r.symmetryError = maxAbs(k - k.transpose()) / kScale;
-    r.worst = "force at " + system.describeDof(static_cast<int>(fi)) + " (" + text::formatDouble(f[fi]) +
-              " vs " + text::formatDouble(forceFd[fi]) + "); stiffness at (" +
-              system.describeDof(static_cast<int>(ki)) + ", " + system.describeDof(static_cast<int>(kj)) + ") (" +
-              text::formatDouble(k(ki, kj)) + " vs " + text::formatDouble(symmetricFd(ki, kj)) + ")";
+    r.worst = "force at " + system.describeDof(static_cast<int>(fi)) + " (" + text::formatDouble(f[fi]) + " vs " +
+              text::formatDouble(forceFd[fi]) + "); stiffness at (" + system.describeDof(static_cast<int>(ki)) + ", " +
+              system.describeDof(static_cast<int>(kj)) + ") (" + text::formatDouble(k(ki, kj)) + " vs " +
+              text::formatDouble(symmetricFd(ki, kj)) + ")";
     r.passed = r.forceError <= o.tolerance && r.stiffnessError <= o.tolerance && r.symmetryError <= o.tolerance;
     return r;
 }

@@ -9,17 +9,17 @@
 /// a skew part -[f]x / 2); K is compared with its symmetric part, which is the
 /// Hessian of the energy along the retraction.
 
-#include "framework/mechanics/ForceField.h"
-#include "framework/mechanics/MechanicalSystem.h"
-
 #include <random>
 #include <string>
+
+#include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/MechanicalSystem.h"
 
 namespace flexgraph::testing {
 
 struct CheckOptions {
-    double step = 1e-6;       ///< finite-difference step (m, rad)
-    double tolerance = 1e-6;  ///< relative error allowed
+    double step = 1e-6;          ///< finite-difference step (m, rad)
+    double tolerance = 1e-6;     ///< relative error allowed
     double absoluteFloor = 1e-9; ///< errors below this (in N or N/m) always pass
 };
 

@@ -3,10 +3,10 @@
 /// BaseMeshTopology). Components find theirs in their node or an ancestor,
 /// or through an explicit `topology` link.
 
+#include <vector>
+
 #include "framework/core/Component.h"
 #include "framework/math/Types.h"
-
-#include <vector>
 
 namespace flexgraph {
 

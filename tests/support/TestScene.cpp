@@ -1,10 +1,5 @@
 #include "support/TestScene.h"
 
-#include "components/BuiltinComponents.h"
-#include "framework/core/PathResolver.h"
-
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +8,11 @@
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "components/BuiltinComponents.h"
+#include "framework/core/PathResolver.h"
 
 namespace flexgraph::test {
 
@@ -53,9 +53,8 @@ CommandResult runFlexgraph(const std::string& arguments) {
 
 std::string temporaryFolder(const std::string& hint) {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() /
-                         ("flexgraph-" + hint + "-" + std::to_string(::getpid()) + "-" +
-                          std::to_string(std::random_device{}()));
+    const fs::path dir = fs::temp_directory_path() / ("flexgraph-" + hint + "-" + std::to_string(::getpid()) + "-" +
+                                                      std::to_string(std::random_device{}()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir.string();

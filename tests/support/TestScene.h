@@ -2,13 +2,13 @@
 /// Helpers for tests: build a simulation from scene text, find its parts,
 /// run the flexgraph program.
 
+#include <memory>
+#include <string>
+
 #include "framework/core/Node.h"
 #include "framework/io/SceneLoader.h"
 #include "framework/mechanics/MechanicalSystem.h"
 #include "framework/simulation/Simulation.h"
-
-#include <memory>
-#include <string>
 
 namespace flexgraph::test {
 

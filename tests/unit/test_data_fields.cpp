@@ -1,11 +1,11 @@
 // Data fields: strict parsing and printing of every value type, rules, and
 // links between fields.
 
+#include <gtest/gtest.h>
+
 #include "framework/core/Base.h"
 #include "framework/core/Data.h"
 #include "framework/core/Text.h"
-
-#include <gtest/gtest.h>
 
 namespace flexgraph {
 namespace {
@@ -108,7 +108,7 @@ TEST(Data, LinkedFieldsFollowTheirSourceThroughChains) {
     EXPECT_THROW(a.linkTo(c), ComponentError); // a cycle
     Data<std::vector<double>> d{&o, "d", {}, ""};
     EXPECT_THROW(d.linkTo(a), ComponentError); // different types
-    c.setValue({9}); // writing detaches c from b
+    c.setValue({9});                           // writing detaches c from b
     a.setValue({6});
     EXPECT_EQ(c.value(), (std::vector<Index>{9}));
 }

@@ -1,12 +1,13 @@
 // The three linear solvers against each other and against a dense solve, on
 // one assembled stiffness; symbolic analysis reuse; indefinite matrices.
 
+#include <gtest/gtest.h>
+
 #include "framework/linalg/SparseAssembler.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/testing/ForceFieldChecker.h"
-#include "support/TestScene.h"
 
-#include <gtest/gtest.h>
+#include "support/TestScene.h"
 
 namespace flexgraph {
 namespace {
@@ -14,7 +15,9 @@ namespace {
 /// A small 3D spring lattice (3 x 3 x 3 points, edges and face diagonals), one face fixed.
 std::string latticeScene() {
     std::string positions, edges;
-    const auto id = [](int i, int j, int k) { return i + 3 * (j + 3 * k); };
+    const auto id = [](int i, int j, int k) {
+        return i + 3 * (j + 3 * k);
+    };
     for (int k = 0; k < 3; ++k)
         for (int j = 0; j < 3; ++j)
             for (int i = 0; i < 3; ++i) {

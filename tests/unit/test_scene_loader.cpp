@@ -1,12 +1,13 @@
 // The XML loader and the graph: nodes, context inheritance, links in every
 // form, includes, template deduction, and the errors users see.
 
-#include "components/state/MechanicalObject.h"
-#include "support/TestScene.h"
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include "components/state/MechanicalObject.h"
+
+#include "support/TestScene.h"
 
 namespace flexgraph {
 namespace {

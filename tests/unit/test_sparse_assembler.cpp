@@ -2,9 +2,9 @@
 // replays keep the pattern; a changed sequence rebuilds it; fixed DOFs are
 // eliminated.
 
-#include "framework/linalg/SparseAssembler.h"
-
 #include <gtest/gtest.h>
+
+#include "framework/linalg/SparseAssembler.h"
 
 namespace flexgraph {
 namespace {

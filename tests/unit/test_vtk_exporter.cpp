@@ -43,9 +43,8 @@ std::string scene(const std::string& exporterAttributes, const std::string& file
 </Node>)";
 }
 
-const std::string fields =
-    R"(tetras="1" pointsDataFields="k=@anchor.stiffness dofs.rest_position" )"
-    R"(cellsDataFields="ids=load.indices")";
+const std::string fields = R"(tetras="1" pointsDataFields="k=@anchor.stiffness dofs.rest_position" )"
+                           R"(cellsDataFields="ids=load.indices")";
 
 /// A fresh temporary folder, removed at the end of the test.
 struct Folder {
@@ -138,8 +137,7 @@ std::string attribute(const std::string& xml, const std::string& name, std::size
 /// The (file, timestep) pairs of a .pvd collection.
 std::vector<std::pair<std::string, double>> collection(const std::string& pvd) {
     std::vector<std::pair<std::string, double>> out;
-    for (std::size_t at = pvd.find("<DataSet"); at != std::string::npos;
-         at = pvd.find("<DataSet", at + 1))
+    for (std::size_t at = pvd.find("<DataSet"); at != std::string::npos; at = pvd.find("<DataSet", at + 1))
         out.emplace_back(attribute(pvd, "file", at), std::stod(attribute(pvd, "timestep", at)));
     return out;
 }
@@ -175,8 +173,7 @@ TEST(vtkExporter, WritesNumberedVtuFilesMatchingTheState) {
         EXPECT_NE(vtu.find("<VTKFile type=\"UnstructuredGrid\""), std::string::npos);
         EXPECT_EQ(attribute(vtu, "NumberOfPoints"), "5");
         EXPECT_EQ(attribute(vtu, "NumberOfCells"), "4");
-        EXPECT_NE(vtu.find("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\""),
-                  std::string::npos);
+        EXPECT_NE(vtu.find("<DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\""), std::string::npos);
         EXPECT_EQ(dataArray(vtu, "Points"), frame.positions) << file;
         EXPECT_EQ(dataArray(vtu, "velocity"), frame.velocities) << file;
         EXPECT_EQ(dataArray(vtu, "connectivity"), expectedConnectivity);
@@ -227,8 +224,7 @@ TEST(vtkExporter, ExportAtBeginWritesTheInitialState) {
 TEST(vtkExporter, LegacyFormat) {
     const Folder folder;
     const std::string& dir = folder.path;
-    const auto frames =
-        run(scene(fields + R"( XMLformat="0" exportEveryNumberOfSteps="3")"), dir, 6);
+    const auto frames = run(scene(fields + R"( XMLformat="0" exportEveryNumberOfSteps="3")"), dir, 6);
     EXPECT_FALSE(fs::exists(dir + "/out_2.vtk"));
     for (int n = 0; n < 2; ++n) {
         const std::string file = dir + "/out_" + std::to_string(n) + ".vtk";
@@ -239,20 +235,17 @@ TEST(vtkExporter, LegacyFormat) {
         EXPECT_NE(vtk.find("\nASCII\nDATASET UNSTRUCTURED_GRID\n"), std::string::npos);
         EXPECT_NE(vtk.find("\nPOINTS 5 double\n"), std::string::npos);
         EXPECT_EQ(legacySection(vtk, "POINTS"), frame.positions);
-        EXPECT_NE(vtk.find("\nCELLS 4 16\n2 0 1\n2 3 4\n4 0 1 2 3\n4 1 2 3 4\n"),
-                  std::string::npos);
+        EXPECT_NE(vtk.find("\nCELLS 4 16\n2 0 1\n2 3 4\n4 0 1 2 3\n4 1 2 3 4\n"), std::string::npos);
         EXPECT_EQ(legacySection(vtk, "CELL_TYPES 4"), (std::vector<double>{3, 3, 10, 10}));
-        EXPECT_NE(vtk.find("\nPOINT_DATA 5\nFIELD FieldData 3\nvelocity 3 5 double\n"),
-                  std::string::npos);
+        EXPECT_NE(vtk.find("\nPOINT_DATA 5\nFIELD FieldData 3\nvelocity 3 5 double\n"), std::string::npos);
         EXPECT_EQ(legacySection(vtk, "velocity 3 5 double"), frame.velocities);
         EXPECT_EQ(legacySection(vtk, "k 1 5 double"), (std::vector<double>{1, 2, 3, 4, 5}));
         EXPECT_EQ(legacySection(vtk, "rest_position 3 5 double"), restPositions);
-        EXPECT_NE(vtk.find("\nCELL_DATA 4\nFIELD FieldData 1\nids 1 4 unsigned_int\n1\n2\n3\n4\n"),
-                  std::string::npos);
+        EXPECT_NE(vtk.find("\nCELL_DATA 4\nFIELD FieldData 1\nids 1 4 unsigned_int\n1\n2\n3\n4\n"), std::string::npos);
     }
-    EXPECT_EQ(collection(test::readFile(dir + "/out.pvd")),
-              (std::vector<std::pair<std::string, double>>{{"out_0.vtk", frames[3].time},
-                                                           {"out_1.vtk", frames[6].time}}));
+    EXPECT_EQ(
+        collection(test::readFile(dir + "/out.pvd")),
+        (std::vector<std::pair<std::string, double>>{{"out_0.vtk", frames[3].time}, {"out_1.vtk", frames[6].time}}));
 }
 
 TEST(vtkExporter, OverwriteWritesOneFile) {
@@ -311,19 +304,16 @@ TEST(vtkExporter, PositionOverridesTheState) {
     const std::string& dir = folder.path;
     run(scene(R"(position="0 0 0  2 0 0  0 2 0  0 0 2  2 2 2" exportAtEnd="1")"), dir, 2);
     const std::string vtu = test::readFile(dir + "/out0.vtu");
-    EXPECT_EQ(dataArray(vtu, "Points"),
-              (std::vector<double>{0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0, 2, 2, 2, 2}));
+    EXPECT_EQ(dataArray(vtu, "Points"), (std::vector<double>{0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0, 2, 2, 2, 2}));
     EXPECT_EQ(vtu.find("velocity"), std::string::npos); // the points are not the state's
 }
 
 TEST(vtkExporter, UnresolvedFieldPathIsAnError) {
     const std::string noField = initError(scene(R"(pointsDataFields="dofs.nosuchfield")"));
-    EXPECT_NE(noField.find("pointsDataFields entry 'dofs.nosuchfield'"), std::string::npos)
-        << noField;
+    EXPECT_NE(noField.find("pointsDataFields entry 'dofs.nosuchfield'"), std::string::npos) << noField;
     EXPECT_NE(noField.find("/root/vtk"), std::string::npos) << noField;
     const std::string noObject = initError(scene(R"(cellsDataFields="v=nothing.indices")"));
-    EXPECT_NE(noObject.find("cellsDataFields entry 'v=nothing.indices'"), std::string::npos)
-        << noObject;
+    EXPECT_NE(noObject.find("cellsDataFields entry 'v=nothing.indices'"), std::string::npos) << noObject;
 }
 
 TEST(vtkExporter, FieldOfWrongSizeOrTypeIsAnError) {
@@ -343,8 +333,7 @@ TEST(vtkExporter, ElementBeyondThePointsIsAnError) {
   <VTKExporter edges="0" triangles="1"/>
 </Node>)";
     const std::string error = initError(xml);
-    EXPECT_NE(error.find("triangles: element 0 uses point 7 but only 3 points"), std::string::npos)
-        << error;
+    EXPECT_NE(error.find("triangles: element 0 uses point 7 but only 3 points"), std::string::npos) << error;
     // Unselected cell types are not checked.
     EXPECT_EQ(initError(R"(
 <Node name="root">

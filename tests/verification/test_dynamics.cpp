@@ -5,16 +5,17 @@
 //    rotational spring oscillates with period 2 pi sqrt(I/k_a);
 //  - the incremental potential's gradient is its derivative (finite differences).
 
-#include "components/state/MechanicalObject.h"
-#include "framework/solvers/Objectives.h"
-#include "support/TestScene.h"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+
+#include "components/state/MechanicalObject.h"
+#include "framework/solvers/Objectives.h"
+
+#include "support/TestScene.h"
 
 namespace flexgraph {
 namespace {
@@ -76,7 +77,8 @@ std::string rigidScene(const std::string& velocity, const std::string& extra) {
   <MechanicalObject name="frame" template="Rigid3d" position="0 0 0 0 0 0 1" velocity=")" +
            velocity + R"("/>
   <UniformMass vertexMass="2 1 [0.5 0 0,0 0.5 0,0 0 0.5]"/>
-  )" + extra + "\n</Node>";
+  )" + extra +
+           "\n</Node>";
 }
 
 TEST(Dynamics, FreeRigidFrameSpinsAtConstantRate) {

@@ -1,10 +1,11 @@
 // Every force field of the framework issue against finite differences of its
 // own energy (force) and force (stiffness), at perturbed configurations.
 
-#include "framework/testing/ForceFieldChecker.h"
-#include "support/TestScene.h"
-
 #include <gtest/gtest.h>
+
+#include "framework/testing/ForceFieldChecker.h"
+
+#include "support/TestScene.h"
 
 namespace flexgraph {
 namespace {

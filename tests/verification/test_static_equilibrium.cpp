@@ -2,13 +2,14 @@
 // closed-form equilibrium: spring i carries the weight of the n - i + 1
 // masses below it, so it stretches by (n - i + 1) m g / k.
 
-#include "components/state/MechanicalObject.h"
-#include "support/TestScene.h"
+#include <cmath>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <sstream>
+#include "components/state/MechanicalObject.h"
+
+#include "support/TestScene.h"
 
 namespace flexgraph {
 namespace {
@@ -83,7 +84,8 @@ TEST(StaticEquilibrium, SpringChainFromHorizontalMatchesClosedForm) {
 
 // The same with CHOLMOD (which needs positive definite matrices) and CG.
 TEST(StaticEquilibrium, SpringChainWithEachLinearSolver) {
-    for (const std::string solver : {"CholmodSolver", "CGLinearSolver iterations=\"500\" tolerance=\"1e-14\" threshold=\"1e-300\""}) {
+    for (const std::string solver :
+         {"CholmodSolver", "CGLinearSolver iterations=\"500\" tolerance=\"1e-14\" threshold=\"1e-300\""}) {
         std::string xml = chainScene("horizontal", "");
         xml.replace(xml.find("SparseLDLSolver"), 15, solver);
         auto sim = test::makeSimulation(xml);
@@ -134,7 +136,8 @@ TEST(StaticEquilibrium, NewtonFailureNamesTheDominantComponent) {
   <FixedProjectiveConstraint indices="0 2"/>
   <SpringForceField name="string" spring="0 1 100 0 0.9  1 2 100 0 0.9"/>
   <ConstantForceField name="pull" indices="1" forces="0 -200 0"/>
-</Node>)")->step();
+</Node>)")
+            ->step();
         FAIL() << "the solve should fail";
     } catch (const SceneError& e) {
         const std::string m = e.what();

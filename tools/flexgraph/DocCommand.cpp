@@ -1,9 +1,10 @@
-#include "Commands.h"
+#include <cstdio>
+
 #include "framework/core/Link.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 
-#include <cstdio>
+#include "Commands.h"
 
 namespace flexgraph::cli {
 

@@ -1,14 +1,15 @@
-#include "Commands.h"
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
 #include "framework/core/Messages.h"
 #include "framework/io/AtomicFile.h"
 #include "framework/io/RunSummary.h"
 #include "framework/io/SceneLoader.h"
 #include "framework/simulation/Simulation.h"
 
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
-#include <unistd.h>
+#include "Commands.h"
 
 namespace flexgraph::cli {
 
@@ -100,8 +101,7 @@ int check(const std::string& scene, bool quiet) {
         int dofs = 0;
         for (const auto& s : sim->compiled().systems)
             dofs += s->dofCount();
-        std::printf("%s: OK: %zu mechanical system(s), %d DOFs\n", scene.c_str(), sim->compiled().systems.size(),
-                    dofs);
+        std::printf("%s: OK: %zu mechanical system(s), %d DOFs\n", scene.c_str(), sim->compiled().systems.size(), dofs);
         return 0;
     } catch (const SceneError& e) {
         printErrors(e);

@@ -5,13 +5,14 @@
 ///   flexgraph doc [TAG]
 ///   flexgraph --version
 
-#include "Commands.h"
-#include "components/BuiltinComponents.h"
-#include "framework/core/ObjectFactory.h"
+#include <cstdio>
 
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
+#include "components/BuiltinComponents.h"
+#include "framework/core/ObjectFactory.h"
+
+#include "Commands.h"
 
 int main(int argc, char** argv) {
     using namespace flexgraph;
