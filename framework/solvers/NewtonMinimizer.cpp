@@ -68,24 +68,7 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
     double mu = 0;
     while (report.iterations < settings.maxIterations) {
         ++report.iterations;
-        hessian_.begin();
-        objective.hessian(q, hessian_);
-        hessian_.finish();
-        const SparseMatrix& h = hessian_.matrix();
-        hessianValues_.assign(h.valuePtr(), h.valuePtr() + h.nonZeros());
-
-        StepResult result = StepResult::Rejected;
-        for (int attempt = 0; attempt < 14 && result == StepResult::Rejected; ++attempt) {
-            result = tryStep(objective, q, value, mu, settings, report);
-            if (result != StepResult::Rejected)
-                break;
-            if (!settings.regularize) {
-                result = StepResult::Failed;
-                break;
-            }
-            mu = mu == 0 ? 1e-8 : mu * 10;
-            ++report.regularizedSteps;
-        }
+        const StepResult result = regularizedStep(objective, q, value, mu, settings, report);
         if (result == StepResult::AtRoundoff) {
             report.converged = true;
             return report;
@@ -110,6 +93,27 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
                         text::formatDouble(residual));
     }
     return fail("not converged in " + std::to_string(settings.maxIterations) + " iterations");
+}
+
+NewtonMinimizer::StepResult NewtonMinimizer::regularizedStep(Objective& objective, Configuration& q, double& value,
+                                                             double& mu, const NewtonSettings& settings,
+                                                             NewtonReport& report) {
+    hessian_.begin();
+    objective.hessian(q, hessian_);
+    hessian_.finish();
+    const SparseMatrix& h = hessian_.matrix();
+    hessianValues_.assign(h.valuePtr(), h.valuePtr() + h.nonZeros());
+    // mu grows tenfold per rejected attempt, starting at 1e-8 (14 attempts).
+    for (int attempt = 0; attempt < 14; ++attempt) {
+        const StepResult result = tryStep(objective, q, value, mu, settings, report);
+        if (result != StepResult::Rejected)
+            return result;
+        if (!settings.regularize)
+            return StepResult::Failed;
+        mu = mu == 0 ? 1e-8 : mu * 10;
+        ++report.regularizedSteps;
+    }
+    return StepResult::Failed;
 }
 
 bool NewtonMinimizer::converged(double residual, double previous, const NewtonSettings& s,

@@ -68,6 +68,9 @@ public:
 private:
     enum class StepResult { Accepted, Rejected, Failed, AtRoundoff };
 
+    /// Assembles H at q and tries steps with growing regularisation mu until one is accepted.
+    StepResult regularizedStep(Objective& objective, Configuration& q, double& value, double& mu,
+                               const NewtonSettings& settings, NewtonReport& report);
     /// Tries one regularised Newton step at q; on success q holds the new iterate.
     StepResult tryStep(Objective& objective, Configuration& q, double& value, double mu, const NewtonSettings& settings,
                        NewtonReport& report);
