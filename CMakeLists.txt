@@ -35,6 +35,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Cholmod REQUIRED)
+find_package(Metis REQUIRED)
 
 set(FLEXGRAPH_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -97,7 +97,7 @@ private:
             diagnostics_.error({file, line}, "", "malformed XML: the file contains a NUL byte");
             return false;
         }
-        if (xml.empty()) // tinyxml2 reads one byte even when told the text is empty
+        if (xml.empty()) // a document without elements, reported by the caller like a comment-only one
             return true;
         if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
             diagnostics_.error({file, std::max(1, doc.ErrorLineNum())}, "", "malformed XML: " + describeError(doc));

@@ -22,8 +22,8 @@ public:
                                "CHOLMOD factorisation: supernodal (BLAS-3 blocks) or simplicial",
                                rules::oneOf({"supernodal", "simplicial"})};
     Link<OrderingMethod> l_ordering{this, "orderingMethod",
-                                    "ordering (AMD or Natural); default: one in this node, else "
-                                    "CHOLMOD's own choice (AMD, or METIS when built in)",
+                                    "ordering (AMD, Metis or Natural); default: one in this node, "
+                                    "else CHOLMOD's own choice (the better of AMD and METIS)",
                                     "OrderingMethod"};
 
     CholmodSolver() { cholmod_start(&common_); }
@@ -45,8 +45,7 @@ public:
         if (ordering != nullptr) {
             ctx.require(*ordering);
             common_.nmethods = 1;
-            common_.method[0].ordering =
-                ordering->kind() == OrderingMethod::Kind::Natural ? CHOLMOD_NATURAL : CHOLMOD_AMD;
+            common_.method[0].ordering = orderingCode(ordering->kind());
             common_.postorder = ordering->kind() != OrderingMethod::Kind::Natural;
         }
         common_.supernodal = d_method.value() == "supernodal" ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
@@ -101,6 +100,18 @@ public:
     }
 
 private:
+    static int orderingCode(OrderingMethod::Kind kind) {
+        switch (kind) {
+        case OrderingMethod::Kind::Amd:
+            return CHOLMOD_AMD;
+        case OrderingMethod::Kind::Metis:
+            return CHOLMOD_METIS;
+        case OrderingMethod::Kind::Natural:
+            return CHOLMOD_NATURAL;
+        }
+        return CHOLMOD_AMD;
+    }
+
     static cholmod_sparse viewOf(const SparseMatrix& a) {
         cholmod_sparse v{};
         v.nrow = static_cast<size_t>(a.rows());

@@ -1,10 +1,14 @@
 /// SparseLDLSolver: sparse LDL^T factorisation (Eigen's SimplicialLDLT).
 /// Handles symmetric indefinite matrices with non-zero pivots, and reports
-/// whether the matrix was positive definite.
+/// whether the matrix was positive definite. Orderings: AMD (SOFA's default),
+/// METIS nested dissection (much less fill on 3D meshes), or none.
 
-#include <memory>
+#include <iostream> // Eigen's MetisSupport uses std::cerr without including it
 
+#include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
+
+#include <variant>
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
@@ -18,8 +22,8 @@ namespace {
 class SparseLDLSolver final : public LinearSolver {
 public:
     Link<OrderingMethod> l_ordering{this, "orderingMethod",
-                                    "ordering to use (AMDOrderingMethod or NaturalOrderingMethod); "
-                                    "default: one in this node, else AMD",
+                                    "ordering to use (AMDOrderingMethod, MetisOrderingMethod or "
+                                    "NaturalOrderingMethod); default: one in this node, else AMD as in SOFA",
                                     "OrderingMethod"};
     Data<bool> d_precomputeSymbolic{this, "precomputeSymbolicDecomposition", true,
                                     "reuse the symbolic factorisation while the sparsity pattern holds"};
@@ -30,7 +34,17 @@ public:
             ordering = findInContext<OrderingMethod>(*node(), "ordering method");
         if (ordering != nullptr)
             ctx.require(*ordering);
-        natural_ = ordering != nullptr && ordering->kind() == OrderingMethod::Kind::Natural;
+        switch (ordering == nullptr ? OrderingMethod::Kind::Amd : ordering->kind()) {
+        case OrderingMethod::Kind::Amd:
+            solver_.emplace<AmdLdlt>();
+            break;
+        case OrderingMethod::Kind::Metis:
+            solver_.emplace<MetisLdlt>();
+            break;
+        case OrderingMethod::Kind::Natural:
+            solver_.emplace<NaturalLdlt>();
+            break;
+        }
     }
 
     bool needsPositiveDefinite() const override { return false; }
@@ -49,14 +63,11 @@ public:
                 return Status::Singular;
             return (solver.vectorD().array() > 0).all() ? Status::Ok : indefinite();
         };
-        return natural_ ? run(naturalSolver_) : run(amdSolver_);
+        return std::visit(run, solver_);
     }
 
     Status solve(const DofVector& b, DofVector& x) override {
-        if (natural_)
-            x = naturalSolver_.solve(b);
-        else
-            x = amdSolver_.solve(b);
+        std::visit([&](auto& solver) { x = solver.solve(b); }, solver_);
         return x.allFinite() ? Status::Ok : Status::Singular;
     }
 
@@ -68,10 +79,12 @@ private:
         return Status::Ok;
     }
 
-    bool natural_ = false;
+    using AmdLdlt = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>;
+    using MetisLdlt = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::MetisOrdering<int>>;
+    using NaturalLdlt = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+
     std::uint64_t analysedPattern_ = 0;
-    Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> amdSolver_;
-    Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>> naturalSolver_;
+    std::variant<AmdLdlt, MetisLdlt, NaturalLdlt> solver_;
 };
 
 const bool registered = registerComponent<SparseLDLSolver>(

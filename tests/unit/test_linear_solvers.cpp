@@ -38,6 +38,7 @@ std::string latticeScene() {
     return R"(<Node name="root">
   <StaticSolver linearSolver="@ldl"/>
   <SparseLDLSolver name="ldl"/>
+  <Node name="metis"><MetisOrderingMethod/><SparseLDLSolver name="ldl"/><CholmodSolver name="cholmod"/></Node>
   <CholmodSolver name="cholmod"/>
   <CholmodSolver name="simplicial" method="simplicial"/>
   <CGLinearSolver name="cg" iterations="2000" tolerance="1e-13" threshold="1e-300"/>
@@ -80,7 +81,7 @@ TEST_F(LinearSolvers, AllAgreeWithADenseSolve) {
     const Eigen::MatrixXd dense = Eigen::MatrixXd(assembler.matrix()).selfadjointView<Eigen::Lower>();
     const DofVector reference = dense.ldlt().solve(rhs);
     ASSERT_GT(system->freeDofCount(), 50);
-    for (const std::string name : {"ldl", "cholmod", "simplicial", "cg"}) {
+    for (const std::string name : {"ldl", "cholmod", "simplicial", "cg", "metis/ldl", "metis/cholmod"}) {
         LinearSolver& s = solver(name);
         ASSERT_EQ(s.factorize(assembler.matrix(), assembler.patternVersion()), LinearSolver::Status::Ok) << name;
         DofVector x;
