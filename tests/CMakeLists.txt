@@ -17,7 +17,8 @@ foreach(area unit verification cli)
     add_executable(${area}_${name} ${source})
     target_link_libraries(${area}_${name} PRIVATE flexgraph_test_support GTest::gtest_main)
     add_dependencies(${area}_${name} flexgraph)
-    gtest_discover_tests(${area}_${name} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
+    # PRE_TEST: tests are listed when ctest runs, so new data files (bad scenes) count at once.
+    gtest_discover_tests(${area}_${name} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endforeach()
 endforeach()

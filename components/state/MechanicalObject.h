@@ -22,7 +22,9 @@ public:
     Data<std::vector<Deriv>> d_velocity{this, "velocity", {}, "velocities; one value is used for every point"};
     Data<std::vector<Coord>> d_restPosition{
         this, "rest_position", {}, "rest positions; default: the initial positions"};
-    Data<int> d_size{this, "size", 0, "number of points, when no positions are given", rules::nonNegative<int>()};
+    /// A bound on size: it allocates several vectors of that many points.
+    static constexpr int maxSize = 10'000'000;
+    Data<int> d_size{this, "size", 0, "number of points, when no positions are given", rules::inRange(0, maxSize)};
     Data<Vec3> d_translation{this, "translation", Vec3::Zero(), "translation applied to the initial positions (m)"};
     Data<Vec3> d_rotation{this, "rotation", Vec3::Zero(),
                           "rotation applied to the initial positions: Euler angles in degrees, "

@@ -40,9 +40,14 @@ Component& Node::addComponent(std::unique_ptr<Component> c) {
     if (c->name().empty()) {
         // SOFA names an unnamed object after its class; add a number if taken.
         std::string base = c->tag().empty() ? std::string("component") : c->tag();
-        std::string candidate = base;
-        for (int k = 2; child(candidate) != nullptr || component(candidate) != nullptr; ++k)
-            candidate = base + std::to_string(k);
+        // Start numbering after the components of the same tag, so that naming
+        // n unnamed components costs O(n) lookups each, not O(n^2).
+        int k = 1;
+        for (const auto& existing : components_)
+            k += existing->tag() == c->tag();
+        std::string candidate = k == 1 ? base : base + std::to_string(k);
+        while (child(candidate) != nullptr || component(candidate) != nullptr)
+            candidate = base + std::to_string(++k);
         c->setName(candidate);
     } else {
         checkNameFree(c->name());

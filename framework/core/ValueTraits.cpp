@@ -172,6 +172,8 @@ void ValueTraits<std::vector<Index>>::print(const std::vector<Index>& v, std::st
 
 namespace {
 
+thread_local IndexRangeBudget* currentBudget = nullptr;
+
 constexpr std::int64_t maxIndex = std::numeric_limits<Index>::max() - 1;
 // Ranges let a few characters stand for many indices: one list holds at most this many.
 constexpr std::size_t maxIndexCount = 10'000'000;
@@ -196,11 +198,31 @@ void appendRange(std::string_view t, std::size_t dash, std::vector<Index>& out) 
     if (count > maxIndexCount - out.size())
         throw ParseError("index range " + detail::quoteToken(t) + " makes the list longer than " +
                          std::to_string(maxIndexCount) + " indices");
+    IndexRangeBudget::spend(count, t);
     for (std::int64_t i = a; step > 0 ? i <= b : i >= b; i += step)
         out.push_back(static_cast<Index>(i));
 }
 
 } // namespace
+
+IndexRangeBudget::IndexRangeBudget(std::size_t total)
+    : left_(total)
+    , total_(total)
+    , previous_(currentBudget) {
+    currentBudget = this;
+}
+
+IndexRangeBudget::~IndexRangeBudget() { currentBudget = previous_; }
+
+void IndexRangeBudget::spend(std::size_t n, std::string_view range) {
+    IndexRangeBudget* b = currentBudget;
+    if (b == nullptr)
+        return;
+    if (n > b->left_)
+        throw ParseError("index range " + detail::quoteToken(range) + ": the ranges of this scene expand to more than " +
+                         std::to_string(b->total_) + " indices in all");
+    b->left_ -= n;
+}
 
 std::vector<Index> ValueTraits<std::vector<Index>>::parse(std::string_view s) {
     // SOFA also reads ranges: "A-B" is A..B inclusive, "A-B-step" with a step.

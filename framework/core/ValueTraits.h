@@ -33,6 +33,24 @@ struct FilePath {
 template <class T>
 struct ValueTraits; // specialised below for each field type
 
+/// While one exists (the loader makes one per scene), index ranges such as
+/// "0-9999999" may expand to at most `total` indices in all, so that a few
+/// bytes of scene cannot demand gigabytes. Not thread-shared: one per thread.
+class IndexRangeBudget {
+public:
+    explicit IndexRangeBudget(std::size_t total);
+    ~IndexRangeBudget();
+    IndexRangeBudget(const IndexRangeBudget&) = delete;
+    IndexRangeBudget& operator=(const IndexRangeBudget&) = delete;
+    /// Takes n indices from the current budget, if any; throws ParseError when it runs out.
+    static void spend(std::size_t n, std::string_view range);
+
+private:
+    std::size_t left_;
+    std::size_t total_;
+    IndexRangeBudget* previous_;
+};
+
 namespace detail {
 
 double parseNumber(std::string_view token);

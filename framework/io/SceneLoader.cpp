@@ -20,6 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int maxIncludeDepth = 32;
+// Index ranges ("0-999") in one scene may stand for at most this many indices in all.
+constexpr std::size_t maxExpandedIndices = 50'000'000;
 constexpr std::uintmax_t maxSceneBytes = 256u << 20;
 
 class Loader {
@@ -380,6 +382,7 @@ private:
 
 std::unique_ptr<Node> loadScene(const std::string& file, Diagnostics& notices) {
     Diagnostics diagnostics;
+    const IndexRangeBudget budget(maxExpandedIndices);
     std::unique_ptr<Node> root = Loader(diagnostics).loadFile(file);
     for (const Diagnostic& d : diagnostics.all())
         if (d.severity != Severity::Error)
@@ -390,6 +393,7 @@ std::unique_ptr<Node> loadScene(const std::string& file, Diagnostics& notices) {
 
 std::unique_ptr<Node> loadSceneFromText(std::string_view xml, const std::string& fileName, Diagnostics& notices) {
     Diagnostics diagnostics;
+    const IndexRangeBudget budget(maxExpandedIndices);
     std::unique_ptr<Node> root = Loader(diagnostics).loadText(xml, fileName);
     for (const Diagnostic& d : diagnostics.all())
         if (d.severity != Severity::Error)

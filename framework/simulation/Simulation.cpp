@@ -24,7 +24,11 @@ public:
     void run(Node& node) {
         if (!node.isActive())
             return;
-        resolveLinks(node, node);
+        try {
+            resolveLinks(node, node);
+        } catch (const ComponentError& e) {
+            diagnostics_.error(node.location(), node.path(), e.what());
+        }
         for (const auto& c : node.components())
             initialize(*c);
         for (const auto& child : node.children())

@@ -1,0 +1,6 @@
+<!-- expect: <include> needs an href attribute -->
+<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <include file="parts.xml"/>
+</Node>

@@ -1,0 +1,6 @@
+<!-- expect: bad value for 'dt' (double): must be > 0 -->
+<Node name="root" dt="-0.01">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0"/>
+</Node>
