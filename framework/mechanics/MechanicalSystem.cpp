@@ -150,6 +150,11 @@ void MechanicalSystem::addInertialForce(const Configuration& q, const DofVector&
         m->addInertialForce(q, v, f);
 }
 
+void MechanicalSystem::setTime(double t) const {
+    for (TimeDependent* part : timeDependent)
+        part->setTime(t);
+}
+
 void MechanicalSystem::projectToFree(DofVector& v) const {
     for (int d = 0; d < dofCount_; ++d)
         if (fixedDofs_[d])

@@ -16,6 +16,7 @@
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
+#include "framework/mechanics/TimeDependent.h"
 
 namespace flexgraph {
 
@@ -28,6 +29,10 @@ public:
     std::vector<const ForceField*> forceFields; ///< every energy term, masses included
     std::vector<const Mass*> masses;
     std::vector<const ProjectiveConstraint*> constraints;
+    std::vector<TimeDependent*> timeDependent; ///< told the time before each solve
+
+    /// Sets the time (s) the next solve is for on every time-dependent part.
+    void setTime(double t) const;
 
     /// Assigns each state its offsets and builds the fixed-DOF mask.
     void finalize();

@@ -25,6 +25,14 @@ void Controller::compileInto(SystemBuilder& b) {
     b.addController(*this);
 }
 
+void SystemBuilder::addTimeDependent(TimeDependent& part) {
+    MechanicalSystem* system = systemFor(*current_);
+    if (system == nullptr)
+        throw SceneError(current_->location(), current_->path(),
+                         "a time-dependent component needs an ODE solver in its node or an ancestor");
+    system->timeDependent.push_back(&part);
+}
+
 CompiledScene SystemBuilder::compile(Node& root) {
     scene_ = CompiledScene{};
     solverNodes_.clear();

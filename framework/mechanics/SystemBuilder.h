@@ -39,6 +39,8 @@ public:
     void addMass(const Mass& mass);
     void addProjectiveConstraint(const ProjectiveConstraint& constraint);
     void addController(Controller& controller);
+    /// Files a time-dependent part under the system of the current component.
+    void addTimeDependent(TimeDependent& part);
     void addOdeSolver(OdeSolver& solver);
     void setAnimationLoop(AnimationLoop& loop);
 

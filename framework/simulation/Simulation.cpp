@@ -215,6 +215,7 @@ void Simulation::init() {
             diagnostics_.warning(system->solver->location(), system->solver->path(),
                                  "this solver has no mechanical state to advance");
         system->solver->setup(*system);
+        system->setTime(time_); // the model at the start, for outputs written before the first step
     }
     for (const Diagnostic& d : diagnostics_.all())
         messages::emit(d);

@@ -44,20 +44,21 @@ public:
         objective_ = std::make_unique<IncrementalPotential>(system);
     }
 
-    StepReport solve(double, double dt) override {
+    StepReport solve(double t, double dt) override {
         system_->gather(q_, v_);
         StepReport report;
         report.subSteps = 0;
-        report.converged = advance(dt, 0, report);
+        report.converged = advance(t, dt, 0, report);
         system_->publish(q_, v_);
         return report;
     }
 
 private:
-    /// Advances q_, v_ by h; on failure tries two halves (depth-limited).
-    bool advance(double h, int depth, StepReport& report) {
+    /// Advances q_, v_ from time t by h; on failure tries two halves (depth-limited).
+    bool advance(double t, double h, int depth, StepReport& report) {
         qStart_.q = q_.q;
         vStart_ = v_;
+        system_->setTime(t + h);
         if (step(h, report)) {
             ++report.subSteps;
             return true;
@@ -66,7 +67,7 @@ private:
             return false;
         q_.q = qStart_.q;
         v_ = vStart_;
-        return advance(0.5 * h, depth + 1, report) && advance(0.5 * h, depth + 1, report);
+        return advance(t, 0.5 * h, depth + 1, report) && advance(t + 0.5 * h, 0.5 * h, depth + 1, report);
     }
 
     bool step(double h, StepReport& report) {

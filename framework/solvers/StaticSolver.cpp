@@ -57,7 +57,8 @@ public:
         objective_ = std::make_unique<StaticObjective>(system);
     }
 
-    StepReport solve(double, double) override {
+    StepReport solve(double t, double dt) override {
+        system_->setTime(t + dt);
         system_->gather(q_, v_);
         start_.q = q_.q;
         StepReport step;
