@@ -31,11 +31,12 @@ public:
                                      std::to_string(state_->size()) + " points");
     }
 
-    void markFixedDofs(std::vector<std::uint8_t>& fixed) const override {
+    void declareDofs(DofMap& map) override {
         const auto fix = [&](Index i) {
             const int d = dofIndex<Types>(state_->layout(), i);
             for (int k = 0; k < Types::dofSize; ++k)
-                fixed[d + k] = 1;
+                if (map.role(d + k) != DofMap::Role::Fixed)
+                    map.fix(d + k); // throws if a grasp made it a slave
         };
         if (d_fixAll.value()) {
             for (int i = 0; i < state_->size(); ++i)
@@ -45,6 +46,8 @@ public:
         for (Index i : d_indices.value())
             fix(i);
     }
+
+    std::vector<const MechanicalState*> states() const override { return {state_}; }
 
 private:
     const MechanicalState* state_ = nullptr;

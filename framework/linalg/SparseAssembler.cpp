@@ -5,14 +5,27 @@
 
 namespace flexgraph {
 
+void SparseAssembler::configure(const DofMap& map) {
+    if (&map != map_ || map.structureVersion() != mapVersion_) {
+        map_ = &map;
+        mapVersion_ = map.structureVersion();
+        size_ = map.size();
+        patternValid_ = false;
+    }
+}
+
 void SparseAssembler::configure(int size, const std::vector<std::uint8_t>& fixedDofs) {
     if (static_cast<int>(fixedDofs.size()) != size)
         throw std::logic_error("SparseAssembler: fixed-DOF mask has the wrong size");
-    if (size != size_ || fixedDofs != fixed_) {
-        size_ = size;
+    if (map_ != &ownMap_ || size != size_ || fixedDofs != fixed_) {
         fixed_ = fixedDofs;
-        patternValid_ = false;
+        ownMap_.reset(size);
+        for (int d = 0; d < size; ++d)
+            if (fixedDofs[static_cast<std::size_t>(d)])
+                ownMap_.fix(d);
+        ownMap_.seal();
     }
+    configure(ownMap_);
 }
 
 void SparseAssembler::begin() {
@@ -22,8 +35,36 @@ void SparseAssembler::begin() {
 }
 
 void SparseAssembler::add(int row, int col, double value) {
-    if (row < col || fixed_[row] || fixed_[col])
-        return; // upper triangle (stored by symmetry) or an eliminated DOF
+    const DofMap::Role rr = map_->role(row), rc = map_->role(col);
+    if (rr == DofMap::Role::Free && rc == DofMap::Role::Free) {
+        if (row >= col) // the upper triangle is stored by symmetry
+            record(row, col, value);
+        return;
+    }
+    if (rr != DofMap::Role::Fixed && rc != DofMap::Role::Fixed)
+        addThroughMap(row, col, value);
+}
+
+void SparseAssembler::addThroughMap(int row, int col, double value) {
+    // Both (row, col) and (col, row) arrive; each lands where it maps, and the
+    // lower triangle of P^T H P keeps what falls on or below the diagonal.
+    const DofMap::Term self[2] = {{row, 1.0}, {col, 1.0}};
+    const bool rowSlave = map_->role(row) == DofMap::Role::Slave;
+    const bool colSlave = map_->role(col) == DofMap::Role::Slave;
+    const DofMap::Term* rb = rowSlave ? map_->termsBegin(row) : &self[0];
+    const DofMap::Term* re = rowSlave ? map_->termsEnd(row) : &self[0] + 1;
+    const DofMap::Term* cb = colSlave ? map_->termsBegin(col) : &self[1];
+    const DofMap::Term* ce = colSlave ? map_->termsEnd(col) : &self[1] + 1;
+    for (const DofMap::Term* r = rb; r != re; ++r) {
+        if (!map_->isFree(r->master))
+            continue;
+        for (const DofMap::Term* c = cb; c != ce; ++c)
+            if (map_->isFree(c->master) && r->master >= c->master)
+                record(r->master, c->master, r->coefficient * c->coefficient * value);
+    }
+}
+
+void SparseAssembler::record(int row, int col, double value) {
     const std::uint64_t k = key(row, col);
     if (cursor_ == keys_.size()) {
         keys_.push_back(k);
@@ -51,7 +92,7 @@ void SparseAssembler::finish() {
     for (std::size_t i = 0; i < cursor_; ++i)
         values[slots_[i]] += values_[i];
     for (int d = 0; d < size_; ++d)
-        if (fixed_[d])
+        if (!map_->isFree(d))
             values[diagonalSlots_[d]] = 1.0;
     assembling_ = false;
 }
@@ -59,7 +100,7 @@ void SparseAssembler::finish() {
 void SparseAssembler::addToDiagonal(const DofVector& shift) {
     double* values = matrix_.valuePtr();
     for (int d = 0; d < size_; ++d)
-        if (!fixed_[d])
+        if (map_->isFree(d))
             values[diagonalSlots_[d]] += shift[d];
 }
 

@@ -11,8 +11,10 @@
 /// symbolic analysis. Sums happen in a fixed order, so results are bitwise
 /// reproducible.
 ///
-/// DOFs marked fixed (projective constraints) are eliminated: their rows and
-/// columns are dropped and their diagonal is 1.
+/// The DOF map (DofMap.h) eliminates the DOFs that are not free: fixed DOFs'
+/// rows and columns are dropped, and each entry at a slave DOF is redirected
+/// to its masters with the slave terms' coefficients, so the matrix built is
+/// P^T H P. Eliminated DOFs keep a unit diagonal.
 
 #include <cstdint>
 #include <vector>
@@ -20,6 +22,7 @@
 #include <Eigen/SparseCore>
 
 #include "framework/linalg/MatrixAccumulator.h"
+#include "framework/mechanics/DofMap.h"
 
 namespace flexgraph {
 
@@ -31,7 +34,10 @@ void multiplySymmetricLower(const SparseMatrix& lower, const DofVector& x, DofVe
 
 class SparseAssembler final : public MatrixAccumulator {
 public:
-    /// Sets the size and the fixed-DOF mask; changing either rebuilds the pattern.
+    /// Assembles through `map` (kept by reference: its coefficients are read
+    /// at every add). A map of another structure rebuilds the pattern.
+    void configure(const DofMap& map);
+    /// Assembles with the DOFs of `fixedDofs` fixed and the others free.
     void configure(int size, const std::vector<std::uint8_t>& fixedDofs);
 
     void begin();
@@ -56,9 +62,14 @@ private:
         return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(col)) << 32) | static_cast<std::uint32_t>(row);
     }
     void rebuildPattern();
+    void record(int row, int col, double value);
+    void addThroughMap(int row, int col, double value);
 
     int size_ = 0;
-    std::vector<std::uint8_t> fixed_;
+    const DofMap* map_ = nullptr;
+    std::uint64_t mapVersion_ = 0;
+    DofMap ownMap_;                   ///< for configure(size, mask)
+    std::vector<std::uint8_t> fixed_; ///< the mask ownMap_ was built from
     SparseMatrix matrix_;
     std::uint64_t patternVersion_ = 0;
     bool patternValid_ = false;

@@ -1,6 +1,9 @@
 #include "framework/mechanics/MechanicalSystem.h"
 
 #include <algorithm>
+#include <stdexcept>
+
+#include "framework/core/Error.h"
 
 namespace flexgraph {
 
@@ -12,13 +15,36 @@ void MechanicalSystem::finalize() {
         coordCount_ += s->coordCount();
         dofCount_ += s->dofCount();
     }
-    fixedDofs_.assign(dofCount_, 0);
-    for (const ProjectiveConstraint* c : constraints)
-        c->markFixedDofs(fixedDofs_);
+    rebuildDofMap();
 }
 
-int MechanicalSystem::freeDofCount() const {
-    return static_cast<int>(std::count(fixedDofs_.begin(), fixedDofs_.end(), 0));
+namespace {
+
+/// A DofMap conflict in terms of the scene.
+std::string conflictMessage(const std::string& what) {
+    return "conflicting constraints on the same point (" + what +
+           "): a point can be fixed or grasped by one hand, and a grasping hand cannot itself be grasped";
+}
+
+} // namespace
+
+void MechanicalSystem::rebuildDofMap() {
+    dofMap_.reset(dofCount_);
+    constraintVersions_.clear();
+    for (ProjectiveConstraint* c : constraints) {
+        try {
+            c->declareDofs(dofMap_);
+        } catch (const std::logic_error& e) {
+            throw SceneError(c->location(), c->path(), conflictMessage(e.what()));
+        }
+        constraintVersions_.push_back(c->structureVersion());
+    }
+    try {
+        dofMap_.seal();
+    } catch (const std::logic_error& e) {
+        const Component* last = constraints.back();
+        throw SceneError(last->location(), last->path(), conflictMessage(e.what()));
+    }
 }
 
 void MechanicalSystem::gather(Configuration& q, DofVector& v) const {
@@ -150,15 +176,56 @@ void MechanicalSystem::addInertialForce(const Configuration& q, const DofVector&
         m->addInertialForce(q, v, f);
 }
 
-void MechanicalSystem::setTime(double t) const {
+void MechanicalSystem::setTime(double t) {
     for (TimeDependent* part : timeDependent)
         part->setTime(t);
+    for (std::size_t i = 0; i < constraints.size(); ++i)
+        if (constraints[i]->structureVersion() != constraintVersions_[i]) {
+            rebuildDofMap();
+            return;
+        }
 }
 
-void MechanicalSystem::projectToFree(DofVector& v) const {
+void MechanicalSystem::linearizeConstraints(const Configuration& q) const {
+    if (!dofMap_.hasSlaves())
+        return;
+    for (const ProjectiveConstraint* c : constraints)
+        c->updateCoefficients(q, dofMap_);
+}
+
+void MechanicalSystem::reduce(const Configuration& q, DofVector& g) const {
+    linearizeConstraints(q);
+    dofMap_.reduce(g);
+}
+
+void MechanicalSystem::expand(const Configuration& q, DofVector& dx) const {
+    linearizeConstraints(q);
+    dofMap_.expand(dx);
+}
+
+void MechanicalSystem::zeroFixed(DofVector& v) const {
     for (int d = 0; d < dofCount_; ++d)
-        if (fixedDofs_[d])
+        if (dofMap_.role(d) == DofMap::Role::Fixed)
             v[d] = 0.0;
+}
+
+void MechanicalSystem::enforceConstraints(Configuration& q) const {
+    if (!dofMap_.hasSlaves())
+        return;
+    for (const ProjectiveConstraint* c : constraints)
+        c->enforce(q);
+}
+
+void MechanicalSystem::addMapStiffness(const Configuration& q, const DofVector& gradient, MatrixAccumulator& H) const {
+    if (!dofMap_.hasSlaves())
+        return;
+    for (const ProjectiveConstraint* c : constraints)
+        c->addMapStiffness(q, gradient, H);
+}
+
+void MechanicalSystem::recordReactions(const Configuration& q, const DofVector& gradient) const {
+    for (ProjectiveConstraint* c : constraints)
+        c->recordReactions(q, gradient);
 }
 
 const MechanicalState* MechanicalSystem::stateOfDof(int dof) const {

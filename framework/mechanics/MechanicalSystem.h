@@ -28,19 +28,24 @@ public:
     std::vector<MechanicalState*> states;
     std::vector<const ForceField*> forceFields; ///< every energy term, masses included
     std::vector<const Mass*> masses;
-    std::vector<const ProjectiveConstraint*> constraints;
+    std::vector<ProjectiveConstraint*> constraints;
     std::vector<TimeDependent*> timeDependent; ///< told the time before each solve
 
-    /// Sets the time (s) the next solve is for on every time-dependent part.
-    void setTime(double t) const;
+    /// Sets the time (s) the next solve is for on every time-dependent part,
+    /// and rebuilds the DOF map when a constraint switched.
+    void setTime(double t);
 
-    /// Assigns each state its offsets and builds the fixed-DOF mask.
+    /// Assigns each state its offsets and builds the DOF map.
     void finalize();
 
     int coordCount() const { return coordCount_; }
     int dofCount() const { return dofCount_; }
-    const std::vector<std::uint8_t>& fixedDofs() const { return fixedDofs_; }
-    int freeDofCount() const;
+    /// Which DOFs are free, fixed or slaves. Its coefficients are those of the
+    /// last configuration given to reduce, expand or linearizeConstraints.
+    const DofMap& dofMap() const { return dofMap_; }
+    /// 1 for every DOF that is not free (fixed or slave).
+    const std::vector<std::uint8_t>& fixedDofs() const { return dofMap_.notFreeMask(); }
+    int freeDofCount() const { return dofMap_.freeCount(); }
 
     /// The states' current values (their Data fields) into q and v, and back.
     void gather(Configuration& q, DofVector& v) const;
@@ -65,8 +70,24 @@ public:
     double kineticEnergy(const Configuration& q, const DofVector& v) const;
     void addInertialForce(const Configuration& q, const DofVector& v, DofVector& f) const;
 
-    /// Zeroes the fixed DOFs of a DOF vector.
-    void projectToFree(DofVector& v) const;
+    // Constraints by elimination (see DofMap.h). The linearisation is
+    // refreshed at q by each call that takes q.
+
+    /// Evaluates the slave terms' coefficients at q.
+    void linearizeConstraints(const Configuration& q) const;
+    /// g <- P^T g at q, for forces and gradients: slave entries go to their
+    /// masters; fixed and slave entries end zero.
+    void reduce(const Configuration& q, DofVector& g) const;
+    /// dx <- P dx at q, for increments: slaves follow their masters, fixed DOFs are zero.
+    void expand(const Configuration& q, DofVector& dx) const;
+    /// Zeroes the fixed DOFs of a DOF vector (velocities).
+    void zeroFixed(DofVector& v) const;
+    /// Moves the slave coordinates onto their constraint: x_s = r(x_m).
+    void enforceConstraints(Configuration& q) const;
+    /// The constraints' map curvature (see ProjectiveConstraint::addMapStiffness).
+    void addMapStiffness(const Configuration& q, const DofVector& gradient, MatrixAccumulator& H) const;
+    /// Tells the constraints the converged full gradient (their reactions).
+    void recordReactions(const Configuration& q, const DofVector& gradient) const;
 
     /// "/root/chain/dofs point 4, z" for a global DOF index.
     std::string describeDof(int dof) const;
@@ -75,7 +96,12 @@ public:
 private:
     int coordCount_ = 0;
     int dofCount_ = 0;
-    std::vector<std::uint8_t> fixedDofs_;
+    void rebuildDofMap();
+
+    /// Roles and masters are the model; the coefficients are a linearisation
+    /// at the last configuration given, refreshed before every use.
+    mutable DofMap dofMap_;
+    std::vector<std::uint64_t> constraintVersions_;
 };
 
 } // namespace flexgraph

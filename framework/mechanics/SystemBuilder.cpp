@@ -39,7 +39,9 @@ CompiledScene SystemBuilder::compile(Node& root) {
     visit(root);
     for (auto& s : scene_.systems) {
         for (const ForceField* f : s->forceFields)
-            checkForceFieldStates(*f);
+            checkStates(*s, *f, f->states());
+        for (const ProjectiveConstraint* c : s->constraints)
+            checkStates(*s, *c, c->states());
         s->finalize();
     }
     return std::move(scene_);
@@ -107,7 +109,7 @@ void SystemBuilder::addMass(const Mass& m) {
     }
 }
 
-void SystemBuilder::addProjectiveConstraint(const ProjectiveConstraint& c) {
+void SystemBuilder::addProjectiveConstraint(ProjectiveConstraint& c) {
     if (MechanicalSystem* s = systemFor(c))
         s->constraints.push_back(&c);
 }
@@ -125,15 +127,12 @@ void SystemBuilder::setAnimationLoop(AnimationLoop& loop) {
     scene_.animationLoop = &loop;
 }
 
-void SystemBuilder::checkForceFieldStates(const ForceField& f) {
-    // Every state a force field acts on must be solved by the same system.
-    const MechanicalSystem* own = nullptr;
-    for (const auto& s : scene_.systems)
-        if (std::find(s->forceFields.begin(), s->forceFields.end(), &f) != s->forceFields.end())
-            own = s.get();
-    for (const MechanicalState* st : f.states()) {
-        if (std::find(own->states.begin(), own->states.end(), st) == own->states.end())
-            throw SceneError(f.location(), f.path(),
+void SystemBuilder::checkStates(const MechanicalSystem& own, const Component& c,
+                                const std::vector<const MechanicalState*>& states) {
+    // Every state a component acts on must be solved by the same system.
+    for (const MechanicalState* st : states) {
+        if (std::find(own.states.begin(), own.states.end(), st) == own.states.end())
+            throw SceneError(c.location(), c.path(),
                              "acts on " + st->path() +
                                  ", which another ODE solver (or none) animates; put both under one solver");
     }

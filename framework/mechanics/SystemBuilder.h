@@ -37,7 +37,7 @@ public:
     void addState(MechanicalState& state);
     void addForceField(const ForceField& forceField);
     void addMass(const Mass& mass);
-    void addProjectiveConstraint(const ProjectiveConstraint& constraint);
+    void addProjectiveConstraint(ProjectiveConstraint& constraint);
     void addController(Controller& controller);
     /// Files a time-dependent part under the system of the current component.
     void addTimeDependent(TimeDependent& part);
@@ -47,7 +47,8 @@ public:
 private:
     void visit(Node& node);
     MechanicalSystem* systemFor(const Component& c);
-    void checkForceFieldStates(const ForceField& f);
+    static void checkStates(const MechanicalSystem& own, const Component& c,
+                            const std::vector<const MechanicalState*>& states);
 
     Diagnostics& diagnostics_;
     CompiledScene scene_;

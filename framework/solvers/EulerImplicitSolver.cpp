@@ -74,6 +74,7 @@ private:
         objective_->beginStep(q_, v_, h, {d_rayleighMass.value(), d_rayleighStiffness.value()});
         // Start from the explicit prediction q0 (+) h v0 when the model accepts it.
         system_->retract(q_, v_, h, guess_);
+        system_->enforceConstraints(guess_);
         if (std::isfinite(objective_->value(guess_)))
             q_.q.swap(guess_.q);
         const NewtonReport r = runNewton(*objective_, q_);

@@ -39,8 +39,9 @@ bool NewtonMinimizer::atRoundoff(const DofVector& dx, const Configuration& q) co
 
 NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, const NewtonSettings& settings) {
     NewtonReport report;
-    hessian_.configure(system_.dofCount(), system_.fixedDofs());
+    hessian_.configure(system_.dofMap());
     gradient_.resize(system_.dofCount());
+    system_.enforceConstraints(q);
     residualHistory_.clear();
     if (settings.restoreOnFailure)
         start_.q = q.q;
@@ -51,43 +52,39 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
         return report;
     };
 
+    const auto succeed = [&]() {
+        report.converged = true;
+        system_.recordReactions(q, fullGradient_);
+        return report;
+    };
+
     double value = objective.value(q);
     if (!std::isfinite(value))
         return fail("the starting configuration is invalid (infinite energy)");
-    objective.gradient(q, gradient_);
-    system_.projectToFree(gradient_);
-    double residual = freeNorm(gradient_);
+    double residual = evaluateGradient(objective, q);
     report.initialResidual = report.finalResidual = residual;
     residualHistory_.push_back(residual);
-    if (residual <= settings.absoluteResidual) {
-        report.converged = true;
-        return report;
-    }
+    if (residual <= settings.absoluteResidual)
+        return succeed();
 
     travelled_.setZero(system_.dofCount());
     double mu = 0;
     while (report.iterations < settings.maxIterations) {
         ++report.iterations;
         const StepResult result = regularizedStep(objective, q, value, mu, settings, report);
-        if (result == StepResult::AtRoundoff) {
-            report.converged = true;
-            return report;
-        }
+        if (result == StepResult::AtRoundoff)
+            return succeed();
         if (result != StepResult::Accepted)
             return fail("no step reduces the energy, even regularised");
         mu = mu < 1e-7 ? 0 : mu * 0.1;
 
         const double previous = residual;
-        objective.gradient(q, gradient_);
-        system_.projectToFree(gradient_);
-        residual = freeNorm(gradient_);
+        residual = evaluateGradient(objective, q);
         report.finalResidual = residual;
         residualHistory_.push_back(residual);
 
-        if (converged(residual, previous, settings, report)) {
-            report.converged = true;
-            return report;
-        }
+        if (converged(residual, previous, settings, report))
+            return succeed();
         if (settings.failOnResidualGrowth && residual > previous)
             return fail("the residual grew from " + text::formatDouble(previous) + " to " +
                         text::formatDouble(residual));
@@ -95,11 +92,20 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
     return fail("not converged in " + std::to_string(settings.maxIterations) + " iterations");
 }
 
+double NewtonMinimizer::evaluateGradient(Objective& objective, const Configuration& q) {
+    objective.gradient(q, fullGradient_);
+    gradient_ = fullGradient_;
+    system_.reduce(q, gradient_);
+    return freeNorm(gradient_);
+}
+
 NewtonMinimizer::StepResult NewtonMinimizer::regularizedStep(Objective& objective, Configuration& q, double& value,
                                                              double& mu, const NewtonSettings& settings,
                                                              NewtonReport& report) {
+    system_.linearizeConstraints(q); // the assembler maps slave entries with it
     hessian_.begin();
     objective.hessian(q, hessian_);
+    system_.addMapStiffness(q, fullGradient_, hessian_);
     hessian_.finish();
     const SparseMatrix& h = hessian_.matrix();
     hessianValues_.assign(h.valuePtr(), h.valuePtr() + h.nonZeros());
@@ -151,7 +157,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     ++report.linearSolves;
     if (ss != LinearSolver::Status::Ok && ss != LinearSolver::Status::NotConverged)
         return StepResult::Rejected;
-    system_.projectToFree(step_);
+    system_.expand(q, step_);
     if (mu == 0 && atRoundoff(step_, q))
         return StepResult::AtRoundoff;
 
@@ -164,6 +170,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     const double roundoff = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(value));
     for (int k = 0; k < settings.maxLineSearchIterations; ++k, alpha *= settings.lineSearchShrink) {
         system_.retract(q, step_, alpha, trial_);
+        system_.enforceConstraints(trial_);
         const double trialValue = objective.value(trial_);
         if (!std::isfinite(trialValue))
             continue;
@@ -171,7 +178,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
         if (!accept && std::abs(trialValue - value) <= roundoff) {
             // Near the minimum the energy change drowns in round-off; accept if the residual falls.
             objective.gradient(trial_, trialGradient_);
-            system_.projectToFree(trialGradient_);
+            system_.reduce(trial_, trialGradient_);
             accept = freeNorm(trialGradient_) < freeNorm(gradient_);
         }
         if (accept) {
@@ -187,7 +194,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
 
 std::string NewtonMinimizer::failureReport(Objective& objective, const Configuration& q, const std::string& why) {
     objective.gradient(q, gradient_);
-    system_.projectToFree(gradient_);
+    system_.reduce(q, gradient_);
     int worst = 0;
     for (int i = 0; i < gradient_.size(); ++i)
         if (std::abs(gradient_[i]) > std::abs(gradient_[worst]))

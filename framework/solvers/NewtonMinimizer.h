@@ -76,6 +76,8 @@ private:
                        NewtonReport& report);
     bool converged(double residual, double previous, const NewtonSettings& settings, const NewtonReport& report) const;
     double freeNorm(const DofVector& v) const;
+    /// fullGradient_ and its reduction gradient_ at q; returns |gradient_|.
+    double evaluateGradient(Objective& objective, const Configuration& q);
     /// True when |dx| is below what q can resolve in floating point.
     bool atRoundoff(const DofVector& dx, const Configuration& q) const;
     std::string failureReport(Objective& objective, const Configuration& q, const std::string& why);
@@ -84,6 +86,7 @@ private:
     LinearSolver& linearSolver_;
     SparseAssembler hessian_;
     std::vector<double> hessianValues_; ///< the unregularised values, to retry with another mu
+    DofVector fullGradient_;            ///< dF/dq with the slave entries: the constraint forces at a solution
     DofVector gradient_, step_, rhs_, diagonal_, shift_, trialGradient_, travelled_;
     Configuration trial_, start_;
     std::vector<double> residualHistory_; ///< reused between calls: no allocation per step

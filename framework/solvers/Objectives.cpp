@@ -82,7 +82,7 @@ void IncrementalPotential::updateDifference(const Configuration& q) {
 void IncrementalPotential::velocity(const Configuration& q, DofVector& v) {
     system_.difference(q, q0_, v);
     v /= h_;
-    system_.projectToFree(v);
+    system_.zeroFixed(v);
 }
 
 double IncrementalPotential::value(const Configuration& q) {

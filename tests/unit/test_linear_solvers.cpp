@@ -61,12 +61,12 @@ protected:
         DofVector v;
         system->gather(q0, v);
         q = testing::perturbed(*system, q0, 0.2, 7);
-        assembler.configure(system->dofCount(), system->fixedDofs());
+        assembler.configure(system->dofMap());
         assembler.begin();
         system->addStiffness(q, assembler, 1.0);
         assembler.finish();
         rhs = DofVector::LinSpaced(system->dofCount(), -1, 1);
-        system->projectToFree(rhs);
+        system->reduce(q, rhs);
     }
     LinearSolver& solver(const std::string& name) { return test::componentAt<LinearSolver>(*sim, "/" + name); }
 
