@@ -5,6 +5,6 @@ add_library(flexgraph_framework SHARED ${FRAMEWORK_SOURCES})
 add_library(flexgraph::framework ALIAS flexgraph_framework)
 target_include_directories(flexgraph_framework PUBLIC $<BUILD_INTERFACE:${FLEXGRAPH_ROOT}>)
 target_link_libraries(flexgraph_framework
-  PUBLIC Eigen3::Eigen
-  PRIVATE tinyxml2::tinyxml2 Cholmod::Cholmod Metis::Metis nlohmann_json::nlohmann_json)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json # ResultReporter.h
+  PRIVATE tinyxml2::tinyxml2 Cholmod::Cholmod Metis::Metis)
 target_compile_definitions(flexgraph_framework PUBLIC FLEXGRAPH_VERSION="${PROJECT_VERSION}")

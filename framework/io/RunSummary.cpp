@@ -1,7 +1,10 @@
 #include "framework/io/RunSummary.h"
 
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
+#include "framework/io/ResultReporter.h"
 #include "framework/mechanics/MechanicalState.h"
 
 namespace flexgraph {
@@ -25,6 +28,20 @@ void collectStates(const Node& node, Json& out) {
     }
     for (const auto& child : node.children())
         collectStates(*child, out);
+}
+
+/// The reporters' results by path, and the conjunction of their verdicts.
+void collectResults(const Node& node, Json& results, std::optional<bool>& success) {
+    for (const auto& c : node.components()) {
+        const auto* reporter = dynamic_cast<const ResultReporter*>(c.get());
+        if (reporter == nullptr)
+            continue;
+        results[c->path()] = reporter->result();
+        if (const std::optional<bool> verdict = reporter->success())
+            success = success.value_or(true) && *verdict;
+    }
+    for (const auto& child : node.children())
+        collectResults(*child, results, success);
 }
 
 Json states(const Simulation& sim) {
@@ -75,6 +92,13 @@ std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
         kinetic += system->kineticEnergy(q, v);
     }
     j["finalEnergy"] = {{"potential", potential}, {"kinetic", kinetic}, {"total", potential + kinetic}};
+    Json results = Json::object();
+    std::optional<bool> success;
+    collectResults(sim.root(), results, success);
+    if (success)
+        j["success"] = *success;
+    if (!results.empty())
+        j["results"] = std::move(results);
     std::string text = j.dump(2);
     text.erase(text.find_last_of('}')); // reopen the object: "states" follows, one point per line
     while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
