@@ -1,7 +1,8 @@
 /// SparseLDLSolver: sparse LDL^T factorisation (Eigen's SimplicialLDLT).
 /// Handles symmetric indefinite matrices with non-zero pivots, and reports
-/// whether the matrix was positive definite. Orderings: AMD (SOFA's default),
-/// METIS nested dissection (much less fill on 3D meshes), or none.
+/// whether the matrix was positive definite. Orderings: METIS nested
+/// dissection (the default here: on a 30k-DOF 3D lattice it factorises about
+/// 8x faster than AMD, see docs/performance.md), AMD (SOFA's default), or none.
 
 #include <iostream> // Eigen's MetisSupport uses std::cerr without including it
 
@@ -23,7 +24,8 @@ class SparseLDLSolver final : public LinearSolver {
 public:
     Link<OrderingMethod> l_ordering{this, "orderingMethod",
                                     "ordering to use (AMDOrderingMethod, MetisOrderingMethod or "
-                                    "NaturalOrderingMethod); default: one in this node, else AMD as in SOFA",
+                                    "NaturalOrderingMethod); default: one in this node, else METIS (SOFA: AMD; "
+                                    "the solution is the same up to round-off, METIS is faster on 3D meshes)",
                                     "OrderingMethod"};
     Data<bool> d_precomputeSymbolic{this, "precomputeSymbolicDecomposition", true,
                                     "reuse the symbolic factorisation while the sparsity pattern holds"};
@@ -34,7 +36,7 @@ public:
             ordering = findInContext<OrderingMethod>(*node(), "ordering method");
         if (ordering != nullptr)
             ctx.require(*ordering);
-        switch (ordering == nullptr ? OrderingMethod::Kind::Amd : ordering->kind()) {
+        switch (ordering == nullptr ? OrderingMethod::Kind::Metis : ordering->kind()) {
         case OrderingMethod::Kind::Amd:
             solver_.emplace<AmdLdlt>();
             break;
