@@ -1,0 +1,105 @@
+#include "components/controller/HandForceLogger.h"
+
+#include <filesystem>
+
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+#include "framework/io/AtomicFile.h"
+
+namespace flexgraph {
+
+namespace fs = std::filesystem;
+
+void HandForceLogger::init(InitContext&) {
+    if (d_filename.isSet() && fs::path(d_filename.value().text).filename().empty())
+        throw ComponentError("filename '" + d_filename.value().text + "' names no file");
+    controllers_.clear();
+    statistics_.clear();
+    csv_.clear();
+}
+
+void HandForceLogger::attach(const HandController& controller) {
+    for (const HandController* c : controllers_)
+        if (c->label() == controller.label())
+            throw ComponentError("the force logger " + path() + " already records a hand labelled '" +
+                                 controller.label() + "' (" + c->path() + "); set a distinct label");
+    controllers_.push_back(&controller);
+    statistics_.push_back(HandForceStatistics{controller.label()});
+}
+
+void HandForceLogger::onSimulationStart(const StepInfo& info) {
+    if (controllers_.empty())
+        throw SceneError(location(), path(),
+                         "no HandController records to this logger: put it in the node of a HandController or "
+                         "an ancestor, or link one with logger=\"@...\"");
+    // A stale log of an earlier run must not survive a run that fails.
+    if (const fs::path file = target(info); !file.empty()) {
+        std::error_code ignored; // an unwritable folder is reported when the log is written
+        fs::remove(file, ignored);
+    }
+    csv_ = "time";
+    for (const HandController* c : controllers_) {
+        for (const char* axis : {"fx", "fy", "fz", "mx", "my", "mz"}) {
+            if (axis[0] == 'm' && c->kind() == StateKind::Vec3)
+                break;
+            csv_ += "," + c->label() + "." + axis;
+        }
+    }
+    csv_ += '\n';
+    record(info.time);
+}
+
+void HandForceLogger::onEndStep(const StepInfo& info) {
+    record(info.time);
+}
+
+void HandForceLogger::record(double time) {
+    text::appendDouble(csv_, time);
+    for (std::size_t h = 0; h < controllers_.size(); ++h) {
+        const Vec6 f = controllers_[h]->feedback(time);
+        const int n = controllers_[h]->kind() == StateKind::Vec3 ? 3 : 6;
+        for (int k = 0; k < n; ++k) {
+            csv_ += ',';
+            text::appendDouble(csv_, f[k]);
+        }
+        HandForceStatistics& s = statistics_[h];
+        const double magnitude = f.head<3>().norm();
+        if (magnitude > s.peakForce) {
+            s.peakForce = magnitude;
+            s.peakTime = time;
+        }
+        s.finalFeedback = f;
+    }
+    csv_ += '\n';
+}
+
+fs::path HandForceLogger::target(const StepInfo& info) const {
+    fs::path file = d_filename.value().text.empty() ? fs::path(name() + ".csv") : fs::path(d_filename.value().text);
+    if (file.is_relative()) {
+        if (info.outputDirectory.empty())
+            return {}; // the run writes no outputs
+        file = fs::path(info.outputDirectory) / file;
+    }
+    return file;
+}
+
+void HandForceLogger::onSimulationEnd(const StepInfo& info) {
+    const fs::path file = target(info);
+    if (file.empty())
+        return;
+    try {
+        ensureWritableDirectory(file.parent_path().string());
+        writeFileAtomically(file.string(), csv_);
+    } catch (const std::runtime_error& e) {
+        throw SceneError(location(), path(), e.what());
+    }
+}
+
+namespace {
+const bool registered = registerComponent<HandForceLogger>(
+    {.tag = "HandForceLogger",
+     .description = "Writes the feedback force K (x - x_ref) of the HandControllers below it to a CSV file, "
+                    "one row per step (the paper's Fig. 5)"});
+} // namespace
+
+} // namespace flexgraph
