@@ -27,11 +27,16 @@ void HandForceLogger::attach(const HandController& controller) {
     statistics_.push_back(HandForceStatistics{controller.label()});
 }
 
-void HandForceLogger::onSimulationStart(const StepInfo& info) {
+void HandForceLogger::compileInto(SystemBuilder& builder) {
+    // Every controller has attached in its init, which came before compilation.
     if (controllers_.empty())
         throw SceneError(location(), path(),
                          "no HandController records to this logger: put it in the node of a HandController or "
                          "an ancestor, or link one with logger=\"@...\"");
+    Controller::compileInto(builder);
+}
+
+void HandForceLogger::onSimulationStart(const StepInfo& info) {
     // A stale log of an earlier run must not survive a run that fails.
     if (const fs::path file = target(info); !file.empty()) {
         std::error_code ignored; // an unwritable folder is reported when the log is written

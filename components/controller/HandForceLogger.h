@@ -36,6 +36,7 @@ public:
                               "<name>.csv. Not written when the run has no output folder and the name is relative"};
 
     void init(InitContext& ctx) override;
+    void compileInto(SystemBuilder& builder) override;
     void onSimulationStart(const StepInfo& info) override;
     void onEndStep(const StepInfo& info) override;
     void onSimulationEnd(const StepInfo& info) override;

@@ -1,0 +1,9 @@
+<!-- expect: angularStiffness applies to Rigid3d hands; this hand is Vec3d -->
+<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <MechanicalObject name="hand" position="0 0 0"/>
+  <UniformMass vertexMass="0.01"/>
+  <Trajectory name="traj" times="0 1" positions="0 0 0  0.1 0 0"/>
+  <HandController trajectory="@traj" stiffness="3e10" angularStiffness="10"/>
+</Node>

@@ -1,0 +1,9 @@
+<!-- expect: give 1 value (all axes) or 3 (x y z), got 2 -->
+<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <MechanicalObject name="hand" position="0 0 0"/>
+  <UniformMass vertexMass="0.01"/>
+  <Trajectory name="traj" times="0 1" positions="0 0 0  0.1 0 0"/>
+  <HandController trajectory="@traj" stiffness="3e10 3e10"/>
+</Node>
