@@ -1,0 +1,75 @@
+// The teaching scene scenes/examples/hand_follows_trajectory.xml run by the
+// flexgraph program: it runs, its force log (the paper's Fig. 5 data) is
+// well-formed and the same byte for byte on a second run, the hands end on
+// their references, and once the rope is at rest the two hands' feedback
+// forces carry exactly its weight.
+
+#include <filesystem>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "framework/core/Text.h"
+
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string scene = std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/examples/hand_follows_trajectory.xml";
+
+std::string runScene(int steps) {
+    const std::string out = test::temporaryFolder("hand-scene");
+    const test::CommandResult r =
+        test::runFlexgraph("run '" + scene + "' --steps " + std::to_string(steps) + " --output '" + out + "' --quiet");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return out;
+}
+
+std::vector<std::vector<double>> rows(const std::string& csv, std::string& header) {
+    std::istringstream in(csv);
+    std::getline(in, header);
+    std::vector<std::vector<double>> out;
+    for (std::string line; std::getline(in, line);) {
+        out.emplace_back();
+        for (std::string_view cell : text::tokens(line))
+            out.back().push_back(text::parseDouble(cell).value());
+    }
+    return out;
+}
+
+TEST(HandScene, LogsTheFeedbackOfBothHandsDeterministically) {
+    const std::string first = runScene(700), second = runScene(700);
+    const std::string log = test::readFile(first + "/hand_forces.csv");
+    EXPECT_EQ(log, test::readFile(second + "/hand_forces.csv"));
+
+    std::string header;
+    const auto r = rows(log, header);
+    EXPECT_EQ(header, "time,left.fx,left.fy,left.fz,right.fx,right.fy,right.fz");
+    ASSERT_EQ(r.size(), 701u);
+    for (std::size_t n = 0; n < r.size(); ++n) {
+        ASSERT_EQ(r[n].size(), 7u) << "row " << n;
+        EXPECT_EQ(r[n][0], static_cast<double>(n) * 0.01);
+    }
+    // At rest (t = 7 s; the hands hold from t = 3 s on), the hands carry the rope's weight, 8 x 5 g.
+    const std::vector<double>& last = r.back();
+    EXPECT_NEAR(last[3] + last[6], -8 * 0.005 * 9.81, 1e-5);
+    EXPECT_NEAR(last[1] + last[4], 0.0, 1e-5);
+    EXPECT_LT(last[3], 0.0);
+
+    // The grasp points end within picometres of the last keyframes.
+    const nlohmann::json summary = nlohmann::json::parse(test::readFile(first + "/summary.json"));
+    const auto& rope = summary["states"]["/root/rope/dofs"];
+    EXPECT_NEAR(rope[0][0].get<double>(), 0.0, 1e-10);
+    EXPECT_NEAR(rope[0][2].get<double>(), 0.2, 1e-10);
+    EXPECT_NEAR(rope[7][0].get<double>(), 0.3, 1e-10);
+    EXPECT_NEAR(rope[7][2].get<double>(), 0.1, 1e-10);
+    fs::remove_all(first);
+    fs::remove_all(second);
+}
+
+} // namespace
+} // namespace flexgraph
