@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/io/AtomicFile.h"
@@ -24,7 +26,7 @@ void HandForceLogger::attach(const HandController& controller) {
             throw ComponentError("the force logger " + path() + " already records a hand labelled '" +
                                  controller.label() + "' (" + c->path() + "); set a distinct label");
     controllers_.push_back(&controller);
-    statistics_.push_back(HandForceStatistics{controller.label()});
+    statistics_.push_back(HandForceStatistics{controller.label(), controller.kind() == StateKind::Rigid3});
 }
 
 void HandForceLogger::compileInto(SystemBuilder& builder) {
@@ -98,6 +100,39 @@ void HandForceLogger::onSimulationEnd(const StepInfo& info) {
     } catch (const std::runtime_error& e) {
         throw SceneError(location(), path(), e.what());
     }
+}
+
+namespace {
+
+void appendVector(std::string& out, const Vec3& v) {
+    out += '[';
+    for (int k = 0; k < 3; ++k) {
+        if (k)
+            out += ", ";
+        text::appendDouble(out, v[k]);
+    }
+    out += ']';
+}
+
+} // namespace
+
+std::string HandForceLogger::summaryJson() const {
+    std::string out = "{\"hands\": {";
+    for (std::size_t h = 0; h < statistics_.size(); ++h) {
+        const HandForceStatistics& s = statistics_[h];
+        out += (h ? ", " : "") + nlohmann::json(s.hand).dump() + ": {\"peakForce\": ";
+        text::appendDouble(out, s.peakForce);
+        out += ", \"peakTime\": ";
+        text::appendDouble(out, s.peakTime);
+        out += ", \"finalForce\": ";
+        appendVector(out, s.finalFeedback.head<3>());
+        if (s.rigid) {
+            out += ", \"finalMoment\": ";
+            appendVector(out, s.finalFeedback.tail<3>());
+        }
+        out += '}';
+    }
+    return out + "}}";
 }
 
 namespace {

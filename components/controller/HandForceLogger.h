@@ -10,13 +10,15 @@
 /// <hand>.mz (N m). The first row is the start of the run, then one row
 /// after each step. The file is written once, atomically, when the run ends;
 /// a failed run leaves none. Numbers are shortest round-trip text, so the
-/// file is the same bit for bit run after run.
+/// file is the same bit for bit run after run. The run summary gets each
+/// hand's peak |f| (and when), and its final force (and moment).
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "components/controller/HandController.h"
+#include "framework/io/SummarySource.h"
 #include "framework/mechanics/Controller.h"
 
 namespace flexgraph {
@@ -24,12 +26,13 @@ namespace flexgraph {
 /// The largest and the last feedback of one hand over a run.
 struct HandForceStatistics {
     std::string hand;
+    bool rigid = false;   ///< a Rigid3d hand: the feedback has a moment
     double peakForce = 0; ///< max |f| (N)
     double peakTime = 0;  ///< when it occurred (s)
     Vec6 finalFeedback = Vec6::Zero();
 };
 
-class HandForceLogger final : public Controller {
+class HandForceLogger final : public Controller, public SummarySource {
 public:
     Data<FilePath> d_filename{this, "filename", FilePath(),
                               "CSV file, taken in the run's output folder when relative; default: "
@@ -40,6 +43,8 @@ public:
     void onSimulationStart(const StepInfo& info) override;
     void onEndStep(const StepInfo& info) override;
     void onSimulationEnd(const StepInfo& info) override;
+
+    std::string summaryJson() const override;
 
     /// Called by a HandController's init; labels must be unique (throws ComponentError).
     void attach(const HandController& controller);

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/io/SummarySource.h"
 #include "framework/mechanics/MechanicalState.h"
 
 namespace flexgraph {
@@ -75,6 +76,9 @@ std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
         kinetic += system->kineticEnergy(q, v);
     }
     j["finalEnergy"] = {{"potential", potential}, {"kinetic", kinetic}, {"total", potential + kinetic}};
+    for (const Controller* c : sim.compiled().controllers)
+        if (const auto* source = dynamic_cast<const SummarySource*>(c))
+            j["outputs"][c->path()] = Json::parse(source->summaryJson());
     std::string text = j.dump(2);
     text.erase(text.find_last_of('}')); // reopen the object: "states" follows, one point per line
     while (!text.empty() && (text.back() == '\n' || text.back() == ' '))

@@ -2,7 +2,8 @@
 /// The JSON summary of a run (summary.json): what was run, what it cost, and
 /// every state's final positions keyed by the state's path. States are
 /// written with shortest round-trip numbers, so that the same scene and build
-/// give byte-identical "states".
+/// give byte-identical "states". Controllers that are SummarySources
+/// (SummarySource.h) add their results under "outputs", keyed by path.
 
 #include <string>
 

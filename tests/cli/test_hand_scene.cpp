@@ -4,6 +4,7 @@
 // their references, and once the rope is at rest the two hands' feedback
 // forces carry exactly its weight.
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -67,6 +68,18 @@ TEST(HandScene, LogsTheFeedbackOfBothHandsDeterministically) {
     EXPECT_NEAR(rope[0][2].get<double>(), 0.2, 1e-10);
     EXPECT_NEAR(rope[7][0].get<double>(), 0.3, 1e-10);
     EXPECT_NEAR(rope[7][2].get<double>(), 0.1, 1e-10);
+
+    // The summary records each hand's final force (as logged) and its peak.
+    const auto& hands = summary["outputs"]["/root/forces"]["hands"];
+    ASSERT_TRUE(hands.contains("left") && hands.contains("right")) << summary.dump(2);
+    EXPECT_EQ(hands["left"]["finalForce"][2].get<double>(), last[3]);
+    EXPECT_EQ(hands["right"]["finalForce"][0].get<double>(), last[4]);
+    double peak = 0, peakTime = 0;
+    for (const auto& row : r)
+        if (const double f = std::hypot(row[1], row[2], row[3]); f > peak)
+            peak = f, peakTime = row[0];
+    EXPECT_NEAR(hands["left"]["peakForce"].get<double>(), peak, 1e-14 * peak);
+    EXPECT_EQ(hands["left"]["peakTime"].get<double>(), peakTime);
     fs::remove_all(first);
     fs::remove_all(second);
 }
