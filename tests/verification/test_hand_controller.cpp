@@ -186,6 +186,27 @@ TEST(HandController, PaperStiffnessTracksToItsWeightOverK) {
     }
 }
 
+// Known solver limit, kept as a reproduction for the solver's owners: with the
+// paper's K = 3e10 N/m on a grasp point of a soft rope, the residual cannot
+// fall below about K ulp(x) (~4e-8 N here), which is above the default
+// absolute threshold (1e-10 N) and, on smooth steps, above 1e-9 times the
+// initial residual, so Newton stops at its iteration limit and the step is
+// split (the run still succeeds, with substeps).
+TEST(HandController, DISABLED_PaperStiffnessConvergesWithoutSplitting) {
+    auto sim = test::makeSimulation(R"(
+<Node name="root" gravity="0 0 -9.81">
+  <EulerImplicitSolver rayleighMass="0.1" maxSubSteps="1"/>
+  <CholmodSolver/>
+  <MechanicalObject name="rope" position="0 0 0  0.1 0 0  0.2 0 0  0.3 0 0"/>
+  <UniformMass vertexMass="0.1"/>
+  <SpringForceField spring="0 1 100 0.1 0.1  1 2 100 0.1 0.1  2 3 100 0.1 0.1"/>
+  <Trajectory name="left" times="0 0.05 0.1 0.3" positions="0 0 0  0 0 0.01  0.01 0 0.02  0 0 0.05"/>
+  <HandController trajectory="@left" index="0" stiffness="3e10"/>
+</Node>)");
+    for (int n = 0; n < 33; ++n)
+        EXPECT_NO_THROW(sim->step()) << "step " << n + 1;
+}
+
 // ---- the force log ----------------------------------------------------------
 
 /// A Vec3 left hand and a Rigid3 right hand held still under gravity, and a logger.
