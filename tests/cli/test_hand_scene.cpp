@@ -84,5 +84,32 @@ TEST(HandScene, LogsTheFeedbackOfBothHandsDeterministically) {
     fs::remove_all(second);
 }
 
+TEST(HandScene, AFailedRunLeavesNoForceLog) {
+    // One Newton iteration cannot pull the heavy chain to equilibrium: the run fails at step 1.
+    const std::string dir = test::temporaryFolder("hand-fail");
+    test::writeFile(dir + "/scene.xml", R"(<Node name="root" gravity="0 0 -9.81">
+  <HandForceLogger name="forces"/>
+  <StaticSolver newtonSolver="@newton" loadStepping="off"/>
+  <NewtonRaphsonSolver name="newton" maxNbIterationsNewton="1" absoluteResidualStoppingThreshold="1e-14"
+      relativeInitialStoppingThreshold="1e-14"/>
+  <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 -0.2  2 0 -0.3  3 0 -0.2"/>
+  <UniformMass vertexMass="1"/>
+  <ConstantForceField indices="3" force="0 0 -500"/>
+  <SpringForceField stiffness="100" indices1="0 1 2" indices2="1 2 3"/>
+  <Trajectory name="path" times="0 1" positions="0 0 0  0 0 0.1"/>
+  <HandController name="hand" label="hand" trajectory="@path" index="0" stiffness="1e5"/>
+</Node>)");
+    const std::string out = dir + "/out";
+    fs::create_directories(out);
+    test::writeFile(out + "/forces.csv", "stale log of an earlier run\n");
+    const test::CommandResult r = test::runFlexgraph("run '" + dir + "/scene.xml' --steps 3 --output '" + out + "'");
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("not converged in 1 iterations"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out + "/forces.csv"));
+    EXPECT_FALSE(fs::exists(out + "/summary.json"));
+    fs::remove_all(dir);
+}
+
 } // namespace
 } // namespace flexgraph
