@@ -186,6 +186,44 @@ TEST(HandController, PaperStiffnessTracksToItsWeightOverK) {
     }
 }
 
+// A Rigid3d hand turning about z by 1 rad (minimum jerk over 2 s), with
+// isotropic inertia I and angular gain k: the orientation lags by
+// psi = -I alpha_ref / k, the position by its weight over K.
+TEST(HandController, RigidHandLagsByItsAngularInertiaOverK) {
+    const double inertia = 0.01, k = 1e4, h = 0.01;
+    auto sim = test::makeSimulation(R"(
+<Node name="root" dt="0.01" gravity="0 -9.81 0">
+  <EulerImplicitSolver/> <SparseLDLSolver/>
+  <MechanicalObject name="hand" template="Rigid3d" position="0 0.5 0 0 0 0 1"/>
+  <UniformMass vertexMass="1 1 [0.01 0 0,0 0.01 0,0 0 0.01]"/>
+  <Trajectory name="traj" template="Rigid3d" times="0.1 2.1" interpolation="minimumJerk"
+      positions="0 0.5 0 0 0 0 1  0 0.5 0 0 0 0.479425538604203 0.8775825618903728"/>
+  <HandController template="Rigid3d" trajectory="@traj" stiffness="1e6" angularStiffness="1e4"/>
+</Node>)");
+    const auto& traj = test::componentAt<Trajectory>(*sim, "/root/traj");
+    const auto& hand = test::componentAt<MechanicalState>(*sim, "/root/hand");
+    const double jerk = 60.0 / 8.0; // peak angular jerk of the move (rad/s^3)
+    double largest = 0;
+    for (int n = 1; n <= 230; ++n) {
+        sim->step();
+        const double t = sim->time();
+        std::vector<double> q(7);
+        hand.writePositions(q.data());
+        const Quat r(q[6], q[3], q[4], q[5]);
+        const TrajectorySample ref = traj.evaluate(t);
+        const Vec3 psi = rotation::logMap(r * ref.pose.orientation.conjugate());
+        const double e = 1e-6; // the reference's angular acceleration by central differences
+        const Vec3 alpha = (traj.evaluate(t + e).angularVelocity - traj.evaluate(t - e).angularVelocity) / (2 * e);
+        if (n < 20)
+            continue;
+        EXPECT_NEAR(psi.z(), -inertia * alpha.z() / k, 1.5 * inertia * h * jerk / k) << "t = " << t;
+        EXPECT_LT(psi.head<2>().norm(), 1e-12) << "t = " << t;
+        EXPECT_NEAR(q[1] - ref.pose.center.y(), -9.81 / 1e6, 1e-6 * 9.81 / 1e6) << "t = " << t;
+        largest = std::max(largest, std::abs(psi.z()));
+    }
+    EXPECT_GT(largest, 0.9 * inertia * 5.77 / 4 / k); // peak alpha = 5.77 rad / T^2
+}
+
 // Known solver limit, kept as a reproduction for the solver's owners: with the
 // paper's K = 3e10 N/m on a grasp point of a soft rope, the residual cannot
 // fall below about K ulp(x) (~4e-8 N here), which is above the default
