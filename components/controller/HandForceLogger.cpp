@@ -120,7 +120,8 @@ std::string HandForceLogger::summaryJson() const {
     std::string out = "{\"hands\": {";
     for (std::size_t h = 0; h < statistics_.size(); ++h) {
         const HandForceStatistics& s = statistics_[h];
-        out += (h ? ", " : "") + nlohmann::json(s.hand).dump() + ": {\"peakForce\": ";
+        out += (h ? ", " : "") + nlohmann::json(s.hand).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
+               ": {\"peakForce\": ";
         text::appendDouble(out, s.peakForce);
         out += ", \"peakTime\": ";
         text::appendDouble(out, s.peakTime);

@@ -29,15 +29,35 @@ std::string extensionOf(const std::string& path) {
     return text::toLower(std::filesystem::path(path).extension().string());
 }
 
+/// True when `s` is well-formed UTF-8, as JSON strings must be (the JSON
+/// library's own check, so that the writer cannot fail on a name the reader took).
+bool validUtf8(std::string_view s) {
+    try {
+        (void)Json(std::string(s)).dump();
+        return true;
+    } catch (const Json::type_error&) {
+        return false;
+    }
+}
+
+/// What is wrong with a hand's name, or "" (the writer could not write it back).
+std::string handNameProblem(std::string_view name) {
+    if (name.empty())
+        return "the hand name is empty";
+    if (name.find_first_of(",\"\n\r") != std::string_view::npos || text::trim(name) != name)
+        return "the hand name '" + std::string(name) + "' has a comma, a quote, a line break or surrounding spaces";
+    if (!validUtf8(name))
+        return "the hand name '" + std::string(name) + "' is not valid UTF-8";
+    return {};
+}
+
 /// Checks names and keyframes of hands about to be written or just read; "" when fine.
 std::string handsProblem(const std::vector<Keyframes>& hands) {
     std::set<std::string> names;
     for (std::size_t h = 0; h < hands.size(); ++h) {
         const Keyframes& k = hands[h];
-        if (k.hand.empty())
-            return "hand " + std::to_string(h) + " has no name";
-        if (k.hand.find_first_of(",\"\n\r") != std::string::npos || text::trim(k.hand) != k.hand)
-            return "hand name '" + k.hand + "' has a comma, a quote, a line break or surrounding spaces";
+        if (const std::string p = handNameProblem(k.hand); !p.empty())
+            return "hand " + std::to_string(h) + ": " + p;
         if (!names.insert(k.hand).second)
             return "two hands are named '" + k.hand + "'";
         if (const std::string p = keyframeProblem(k); !p.empty())
@@ -110,9 +130,11 @@ Keyframes jsonHand(const Json& hand, const std::string& name, const std::string&
     rejectUnknownKeys(hand, {"name", "template", "times", "positions"}, name, at);
     Keyframes k;
     const Json& handName = member(hand, "name", name, at);
-    if (!handName.is_string() || handName.get<std::string>().empty())
-        jsonFail(name, at + "/name", "expected a non-empty string");
+    if (!handName.is_string())
+        jsonFail(name, at + "/name", "expected a string");
     k.hand = handName.get<std::string>();
+    if (const std::string p = handNameProblem(k.hand); !p.empty())
+        jsonFail(name, at + "/name", p);
     const Json& tmpl = member(hand, "template", name, at);
     if (tmpl != Vec3Types::name && tmpl != Rigid3Types::name)
         jsonFail(name, at + "/template", "expected \"Vec3d\" or \"Rigid3d\", got " + tmpl.dump());
@@ -174,8 +196,8 @@ void csvRow(std::vector<Keyframes>& hands, StateKind kind, std::string_view row,
         csvFail(name, line,
                 std::to_string(cells.size()) + " columns, expected " + std::to_string(expected) + " (" +
                     (kind == StateKind::Vec3 ? csvHeaderVec3 : csvHeaderRigid3) + ")");
-    if (cells[0].empty())
-        csvFail(name, line, "the hand name is empty");
+    if (const std::string p = handNameProblem(cells[0]); !p.empty())
+        csvFail(name, line, p);
     double v[8];
     for (std::size_t c = 1; c < cells.size(); ++c) {
         const auto x = text::parseDouble(cells[c]);
@@ -215,6 +237,10 @@ std::vector<Keyframes> parseTrajectoryJson(const std::string& content, const std
         if (const std::size_t colon = what.find(": "); colon != std::string::npos)
             what.erase(0, colon + 2); // drop "[json.exception.parse_error.101] parse error at line L, column C"
         throw TrajectoryFileError(name + ":" + lineColumn(content, e.byte) + ": invalid JSON: " + what);
+    } catch (const Json::exception& e) { // a number too large for a double
+        std::string what = e.what();
+        what.erase(0, what.find("] ") == std::string::npos ? 0 : what.find("] ") + 2);
+        throw TrajectoryFileError(name + ": invalid JSON: " + what);
     }
     if (!doc.is_object())
         jsonFail(name, "", "expected an object {\"format\", \"version\", \"hands\"}");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -257,8 +258,53 @@ TEST(TrajectoryFile, JsonErrorsNameThePointerOrTheLine) {
     EXPECT_EQ(jsonError(R"({"format": "flexgraph-trajectory", "version": 2, "hands": []})"),
               "p.json: /version: unsupported version 2; this build reads version 1");
     EXPECT_EQ(jsonError(R"({"version": 1})"), "p.json: /: missing \"format\"");
+    EXPECT_EQ(jsonError(head + R"({"name": "l", "template": "Vec3d", "times": [1e400], "positions": [[0,0,0]]}]})"),
+              "p.json: invalid JSON: number overflow parsing '1e400'");
+    EXPECT_EQ(jsonError(head + R"({"name": " l", "template": "Vec3d", "times": [0], "positions": [[0,0,0]]}]})"),
+              "p.json: /hands/0/name: the hand name ' l' has a comma, a quote, a line break or surrounding spaces");
     const std::string syntax = jsonError("{\n  \"format\": \"flexgraph-trajectory\",\n  \"version\": 1,,\n}");
     EXPECT_EQ(syntax.rfind("p.json:3:16: invalid JSON: ", 0), 0u) << syntax;
+}
+
+/// Every byte-level mutation of a valid file is either read or refused with a
+/// TrajectoryFileError (never another exception); what is read writes back.
+void expectRobust(const std::string& valid, bool json) {
+    std::mt19937 rng(7);
+    const std::string bytes = "0123456789-+.eE,[]{}\":# \n\r\t\xff"
+                              "\xc3"
+                              "ab";
+    for (int trial = 0; trial < 3000; ++trial) {
+        std::string text = valid;
+        for (int edits = 1 + trial % 3; edits > 0; --edits) {
+            const std::size_t at = rng() % text.size();
+            switch (rng() % 3) {
+            case 0:
+                text[at] = bytes[rng() % bytes.size()];
+                break;
+            case 1:
+                text.erase(at, 1 + rng() % 4);
+                break;
+            default:
+                text.insert(at, 1, bytes[rng() % bytes.size()]);
+            }
+            if (text.empty())
+                text = "x";
+        }
+        try {
+            const auto hands = json ? parseTrajectoryJson(text, "m.json") : parseTrajectoryCsv(text, "m.csv");
+            const std::string again = json ? formatTrajectoryJson(hands) : formatTrajectoryCsv(hands);
+            EXPECT_EQ(json ? parseTrajectoryJson(again, "w.json") : parseTrajectoryCsv(again, "w.csv"), hands);
+        } catch (const TrajectoryFileError&) {
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << "trial " << trial << ": " << e.what() << "\n" << text;
+            return;
+        }
+    }
+}
+
+TEST(TrajectoryFile, MutatedFilesAreReadOrRefusedCleanly) {
+    expectRobust(formatTrajectoryJson(awkwardHands()), true);
+    expectRobust(formatTrajectoryCsv(awkwardHands()), false);
 }
 
 TEST(TrajectoryFile, MissingAndUnknownFiles) {
