@@ -21,6 +21,9 @@ void HandForceLogger::init(InitContext&) {
 }
 
 void HandForceLogger::attach(const HandController& controller) {
+    if (controller.label().find_first_of(",\"\n\r") != std::string::npos)
+        throw ComponentError("the label '" + controller.label() +
+                             "' would break the force log's CSV columns: no commas, quotes or line breaks");
     for (const HandController* c : controllers_)
         if (c->label() == controller.label())
             throw ComponentError("the force logger " + path() + " already records a hand labelled '" +
