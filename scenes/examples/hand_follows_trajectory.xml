@@ -20,7 +20,12 @@
   <DefaultAnimationLoop/>
   <HandForceLogger name="forces" filename="hand_forces.csv"/>
   <Node name="rope">
-    <EulerImplicitSolver name="solver" rayleighMass="0.5"/>
+    <!-- With K = 3e10 N/m, a grasp point's force is only known to about
+         K ulp(x) = 3e10 x 7e-18 m, a few 1e-7 N: the residual threshold is set
+         to 1e-6 N (the default 1e-10 N cannot be reached; Newton would stall
+         and split the step). -->
+    <EulerImplicitSolver name="solver" rayleighMass="0.5" newtonSolver="@newton"/>
+    <NewtonRaphsonSolver name="newton" absoluteResidualStoppingThreshold="1e-6"/>
     <SparseLDLSolver name="linear"/>
     <MechanicalObject name="dofs" template="Vec3d"
         position="0 0 0  0.05 0 0  0.1 0 0  0.15 0 0  0.2 0 0  0.25 0 0  0.3 0 0  0.35 0 0"/>
