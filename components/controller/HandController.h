@@ -12,6 +12,11 @@
 /// K_ang = diag(angularStiffness) in world axes (N m/rad). The reference
 /// follows the ODE solver's time (TimeDependent: t + h for each (sub)step).
 ///
+/// Resolution: x is a double, so f is known to about K ulp(x) (3e10 N/m x
+/// 7e-18 m = 2e-7 N at x ~ 0.05 m); give the Newton solver an absolute
+/// residual threshold above that (NewtonRaphsonSolver
+/// absoluteResidualStoppingThreshold="1e-6"), or steps stall and are split.
+///
 /// The feedback f (and on Rigid3d the moment m = dE/dw, the torque the
 /// spring resists with) is what a HandForceLogger in the controller's node
 /// or an ancestor writes to CSV: the data of the paper's Fig. 5.
