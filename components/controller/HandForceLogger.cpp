@@ -107,7 +107,9 @@ void HandForceLogger::onSimulationEnd(const StepInfo& info) {
 
 nlohmann::ordered_json HandForceLogger::result() const {
     // nlohmann prints doubles with the shortest round-trip text: exact and deterministic.
-    const auto vector = [](const Vec3& v) { return nlohmann::ordered_json::array({v.x(), v.y(), v.z()}); };
+    const auto vector = [](const Vec3& v) {
+        return nlohmann::ordered_json::array({v.x(), v.y(), v.z()});
+    };
     nlohmann::ordered_json hands = nlohmann::ordered_json::object();
     for (const HandForceStatistics& s : statistics_) {
         nlohmann::ordered_json& h = hands[s.hand];

@@ -112,6 +112,15 @@ NewtonMinimizer::StepResult NewtonMinimizer::regularizedStep(Objective& objectiv
     // mu grows tenfold per rejected attempt, starting at 1e-8 (14 attempts).
     for (int attempt = 0; attempt < 14; ++attempt) {
         const StepResult result = tryStep(objective, q, value, mu, settings, report);
+        if (result == StepResult::RegularizedAtRoundoff) {
+            // A regularised step below round-off says nothing about the
+            // Newton step; a larger mu would only shrink it further. Decide
+            // with the plain Newton step.
+            mu = 0;
+            const StepResult plain = tryStep(objective, q, value, 0.0, settings, report);
+            return plain == StepResult::Rejected || plain == StepResult::RegularizedAtRoundoff ? StepResult::Failed
+                                                                                               : plain;
+        }
         if (result != StepResult::Rejected)
             return result;
         if (!settings.regularize)
@@ -158,8 +167,8 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     if (ss != LinearSolver::Status::Ok && ss != LinearSolver::Status::NotConverged)
         return StepResult::Rejected;
     system_.expand(q, step_);
-    if (mu == 0 && atRoundoff(step_, q))
-        return StepResult::AtRoundoff;
+    if (atRoundoff(step_, q)) // converged: q cannot resolve the step
+        return mu == 0 ? StepResult::AtRoundoff : StepResult::RegularizedAtRoundoff;
 
     const double slope = gradient_.dot(step_);
     if (!(slope < 0))
@@ -189,6 +198,13 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
             return StepResult::Accepted;
         }
     }
+    // No trial lowered the energy or the residual, and the decrease the
+    // model predicts (the Newton decrement -g.dx) is below the energy's
+    // round-off: q is a minimiser as far as the energy can tell. This is
+    // how a solve ends when a stiff term (a 3e10 N/m hand) holds the
+    // residual at K ulp(x), far above any absolute threshold.
+    if (-slope <= roundoff)
+        return mu == 0 ? StepResult::AtRoundoff : StepResult::RegularizedAtRoundoff;
     return StepResult::Rejected;
 }
 

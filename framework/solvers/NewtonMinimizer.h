@@ -66,7 +66,7 @@ public:
     const std::vector<double>& residualHistory() const { return residualHistory_; }
 
 private:
-    enum class StepResult { Accepted, Rejected, Failed, AtRoundoff };
+    enum class StepResult { Accepted, Rejected, Failed, AtRoundoff, RegularizedAtRoundoff };
 
     /// Assembles H at q and tries steps with growing regularisation mu until one is accepted.
     StepResult regularizedStep(Objective& objective, Configuration& q, double& value, double& mu,

@@ -224,13 +224,12 @@ TEST(HandController, RigidHandLagsByItsAngularInertiaOverK) {
     EXPECT_GT(largest, 0.9 * inertia * 5.77 / 4 / k); // peak alpha = 5.77 rad / T^2
 }
 
-// Known solver limit, kept as a reproduction for the solver's owners: with the
-// paper's K = 3e10 N/m on a grasp point of a soft rope, the residual cannot
+// With the paper's K = 3e10 N/m on a grasp point of a soft rope, the residual cannot
 // fall below about K ulp(x) (~4e-8 N here), which is above the default
 // absolute threshold (1e-10 N) and, on smooth steps, above 1e-9 times the
 // initial residual, so Newton stops at its iteration limit and the step is
-// split (the run still succeeds, with substeps).
-TEST(HandController, DISABLED_PaperStiffnessConvergesWithoutSplitting) {
+// split. The minimiser's decrement test ends such solves at round-off.
+TEST(HandController, PaperStiffnessConvergesWithoutSplitting) {
     auto sim = test::makeSimulation(R"(
 <Node name="root" gravity="0 0 -9.81">
   <EulerImplicitSolver rayleighMass="0.1" maxSubSteps="1"/>
@@ -243,6 +242,10 @@ TEST(HandController, DISABLED_PaperStiffnessConvergesWithoutSplitting) {
 </Node>)");
     for (int n = 0; n < 33; ++n)
         EXPECT_NO_THROW(sim->step()) << "step " << n + 1;
+    // The solve ends at round-off of the energy (the Newton decrement): 4
+    // iterations on most steps, 9 at most (measured).
+    EXPECT_LE(sim->statistics().maxNewtonIterations, 12);
+    EXPECT_EQ(sim->statistics().subSteps, 33);
 }
 
 // ---- the force log ----------------------------------------------------------
