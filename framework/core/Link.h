@@ -9,6 +9,7 @@
 
 #include <string>
 #include <typeinfo>
+#include <vector>
 
 namespace flexgraph {
 
@@ -29,6 +30,8 @@ public:
     Role role() const { return role_; }
     /// The path as written, without the '@'.
     const std::string& path() const { return path_; }
+    /// Every path written: one for a Link, several for a MultiLink (MultiLink.h).
+    virtual std::vector<std::string> targetPaths() const { return {path_}; }
     bool empty() const { return path_.empty(); }
 
     std::string typeName() const override { return "link to " + targetTypeName_; }

@@ -96,11 +96,14 @@ private:
     }
 
     void bindObjectLink(Base& owner, BaseLink& link, const Node& from) {
-        std::string why;
-        Base* target = paths::findObject(from, link.path(), why);
-        if (target == nullptr)
-            throw ComponentError("unresolved link " + link.name() + "=\"" + link.text() + "\": " + why);
-        link.bind(target);
+        Base* target = nullptr;
+        for (const std::string& path : link.targetPaths()) { // one path, or several for a MultiLink
+            std::string why;
+            target = paths::findObject(from, path, why);
+            if (target == nullptr)
+                throw ComponentError("unresolved link " + link.name() + "=\"@" + path + "\": " + why);
+            link.bind(target);
+        }
         if (link.role() != BaseLink::Role::Source)
             return;
         // src="@loader": every unset field with a name the target also has follows it.
