@@ -36,6 +36,12 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Cholmod REQUIRED)
 find_package(Metis REQUIRED)
+# Bullet (libbullet-dev) in double precision, through pkg-config: Debian's
+# BulletConfig.cmake is broken, and the float64 libraries need
+# BT_USE_DOUBLE_PRECISION (which bullet-float64.pc carries) in every file that
+# includes Bullet; a mismatch links and then crashes at run time.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 set(FLEXGRAPH_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -3,3 +3,6 @@ file(GLOB_RECURSE COMPONENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(flexgraph_components SHARED ${COMPONENT_SOURCES})
 add_library(flexgraph::components ALIAS flexgraph_components)
 target_link_libraries(flexgraph_components PUBLIC flexgraph_framework)
+# Bullet's headers are included by components/contact/*.cpp only; its
+# precision flag comes with the imported target.
+target_link_libraries(flexgraph_components PRIVATE PkgConfig::BULLET)

@@ -1,0 +1,212 @@
+/// ObstacleContactForceField: see ObstacleContactForceField.h for the model.
+
+#include "components/contact/ObstacleContactForceField.h"
+
+#include <algorithm>
+
+#include "framework/core/MultiLink.h"
+#include "framework/core/Node.h"
+#include "framework/mechanics/MechanicalState.h"
+#include "framework/mechanics/StateComponent.h"
+#include "framework/topology/Topology.h"
+
+namespace flexgraph {
+
+namespace {
+
+/// A contact point: node a alone (t = 0), or the point (1 - t) x_a + t x_b of an edge.
+struct Sample {
+    Index a = 0, b = 0;
+    double t = 0;
+};
+
+/// The penalty's energy, force and stiffness at one point, summed over the obstacles.
+struct PointTerm {
+    double energy = 0;
+    Vec3 force = Vec3::Zero();
+    Mat3 stiffness = Mat3::Zero();
+};
+
+template <class Types>
+class ObstacleContactForceField final : public ObstacleContact {
+public:
+    Link<MechanicalState> l_state{this, "mstate", "the object's state; default: the one in this node or an ancestor",
+                                  "MechanicalState"};
+    Link<Topology> l_topology{this, "topology",
+                              "edges to sample (with samplesPerEdge > 0); default: the topology in this node "
+                              "or an ancestor",
+                              "Topology"};
+    MultiLink<Obstacle> l_obstacles{this, "obstacles", "the obstacles: obstacles=\"@/cylinder @/table\"", "Obstacle"};
+    Data<double> d_contactRadius{this, "contactRadius", 0.0,
+                                 "radius r_c of the sphere around each contact point (m), e.g. the O-ring's "
+                                 "cross-section radius",
+                                 rules::positive<double>()};
+    Data<double> d_stiffness{this, "stiffness", 0.0, "penalty stiffness k (N/m): E = k/2 (r_c - distance)^2",
+                             rules::positive<double>()};
+    Data<unsigned> d_samplesPerEdge{this, "samplesPerEdge", 0,
+                                    "extra contact points on each topology edge, evenly spaced (0: the state's "
+                                    "points only)",
+                                    rules::inRange<unsigned>(0, 64)};
+    Data<std::string> d_shapePath{this, "shapePath", "auto",
+                                  "distance queries: analytic (the obstacle's closed form), bullet (GJK/EPA or "
+                                  "the mesh tree), or auto (analytic when the obstacle has one)",
+                                  rules::oneOf({"auto", "analytic", "bullet"})};
+
+    void init(InitContext& ctx) override {
+        state_ = &resolveState<Types>(ctx, *this, l_state);
+        radius_ = d_contactRadius.value();
+        stiffness_ = d_stiffness.value();
+        if (!d_contactRadius.isSet() || !d_stiffness.isSet())
+            throw ComponentError("set contactRadius (m) and stiffness (N/m)");
+        resolveObstacles(ctx);
+        buildSamples(ctx);
+    }
+
+    double energy(const Configuration& q) const override {
+        const StateLayout& l = state_->layout();
+        double e = 0;
+        PointTerm term;
+        for (const Sample& s : samples_) {
+            penalty(position(q, l, s), false, term);
+            e += term.energy;
+        }
+        return e;
+    }
+
+    void addForce(const Configuration& q, DofVector& f) const override {
+        const StateLayout& l = state_->layout();
+        PointTerm term;
+        for (const Sample& s : samples_) {
+            penalty(position(q, l, s), false, term);
+            f.segment<3>(dofIndex<Types>(l, s.a)) += (1.0 - s.t) * term.force;
+            if (s.t != 0)
+                f.segment<3>(dofIndex<Types>(l, s.b)) += s.t * term.force;
+        }
+    }
+
+    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
+        const StateLayout& l = state_->layout();
+        PointTerm term;
+        // Every sample writes its blocks, zero or not, so that the matrix
+        // pattern does not change as contacts open and close.
+        for (const Sample& s : samples_) {
+            penalty(position(q, l, s), true, term);
+            const Mat3 block = scale * term.stiffness;
+            const int ia = dofIndex<Types>(l, s.a);
+            if (s.t == 0) {
+                K.addBlock(ia, ia, block);
+                continue;
+            }
+            const int ib = dofIndex<Types>(l, s.b);
+            const double wa = 1.0 - s.t, wb = s.t;
+            K.addBlock(ia, ia, wa * wa * block);
+            K.addBlock(ib, ib, wb * wb * block);
+            K.addBlock(ia, ib, wa * wb * block);
+            K.addBlock(ib, ia, wa * wb * block);
+        }
+    }
+
+    std::vector<const MechanicalState*> states() const override { return {state_}; }
+
+    ContactReport measure(const Configuration& q) const override { return measureAt(q, state_->layout()); }
+
+    ContactReport current() const override {
+        // The state alone, at offset 0, from its published positions.
+        Configuration q;
+        q.q.resize(static_cast<std::size_t>(state_->coordCount()));
+        state_->writePositions(q.q.data());
+        return measureAt(q, StateLayout{0, 0, state_->size()});
+    }
+
+private:
+    void resolveObstacles(InitContext& ctx) {
+        if (l_obstacles.targets().empty())
+            throw ComponentError("no obstacles: set obstacles=\"@/cylinder ...\"");
+        obstacles_.clear();
+        paths_.clear();
+        const std::string& choice = d_shapePath.value();
+        for (Obstacle* o : l_obstacles.targets()) {
+            ctx.require(*o);
+            if (choice == "analytic" && !o->hasAnalytic())
+                throw ComponentError("shapePath=\"analytic\" but " + o->path() + " (" + o->tag() +
+                                     ") has no analytic distance; use auto or bullet");
+            obstacles_.push_back(o);
+            paths_.push_back(choice == "bullet" || !o->hasAnalytic() ? ShapePath::Bullet : ShapePath::Analytic);
+        }
+    }
+
+    void buildSamples(InitContext& ctx) {
+        samples_.clear();
+        for (int i = 0; i < state_->size(); ++i)
+            samples_.push_back({static_cast<Index>(i), static_cast<Index>(i), 0.0});
+        const unsigned perEdge = d_samplesPerEdge.value();
+        if (perEdge == 0)
+            return;
+        const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
+        if (topology.edges().empty())
+            throw ComponentError("samplesPerEdge > 0 but the topology " + topology.path() + " has no edges");
+        for (const Edge& e : topology.edges()) {
+            for (Index i : e)
+                if (static_cast<int>(i) >= state_->size())
+                    throw ComponentError("edge point " + std::to_string(i) + " of " + topology.path() +
+                                         " is out of range: " + state_->path() + " has " +
+                                         std::to_string(state_->size()) + " points");
+            for (unsigned s = 1; s <= perEdge; ++s)
+                samples_.push_back({e[0], e[1], static_cast<double>(s) / (perEdge + 1)});
+        }
+    }
+
+    ContactReport measureAt(const Configuration& q, const StateLayout& l) const {
+        ContactReport r;
+        SurfacePoint sp;
+        for (const Sample& s : samples_) {
+            const Vec3 x = position(q, l, s);
+            for (std::size_t o = 0; o < obstacles_.size(); ++o)
+                if (obstacles_[o]->closest(x, radius_, paths_[o], sp) && sp.distance < radius_) {
+                    ++r.activeContacts;
+                    r.maxPenetration = std::max(r.maxPenetration, radius_ - sp.distance);
+                }
+        }
+        return r;
+    }
+
+    Vec3 position(const Configuration& q, const StateLayout& l, const Sample& s) const {
+        const Vec3 xa = Types::center(q.get<Types>(l, s.a));
+        if (s.t == 0)
+            return xa;
+        return (1.0 - s.t) * xa + s.t * Types::center(q.get<Types>(l, s.b));
+    }
+
+    void penalty(const Vec3& x, bool withStiffness, PointTerm& term) const {
+        term.energy = 0;
+        term.force.setZero();
+        if (withStiffness)
+            term.stiffness.setZero();
+        SurfacePoint sp;
+        for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+            if (!obstacles_[o]->closest(x, radius_, paths_[o], sp))
+                continue;
+            const double g = radius_ - sp.distance;
+            if (g <= 0)
+                continue;
+            term.energy += 0.5 * stiffness_ * g * g;
+            term.force += stiffness_ * g * sp.normal;
+            if (withStiffness)
+                term.stiffness += stiffness_ * (sp.normal * sp.normal.transpose() - g * sp.curvature);
+        }
+    }
+
+    const MechanicalState* state_ = nullptr;
+    double radius_ = 0, stiffness_ = 0;
+    std::vector<const Obstacle*> obstacles_;
+    std::vector<ShapePath> paths_;
+    std::vector<Sample> samples_;
+};
+
+const bool registered = registerForStateTypes<ObstacleContactForceField>(
+    {.tag = "ObstacleContactForceField",
+     .description = "Penalty contact of a state's points (and edge samples) with rigid obstacles",
+     .aliases = {"PenaltyContact"}});
+
+} // namespace
+} // namespace flexgraph

@@ -1,0 +1,59 @@
+#pragma once
+/// ObstacleContactForceField<Vec3d | Rigid3d>: penalty contact between a
+/// deformable object and rigid obstacles (Obstacle.h).
+///
+/// Contact points are the state's points (on Rigid3 frames, their centres)
+/// and, optionally, `samplesPerEdge` points on each edge of the topology,
+/// x = (1 - t) x_a + t x_b, t = s / (samplesPerEdge + 1). Each point is a
+/// sphere of radius r_c (`contactRadius`, e.g. the O-ring's cross-section
+/// radius, 1.55 mm). With phi the signed distance to an obstacle, the overlap
+/// g = r_c - phi and k the `stiffness` (N/m):
+///     E = sum over points and obstacles of  k/2 max(0, g)^2           (J)
+///     f = k g n                    (N, on the point; n = grad phi)
+///     K = k (n n^T - g d2phi/dp2)  (N/m)
+/// E is C1 with a Hessian that jumps at first touch (g = 0), which Newton
+/// handles. The curvature d2phi/dp2 is exact on the analytic path; Bullet
+/// gives none, so there K is the Gauss-Newton k n n^T, exact on flat faces.
+/// Forces and stiffness on edge samples are shared by the edge's two
+/// end points with weights (1 - t) and t.
+///
+/// Reporting: a contact is a (point, obstacle) pair with g > 0; the report
+/// gives their number and the largest overlap g (m).
+
+#include <vector>
+
+#include "components/contact/Obstacle.h"
+#include "framework/core/Data.h"
+#include "framework/mechanics/ForceField.h"
+
+namespace flexgraph {
+
+struct ContactReport {
+    unsigned activeContacts = 0; ///< (point, obstacle) pairs in contact
+    double maxPenetration = 0;   ///< largest overlap r_c - phi (m); 0 without contact
+};
+
+/// The part of the contact force field other components see, whatever its template.
+class ObstacleContact : public ForceField {
+public:
+    /// Contacts at configuration q of this force field's system.
+    virtual ContactReport measure(const Configuration& q) const = 0;
+    /// Contacts at the state's current (published) positions.
+    virtual ContactReport current() const = 0;
+
+    Data<unsigned> d_activeContacts{this, "activeContacts",
+                                    0,    "number of (point, obstacle) pairs in contact, at the last step's end",
+                                    {},   BaseData::Kind::Output};
+    Data<double> d_maxPenetration{this, "maxPenetration",
+                                  0.0,  "largest overlap contactRadius - distance (m), at the last step's end",
+                                  {},   BaseData::Kind::Output};
+
+    /// Sets the two outputs above from the state's current positions.
+    void refreshReport() {
+        const ContactReport r = current();
+        d_activeContacts.setValue(r.activeContacts);
+        d_maxPenetration.setValue(r.maxPenetration);
+    }
+};
+
+} // namespace flexgraph
