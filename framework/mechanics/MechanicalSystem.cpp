@@ -155,6 +155,11 @@ void MechanicalSystem::setTime(double t) const {
         part->setTime(t);
 }
 
+void MechanicalSystem::beginStep(const Configuration& q0, double h) const {
+    for (StepDependent* part : stepDependent)
+        part->beginStep(q0, h);
+}
+
 void MechanicalSystem::projectToFree(DofVector& v) const {
     for (int d = 0; d < dofCount_; ++d)
         if (fixedDofs_[d])

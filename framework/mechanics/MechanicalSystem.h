@@ -16,6 +16,7 @@
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
+#include "framework/mechanics/StepDependent.h"
 #include "framework/mechanics/TimeDependent.h"
 
 namespace flexgraph {
@@ -30,9 +31,12 @@ public:
     std::vector<const Mass*> masses;
     std::vector<const ProjectiveConstraint*> constraints;
     std::vector<TimeDependent*> timeDependent; ///< told the time before each solve
+    std::vector<StepDependent*> stepDependent; ///< told each dynamic step's start (StepDependent.h)
 
     /// Sets the time (s) the next solve is for on every time-dependent part.
     void setTime(double t) const;
+    /// Tells every step-dependent part that a step from q0 over h (s) begins.
+    void beginStep(const Configuration& q0, double h) const;
 
     /// Assigns each state its offsets and builds the fixed-DOF mask.
     void finalize();

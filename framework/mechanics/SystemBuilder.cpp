@@ -33,6 +33,11 @@ void SystemBuilder::addTimeDependent(TimeDependent& part) {
     system->timeDependent.push_back(&part);
 }
 
+void SystemBuilder::addStepDependent(StepDependent& part) {
+    if (MechanicalSystem* system = systemFor(*current_))
+        system->stepDependent.push_back(&part);
+}
+
 CompiledScene SystemBuilder::compile(Node& root) {
     scene_ = CompiledScene{};
     solverNodes_.clear();

@@ -41,6 +41,8 @@ public:
     void addController(Controller& controller);
     /// Files a time-dependent part under the system of the current component.
     void addTimeDependent(TimeDependent& part);
+    /// Files a step-dependent part under the system of the current component.
+    void addStepDependent(StepDependent& part);
     void addOdeSolver(OdeSolver& solver);
     void setAnimationLoop(AnimationLoop& loop);
 

@@ -50,6 +50,7 @@ void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v
     v0_ = v0;
     h_ = h;
     damping_ = damping;
+    system_.beginStep(q0_, h); // lagged terms (friction) anchor at the step start
     const int n = system_.dofCount();
     // The mass and damping operators keep fixed DOFs (no mask): the
     // solver zeroes those components of the gradient.
