@@ -4,10 +4,13 @@
 
 #include <algorithm>
 
+#include "components/contact/ContactFriction.h"
 #include "framework/core/MultiLink.h"
 #include "framework/core/Node.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
+#include "framework/mechanics/StepDependent.h"
+#include "framework/mechanics/SystemBuilder.h"
 #include "framework/topology/Topology.h"
 
 namespace flexgraph {
@@ -28,7 +31,7 @@ struct PointTerm {
 };
 
 template <class Types>
-class ObstacleContactForceField final : public ObstacleContact {
+class ObstacleContactForceField final : public ObstacleContact, public StepDependent {
 public:
     Link<MechanicalState> l_state{this, "mstate", "the object's state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
@@ -51,6 +54,14 @@ public:
                                   "distance queries: analytic (the obstacle's closed form), bullet (GJK/EPA or "
                                   "the mesh tree), or auto (analytic when the obstacle has one)",
                                   rules::oneOf({"auto", "analytic", "bullet"})};
+    Data<double> d_friction{this, "friction", 0.0,
+                            "Coulomb friction coefficient mu (dynamics only; lagged normal force, see "
+                            "docs/contact.md)",
+                            rules::nonNegative<double>()};
+    Data<double> d_frictionVelocityEps{this, "frictionVelocityEps", 1e-3,
+                                       "sliding speed (m/s) below which friction is smoothed into a stiff "
+                                       "spring: the displacement threshold is this times the step",
+                                       rules::positive<double>()};
 
     void init(InitContext& ctx) override {
         state_ = &resolveState<Types>(ctx, *this, l_state);
@@ -60,14 +71,45 @@ public:
             throw ComponentError("set contactRadius (m) and stiffness (N/m)");
         resolveObstacles(ctx);
         buildSamples(ctx);
+        mu_ = d_friction.value();
+        anchors_.assign(samples_.size() * obstacles_.size(), FrictionAnchor{});
+    }
+
+    void compileInto(SystemBuilder& builder) override {
+        ObstacleContact::compileInto(builder);
+        builder.addStepDependent(*this); // friction anchors and the contact report
+    }
+
+    /// Freezes each contact's start point, normal and normal force (k g) at
+    /// q0, and reports the contacts there (the previous step's end).
+    void beginStep(const Configuration& q0, double h) override {
+        eps_ = d_frictionVelocityEps.value() * h;
+        const StateLayout& l = state_->layout();
+        SurfacePoint sp;
+        ContactReport report;
+        for (std::size_t s = 0; s < samples_.size(); ++s) {
+            const Vec3 x = position(q0, l, samples_[s]);
+            for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+                FrictionAnchor& a = anchors_[s * obstacles_.size() + o];
+                a.active = obstacles_[o]->closest(x, radius_, paths_[o], sp) && sp.distance < radius_;
+                if (!a.active)
+                    continue;
+                ++report.activeContacts;
+                report.maxPenetration = std::max(report.maxPenetration, radius_ - sp.distance);
+                a.normalForce = stiffness_ * (radius_ - sp.distance);
+                a.start = x;
+                a.projector = Mat3::Identity() - sp.normal * sp.normal.transpose();
+            }
+        }
+        publishReport(report);
     }
 
     double energy(const Configuration& q) const override {
         const StateLayout& l = state_->layout();
         double e = 0;
         PointTerm term;
-        for (const Sample& s : samples_) {
-            penalty(position(q, l, s), false, term);
+        for (std::size_t s = 0; s < samples_.size(); ++s) {
+            penalty(position(q, l, samples_[s]), s, false, term);
             e += term.energy;
         }
         return e;
@@ -76,8 +118,9 @@ public:
     void addForce(const Configuration& q, DofVector& f) const override {
         const StateLayout& l = state_->layout();
         PointTerm term;
-        for (const Sample& s : samples_) {
-            penalty(position(q, l, s), false, term);
+        for (std::size_t k = 0; k < samples_.size(); ++k) {
+            const Sample& s = samples_[k];
+            penalty(position(q, l, s), k, false, term);
             f.segment<3>(dofIndex<Types>(l, s.a)) += (1.0 - s.t) * term.force;
             if (s.t != 0)
                 f.segment<3>(dofIndex<Types>(l, s.b)) += s.t * term.force;
@@ -89,8 +132,9 @@ public:
         PointTerm term;
         // Every sample writes its blocks, zero or not, so that the matrix
         // pattern does not change as contacts open and close.
-        for (const Sample& s : samples_) {
-            penalty(position(q, l, s), true, term);
+        for (std::size_t k = 0; k < samples_.size(); ++k) {
+            const Sample& s = samples_[k];
+            penalty(position(q, l, s), k, true, term);
             const Mat3 block = scale * term.stiffness;
             const int ia = dofIndex<Types>(l, s.a);
             if (s.t == 0) {
@@ -177,7 +221,8 @@ private:
         return (1.0 - s.t) * xa + s.t * Types::center(q.get<Types>(l, s.b));
     }
 
-    void penalty(const Vec3& x, bool withStiffness, PointTerm& term) const {
+    /// Penalty and (after beginStep) friction at point x of sample `sample`.
+    void penalty(const Vec3& x, std::size_t sample, bool withStiffness, PointTerm& term) const {
         term.energy = 0;
         term.force.setZero();
         if (withStiffness)
@@ -194,6 +239,13 @@ private:
             if (withStiffness)
                 term.stiffness += stiffness_ * (sp.normal * sp.normal.transpose() - g * sp.curvature);
         }
+        if (mu_ == 0 || eps_ == 0)
+            return;
+        for (std::size_t o = 0; o < obstacles_.size(); ++o) {
+            const FrictionAnchor& a = anchors_[sample * obstacles_.size() + o];
+            if (a.active)
+                term.energy += addFriction(a, x, mu_, eps_, term.force, withStiffness ? &term.stiffness : nullptr);
+        }
     }
 
     const MechanicalState* state_ = nullptr;
@@ -201,6 +253,8 @@ private:
     std::vector<const Obstacle*> obstacles_;
     std::vector<ShapePath> paths_;
     std::vector<Sample> samples_;
+    double mu_ = 0, eps_ = 0;             ///< eps_ = 0 until the first dynamic step: no friction in statics
+    std::vector<FrictionAnchor> anchors_; ///< per (sample, obstacle), set by beginStep
 };
 
 const bool registered = registerForStateTypes<ObstacleContactForceField>(

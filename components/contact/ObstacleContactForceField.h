@@ -17,6 +17,12 @@
 /// Forces and stiffness on edge samples are shared by the edge's two
 /// end points with weights (1 - t) and t.
 ///
+/// Friction (`friction` = mu > 0; dynamics only): at each step start
+/// (StepDependent::beginStep) every contact freezes its point, normal and
+/// normal force k g; during the step the energy gains the dissipation
+/// potential mu k g f0(|u_T|) of the tangential displacement u_T since then
+/// (ContactFriction.h), smoothed below frictionVelocityEps * h.
+///
 /// Reporting: a contact is a (point, obstacle) pair with g > 0; the report
 /// gives their number and the largest overlap g (m).
 
@@ -41,16 +47,23 @@ public:
     /// Contacts at the state's current (published) positions.
     virtual ContactReport current() const = 0;
 
-    Data<unsigned> d_activeContacts{this, "activeContacts",
-                                    0,    "number of (point, obstacle) pairs in contact, at the last step's end",
-                                    {},   BaseData::Kind::Output};
-    Data<double> d_maxPenetration{this, "maxPenetration",
-                                  0.0,  "largest overlap contactRadius - distance (m), at the last step's end",
-                                  {},   BaseData::Kind::Output};
+    Data<unsigned> d_activeContacts{this,
+                                    "activeContacts",
+                                    0,
+                                    "number of (point, obstacle) pairs in contact at the start of the last "
+                                    "dynamic step (the previous step's end); current() gives the present",
+                                    {},
+                                    BaseData::Kind::Output};
+    Data<double> d_maxPenetration{this,
+                                  "maxPenetration",
+                                  0.0,
+                                  "largest overlap contactRadius - distance (m) at the start of the last "
+                                  "dynamic step; current() gives the present",
+                                  {},
+                                  BaseData::Kind::Output};
 
-    /// Sets the two outputs above from the state's current positions.
-    void refreshReport() {
-        const ContactReport r = current();
+    /// Sets the two outputs above.
+    void publishReport(const ContactReport& r) {
         d_activeContacts.setValue(r.activeContacts);
         d_maxPenetration.setValue(r.maxPenetration);
     }
