@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/io/SummaryReporter.h"
 #include "framework/mechanics/MechanicalState.h"
 
 namespace flexgraph {
@@ -25,6 +26,19 @@ void collectStates(const Node& node, Json& out) {
     }
     for (const auto& child : node.children())
         collectStates(*child, out);
+}
+
+/// Every SummaryReporter's values, keyed by its path, in graph order.
+void collectReports(const Node& node, Json& out) {
+    for (const auto& c : node.components())
+        if (const auto* reporter = dynamic_cast<const SummaryReporter*>(c.get())) {
+            Json values = Json::object();
+            for (const auto& [name, value] : reporter->summaryValues())
+                values[name] = value;
+            out[c->path()] = std::move(values);
+        }
+    for (const auto& child : node.children())
+        collectReports(*child, out);
 }
 
 Json states(const Simulation& sim) {
@@ -75,6 +89,10 @@ std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
         kinetic += system->kineticEnergy(q, v);
     }
     j["finalEnergy"] = {{"potential", potential}, {"kinetic", kinetic}, {"total", potential + kinetic}};
+    Json reports = Json::object();
+    collectReports(sim.root(), reports);
+    if (!reports.empty())
+        j["reports"] = std::move(reports);
     std::string text = j.dump(2);
     text.erase(text.find_last_of('}')); // reopen the object: "states" follows, one point per line
     while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
