@@ -30,6 +30,7 @@
 
 #include "components/contact/Obstacle.h"
 #include "framework/core/Data.h"
+#include "framework/io/SummaryReporter.h"
 #include "framework/mechanics/ForceField.h"
 
 namespace flexgraph {
@@ -40,7 +41,7 @@ struct ContactReport {
 };
 
 /// The part of the contact force field other components see, whatever its template.
-class ObstacleContact : public ForceField {
+class ObstacleContact : public ForceField, public SummaryReporter {
 public:
     /// Contacts at configuration q of this force field's system.
     virtual ContactReport measure(const Configuration& q) const = 0;
@@ -61,6 +62,12 @@ public:
                                   "dynamic step; current() gives the present",
                                   {},
                                   BaseData::Kind::Output};
+
+    /// summary.json "reports": the contacts at the run's end.
+    std::vector<std::pair<std::string, double>> summaryValues() const override {
+        const ContactReport r = current();
+        return {{"activeContacts", static_cast<double>(r.activeContacts)}, {"maxPenetration", r.maxPenetration}};
+    }
 
     /// Sets the two outputs above.
     void publishReport(const ContactReport& r) {

@@ -79,3 +79,27 @@ INSTANTIATE_TEST_SUITE_P(LinearSolvers, NoAllocation, ::testing::Values("Cholmod
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// Contact queries (analytic, Bullet GJK/EPA, Bullet's mesh tree) and the
+// friction anchors allocate nothing in a step, even as contacts open and close.
+TEST(NoAllocation, ContactWithFriction) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81">
+  <EulerImplicitSolver/> <CholmodSolver/>
+  <CylinderObstacle name="cylinder" center="0 0 0.05" radius="0.025" height="0.1"/>
+  <BoxObstacle name="table" center="0 0 -0.01" halfExtents="0.2 0.2 0.01"/>
+  <MeshObstacle name="wall" position="0.1 -1 -1  0.1 1 -1  0.1 0 1" triangles="0 2 1"/>
+  <MechanicalObject position="0 0 0.1015  0.0262 0 0.05  0.05 0.05 0.0013  0.0988 0 0.01"
+                    velocity="0.1 0 0  0 0.2 0  0.3 0.1 0  0.2 0 0"/>
+  <MeshTopology edges="0 1  1 2  2 3"/>
+  <UniformMass vertexMass="0.01"/>
+  <ObstacleContactForceField obstacles="@cylinder @table @wall" contactRadius="1.55e-3" stiffness="1e4"
+                             samplesPerEdge="2" friction="0.4"/>
+</Node>)");
+    EXPECT_EQ(allocationsDuring(*sim, 20), 0);
+}
+
+} // namespace
+} // namespace flexgraph

@@ -163,3 +163,90 @@ TEST(ObstacleContact, NoForceOutOfContact) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// A ring of n points joined by springs (ks), centre-line radius 26.05 mm,
+// around the 50 mm cylinder with r_c = 1.55 mm: it must stretch to about
+// 26.55 mm. At equilibrium each node's contact force k g balances the
+// inward pull of its two springs, 2 T sin(pi/n) with T = ks 2 sin(pi/n) (r - r0):
+//     4 ks s^2 (r - r0) = k (R + r_c - r),   s = sin(pi / n).
+// On the Bullet path GJK's witness on the curved side is good to ~1e-7 m
+// (normals ~1e-4), so Newton's residual stalls near 5e-5 N: that run uses a
+// 1e-5 N threshold; the radius still matches to 1e-9 m.
+TEST(ObstacleContact, SpringRingStretchesAroundCylinder) {
+    constexpr int n = 40;
+    constexpr double r0 = 0.02605, ks = 2000.0, kc = 5000.0;
+    std::ostringstream xs, edges;
+    xs.precision(17);
+    for (int i = 0; i < n; ++i) {
+        const double a = 2 * M_PI * i / n;
+        xs << r0 * std::cos(a) << ' ' << r0 * std::sin(a) << " 0  ";
+        edges << i << ' ' << (i + 1) % n << "  ";
+    }
+    const double s = std::sin(M_PI / n);
+    const double expected = (4 * ks * s * s * r0 + kc * (R + rc)) / (4 * ks * s * s + kc);
+    for (const char* path : {"analytic", "bullet"}) {
+        std::ostringstream xml;
+        xml << R"(<Node name="root" gravity="0 0 0" dt="0.01">
+  <NewtonRaphsonSolver name="newton" absoluteResidualStoppingThreshold=")"
+            << (std::string(path) == "bullet" ? "1e-5" : "1e-10") << R"("/>
+  <EulerImplicitSolver rayleighMass="10" newtonSolver="@newton"/> <SparseLDLSolver/>
+  <CylinderObstacle name="cylinder" radius="0.025" height="0.1"/>
+  <MechanicalObject name="dofs" position=")"
+            << xs.str() << R"("/>
+  <MeshTopology edges=")"
+            << edges.str() << R"("/>
+  <UniformMass totalMass="0.004"/>
+  <MeshSpringForceField linesStiffness=")"
+            << ks * 2 * r0 * s << R"("/>
+  <ObstacleContactForceField name="contact" obstacles="@cylinder" contactRadius="1.55e-3" stiffness=")"
+            << kc << R"(" shapePath=")" << path << R"("/>
+</Node>)";
+        auto sim = test::makeSimulation(xml.str());
+        for (int i = 0; i < 300; ++i)
+            sim->step();
+        const auto& x = test::componentAt<MechanicalObject3>(*sim, "/dofs").d_position.value();
+        double worst = 0;
+        for (const Vec3& p : x)
+            worst = std::max(worst, std::abs(std::hypot(p.x(), p.y()) - expected));
+        EXPECT_LT(worst, 1e-9) << path << ": expected radius " << expected;
+        const ContactReport report = test::componentAt<ObstacleContact>(*sim, "/contact").current();
+        EXPECT_EQ(report.activeContacts, static_cast<unsigned>(n)) << path;
+        EXPECT_NEAR(report.maxPenetration, R + rc - expected, 1e-9) << path;
+        std::printf("%s: ring radius %.9g m (expected %.9g), max penetration %.4g m\n", path,
+                    std::hypot(x[0].x(), x[0].y()), expected, report.maxPenetration);
+    }
+}
+
+} // namespace
+} // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// The example scene through the program: friction holds the stretched ring
+// up on the cylinder, and summary.json reports the contacts.
+TEST(ObstacleContact, RingExampleHeldByFrictionAndReported) {
+    const std::string out = test::temporaryFolder("ring");
+    const std::string scene = std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/examples/ring_on_cylinder.xml";
+    const test::CommandResult r = test::runFlexgraph("run --quiet --steps 200 --output '" + out + "' '" + scene + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string summary = test::readFile(out + "/summary.json");
+    EXPECT_NE(summary.find("\"reports\""), std::string::npos);
+    EXPECT_NE(summary.find("\"/root/ring/contact\": {\n      \"activeContacts\": 40.0"), std::string::npos) << summary;
+    // After 1 s the ring has crept down by less than 0.1 mm (it would fall 4.9 m freely).
+    const std::size_t at = summary.find("\"/root/ring/dofs\": [");
+    ASSERT_NE(at, std::string::npos);
+    const std::size_t open = summary.find('[', summary.find('[', at) + 1);
+    std::istringstream first(summary.substr(open + 1, 80));
+    double x, y, z;
+    char comma;
+    first >> x >> comma >> y >> comma >> z;
+    EXPECT_GT(z, 0.0499);
+    EXPECT_LT(z, 0.05);
+}
+
+} // namespace
+} // namespace flexgraph
