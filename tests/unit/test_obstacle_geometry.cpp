@@ -193,3 +193,40 @@ TEST(ObstacleGeometry, ClosestPointOnTriangleRegions) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// Points exactly on the surface (where GJK's separation vector vanishes)
+// still get a finite distance and a unit normal.
+TEST(ObstacleGeometry, PointsOnTheSurface) {
+    auto sim = test::makeSimulation(R"(
+<Node name="root">
+  <BoxObstacle name="box" halfExtents="0.3 0.2 0.1"/>
+  <CylinderObstacle name="cylinder" radius="0.025" height="0.1"/>
+  <MeshObstacle name="mesh" position="0 0 0  1 0 0  0 1 0" triangles="0 1 2"/>
+</Node>)");
+    struct Case {
+        const char* obstacle;
+        Vec3 p;
+    };
+    const Case cases[] = {{"/box", Vec3(0.1, 0.05, 0.1)},       {"/box", Vec3(0.3, 0.2, 0.1)},
+                          {"/cylinder", Vec3(0.01, 0, 0.05)},   {"/cylinder", Vec3(0.025, 0, 0)},
+                          {"/cylinder", Vec3(0, 0.025, -0.05)}, {"/mesh", Vec3(0.2, 0.2, 0)}};
+    for (const Case& c : cases) {
+        const auto& obstacle = test::componentAt<Obstacle>(*sim, c.obstacle);
+        for (ShapePath path : {ShapePath::Analytic, ShapePath::Bullet}) {
+            if (path == ShapePath::Analytic && !obstacle.hasAnalytic())
+                continue;
+            SurfacePoint s;
+            ASSERT_TRUE(obstacle.closest(c.p, 0.01, path, s)) << c.obstacle << " " << c.p.transpose();
+            // GJK on the curved cylinder side stops ~5e-12 m short; elsewhere round-off.
+            EXPECT_NEAR(s.distance, 0, 1e-10) << c.obstacle << " " << c.p.transpose();
+            EXPECT_TRUE(s.normal.allFinite()) << c.obstacle << " " << c.p.transpose();
+            EXPECT_NEAR(s.normal.norm(), 1, 1e-12) << c.obstacle << " " << c.p.transpose();
+        }
+    }
+}
+
+} // namespace
+} // namespace flexgraph

@@ -4,6 +4,7 @@
 // cylinder's top cap sits at penetration m g / k; the contact report.
 
 #include <cmath>
+#include <random>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,40 @@ TEST(ObstacleContact, AnalyticCylinderDerivativesVec3) {
                      2e-4, 8);
 }
 
+// Many random contact points, each within r_c of the side, a cap or the rim
+// (outside and inside), in one state: 4 perturbations of 150 points.
+TEST(ObstacleContact, AnalyticCylinderDerivativesManyPoints) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vec3> xs;
+    while (xs.size() < 150) {
+        const int region = static_cast<int>(xs.size() % 3);
+        const double a = 2 * M_PI * u(rng), sign = u(rng) < 0.5 ? -1 : 1;
+        const double depth = (-0.9 + 1.8 * u(rng)) * rc; // signed distance in (-0.9, 0.9) r_c
+        Vec3 p;
+        if (region == 0) // side
+            p = around(R + depth, sign * (H - 2 * rc) * u(rng), a);
+        else if (region == 1) // cap
+            p = around((R - 2 * rc) * std::sqrt(u(rng)), sign * (H + depth), a);
+        else { // rim: outside, 0.2 to 0.9 r_c from the edge circle (closer, its
+               // curvature 1/d makes the 1e-7 m difference step too coarse)
+            const double t = 0.5 * M_PI * u(rng), d = (0.2 + 0.7 * u(rng)) * rc;
+            p = around(R + d * std::cos(t), sign * (H + d * std::sin(t)), a);
+        }
+        xs.push_back(p);
+    }
+    expectConsistent(R"(
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <CylinderObstacle name="cylinder" radius="0.025" height="0.1"/>
+  <MechanicalObject name="dofs" position=")" +
+                         points(xs) +
+                         R"("/>
+  <ObstacleContactForceField name="contact" obstacles="@/cylinder" contactRadius="1.55e-3" stiffness="2e4"/>
+</Node>)",
+                     2e-5, 140);
+}
+
 TEST(ObstacleContact, AnalyticCylinderDerivativesRigidWithEdgeSamples) {
     // A short chain of frames hugging the side and wrapping over the rim.
     std::ostringstream frames;
@@ -132,6 +167,7 @@ TEST(ObstacleContact, PointMassRestsOnTopCapAtMgOverK) {
             sim->step();
         const Vec3 x = test::componentAt<MechanicalObject3>(*sim, "/dofs").d_position.value()[0];
         const double penetration = rc - (x.z() - H);
+        std::printf("%s: penetration / (m g / k) = %.9f\n", path, penetration / (m * g / k));
         EXPECT_NEAR(penetration / (m * g / k), 1.0, 0.01) << path;
         EXPECT_NEAR(x.x(), 0.003, 1e-9) << path;
         auto& contact = test::componentAt<ObstacleContact>(*sim, "/contact");

@@ -106,5 +106,39 @@ TEST(ObstacleFriction, FrictionPotentialDerivatives) {
     }
 }
 
+// Friction and penalty together on Rigid3 frames and edge samples pressed
+// on the cylinder's side and a table top, at step displacements that stick
+// and that slide.
+TEST(ObstacleFriction, RigidEdgeSamplesDerivatives) {
+    auto sim = test::makeSimulation(R"(
+<Node name="root" gravity="0 0 -9.81">
+  <EulerImplicitSolver/> <SparseLDLSolver/>
+  <CylinderObstacle name="cylinder" center="0 0 0.05" radius="0.025" height="0.1"/>
+  <BoxObstacle name="table" center="0 0 -0.01" halfExtents="0.2 0.2 0.01"/>
+  <MechanicalObject template="Rigid3d" name="frames"
+      position="0.0262 0 0.03 0 0 0 1  0.0258 0.006 0.031 0 0 0.1 0.995  0.03 0.01 0.001 0 0 0 1"/>
+  <MeshTopology edges="0 1  1 2"/>
+  <UniformMass totalMass="0.01"/>
+  <ObstacleContactForceField name="contact" obstacles="@cylinder @table" contactRadius="1.55e-3" stiffness="1e4"
+                             samplesPerEdge="2" friction="0.6"/>
+</Node>)");
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q0;
+    DofVector v;
+    system.gather(q0, v);
+    system.beginStep(q0, 0.1); // eps = 1e-4 m
+    const auto& contact = test::componentAt<ObstacleContact>(*sim, "/contact");
+    EXPECT_GE(contact.d_activeContacts.value(), 4u);
+    testing::CheckOptions options;
+    options.step = 1e-8;
+    for (double amplitude : {2e-5, 4e-4})
+        for (unsigned seed = 1; seed <= 4; ++seed) {
+            const Configuration q = testing::perturbed(system, q0, amplitude, seed);
+            const testing::DerivativeCheck r = testing::checkForceField(contact, system, q, options);
+            EXPECT_TRUE(r.passed) << "amplitude " << amplitude << " seed " << seed << ": force error " << r.forceError
+                                  << ", stiffness error " << r.stiffnessError << "; worst " << r.worst;
+        }
+}
+
 } // namespace
 } // namespace flexgraph
