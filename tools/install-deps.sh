@@ -9,7 +9,8 @@ packages=(
   libeigen3-dev libsuitesparse-dev libmetis-dev libopenblas-dev libtinyxml2-dev libfmt-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev          # the fuzz preset: clang and libFuzzer
-  libbullet-dev libosmesa6-dev libpng-dev calculix-ccx   # planned components
+  libbullet-dev                        # contact obstacles (pkg-config bullet-float64)
+  libosmesa6-dev libpng-dev calculix-ccx   # planned components
 )
 
 missing=()
