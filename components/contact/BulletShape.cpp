@@ -101,7 +101,8 @@ public:
 
     void processTriangle(btVector3* t, int, int) override {
         const Vec3 a = fromBullet(t[0]), b = fromBullet(t[1]), c = fromBullet(t[2]);
-        const Vec3 q = closestPointOnTriangle(p_, a, b, c);
+        bool interior = false;
+        const Vec3 q = closestPointOnTriangle(p_, a, b, c, &interior);
         const Vec3 face = (b - a).cross(c - a);
         if (face.squaredNorm() == 0)
             return; // degenerate triangle: no side
@@ -114,6 +115,7 @@ public:
             bestFacing_ = facing;
             point_ = q;
             face_ = unitFace;
+            interior_ = interior;
         }
     }
 
@@ -121,6 +123,7 @@ public:
     double best_ = std::numeric_limits<double>::infinity();
     double bestFacing_ = -1;
     Vec3 point_ = Vec3::Zero(), face_ = Vec3::UnitZ();
+    bool interior_ = false; ///< the closest point is inside a face: the normal is the face's
 
 private:
     Vec3 p_;
@@ -156,13 +159,17 @@ bool BulletTriangleMesh::closest(const Vec3& p, double range, SurfacePoint& out)
     const double side = delta.dot(visitor.face_) >= 0 ? 1.0 : -1.0;
     out.distance = side * visitor.best_;
     out.witness = visitor.point_;
-    out.normal = visitor.best_ > 1e-14 ? Vec3(side * delta / visitor.best_) : visitor.face_;
+    // Over a face the normal is the face's (exact, also at distance 0); at
+    // an edge or a vertex it is the direction from the closest point.
+    out.normal = visitor.interior_ || visitor.best_ == 0 ? visitor.face_ : Vec3(side * delta / visitor.best_);
     out.curvature.setZero();
     return true;
 }
 
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, bool* interior) {
     // Voronoi regions of the vertices, then of the edges, else the face.
+    if (interior != nullptr)
+        *interior = false;
     const Vec3 ab = b - a, ac = c - a, ap = p - a;
     const double d1 = ab.dot(ap), d2 = ac.dot(ap);
     if (d1 <= 0 && d2 <= 0)
@@ -184,6 +191,8 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
     const double va = d3 * d6 - d5 * d4;
     if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
         return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+    if (interior != nullptr)
+        *interior = true;
     const double denom = 1.0 / (va + vb + vc);
     return a + ab * (vb * denom) + ac * (vc * denom);
 }

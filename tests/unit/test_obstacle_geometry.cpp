@@ -230,3 +230,30 @@ TEST(ObstacleGeometry, PointsOnTheSurface) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// A MeshObstacle can take its surface from a MeshTopology: a table top of two
+// triangles, seen from above (positive) and just below (negative, one-sided).
+TEST(ObstacleGeometry, MeshFromTopology) {
+    auto sim = test::makeSimulation(R"(
+<Node name="root">
+  <MeshTopology name="top" position="-1 -1 0  1 -1 0  1 1 0  -1 1 0" triangles="0 1 2  0 2 3"/>
+  <MeshObstacle name="table" topology="@top"/>
+</Node>)");
+    const auto& table = test::componentAt<Obstacle>(*sim, "/table");
+    SurfacePoint s;
+    ASSERT_TRUE(table.closest(Vec3(0.3, -0.2, 0.001), 0.002, ShapePath::Bullet, s));
+    EXPECT_NEAR(s.distance, 0.001, 1e-15);
+    EXPECT_NEAR((s.normal - Vec3::UnitZ()).norm(), 0, 1e-15);
+    ASSERT_TRUE(table.closest(Vec3(0.3, -0.2, -0.0005), 0.002, ShapePath::Bullet, s));
+    EXPECT_NEAR(s.distance, -0.0005, 1e-15);
+    EXPECT_NEAR((s.normal - Vec3::UnitZ()).norm(), 0, 1e-15);
+    // Beyond the range (and beyond the edge of the surface) it is not seen.
+    EXPECT_FALSE(table.closest(Vec3(0.3, -0.2, -0.003), 0.002, ShapePath::Bullet, s));
+    EXPECT_FALSE(table.closest(Vec3(1.01, 0, 0.0), 0.002, ShapePath::Bullet, s) && s.distance < 0);
+}
+
+} // namespace
+} // namespace flexgraph
