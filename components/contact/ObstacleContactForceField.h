@@ -45,7 +45,8 @@ class ObstacleContact : public ForceField, public SummaryReporter {
 public:
     /// Contacts at configuration q of this force field's system.
     virtual ContactReport measure(const Configuration& q) const = 0;
-    /// Contacts at the state's current (published) positions.
+    /// Contacts at the state's current (published) positions. Allocates a
+    /// copy of the positions: for per-step monitoring read the outputs below.
     virtual ContactReport current() const = 0;
 
     Data<unsigned> d_activeContacts{this,
