@@ -186,6 +186,11 @@ void MechanicalSystem::setTime(double t) {
         }
 }
 
+void MechanicalSystem::beginStep(const Configuration& q0, double h) const {
+    for (StepDependent* part : stepDependent)
+        part->beginStep(q0, h);
+}
+
 void MechanicalSystem::linearizeConstraints(const Configuration& q) const {
     if (!dofMap_.hasSlaves())
         return;
