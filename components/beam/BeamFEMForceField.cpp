@@ -1,0 +1,107 @@
+#include "components/beam/BeamFEMForceField.h"
+
+#include <set>
+
+#include "framework/core/Node.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/StateComponent.h"
+
+namespace flexgraph {
+
+void BeamFEMForceField::checkSection() const {
+    if (!d_youngModulus.isSet())
+        throw ComponentError("youngModulus is not set: give the material's Young's modulus (Pa)");
+    if (!d_radius.isSet())
+        throw ComponentError("radius is not set: give the section's outer radius (m)");
+    const double nu = d_poissonRatio.value();
+    if (!(nu > -1 && nu < 0.5))
+        throw ComponentError("poissonRatio must lie in (-1, 0.5), got " + printValue(nu));
+    if (!(d_radiusInner.value() < d_radius.value()))
+        throw ComponentError("radiusInner (" + printValue(d_radiusInner.value()) + ") must be smaller than radius (" +
+                             printValue(d_radius.value()) + ")");
+}
+
+std::vector<Edge> BeamFEMForceField::selectedLines(const Topology& topology) const {
+    const std::vector<Edge>& lines = topology.edges();
+    if (lines.empty())
+        throw ComponentError("the topology " + topology.path() + " has no lines: a beam needs lines=\"a b ...\"");
+    if (!d_listSegment.isSet())
+        return lines;
+    std::vector<Edge> selected;
+    std::set<Index> seen;
+    for (Index k : d_listSegment.value()) {
+        if (k >= lines.size())
+            throw ComponentError("listSegment names line " + std::to_string(k) + " but " + topology.path() + " has " +
+                                 std::to_string(lines.size()) + " lines");
+        if (seen.insert(k).second)
+            selected.push_back(lines[k]);
+    }
+    return selected;
+}
+
+void BeamFEMForceField::init(InitContext& ctx) {
+    state_ = &resolveState<Rigid3Types>(ctx, *this, l_state);
+    const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
+    checkSection();
+    section_ = {d_youngModulus.value(), d_poissonRatio.value(), d_radius.value(), d_radiusInner.value(),
+                d_shear.value()};
+
+    std::vector<double> coords(state_->coordCount());
+    state_->writeRestPositions(coords.data());
+    const auto frame = [&](Index i) {
+        return Rigid3Types::read(coords.data() + Rigid3Types::coordSize * i);
+    };
+    elements_.clear();
+    const std::vector<Edge> lines = selectedLines(topology);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const auto [a, b] = lines[k];
+        for (Index i : {a, b})
+            if (static_cast<int>(i) >= state_->size())
+                throw ComponentError("line " + std::to_string(k) + " of " + topology.path() + " uses frame " +
+                                     std::to_string(i) + " but " + state_->path() + " has " +
+                                     std::to_string(state_->size()) + " frames");
+        if (a == b)
+            throw ComponentError("line " + std::to_string(k) + " joins frame " + std::to_string(a) + " to itself");
+        elements_.push_back(beam::makeElement(a, b, frame(a), frame(b), section_));
+    }
+}
+
+double BeamFEMForceField::energy(const Configuration& q) const {
+    const StateLayout& l = state_->layout();
+    double e = 0;
+    for (const beam::Element& el : elements_)
+        e += beam::energy(el, q.frame(l, el.a), q.frame(l, el.b));
+    return e;
+}
+
+void BeamFEMForceField::addForce(const Configuration& q, DofVector& f) const {
+    const StateLayout& l = state_->layout();
+    beam::Vec12 g;
+    for (const beam::Element& el : elements_) {
+        beam::evaluate(el, q.frame(l, el.a), q.frame(l, el.b), g, nullptr);
+        f.segment<6>(dofIndex<Rigid3Types>(l, el.a)) -= g.head<6>();
+        f.segment<6>(dofIndex<Rigid3Types>(l, el.b)) -= g.tail<6>();
+    }
+}
+
+void BeamFEMForceField::addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const {
+    const StateLayout& l = state_->layout();
+    beam::Vec12 g;
+    beam::Mat12 h;
+    for (const beam::Element& el : elements_) {
+        beam::evaluate(el, q.frame(l, el.a), q.frame(l, el.b), g, &h);
+        const int dof[2] = {dofIndex<Rigid3Types>(l, el.a), dofIndex<Rigid3Types>(l, el.b)};
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c)
+                K.addBlock(dof[r / 2] + 3 * (r % 2), dof[c / 2] + 3 * (c % 2), scale * h.block<3, 3>(3 * r, 3 * c));
+    }
+}
+
+namespace {
+const bool registered = registerComponent<BeamFEMForceField>(
+    {.tag = "BeamFEMForceField",
+     .description = "Corotational 3D beams (Euler-Bernoulli or Timoshenko) on the lines of a topology",
+     .templateName = "Rigid3d"});
+} // namespace
+
+} // namespace flexgraph

@@ -1,0 +1,136 @@
+// BeamFEMForceField against finite differences of its own energy (force) and
+// force (stiffness), at perturbed configurations far from rest (a large rigid
+// rotation, then random increments), on a straight beam with arbitrary node
+// frames and on a curved ring, both Euler-Bernoulli and Timoshenko; and its
+// exact invariance under rigid motions.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "framework/testing/ForceFieldChecker.h"
+
+#include "support/BeamScenes.h"
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+/// Five frames along a bent line, each with its own rest orientation (the
+/// element must not assume that a frame axis follows the beam).
+std::string straightScene(bool shear) {
+    std::vector<Rigid3> frames(5);
+    for (int i = 0; i < 5; ++i) {
+        frames[i].center = Vec3(i, 0.1 * i * i, -0.05 * i);
+        frames[i].orientation = Quat(Eigen::AngleAxisd(0.7 * i - 0.4, Vec3(1, 2 - i, 0.5 * i).normalized()));
+    }
+    return R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" name="frames" position=")" +
+           test::framesText(frames) + R"("/>
+  <MeshTopology lines="0 1  1 2  2 3  3 4"/>
+  <BeamFEMForceField name="beam" youngModulus="2000" poissonRatio="0.3" radius="0.4" radiusInner="0.35"
+                     shearDeformation=")" +
+           (shear ? "true" : "false") + R"("/>
+</Node>)";
+}
+
+/// An eight-frame closed ring of radius 1 m, tilted (the paper's beam, coarse).
+std::string ringScene(bool shear) {
+    return std::string(R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <RingGenerator name="ring" center="0.2 0 -0.1" axis="0.3 1 0.2" radius="1" nbNodes="8"/>
+  <MechanicalObject template="Rigid3d" name="frames" position="@ring.position"/>
+  <MeshTopology name="topology" lines="@ring.lines"/>
+  <BeamFEMForceField name="beam" youngModulus="500" poissonRatio="0.45" radius="0.2" shearDeformation=")") +
+           (shear ? "true" : "false") + R"("/>
+</Node>)";
+}
+
+struct Fixture {
+    std::unique_ptr<Simulation> sim;
+    MechanicalSystem* system = nullptr;
+    Configuration rest;
+
+    explicit Fixture(const std::string& xml)
+        : sim(test::makeSimulation(xml)) {
+        system = &test::firstSystem(*sim);
+        DofVector v;
+        system->gather(rest, v);
+    }
+    const ForceField& beam() const { return *system->forceFields.at(0); }
+};
+
+const Quat bigRotation(Eigen::AngleAxisd(2.7, Vec3(1, -2, 3).normalized()));
+const Vec3 bigTranslation(0.3, -1.0, 2.0);
+
+void expectConsistent(const std::string& xml, double amplitude) {
+    Fixture f(xml);
+    ASSERT_EQ(f.system->forceFields.size(), 1u);
+    const Configuration moved = test::rigidlyMoved(*f.system, f.rest, bigRotation, bigTranslation);
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+        const Configuration q = testing::perturbed(*f.system, moved, amplitude, seed);
+        ASSERT_TRUE(std::isfinite(f.beam().energy(q)));
+        const testing::DerivativeCheck r = testing::checkForceField(f.beam(), *f.system, q);
+        EXPECT_TRUE(r.passed) << "seed " << seed << ": force error " << r.forceError << ", stiffness error "
+                              << r.stiffnessError << ", asymmetry " << r.symmetryError << "; worst " << r.worst;
+    }
+}
+
+TEST(BeamDerivatives, StraightEulerBernoulli) {
+    expectConsistent(straightScene(false), 0.15);
+}
+
+TEST(BeamDerivatives, StraightTimoshenko) {
+    expectConsistent(straightScene(true), 0.15);
+}
+
+TEST(BeamDerivatives, RingEulerBernoulli) {
+    expectConsistent(ringScene(false), 0.1);
+}
+
+TEST(BeamDerivatives, RingTimoshenko) {
+    expectConsistent(ringScene(true), 0.1);
+}
+
+/// The force's scale: its size after a unit-ish perturbation.
+double forceScale(const Fixture& f, const Configuration& q) {
+    DofVector force = DofVector::Zero(f.system->dofCount());
+    f.beam().addForce(q, force);
+    return force.cwiseAbs().maxCoeff();
+}
+
+void expectInvariant(const std::string& xml) {
+    Fixture f(xml);
+    const Configuration deformed = testing::perturbed(*f.system, f.rest, 0.1, 7);
+    const double energyScale = f.beam().energy(deformed), fScale = forceScale(f, deformed);
+    ASSERT_GT(energyScale, 0);
+    for (const double angle : {0.3, 2.0, 3.1, 3.14159265358979}) {
+        const Quat r(Eigen::AngleAxisd(angle, Vec3(-0.4, 1, 2.5).normalized()));
+        // The rest shape moved rigidly stores nothing and exerts nothing.
+        const Configuration rigid = test::rigidlyMoved(*f.system, f.rest, r, bigTranslation);
+        EXPECT_LT(std::abs(f.beam().energy(rigid)), 1e-13 * energyScale) << "angle " << angle;
+        EXPECT_LT(forceScale(f, rigid), 1e-11 * fScale) << "angle " << angle;
+        // A deformed shape moved rigidly keeps its energy; its forces turn with it.
+        const Configuration moved = test::rigidlyMoved(*f.system, deformed, r, bigTranslation);
+        EXPECT_NEAR(f.beam().energy(moved), energyScale, 1e-12 * energyScale) << "angle " << angle;
+        DofVector f0 = DofVector::Zero(f.system->dofCount()), f1 = f0;
+        f.beam().addForce(deformed, f0);
+        f.beam().addForce(moved, f1);
+        for (int i = 0; i < f0.size(); i += 3)
+            EXPECT_LT((f1.segment<3>(i) - r * f0.segment<3>(i)).norm(), 1e-11 * fScale) << "dof " << i;
+    }
+}
+
+TEST(BeamInvariance, StraightBeamUnderRigidMotions) {
+    expectInvariant(straightScene(false));
+    expectInvariant(straightScene(true));
+}
+
+TEST(BeamInvariance, RingUnderRigidMotions) {
+    expectInvariant(ringScene(false));
+    expectInvariant(ringScene(true));
+}
+
+} // namespace
+} // namespace flexgraph
