@@ -13,9 +13,6 @@ void BeamFEMForceField::checkSection() const {
         throw ComponentError("youngModulus is not set: give the material's Young's modulus (Pa)");
     if (!d_radius.isSet())
         throw ComponentError("radius is not set: give the section's outer radius (m)");
-    const double nu = d_poissonRatio.value();
-    if (!(nu > -1 && nu < 0.5))
-        throw ComponentError("poissonRatio must lie in (-1, 0.5), got " + printValue(nu));
     if (!(d_radiusInner.value() < d_radius.value()))
         throw ComponentError("radiusInner (" + printValue(d_radiusInner.value()) + ") must be smaller than radius (" +
                              printValue(d_radius.value()) + ")");

@@ -27,9 +27,14 @@ class BeamFEMForceField final : public ForceField {
 public:
     Data<double> d_youngModulus{this, "youngModulus", 0.0, "Young's modulus E (Pa); required",
                                 rules::positive<double>()};
-    Data<double> d_poissonRatio{this, "poissonRatio", 0.49,
+    Data<double> d_poissonRatio{this,
+                                "poissonRatio",
+                                0.49,
                                 "Poisson's ratio nu, in (-1, 0.5); sets G = E / (2 (1 + nu)). Default 0.49, "
-                                "as in SOFA"};
+                                "as in SOFA",
+                                {"in (-1, 0.5)", [](const double& nu) {
+                                     return nu > -1 && nu < 0.5 ? std::string() : std::string("must be in (-1, 0.5)");
+                                 }}};
     Data<double> d_radius{this, "radius", 0.0, "outer radius of the round section (m); required",
                           rules::positive<double>()};
     Data<double> d_radiusInner{this, "radiusInner", 0.0, "inner radius of a hollow section (m), < radius",

@@ -1,0 +1,7 @@
+<!-- expect: radiusInner (0.01) must be smaller than radius (0.01) -->
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" name="frames" position="0 0 0 0 0 0 1  1 0 0 0 0 0 1"/>
+  <MeshTopology lines="0 1"/>
+  <BeamFEMForceField youngModulus="4.1e6" radius="0.01" radiusInner="0.01"/>
+</Node>
