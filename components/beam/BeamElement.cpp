@@ -86,23 +86,27 @@ void stresses(const Element& e, const double* s, double* sigma) {
     sigma[5] = e.bendDiagonal * s[5] + e.bendCross * s[3];
 }
 
-/// Rows of ds/d(dx_a, dphi_a, dx_b, dphi_b).
-using Jacobian = Eigen::Matrix<double, 6, 12>;
+/// The strain gradients, in the three parts each row has: a chord part u (the
+/// row reads -u on dx_a and +u on dx_b, since only d = x_b - x_a enters) and
+/// rotation parts on dphi_a and dphi_b. Columns are the six strains.
+struct StrainGradients {
+    Eigen::Matrix<double, 3, 6> chord, rotA, rotB;
+};
 
-Jacobian strainJacobian(const Kinematics& k) {
-    Jacobian j = Jacobian::Zero();
-    j.block<1, 3>(0, 0) = -k.n.transpose();
-    j.block<1, 3>(0, 6) = k.n.transpose();
+StrainGradients strainGradients(const Kinematics& k) {
+    StrainGradients j;
+    j.chord.setZero();
+    j.rotA.setZero();
+    j.rotB.setZero();
+    j.chord.col(0) = k.n;
     const Vec3 twist = 0.5 * (k.a.col(2).cross(k.b.col(1)) - k.a.col(1).cross(k.b.col(2)));
-    j.block<1, 3>(1, 3) = twist.transpose();
-    j.block<1, 3>(1, 9) = -twist.transpose();
+    j.rotA.col(1) = twist;
+    j.rotB.col(1) = -twist;
     for (int r = 2; r < 6; ++r) {
         const bool atA = r < 4;
         const Vec3 w = atA ? k.a.col(r - 1) : k.b.col(r - 3);
-        const Vec3 p = (w - k.n.dot(w) * k.n) / k.length; // d(n . w)/dd
-        j.block<1, 3>(r, 0) = -p.transpose();
-        j.block<1, 3>(r, 6) = p.transpose();
-        j.block<1, 3>(r, atA ? 3 : 9) = w.cross(k.n).transpose();
+        j.chord.col(r) = (w - k.n.dot(w) * k.n) / k.length; // d(n . w)/dd
+        (atA ? j.rotA : j.rotB).col(r) = w.cross(k.n);
     }
     return j;
 }
@@ -114,7 +118,7 @@ Mat3 dotRotationHessian(const Vec3& u, const Vec3& v) {
 }
 
 /// Adds sum_i sigma_i d2 s_i to h: the stress-dependent (geometric) part of the Hessian.
-void addGeometricHessian(const Kinematics& k, const double* sigma, Mat12& h) {
+void addGeometricHessian(const Kinematics& k, const double* sigma, Hessian& h) {
     const Vec3 &n = k.n, a2 = k.a.col(1), a3 = k.a.col(2), b2 = k.b.col(1), b3 = k.b.col(2);
     const double l = k.length;
     const Mat3 p = Mat3::Identity() - n * n.transpose();
@@ -122,46 +126,30 @@ void addGeometricHessian(const Kinematics& k, const double* sigma, Mat12& h) {
 
     // Twist: 1/2 (a3 . b2 - a2 . b3).
     const Mat3 twistDiagonal = 0.5 * sigma[1] * (dotRotationHessian(a3, b2) - dotRotationHessian(a2, b3));
-    const Mat3 twistCross =
-        0.5 * sigma[1] * ((a3.dot(b2) * eye - b2 * a3.transpose()) - (a2.dot(b3) * eye - b3 * a2.transpose()));
-    Mat3 chord = sigma[0] * p / l; // d2 l / dd2
-    Mat3 rotA = twistDiagonal, rotB = twistDiagonal, mixA = Mat3::Zero(), mixB = Mat3::Zero();
+    h.aa += twistDiagonal;
+    h.bb += twistDiagonal;
+    h.ab += 0.5 * sigma[1] * ((a3.dot(b2) * eye - b2 * a3.transpose()) - (a2.dot(b3) * eye - b3 * a2.transpose()));
+    h.xx += sigma[0] * p / l; // d2 l / dd2
     const Vec3 axes[4] = {a2, a3, b2, b3};
     for (int i = 0; i < 4; ++i) {
         const Vec3& w = axes[i];
         const double s = sigma[2 + i];
         const Vec3 pw = p * w / l;
-        chord -= s * ((n * pw.transpose() + pw * n.transpose()) / l + n.dot(w) * p / (l * l));
-        Mat3& rot = i < 2 ? rotA : rotB;
-        Mat3& mix = i < 2 ? mixA : mixB;
-        rot += s * dotRotationHessian(w, n);
-        mix += s * rotation::skew(w) * p / l; // rows: rotation, columns: chord
+        h.xx -= s * ((n * pw.transpose() + pw * n.transpose()) / l + n.dot(w) * p / (l * l));
+        (i < 2 ? h.aa : h.bb) += s * dotRotationHessian(w, n);
+        (i < 2 ? h.ax : h.bx) += s * rotation::skew(w) * p / l; // rows: rotation, columns: chord
     }
-    h.block<3, 3>(0, 0) += chord;
-    h.block<3, 3>(6, 6) += chord;
-    h.block<3, 3>(0, 6) -= chord;
-    h.block<3, 3>(6, 0) -= chord;
-    h.block<3, 3>(3, 3) += rotA;
-    h.block<3, 3>(9, 9) += rotB;
-    h.block<3, 3>(3, 9) += twistCross;
-    h.block<3, 3>(9, 3) += twistCross.transpose();
-    h.block<3, 3>(3, 6) += mixA;
-    h.block<3, 3>(3, 0) -= mixA;
-    h.block<3, 3>(6, 3) += mixA.transpose();
-    h.block<3, 3>(0, 3) -= mixA.transpose();
-    h.block<3, 3>(9, 6) += mixB;
-    h.block<3, 3>(9, 0) -= mixB;
-    h.block<3, 3>(6, 9) += mixB.transpose();
-    h.block<3, 3>(0, 9) -= mixB.transpose();
 }
 
-Eigen::Matrix<double, 6, 6> constitutive(const Element& e) {
-    Eigen::Matrix<double, 6, 6> c = Eigen::Matrix<double, 6, 6>::Zero();
-    c(0, 0) = e.axial;
-    c(1, 1) = e.torsion;
-    for (int i = 2; i < 6; ++i)
-        c(i, i) = e.bendDiagonal;
-    c(2, 4) = c(4, 2) = c(3, 5) = c(5, 3) = e.bendCross;
+/// C g for the six columns of g: the constitutive matrix applied to gradients.
+Eigen::Matrix<double, 3, 6> constitutive(const Element& e, const Eigen::Matrix<double, 3, 6>& g) {
+    Eigen::Matrix<double, 3, 6> c;
+    c.col(0) = e.axial * g.col(0);
+    c.col(1) = e.torsion * g.col(1);
+    c.col(2) = e.bendDiagonal * g.col(2) + e.bendCross * g.col(4);
+    c.col(3) = e.bendDiagonal * g.col(3) + e.bendCross * g.col(5);
+    c.col(4) = e.bendDiagonal * g.col(4) + e.bendCross * g.col(2);
+    c.col(5) = e.bendDiagonal * g.col(5) + e.bendCross * g.col(3);
     return c;
 }
 
@@ -201,21 +189,42 @@ double energy(const Element& e, const Rigid3& xa, const Rigid3& xb) {
     return energy;
 }
 
-double evaluate(const Element& e, const Rigid3& xa, const Rigid3& xb, Vec12& gradient, Mat12* hessian) {
+double evaluate(const Element& e, const Rigid3& xa, const Rigid3& xb, Vec12& gradient, Hessian* hessian) {
     const Kinematics k = kinematics(e, xa, xb);
     double sigma[6];
     stresses(e, k.strain, sigma);
-    const Jacobian j = strainJacobian(k);
-    gradient.noalias() = j.transpose() * Eigen::Map<const Eigen::Matrix<double, 6, 1>>(sigma);
+    const StrainGradients j = strainGradients(k);
+    const Eigen::Map<const Eigen::Matrix<double, 6, 1>> stress(sigma);
+    const Vec3 chordForce = j.chord * stress;
+    gradient << -chordForce, j.rotA * stress, chordForce, j.rotB * stress;
     if (hessian != nullptr) {
-        const Jacobian cj = constitutive(e) * j;
-        hessian->noalias() = j.transpose() * cj;
+        // Material part J^T C J, block by block (J is sparse: see StrainGradients).
+        const Eigen::Matrix<double, 3, 6> cChord = constitutive(e, j.chord), cRotA = constitutive(e, j.rotA),
+                                          cRotB = constitutive(e, j.rotB);
+        hessian->xx.noalias() = cChord * j.chord.transpose();
+        hessian->ax.noalias() = cRotA * j.chord.transpose();
+        hessian->bx.noalias() = cRotB * j.chord.transpose();
+        hessian->aa.noalias() = cRotA * j.rotA.transpose();
+        hessian->bb.noalias() = cRotB * j.rotB.transpose();
+        hessian->ab.noalias() = cRotA * j.rotB.transpose();
         addGeometricHessian(k, sigma, *hessian);
     }
     double energy = 0;
     for (int i = 0; i < 6; ++i)
         energy += 0.5 * sigma[i] * k.strain[i];
     return k.valid ? energy : ForceField::invalidEnergy;
+}
+
+Mat12 Hessian::full() const {
+    Mat12 h;
+    const Mat3 blocks[4][4] = {{xx, -ax.transpose(), -xx, -bx.transpose()},
+                               {-ax, aa, ax, ab},
+                               {-xx, ax.transpose(), xx, bx.transpose()},
+                               {-bx, ab.transpose(), bx, bb}};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            h.block<3, 3>(3 * r, 3 * c) = blocks[r][c];
+    return h;
 }
 
 } // namespace flexgraph::beam

@@ -69,8 +69,22 @@ Element makeElement(Index a, Index b, const Rigid3& restA, const Rigid3& restB, 
 /// chord, or a twist of 90 degrees or more, or a zero length.
 double energy(const Element& e, const Rigid3& xa, const Rigid3& xb);
 
+/// The symmetric Hessian of an element's energy along (dx_a, dphi_a, dx_b,
+/// dphi_b), held as its six distinct 3x3 blocks: only d = x_b - x_a enters,
+/// so the (x_a, x_a) block is xx, (x_a, x_b) is -xx, (phi_a, x_a) is -ax, ...
+struct Hessian {
+    Mat3 xx; ///< (x_b, x_b) (N/m)
+    Mat3 ax; ///< (phi_a, x_b) (N)
+    Mat3 bx; ///< (phi_b, x_b) (N)
+    Mat3 aa; ///< (phi_a, phi_a) (N m)
+    Mat3 bb; ///< (phi_b, phi_b) (N m)
+    Mat3 ab; ///< (phi_a, phi_b) (N m)
+    /// The 12 x 12 matrix.
+    Mat12 full() const;
+};
+
 /// The energy and its gradient g = dE/d(dx_a, dphi_a, dx_b, dphi_b) (N, N m);
 /// with `hessian`, also the symmetric Hessian along the same increments.
-double evaluate(const Element& e, const Rigid3& xa, const Rigid3& xb, Vec12& gradient, Mat12* hessian);
+double evaluate(const Element& e, const Rigid3& xa, const Rigid3& xb, Vec12& gradient, Hessian* hessian);
 
 } // namespace flexgraph::beam

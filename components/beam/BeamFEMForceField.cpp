@@ -84,13 +84,24 @@ void BeamFEMForceField::addForce(const Configuration& q, DofVector& f) const {
 void BeamFEMForceField::addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const {
     const StateLayout& l = state_->layout();
     beam::Vec12 g;
-    beam::Mat12 h;
+    beam::Hessian h;
     for (const beam::Element& el : elements_) {
         beam::evaluate(el, q.frame(l, el.a), q.frame(l, el.b), g, &h);
-        const int dof[2] = {dofIndex<Rigid3Types>(l, el.a), dofIndex<Rigid3Types>(l, el.b)};
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c)
-                K.addBlock(dof[r / 2] + 3 * (r % 2), dof[c / 2] + 3 * (c % 2), scale * h.block<3, 3>(3 * r, 3 * c));
+        const int xa = dofIndex<Rigid3Types>(l, el.a), ra = xa + 3, xb = dofIndex<Rigid3Types>(l, el.b), rb = xb + 3;
+        const Mat3 xx = scale * h.xx, ax = scale * h.ax, bx = scale * h.bx;
+        K.addPairBlock(xa, xb, xx);
+        K.addBlock(ra, xb, ax);
+        K.addBlock(xb, ra, ax.transpose());
+        K.addBlock(ra, xa, -ax);
+        K.addBlock(xa, ra, -ax.transpose());
+        K.addBlock(rb, xb, bx);
+        K.addBlock(xb, rb, bx.transpose());
+        K.addBlock(rb, xa, -bx);
+        K.addBlock(xa, rb, -bx.transpose());
+        K.addBlock(ra, ra, scale * h.aa);
+        K.addBlock(rb, rb, scale * h.bb);
+        K.addBlock(ra, rb, scale * h.ab);
+        K.addBlock(rb, ra, scale * h.ab.transpose());
     }
 }
 

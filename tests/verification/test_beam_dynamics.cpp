@@ -1,0 +1,179 @@
+// The beam in time: the first bending period of a cantilever (BeamFEMForceField
+// with BeamMass, backward Euler) against Euler-Bernoulli theory,
+// T1 = 2 pi / (1.8751^2 sqrt(E I / (rho A L^4))); the paper's ring steps
+// without allocating; and the cost of one energy + force + stiffness
+// evaluation of the 40-element ring, printed for the integrator.
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <new>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "components/state/MechanicalObject.h"
+#include "framework/linalg/SparseAssembler.h"
+
+#include "support/BeamScenes.h"
+#include "support/TestScene.h"
+
+// The replacements pair malloc with free by design; GCC cannot see that.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+namespace {
+std::atomic<long> allocations{0};
+std::atomic<bool> counting{false};
+} // namespace
+
+void* operator new(std::size_t n) {
+    if (counting.load(std::memory_order_relaxed))
+        allocations.fetch_add(1, std::memory_order_relaxed);
+    if (void* p = std::malloc(n == 0 ? 1 : n))
+        return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) {
+    return operator new(n);
+}
+void operator delete(void* p) noexcept {
+    std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p) noexcept {
+    std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+    std::free(p);
+}
+
+namespace flexgraph {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+TEST(BeamDynamics, CantileverFirstPeriod) {
+    const int n = 40;
+    const double length = 1, r = 0.01, e = 2e9, rho = 1000;
+    const double ei = e * pi * std::pow(r, 4) / 4, rhoA = rho * pi * r * r;
+    const double period = 2 * pi / (1.8751040687 * 1.8751040687 * std::sqrt(ei / (rhoA * std::pow(length, 4))));
+    const double dt = period / 1000;
+    std::vector<Rigid3> frames(n + 1);
+    std::string lines;
+    for (int i = 0; i <= n; ++i) {
+        frames[i].center = Vec3(length * i / n, 0, 0);
+        if (i < n)
+            lines += std::to_string(i) + " " + std::to_string(i + 1) + " ";
+    }
+    char header[256];
+    std::snprintf(header, sizeof header, R"(<Node name="root" gravity="0 0 0" dt="%.17g">)", dt);
+    // A small tip load applied suddenly: the tip oscillates about its static
+    // deflection, mostly in the first mode (backward Euler damps the others).
+    auto sim = test::makeSimulation(std::string(header) + R"(
+  <EulerImplicitSolver/> <CholmodSolver/>
+  <MechanicalObject template="Rigid3d" name="frames" position=")" +
+                                    test::framesText(frames) + R"("/>
+  <MeshTopology lines=")" + lines + R"("/>
+  <BeamFEMForceField youngModulus="2e9" radius="0.01"/>
+  <BeamMass massDensity="1000"/>
+  <FixedProjectiveConstraint indices="0"/>
+  <ConstantForceField indices="40" forces="0 -1e-4 0 0 0 0"/>
+</Node>)");
+    const auto& x = test::componentAt<MechanicalObjectRigid3>(*sim, "/frames").d_position;
+    const double mean = -1e-4 * std::pow(length, 3) / (3 * ei);
+    std::vector<double> upCrossings; // times the tip rises through its static deflection
+    double previous = 0;
+    for (int step = 1; step <= 3500; ++step) {
+        sim->step();
+        const double y = x.value().back().center.y() - mean;
+        if (previous < 0 && y >= 0)
+            upCrossings.push_back(dt * (step - 1 + previous / (previous - y)));
+        previous = y;
+    }
+    ASSERT_GE(upCrossings.size(), 3u);
+    const double measured = (upCrossings.back() - upCrossings.front()) / (upCrossings.size() - 1);
+    std::printf("[ gold ] cantilever first period %.8g s, Euler-Bernoulli %.8g s (%zu periods, dt = T/1000), %ld "
+                "Newton iterations in %ld steps\n",
+                measured, period, upCrossings.size() - 1, sim->statistics().newtonIterations, sim->statistics().steps);
+    EXPECT_NEAR(measured, period, 5e-3 * period);
+}
+
+const char* const paperRing = R"(<Node name="root" gravity="0 0 -9.81" dt="0.01">
+  <EulerImplicitSolver rayleighMass="0.1" rayleighStiffness="0.01"/> <CholmodSolver/>
+  <RingGenerator name="ring" radius="0.02605" nbNodes="40" axis="0 1 0"/>
+  <MechanicalObject template="Rigid3d" name="frames" position="@ring.position"/>
+  <MeshTopology lines="@ring.lines"/>
+  <BeamFEMForceField name="beam" youngModulus="4.1e6" poissonRatio="0.45" radius="1.55e-3"/>
+  <BeamMass massDensity="1100"/>
+  <FixedProjectiveConstraint indices="0"/>
+</Node>)";
+
+TEST(BeamDynamics, PaperRingStepsWithoutAllocating) {
+    auto sim = test::makeSimulation(paperRing);
+    for (int i = 0; i < 5; ++i)
+        sim->step(); // warm up: patterns, factorisations, work vectors
+    allocations = 0;
+    counting = true;
+    const auto start = std::chrono::steady_clock::now();
+    const int steps = 100;
+    for (int i = 0; i < steps; ++i)
+        sim->step();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    counting = false;
+    EXPECT_EQ(allocations.load(), 0);
+    std::printf("[ cost ] paper ring hanging under gravity: %d steps of 10 ms in %.4g s wall (%.0fx real time), %ld "
+                "Newton iterations in all\n",
+                steps, seconds, steps * 0.01 / seconds, sim->statistics().newtonIterations);
+}
+
+TEST(BeamDynamics, CostOfOneRingEvaluation) {
+    auto sim = test::makeSimulation(paperRing);
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    const ForceField& beam = test::componentAt<ForceField>(*sim, "/beam");
+    DofVector f = DofVector::Zero(system.dofCount());
+    /// Keeps one number per block: the element's own cost, without assembly.
+    struct Discard final : MatrixAccumulator {
+        double sum = 0;
+        void add(int, int, double v) override { sum += v; }
+        void addBlock(int, int, const Mat3& b) override { sum += b(0, 0); }
+    } discard;
+    SparseAssembler sparse;
+    sparse.configure(system.dofCount(), system.fixedDofs());
+    const int repeats = 20000;
+    double sink = 0;
+    using Clock = std::chrono::steady_clock;
+    const auto microseconds = [repeats](Clock::time_point a, Clock::time_point b) {
+        return 1e6 * std::chrono::duration<double>(b - a).count() / repeats;
+    };
+    const auto t0 = Clock::now();
+    for (int i = 0; i < repeats; ++i)
+        sink += beam.energy(q);
+    const auto t1 = Clock::now();
+    for (int i = 0; i < repeats; ++i)
+        beam.addForce(q, f);
+    const auto t2 = Clock::now();
+    for (int i = 0; i < repeats; ++i)
+        beam.addStiffness(q, discard, 1.0);
+    const auto t3 = Clock::now();
+    for (int i = 0; i < repeats; ++i) {
+        sparse.begin();
+        beam.addStiffness(q, sparse, 1.0);
+        sparse.finish();
+    }
+    const auto t4 = Clock::now();
+    sink += f[0] + discard.sum + sparse.matrix().valuePtr()[0];
+    std::printf("[ cost ] 40-element ring, per evaluation: energy %.3g us, force %.3g us, stiffness %.3g us "
+                "(element blocks only) or %.3g us (assembled by SparseAssembler); %d repeats, sink %g\n",
+                microseconds(t0, t1), microseconds(t1, t2), microseconds(t2, t3), microseconds(t3, t4), repeats, sink);
+    EXPECT_TRUE(std::isfinite(sink));
+}
+
+} // namespace
+} // namespace flexgraph
