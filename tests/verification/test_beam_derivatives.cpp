@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "components/beam/BeamFEMForceField.h"
 #include "framework/testing/ForceFieldChecker.h"
 
 #include "support/BeamScenes.h"
@@ -130,6 +131,27 @@ TEST(BeamInvariance, StraightBeamUnderRigidMotions) {
 TEST(BeamInvariance, RingUnderRigidMotions) {
     expectInvariant(ringScene(false));
     expectInvariant(ringScene(true));
+}
+
+// Lines come from the linked topology when a node has several; listSegment picks some of them.
+TEST(BeamTopology, ExplicitLinkAndListSegment) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" position="0 0 0 0 0 0 1  1 0 0 0 0 0 1  2 0 0 0 0 0 1  2 1 0 0 0 0 1"/>
+  <MeshTopology name="surface" triangles="0 1 3"/>
+  <MeshTopology name="lines" lines="0 1  1 2  2 3"/>
+  <BeamFEMForceField name="all" topology="@lines" youngModulus="1e5" radius="0.01"/>
+  <BeamFEMForceField name="some" topology="@lines" youngModulus="1e5" radius="0.01" listSegment="2 0"/>
+</Node>)");
+    const auto& all = test::componentAt<BeamFEMForceField>(*sim, "/all").elements();
+    const auto& some = test::componentAt<BeamFEMForceField>(*sim, "/some").elements();
+    ASSERT_EQ(all.size(), 3u);
+    ASSERT_EQ(some.size(), 2u);
+    EXPECT_EQ(some[0].a, 2u);
+    EXPECT_EQ(some[0].b, 3u);
+    EXPECT_EQ(some[1].a, 0u);
+    EXPECT_EQ(some[1].b, 1u);
+    EXPECT_DOUBLE_EQ(all[2].restLength, 1.0);
 }
 
 } // namespace

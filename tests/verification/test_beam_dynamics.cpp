@@ -175,5 +175,32 @@ TEST(BeamDynamics, CostOfOneRingEvaluation) {
     EXPECT_TRUE(std::isfinite(sink));
 }
 
+// The example scene: the paper's ring clamped at its top frame settles, with
+// damping, where the static solver puts it.
+TEST(BeamDynamics, HangingRingExampleSettlesAtStaticEquilibrium) {
+    const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/examples/hanging_ring.xml";
+    std::string xml = test::readFile(file);
+    xml.replace(xml.find("<VTKExporter"), xml.find("/>", xml.find("<VTKExporter")) + 2 - xml.find("<VTKExporter"), "");
+    auto dynamic = test::makeSimulation(xml, file);
+    for (int i = 0; i < 300; ++i)
+        dynamic->step();
+    const std::string solver = R"(<EulerImplicitSolver name="solver" rayleighMass="1" rayleighStiffness="0.005"/>)";
+    ASSERT_NE(xml.find(solver), std::string::npos);
+    xml.replace(xml.find(solver), solver.size(), "<StaticSolver/>");
+    auto statics = test::makeSimulation(xml, file);
+    statics->step();
+    const auto& settled = test::componentAt<MechanicalObjectRigid3>(*dynamic, "/oring/frames").d_position.value();
+    const auto& equilibrium = test::componentAt<MechanicalObjectRigid3>(*statics, "/oring/frames").d_position.value();
+    const double radius = 0.02605, sag = -radius - equilibrium[10].center.z(); // frame 10 is at the bottom
+    std::printf("[ gold ] hanging ring: bottom sags %.6g m statically (%ld Newton iterations), %.6g m after 3 s of "
+                "damped motion\n",
+                sag, statics->statistics().newtonIterations, -radius - settled[10].center.z());
+    EXPECT_GT(sag, 1e-4);
+    EXPECT_EQ(settled[30].center, equilibrium[30].center) << "the grasped frame does not move";
+    EXPECT_NEAR(settled[30].center.z(), radius, 1e-15);
+    for (std::size_t i = 0; i < settled.size(); ++i)
+        EXPECT_LT((settled[i].center - equilibrium[i].center).norm(), 1e-2 * sag) << "frame " << i;
+}
+
 } // namespace
 } // namespace flexgraph

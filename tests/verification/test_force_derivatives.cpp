@@ -82,5 +82,20 @@ TEST(ForceDerivatives, RigidSpringAtLargeRotation) {
                                    0.05, 1);
 }
 
+// The beam issue's force fields: the corotational beam on a ring, with its mass.
+// (tests/verification/test_beam_derivatives.cpp checks the beam further.)
+TEST(ForceDerivatives, BeamForceFields) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root" gravity="0 0 -9.81">
+  <StaticSolver/> <SparseLDLSolver/>
+  <RingGenerator name="ring" radius="0.5" nbNodes="6" axis="0 1 1"/>
+  <MechanicalObject template="Rigid3d" position="@ring.position"/>
+  <MeshTopology lines="@ring.lines"/>
+  <BeamFEMForceField youngModulus="1e4" radius="0.05" shearDeformation="true"/>
+  <BeamMass massDensity="1000"/>
+</Node>)",
+                                   0.1, 2);
+}
+
 } // namespace
 } // namespace flexgraph
