@@ -28,9 +28,13 @@ public:
     Data<double> d_radius{this, "radius", 0.0, "radius of the centre line (m); required", rules::positive<double>()};
     Data<int> d_nbNodes{this, "nbNodes", 0, "number of frames; required, >= 3 for a closed ring, >= 2 for an arc",
                         rules::inRange(2, 10'000'000)};
-    Data<double> d_arcAngle{this, "arcAngle", 360.0,
+    Data<double> d_arcAngle{this,
+                            "arcAngle",
+                            360.0,
                             "angle spanned (degrees), in (0, 360]; an open arc includes both end frames",
-                            rules::inRange(0.0, 360.0)};
+                            {"in (0, 360]", [](const double& a) {
+                                 return a > 0 && a <= 360 ? std::string() : std::string("must be in (0, 360]");
+                             }}};
     Data<bool> d_closed{this, "closed", true,
                         "closed ring (a line joins the last frame to the first); default: true when arcAngle is "
                         "360, else false"};
@@ -49,8 +53,6 @@ public:
         if (!d_nbNodes.isSet())
             throw ComponentError("nbNodes is not set: give the number of frames");
         const double arc = d_arcAngle.value();
-        if (!(arc > 0))
-            throw ComponentError("arcAngle must be > 0 degrees");
         const bool closed = d_closed.isSet() ? d_closed.value() : arc == 360.0;
         if (closed && arc != 360.0)
             throw ComponentError("a closed ring spans 360 degrees, but arcAngle is " + printValue(arc) +

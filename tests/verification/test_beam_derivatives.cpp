@@ -133,6 +133,26 @@ TEST(BeamInvariance, RingUnderRigidMotions) {
     expectInvariant(ringScene(true));
 }
 
+// Beyond the model's range (an end turned 90 degrees or more from the chord,
+// or twisted 90 degrees or more) the energy is infinite, so line searches back off.
+TEST(BeamRange, FoldedElementsHaveInfiniteEnergy) {
+    Fixture f(straightScene(false));
+    const MechanicalState& s = *f.system->states.at(0);
+    const auto turned = [&](const Vec3& axis, double angle) {
+        Configuration q = f.rest;
+        Rigid3 frame = q.frame(s.layout(), 2);
+        frame.orientation = (Quat(Eigen::AngleAxisd(angle, axis)) * frame.orientation).normalized();
+        q.set<Rigid3Types>(s.layout(), 2, frame);
+        return f.beam().energy(q);
+    };
+    const Vec3 chord = (f.rest.frame(s.layout(), 3).center - f.rest.frame(s.layout(), 2).center).normalized();
+    const Vec3 across = chord.cross(Vec3(0.3, 0.1, 1)).normalized();
+    EXPECT_TRUE(std::isfinite(turned(across, 1.2)));
+    EXPECT_EQ(turned(across, 1.7), ForceField::invalidEnergy) << "bent 97 degrees";
+    EXPECT_TRUE(std::isfinite(turned(chord, 1.4)));
+    EXPECT_EQ(turned(chord, 1.7), ForceField::invalidEnergy) << "twisted 97 degrees";
+}
+
 // Lines come from the linked topology when a node has several; listSegment picks some of them.
 TEST(BeamTopology, ExplicitLinkAndListSegment) {
     auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
