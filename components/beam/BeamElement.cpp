@@ -49,15 +49,48 @@ Mat3 restFrame(const Vec3& chord) {
     return frame;
 }
 
-/// Geometry of an element at a configuration: triads, chord and strains.
+/// Gradients of K scalars along (dx_a, dphi_a, dx_b, dphi_b), column k for
+/// scalar k: only d = x_b - x_a enters, so the gradient reads -chord on dx_a,
+/// rotA on dphi_a, +chord on dx_b and rotB on dphi_b.
+template <int K>
+struct Gradients {
+    Eigen::Matrix<double, 3, K> chord, rotA, rotB;
+    void setZero() {
+        chord.setZero();
+        rotA.setZero();
+        rotB.setZero();
+    }
+};
+
+/// h += G W G^T for gradients G and a symmetric K x K weight W.
+template <int K>
+void addGram(Hessian& h, const Gradients<K>& g, const Eigen::Matrix<double, K, K>& w) {
+    const Eigen::Matrix<double, 3, K> chord = g.chord * w, rotA = g.rotA * w, rotB = g.rotB * w;
+    h.xx.noalias() += chord * g.chord.transpose();
+    h.ax.noalias() += rotA * g.chord.transpose();
+    h.bx.noalias() += rotB * g.chord.transpose();
+    h.aa.noalias() += rotA * g.rotA.transpose();
+    h.bb.noalias() += rotB * g.rotB.transpose();
+    h.ab.noalias() += rotA * g.rotB.transpose();
+}
+
+/// The primitive scalars the strains are made of:
+///   0 l = |d|;  1-3 c_k = n . a_k;  4-6 e_k = n . b_k;
+///   7 u = a3 . b2 - a2 . b3;  8 t = sum_k a_k . b_k = tr(Lambda_a^T Lambda_b).
+constexpr int primitiveCount = 9;
+using Primitives = Eigen::Matrix<double, primitiveCount, 1>;
+
+/// Geometry of an element at a configuration: triads, chord, primitives, strains.
 struct Kinematics {
     Mat3 a, b; ///< triad axes as columns
     Vec3 n;    ///< unit chord
     double length = 0;
+    Primitives p;
     double strain[6];
     bool valid = false;
 };
 
+/// s0 = l - L0, s1 = 2 u / (1 + t), s2,3 = 2 c2,3 / (1 + c1), s4,5 = 2 e2,3 / (1 + e1).
 Kinematics kinematics(const Element& e, const Rigid3& xa, const Rigid3& xb) {
     Kinematics k;
     k.a = xa.orientation.toRotationMatrix() * e.offsetA;
@@ -65,14 +98,20 @@ Kinematics kinematics(const Element& e, const Rigid3& xa, const Rigid3& xb) {
     const Vec3 d = xb.center - xa.center;
     k.length = d.norm();
     k.n = k.length > 0 ? Vec3(d / k.length) : Vec3(k.a.col(0));
+    k.p[0] = k.length;
+    for (int i = 0; i < 3; ++i) {
+        k.p[1 + i] = k.n.dot(k.a.col(i));
+        k.p[4 + i] = k.n.dot(k.b.col(i));
+    }
+    k.p[7] = k.a.col(2).dot(k.b.col(1)) - k.a.col(1).dot(k.b.col(2));
+    k.p[8] = (k.a.transpose() * k.b).trace();
+    k.valid = k.length > 0 && 1 + k.p[1] > 0 && 1 + k.p[4] > 0 && 1 + k.p[8] > 0;
     k.strain[0] = k.length - e.restLength;
-    k.strain[1] = 0.5 * (k.a.col(2).dot(k.b.col(1)) - k.a.col(1).dot(k.b.col(2)));
-    k.strain[2] = k.n.dot(k.a.col(1));
-    k.strain[3] = k.n.dot(k.a.col(2));
-    k.strain[4] = k.n.dot(k.b.col(1));
-    k.strain[5] = k.n.dot(k.b.col(2));
-    k.valid = k.length > 0 && k.n.dot(k.a.col(0)) > 0 && k.n.dot(k.b.col(0)) > 0 &&
-              k.a.col(1).dot(k.b.col(1)) + k.a.col(2).dot(k.b.col(2)) > 0;
+    k.strain[1] = 2 * k.p[7] / (1 + k.p[8]);
+    k.strain[2] = 2 * k.p[2] / (1 + k.p[1]);
+    k.strain[3] = 2 * k.p[3] / (1 + k.p[1]);
+    k.strain[4] = 2 * k.p[5] / (1 + k.p[4]);
+    k.strain[5] = 2 * k.p[6] / (1 + k.p[4]);
     return k;
 }
 
@@ -86,29 +125,89 @@ void stresses(const Element& e, const double* s, double* sigma) {
     sigma[5] = e.bendDiagonal * s[5] + e.bendCross * s[3];
 }
 
-/// The strain gradients, in the three parts each row has: a chord part u (the
-/// row reads -u on dx_a and +u on dx_b, since only d = x_b - x_a enters) and
-/// rotation parts on dphi_a and dphi_b. Columns are the six strains.
-struct StrainGradients {
-    Eigen::Matrix<double, 3, 6> chord, rotA, rotB;
-};
-
-StrainGradients strainGradients(const Kinematics& k) {
-    StrainGradients j;
-    j.chord.setZero();
-    j.rotA.setZero();
-    j.rotB.setZero();
-    j.chord.col(0) = k.n;
-    const Vec3 twist = 0.5 * (k.a.col(2).cross(k.b.col(1)) - k.a.col(1).cross(k.b.col(2)));
-    j.rotA.col(1) = twist;
-    j.rotB.col(1) = -twist;
-    for (int r = 2; r < 6; ++r) {
-        const bool atA = r < 4;
-        const Vec3 w = atA ? k.a.col(r - 1) : k.b.col(r - 3);
-        j.chord.col(r) = (w - k.n.dot(w) * k.n) / k.length; // d(n . w)/dd
-        (atA ? j.rotA : j.rotB).col(r) = w.cross(k.n);
+Gradients<primitiveCount> primitiveGradients(const Kinematics& k) {
+    Gradients<primitiveCount> g;
+    g.setZero();
+    g.chord.col(0) = k.n;
+    for (int i = 0; i < 3; ++i) {
+        const Vec3 a = k.a.col(i), b = k.b.col(i);
+        g.chord.col(1 + i) = (a - k.n.dot(a) * k.n) / k.length; // d(n . a)/dd
+        g.rotA.col(1 + i) = a.cross(k.n);
+        g.chord.col(4 + i) = (b - k.n.dot(b) * k.n) / k.length;
+        g.rotB.col(4 + i) = b.cross(k.n);
+        g.rotA.col(8) += a.cross(b); // d(a . b) = (a x b) . dphi_a + (b x a) . dphi_b
     }
-    return j;
+    g.rotA.col(7) = k.a.col(2).cross(k.b.col(1)) - k.a.col(1).cross(k.b.col(2));
+    g.rotB.col(7) = -g.rotA.col(7);
+    g.rotB.col(8) = -g.rotA.col(8);
+    return g;
+}
+
+/// ds/dp: the strains' derivatives with respect to the primitives.
+Eigen::Matrix<double, 6, primitiveCount> strainJacobian(const Kinematics& k) {
+    Eigen::Matrix<double, 6, primitiveCount> f = Eigen::Matrix<double, 6, primitiveCount>::Zero();
+    const Primitives& p = k.p;
+    f(0, 0) = 1;
+    const double twist = 1 + p[8], endA = 1 + p[1], endB = 1 + p[4];
+    f(1, 7) = 2 / twist;
+    f(1, 8) = -2 * p[7] / (twist * twist);
+    for (int i = 0; i < 2; ++i) {
+        f(2 + i, 2 + i) = 2 / endA;
+        f(2 + i, 1) = -2 * p[2 + i] / (endA * endA);
+        f(4 + i, 5 + i) = 2 / endB;
+        f(4 + i, 4) = -2 * p[5 + i] / (endB * endB);
+    }
+    return f;
+}
+
+/// h += sum_i sigma_i (dp/dq)^T (d2 s_i / dp2) (dp/dq): the curvature of the
+/// strain maps 2 y / (1 + x) (d2/dx2 = 4 y / (1 + x)^3, d2/dxdy = -2 / (1 + x)^2),
+/// group by group: end a (c1, c2, c3), end b (e1, e2, e3), twist (u, t).
+void addStrainCurvature(const Kinematics& k, const double* sigma, const Gradients<primitiveCount>& g, Hessian& h) {
+    const Primitives& p = k.p;
+    const auto endWeights = [](double x, double y2, double y3, double s2, double s3) {
+        const double q = 1 / (1 + x);
+        Mat3 w = Mat3::Zero();
+        w(0, 0) = 4 * (s2 * y2 + s3 * y3) * q * q * q;
+        w(0, 1) = w(1, 0) = -2 * s2 * q * q;
+        w(0, 2) = w(2, 0) = -2 * s3 * q * q;
+        return w;
+    };
+    const Mat3 wa = endWeights(p[1], p[2], p[3], sigma[2], sigma[3]);
+    const Mat3 wb = endWeights(p[4], p[5], p[6], sigma[4], sigma[5]);
+    const auto chordA = g.chord.middleCols<3>(1), rotA = g.rotA.middleCols<3>(1);
+    const auto chordB = g.chord.middleCols<3>(4), rotB = g.rotB.middleCols<3>(4);
+    const Mat3 chordWa = chordA * wa, rotWa = rotA * wa, chordWb = chordB * wb, rotWb = rotB * wb;
+    h.xx.noalias() += chordWa * chordA.transpose() + chordWb * chordB.transpose();
+    h.ax.noalias() += rotWa * chordA.transpose();
+    h.aa.noalias() += rotWa * rotA.transpose();
+    h.bx.noalias() += rotWb * chordB.transpose();
+    h.bb.noalias() += rotWb * rotB.transpose();
+    // Twist: only rotations enter u and t.
+    const double q = 1 / (1 + p[8]);
+    Eigen::Matrix2d wt;
+    wt << 0, -2 * sigma[1] * q * q, -2 * sigma[1] * q * q, 4 * sigma[1] * p[7] * q * q * q;
+    const auto twistA = g.rotA.middleCols<2>(7), twistB = g.rotB.middleCols<2>(7);
+    const Eigen::Matrix<double, 3, 2> twistWa = twistA * wt;
+    h.aa.noalias() += twistWa * twistA.transpose();
+    h.bb.noalias() += twistB * wt * twistB.transpose();
+    h.ab.noalias() += twistWa * twistB.transpose();
+}
+
+/// The strains' gradients (dp/dq)(ds/dp)^T, from the sparse ds/dp.
+Gradients<6> strainGradients(const Gradients<primitiveCount>& g, const Eigen::Matrix<double, 6, primitiveCount>& f) {
+    Gradients<6> s;
+    s.setZero();
+    s.chord.col(0) = g.chord.col(0);
+    s.rotA.col(1) = f(1, 7) * g.rotA.col(7) + f(1, 8) * g.rotA.col(8);
+    s.rotB.col(1) = f(1, 7) * g.rotB.col(7) + f(1, 8) * g.rotB.col(8);
+    for (int i = 0; i < 2; ++i) {
+        s.chord.col(2 + i) = f(2 + i, 2 + i) * g.chord.col(2 + i) + f(2 + i, 1) * g.chord.col(1);
+        s.rotA.col(2 + i) = f(2 + i, 2 + i) * g.rotA.col(2 + i) + f(2 + i, 1) * g.rotA.col(1);
+        s.chord.col(4 + i) = f(4 + i, 5 + i) * g.chord.col(5 + i) + f(4 + i, 4) * g.chord.col(4);
+        s.rotB.col(4 + i) = f(4 + i, 5 + i) * g.rotB.col(5 + i) + f(4 + i, 4) * g.rotB.col(4);
+    }
+    return s;
 }
 
 /// Hessian of u . v along left rotations of the triad u turns with (and v with its own):
@@ -117,39 +216,38 @@ Mat3 dotRotationHessian(const Vec3& u, const Vec3& v) {
     return 0.5 * (u * v.transpose() + v * u.transpose()) - u.dot(v) * Mat3::Identity();
 }
 
-/// Adds sum_i sigma_i d2 s_i to h: the stress-dependent (geometric) part of the Hessian.
-void addGeometricHessian(const Kinematics& k, const double* sigma, Hessian& h) {
-    const Vec3 &n = k.n, a2 = k.a.col(1), a3 = k.a.col(2), b2 = k.b.col(1), b3 = k.b.col(2);
+/// h += sum_m tau_m d2 p_m: the primitives' own second derivatives, weighted.
+void addPrimitiveHessians(const Kinematics& k, const Primitives& tau, Hessian& h) {
+    const Vec3& n = k.n;
     const double l = k.length;
-    const Mat3 p = Mat3::Identity() - n * n.transpose();
-    const Mat3 eye = Mat3::Identity();
-
-    // Twist: 1/2 (a3 . b2 - a2 . b3).
-    const Mat3 twistDiagonal = 0.5 * sigma[1] * (dotRotationHessian(a3, b2) - dotRotationHessian(a2, b3));
-    h.aa += twistDiagonal;
-    h.bb += twistDiagonal;
-    h.ab += 0.5 * sigma[1] * ((a3.dot(b2) * eye - b2 * a3.transpose()) - (a2.dot(b3) * eye - b3 * a2.transpose()));
-    h.xx += sigma[0] * p / l; // d2 l / dd2
-    const Vec3 axes[4] = {a2, a3, b2, b3};
-    for (int i = 0; i < 4; ++i) {
-        const Vec3& w = axes[i];
-        const double s = sigma[2 + i];
+    const Mat3 p = Mat3::Identity() - n * n.transpose(), eye = Mat3::Identity();
+    h.xx += tau[0] * p / l; // d2 l / dd2
+    for (int i = 0; i < 6; ++i) {
+        const bool atA = i < 3;
+        const Vec3 w = atA ? k.a.col(i) : k.b.col(i - 3);
+        const double s = tau[1 + i];
         const Vec3 pw = p * w / l;
         h.xx -= s * ((n * pw.transpose() + pw * n.transpose()) / l + n.dot(w) * p / (l * l));
-        (i < 2 ? h.aa : h.bb) += s * dotRotationHessian(w, n);
-        (i < 2 ? h.ax : h.bx) += s * rotation::skew(w) * p / l; // rows: rotation, columns: chord
+        (atA ? h.aa : h.bb) += s * dotRotationHessian(w, n);
+        (atA ? h.ax : h.bx) += s * rotation::skew(w) * p / l; // rows: rotation, columns: chord
     }
+    const Vec3 a2 = k.a.col(1), a3 = k.a.col(2), b2 = k.b.col(1), b3 = k.b.col(2);
+    const Mat3 twist = tau[7] * (dotRotationHessian(a3, b2) - dotRotationHessian(a2, b3));
+    const Mat3 ab = k.a * k.b.transpose(); // sum_k a_k b_k^T
+    const Mat3 trace = tau[8] * (0.5 * (ab + ab.transpose()) - k.p[8] * eye);
+    h.aa += twist + trace;
+    h.bb += twist + trace;
+    h.ab += tau[7] * ((a3.dot(b2) * eye - b2 * a3.transpose()) - (a2.dot(b3) * eye - b3 * a2.transpose())) +
+            tau[8] * (k.p[8] * eye - ab.transpose());
 }
 
-/// C g for the six columns of g: the constitutive matrix applied to gradients.
-Eigen::Matrix<double, 3, 6> constitutive(const Element& e, const Eigen::Matrix<double, 3, 6>& g) {
-    Eigen::Matrix<double, 3, 6> c;
-    c.col(0) = e.axial * g.col(0);
-    c.col(1) = e.torsion * g.col(1);
-    c.col(2) = e.bendDiagonal * g.col(2) + e.bendCross * g.col(4);
-    c.col(3) = e.bendDiagonal * g.col(3) + e.bendCross * g.col(5);
-    c.col(4) = e.bendDiagonal * g.col(4) + e.bendCross * g.col(2);
-    c.col(5) = e.bendDiagonal * g.col(5) + e.bendCross * g.col(3);
+Eigen::Matrix<double, 6, 6> constitutive(const Element& e) {
+    Eigen::Matrix<double, 6, 6> c = Eigen::Matrix<double, 6, 6>::Zero();
+    c(0, 0) = e.axial;
+    c(1, 1) = e.torsion;
+    for (int i = 2; i < 6; ++i)
+        c(i, i) = e.bendDiagonal;
+    c(2, 4) = c(4, 2) = c(3, 5) = c(5, 3) = e.bendCross;
     return c;
 }
 
@@ -193,21 +291,17 @@ double evaluate(const Element& e, const Rigid3& xa, const Rigid3& xb, Vec12& gra
     const Kinematics k = kinematics(e, xa, xb);
     double sigma[6];
     stresses(e, k.strain, sigma);
-    const StrainGradients j = strainGradients(k);
-    const Eigen::Map<const Eigen::Matrix<double, 6, 1>> stress(sigma);
-    const Vec3 chordForce = j.chord * stress;
-    gradient << -chordForce, j.rotA * stress, chordForce, j.rotB * stress;
+    const Gradients<primitiveCount> gp = primitiveGradients(k);
+    const Eigen::Matrix<double, 6, primitiveCount> f = strainJacobian(k);
+    const Primitives tau = f.transpose() * Eigen::Map<const Eigen::Matrix<double, 6, 1>>(sigma);
+    const Vec3 chordForce = gp.chord * tau;
+    gradient << -chordForce, gp.rotA * tau, chordForce, gp.rotB * tau;
     if (hessian != nullptr) {
-        // Material part J^T C J, block by block (J is sparse: see StrainGradients).
-        const Eigen::Matrix<double, 3, 6> cChord = constitutive(e, j.chord), cRotA = constitutive(e, j.rotA),
-                                          cRotB = constitutive(e, j.rotB);
-        hessian->xx.noalias() = cChord * j.chord.transpose();
-        hessian->ax.noalias() = cRotA * j.chord.transpose();
-        hessian->bx.noalias() = cRotB * j.chord.transpose();
-        hessian->aa.noalias() = cRotA * j.rotA.transpose();
-        hessian->bb.noalias() = cRotB * j.rotB.transpose();
-        hessian->ab.noalias() = cRotA * j.rotB.transpose();
-        addGeometricHessian(k, sigma, *hessian);
+        // J^T C J with J = (ds/dp)(dp/dq), then the curvature of s(p) and of p(q).
+        *hessian = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
+        addGram(*hessian, strainGradients(gp, f), constitutive(e));
+        addStrainCurvature(k, sigma, gp, *hessian);
+        addPrimitiveHessians(k, tau, *hessian);
     }
     double energy = 0;
     for (int i = 0; i < 6; ++i)

@@ -9,11 +9,15 @@
 /// chord). At rest both triads equal E0, whatever the node frames are, so a
 /// curved rest shape (a ring) is stress-free. With d = x_b - x_a, l = |d|,
 /// n = d / l and a_k, b_k the axes of the two triads, the strains are
-///   s0 = l - L0                          axial stretch (m)
-///   s1 = (a3 . b2 - a2 . b3) / 2         twist (sine of the relative rotation about the axis)
-///   s2 = n . a2, s3 = n . a3             chord-relative rotation of end a (sines)
-///   s4 = n . b2, s5 = n . b3             chord-relative rotation of end b
-/// and the energy is E = 1/2 s^T C s with
+///   s0 = l - L0                              axial stretch (m)
+///   s1 = 2 (a3.b2 - a2.b3) / (1 + tr(Lambda_a^T Lambda_b))   twist
+///   s2,3 = 2 (n.a2, n.a3) / (1 + n.a1)       chord-relative rotation of end a
+///   s4,5 = 2 (n.b2, n.b3) / (1 + n.b1)       chord-relative rotation of end b
+/// Each rotation strain is 2 tan(psi / 2) times a direction: psi is the angle
+/// between an end's axis and the chord (bending), or the relative rotation of
+/// the ends (twist; its component along the axis). They equal psi to second
+/// order and grow without bound as psi nears a half turn, so no folded state
+/// has low energy. The energy is E = 1/2 s^T C s with
 ///   C00 = E A / L0, C11 = G J / L0,
 ///   C22 = C33 = C44 = C55 = c1 = (4 + phi) E I / (L0 (1 + phi)),
 ///   C24 = C35 = c2 = (2 - phi) E I / (L0 (1 + phi)),
@@ -21,8 +25,12 @@
 /// For small rotations this is exactly the linear (Timoshenko) beam element:
 /// the symmetric bending mode (s4 - s2) has stiffness E I / L0, the
 /// antisymmetric one ((s2 + s4) / 2) 12 E I / (L0 (1 + phi)). Every strain is
-/// a dot product of vectors that turn together under a rigid motion, so the
-/// energy and force vanish exactly under any rigid motion of the rest shape.
+/// made of dot products of vectors that turn together under a rigid motion, so
+/// the energy and force vanish exactly under any rigid motion of the rest shape.
+///
+/// Derivatives go through nine primitive scalars p (l, n.a_k, n.b_k,
+/// a3.b2 - a2.b3, tr): g = (dp/dq)^T tau with tau = (ds/dp)^T C s, and
+/// H = J^T C J + sum_i sigma_i d2 s_i/dp2 (in dp/dq) + sum_m tau_m d2 p_m/dq2.
 
 #include <Eigen/Core>
 
@@ -64,9 +72,9 @@ struct Element {
 /// Builds an element from its rest frames; throws ComponentError on a zero length.
 Element makeElement(Index a, Index b, const Rigid3& restA, const Rigid3& restB, const Section& section);
 
-/// The energy (J), or ForceField::invalidEnergy when the element is folded
-/// beyond the model's range: an end triad turned 90 degrees or more from the
-/// chord, or a twist of 90 degrees or more, or a zero length.
+/// The energy (J), or ForceField::invalidEnergy at the states where it is
+/// undefined: a zero length, an end turned exactly a half turn from the chord,
+/// or ends turned exactly a half turn from each other.
 double energy(const Element& e, const Rigid3& xa, const Rigid3& xb);
 
 /// The symmetric Hessian of an element's energy along (dx_a, dphi_a, dx_b,

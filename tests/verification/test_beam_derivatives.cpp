@@ -133,24 +133,29 @@ TEST(BeamInvariance, RingUnderRigidMotions) {
     expectInvariant(ringScene(true));
 }
 
-// Beyond the model's range (an end turned 90 degrees or more from the chord,
-// or twisted 90 degrees or more) the energy is infinite, so line searches back off.
-TEST(BeamRange, FoldedElementsHaveInfiniteEnergy) {
+// The strains are tangents of half angles: an element's energy grows without
+// bound as an end turns towards 180 degrees from the chord, or the two ends
+// towards 180 degrees from each other, so no folded state has low energy.
+TEST(BeamRange, EnergyGrowsWithoutBoundTowardsAHalfTurn) {
     Fixture f(straightScene(false));
     const MechanicalState& s = *f.system->states.at(0);
     const auto turned = [&](const Vec3& axis, double angle) {
         Configuration q = f.rest;
-        Rigid3 frame = q.frame(s.layout(), 2);
+        Rigid3 frame = q.frame(s.layout(), 4);
         frame.orientation = (Quat(Eigen::AngleAxisd(angle, axis)) * frame.orientation).normalized();
-        q.set<Rigid3Types>(s.layout(), 2, frame);
+        q.set<Rigid3Types>(s.layout(), 4, frame);
         return f.beam().energy(q);
     };
-    const Vec3 chord = (f.rest.frame(s.layout(), 3).center - f.rest.frame(s.layout(), 2).center).normalized();
-    const Vec3 across = chord.cross(Vec3(0.3, 0.1, 1)).normalized();
-    EXPECT_TRUE(std::isfinite(turned(across, 1.2)));
-    EXPECT_EQ(turned(across, 1.7), ForceField::invalidEnergy) << "bent 97 degrees";
-    EXPECT_TRUE(std::isfinite(turned(chord, 1.4)));
-    EXPECT_EQ(turned(chord, 1.7), ForceField::invalidEnergy) << "twisted 97 degrees";
+    const Vec3 chord = (f.rest.frame(s.layout(), 4).center - f.rest.frame(s.layout(), 3).center).normalized();
+    for (const Vec3& axis : {Vec3(chord.cross(Vec3(0.3, 0.1, 1)).normalized()), chord}) {
+        double previous = 0;
+        for (const double angle : {0.5, 1.5, 2.5, 3.0, 3.1, 3.14}) {
+            const double e = turned(axis, angle);
+            EXPECT_GT(e, previous) << "angle " << angle;
+            previous = e;
+        }
+        EXPECT_GT(turned(axis, 3.14159265358979), 1e20 * turned(axis, 0.5));
+    }
 }
 
 // Lines come from the linked topology when a node has several; listSegment picks some of them.

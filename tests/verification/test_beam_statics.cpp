@@ -48,7 +48,7 @@ std::string cantileverScene(const Cantilever& c, double load) {
     char force[128];
     std::snprintf(force, sizeof force, "0 %.17g 0 0 0 0", -load);
     return std::string(R"(<Node name="root" gravity="0 0 0">
-  <NewtonRaphsonSolver name="newton" absoluteResidualStoppingThreshold="1e-12"/>
+  <NewtonRaphsonSolver name="newton" absoluteResidualStoppingThreshold="1e-12" maxNbIterationsNewton="2000"/>
   <StaticSolver newtonSolver="@newton"/> <SparseLDLSolver/>
   <MechanicalObject template="Rigid3d" name="frames" position=")") +
            test::framesText(frames) + R"("/>
@@ -165,6 +165,76 @@ TEST(BeamStatics, CantileverLargeLoadsMatchElastica) {
             EXPECT_NEAR(-s.tipDisplacement.y(), v, 2e-3 * v) << "alpha " << alpha;
             EXPECT_NEAR(-s.tipDisplacement.x(), u, 2e-3 * u) << "alpha " << alpha;
         }
+    }
+}
+
+// Pure bending with large rotations: a cantilever whose tip is turned by an
+// angle theta (a stiff rotational spring towards a turned target frame, free
+// in translation) carries a uniform moment and bends into a circular arc of
+// curvature k = theta / L, its tip at (sin(kL)/k, (1 - cos(kL))/k).
+TEST(BeamStatics, TurnedTipBendsCantileverIntoCircularArc) {
+    Cantilever c;
+    c.youngModulus = 1.0 / c.inertia(); // EI = 1 N m^2, L = 1 m
+    for (const double target : {0.5 * pi, 0.9 * pi}) {
+        std::string xml = cantileverScene(c, 0.0);
+        const std::string root = R"(<Node name="root" gravity="0 0 0">)";
+        const Quat turned(Eigen::AngleAxisd(target, Vec3::UnitZ()));
+        Rigid3 goal;
+        goal.center = Vec3(1, 0, 0);
+        goal.orientation = turned;
+        xml.replace(0, root.size(),
+                    root + R"(<Node name="target"><MechanicalObject template="Rigid3d" name="frame" position=")" +
+                        test::framesText({goal}) + R"("/></Node><Node name="beam">)");
+        xml.replace(xml.rfind("</Node>"), 7,
+                    R"(<RestShapeSpringsForceField points="40" stiffness="0" angularStiffness="1e4"
+                         external_rest_shape="@/target/frame" external_points="0"/></Node></Node>)");
+        auto sim = test::makeSimulation(xml);
+        sim->step();
+        const Rigid3 tip = test::componentAt<MechanicalObjectRigid3>(*sim, "/beam/frames").d_position.value().back();
+        const Eigen::AngleAxisd rotation(tip.orientation);
+        const double k = rotation.angle() * rotation.axis().z(); // curvature, L = 1
+        const Vec3 expected(std::sin(k) / k, (1 - std::cos(k)) / k, 0);
+        std::printf("[ gold ] tip turned %.6f rad: tip (%.6f, %.6f), circular arc (%.6f, %.6f), %ld Newton "
+                    "iterations, %ld load increments\n",
+                    k, tip.center.x(), tip.center.y(), expected.x(), expected.y(), sim->statistics().newtonIterations,
+                    sim->statistics().loadIncrements);
+        EXPECT_NEAR(k, target, 1e-3 * target);
+        EXPECT_LT((tip.center - expected).norm(), 2e-3);
+    }
+}
+
+// Torsion and bending together on a curved beam: a quarter-circle arc
+// (radius R, clamped at one end) loaded at its tip normal to its plane bends
+// by P R sin(phi) and twists by P R (1 - cos(phi)), so (Castigliano)
+//   delta = P R^3 (pi / (4 E I) + (3 pi / 4 - 2) / (G J)) + P (pi R / 2) / (kappa G A).
+TEST(BeamStatics, QuarterArcUnderOutOfPlaneTipLoad) {
+    const double radius = 0.5, r = 0.01, e = 1e8, nu = 0.3;
+    for (const bool shear : {false, true}) {
+        const double inertia = pi * std::pow(r, 4) / 4, area = pi * r * r, g = e / (2 * (1 + nu));
+        const double kappa = 6 * (1 + nu) / (7 + 6 * nu);
+        const double flexibility =
+            std::pow(radius, 3) * (pi / (4 * e * inertia) + (0.75 * pi - 2) / (g * 2 * inertia)) +
+            (shear ? pi * radius / 2 / (kappa * g * area) : 0.0);
+        const double load = 1e-5 * radius / flexibility;
+        char scene[2048];
+        std::snprintf(scene, sizeof scene, R"(<Node name="root" gravity="0 0 0">
+  <NewtonRaphsonSolver name="newton" absoluteResidualStoppingThreshold="1e-14"/>
+  <StaticSolver newtonSolver="@newton"/> <SparseLDLSolver/>
+  <RingGenerator name="arc" radius="%.17g" nbNodes="41" arcAngle="90" axis="0 0 1" startDirection="1 0 0"/>
+  <MechanicalObject template="Rigid3d" name="frames" position="@arc.position"/>
+  <MeshTopology lines="@arc.lines"/>
+  <BeamFEMForceField youngModulus="%.17g" poissonRatio="%.17g" radius="%.17g" shearDeformation="%s"/>
+  <FixedProjectiveConstraint indices="40"/>
+  <ConstantForceField indices="0" forces="0 0 %.17g 0 0 0"/>
+</Node>)",
+                      radius, e, nu, r, shear ? "true" : "false", load);
+        auto sim = test::makeSimulation(scene);
+        sim->step();
+        const double tip = test::componentAt<MechanicalObjectRigid3>(*sim, "/frames").d_position.value()[0].center.z();
+        std::printf("[ gold ] quarter arc out of plane %s: tip %.8g m, Castigliano %.8g m, %ld Newton iterations\n",
+                    shear ? "Timoshenko" : "Euler-Bernoulli", tip, load * flexibility,
+                    sim->statistics().newtonIterations);
+        EXPECT_NEAR(tip, load * flexibility, 1e-2 * load * flexibility);
     }
 }
 
