@@ -22,8 +22,8 @@ std::vector<Edge> BeamFEMForceField::selectedLines(const Topology& topology) con
     const std::vector<Edge>& lines = topology.edges();
     if (lines.empty())
         throw ComponentError("the topology " + topology.path() + " has no lines: a beam needs lines=\"a b ...\"");
-    if (!d_listSegment.isSet())
-        return lines;
+    if (d_listSegment.value().empty())
+        return lines; // SOFA: no segment listed means the whole topology
     std::vector<Edge> selected;
     std::set<Index> seen;
     for (Index k : d_listSegment.value()) {
@@ -40,6 +40,9 @@ void BeamFEMForceField::init(InitContext& ctx) {
     state_ = &resolveState<Rigid3Types>(ctx, *this, l_state);
     const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
     checkSection();
+    if (d_useSymmetricAssembly.isSet())
+        ctx.diagnostics().notice(location(), path(),
+                                 "useSymmetricAssembly has no effect: the stiffness is always the symmetric Hessian");
     section_ = {d_youngModulus.value(), d_poissonRatio.value(), d_radius.value(), d_radiusInner.value(),
                 d_shear.value()};
 
