@@ -202,5 +202,35 @@ TEST(BeamDynamics, HangingRingExampleSettlesAtStaticEquilibrium) {
         EXPECT_LT((settled[i].center - equilibrium[i].center).norm(), 1e-2 * sag) << "frame " << i;
 }
 
+// A SOFA beam scene loads unchanged and runs; solved statically, its
+// cantilever (7 m, 1 kg frames, EI = 1571 N m^2) sags by less than linear
+// theory gives, sum_i m g x_i^2 (3 L - x_i) / (6 E I) = 2.24 m, as a cantilever
+// under dead vertical loads does.
+TEST(BeamDynamics, SofaBeamSceneLoadsAndRuns) {
+    const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/tests/data/scenes/sofa_beam.scn";
+    std::string xml = test::readFile(file);
+    auto dynamic = test::makeSimulation(xml, file);
+    for (int i = 0; i < 50; ++i)
+        dynamic->step();
+    const auto& moving = test::componentAt<MechanicalObjectRigid3>(*dynamic, "/beam/DOFs").d_position.value();
+    EXPECT_EQ(moving[0].center, Vec3(0, 0, 1));
+    EXPECT_LT(moving.back().center.y(), -0.1);
+    const std::string solver = R"(<EulerImplicitSolver rayleighStiffness="0" rayleighMass="0"/>)";
+    ASSERT_NE(xml.find(solver), std::string::npos);
+    xml.replace(xml.find(solver), solver.size(), "<StaticSolver/>");
+    auto statics = test::makeSimulation(xml, file);
+    statics->step();
+    const double ei = 2e7 * pi * std::pow(0.1, 4) / 4;
+    double linear = 0;
+    for (int x = 1; x <= 7; ++x)
+        linear += 9.81 * x * x * (3 * 7 - x) / (6 * ei);
+    const double sag =
+        -test::componentAt<MechanicalObjectRigid3>(*statics, "/beam/DOFs").d_position.value().back().center.y();
+    std::printf("[ gold ] SOFA beam scene: static tip sag %.6g m (linear theory %.6g m), %ld Newton iterations\n", sag,
+                linear, statics->statistics().newtonIterations);
+    EXPECT_LT(sag, linear);
+    EXPECT_GT(sag, 0.7 * linear);
+}
+
 } // namespace
 } // namespace flexgraph
