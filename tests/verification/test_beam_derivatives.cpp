@@ -133,6 +133,65 @@ TEST(BeamInvariance, RingUnderRigidMotions) {
     expectInvariant(ringScene(true));
 }
 
+/// The textbook two-node 3D beam stiffness in its local axes (x along the beam;
+/// DOFs u v w rx ry rz per node), with shear parameter phi (Przemieniecki).
+beam::Mat12 textbookStiffness(double ea, double gj, double ei, double length, double phi) {
+    beam::Mat12 k = beam::Mat12::Zero();
+    const double l = length, a = ei / (l * l * l * (1 + phi));
+    const auto set = [&k](int i, int j, double v) {
+        k(i, j) = k(j, i) = v;
+    };
+    set(0, 0, ea / l), set(6, 6, ea / l), set(0, 6, -ea / l);
+    set(3, 3, gj / l), set(9, 9, gj / l), set(3, 9, -gj / l);
+    // x-y plane: v and rz.
+    set(1, 1, 12 * a), set(1, 5, 6 * a * l), set(1, 7, -12 * a), set(1, 11, 6 * a * l);
+    set(5, 5, (4 + phi) * a * l * l), set(5, 7, -6 * a * l), set(5, 11, (2 - phi) * a * l * l);
+    set(7, 7, 12 * a), set(7, 11, -6 * a * l), set(11, 11, (4 + phi) * a * l * l);
+    // x-z plane: w and ry (the couplings change sign).
+    set(2, 2, 12 * a), set(2, 4, -6 * a * l), set(2, 8, -12 * a), set(2, 10, -6 * a * l);
+    set(4, 4, (4 + phi) * a * l * l), set(4, 8, 6 * a * l), set(4, 10, (2 - phi) * a * l * l);
+    set(8, 8, 12 * a), set(8, 10, 6 * a * l), set(10, 10, (4 + phi) * a * l * l);
+    return k;
+}
+
+// At rest the Hessian is the linear element's stiffness, rotated with the element.
+TEST(BeamElement, RestStiffnessIsTheTextbookTimoshenkoMatrix) {
+    const Quat orientation(Eigen::AngleAxisd(1.1, Vec3(0.3, -1, 0.6).normalized()));
+    for (const bool shear : {false, true}) {
+        beam::Section section{3e6, 0.35, 0.05, 0.02, shear};
+        Rigid3 a, b;
+        const double length = 0.3;
+        a.center = Vec3(0.1, 0.2, -0.3);
+        b.center = a.center + orientation * Vec3(length, 0, 0);
+        a.orientation = orientation * Quat(Eigen::AngleAxisd(0.4, Vec3::UnitX())); // any roll about the axis
+        b.orientation = a.orientation;
+        const beam::Element e = beam::makeElement(0, 1, a, b, section);
+        beam::Vec12 g;
+        beam::Hessian h;
+        EXPECT_NEAR(beam::evaluate(e, a, b, g, &h), 0.0, 1e-20); // round-off of a rest state
+        EXPECT_LT(g.norm(), 1e-9);
+        const double ei = section.youngModulus * section.secondMoment();
+        const double phi =
+            shear ? 12 * ei / (section.shearCoefficient() * section.shearModulus() * section.area() * length * length)
+                  : 0.0;
+        // Local axes of the element: x along it, y and z the roll-free axes of `orientation`.
+        const Mat3 r = orientation.toRotationMatrix();
+        beam::Mat12 rotate = beam::Mat12::Zero();
+        for (int i = 0; i < 4; ++i)
+            rotate.block<3, 3>(3 * i, 3 * i) = r;
+        const beam::Mat12 expected =
+            rotate *
+            textbookStiffness(section.youngModulus * section.area(), section.shearModulus() * section.polarMoment(), ei,
+                              length, phi) *
+            rotate.transpose();
+        const beam::Mat12 actual = h.full();
+        EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+            << (shear ? "Timoshenko" : "Euler-Bernoulli") << "\n"
+            << actual << "\n\n"
+            << expected;
+    }
+}
+
 // The strains are tangents of half angles: an element's energy grows without
 // bound as an end turns towards 180 degrees from the chord, or the two ends
 // towards 180 degrees from each other, so no folded state has low energy.
