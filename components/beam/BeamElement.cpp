@@ -222,15 +222,15 @@ void addPrimitiveHessians(const Kinematics& k, const Primitives& tau, Hessian& h
     const double l = k.length;
     const Mat3 p = Mat3::Identity() - n * n.transpose(), eye = Mat3::Identity();
     h.xx += tau[0] * p / l; // d2 l / dd2
-    for (int i = 0; i < 6; ++i) {
-        const bool atA = i < 3;
-        const Vec3 w = atA ? k.a.col(i) : k.b.col(i - 3);
-        const double s = tau[1 + i];
-        const Vec3 pw = p * w / l;
-        h.xx -= s * ((n * pw.transpose() + pw * n.transpose()) / l + n.dot(w) * p / (l * l));
-        (atA ? h.aa : h.bb) += s * dotRotationHessian(w, n);
-        (atA ? h.ax : h.bx) += s * rotation::skew(w) * p / l; // rows: rotation, columns: chord
-    }
+    // The n . w terms are linear in w, so their weighted sum is that of one
+    // vector per end: wa = sum_k tau_k a_k, wb = sum_k tau_k b_k.
+    const Vec3 wa = k.a * tau.segment<3>(1), wb = k.b * tau.segment<3>(4), w = wa + wb;
+    const Vec3 pw = p * w / l;
+    h.xx -= (n * pw.transpose() + pw * n.transpose()) / l + n.dot(w) * p / (l * l);
+    h.aa += dotRotationHessian(wa, n);
+    h.bb += dotRotationHessian(wb, n);
+    h.ax += rotation::skew(wa) * p / l; // rows: rotation, columns: chord
+    h.bx += rotation::skew(wb) * p / l;
     const Vec3 a2 = k.a.col(1), a3 = k.a.col(2), b2 = k.b.col(1), b3 = k.b.col(2);
     const Mat3 twist = tau[7] * (dotRotationHessian(a3, b2) - dotRotationHessian(a2, b3));
     const Mat3 ab = k.a * k.b.transpose(); // sum_k a_k b_k^T
