@@ -1,5 +1,6 @@
 #include "components/beam/BeamFEMForceField.h"
 
+#include <map>
 #include <set>
 
 #include "framework/core/Node.h"
@@ -30,8 +31,9 @@ std::vector<Edge> BeamFEMForceField::selectedLines(const Topology& topology) con
         if (k >= lines.size())
             throw ComponentError("listSegment names line " + std::to_string(k) + " but " + topology.path() + " has " +
                                  std::to_string(lines.size()) + " lines");
-        if (seen.insert(k).second)
-            selected.push_back(lines[k]);
+        if (!seen.insert(k).second)
+            throw ComponentError("listSegment names line " + std::to_string(k) + " twice");
+        selected.push_back(lines[k]);
     }
     return selected;
 }
@@ -53,6 +55,7 @@ void BeamFEMForceField::init(InitContext& ctx) {
     };
     elements_.clear();
     const std::vector<Edge> lines = selectedLines(topology);
+    std::map<std::pair<Index, Index>, std::size_t> seen; // a repeated line would double a beam's stiffness
     for (std::size_t k = 0; k < lines.size(); ++k) {
         const auto [a, b] = lines[k];
         for (Index i : {a, b})
@@ -62,6 +65,9 @@ void BeamFEMForceField::init(InitContext& ctx) {
                                      std::to_string(state_->size()) + " frames");
         if (a == b)
             throw ComponentError("line " + std::to_string(k) + " joins frame " + std::to_string(a) + " to itself");
+        if (const auto [it, fresh] = seen.try_emplace({std::min(a, b), std::max(a, b)}, k); !fresh)
+            throw ComponentError("line " + std::to_string(k) + " repeats line " + std::to_string(it->second) +
+                                 " (frames " + std::to_string(a) + " and " + std::to_string(b) + ")");
         elements_.push_back(beam::makeElement(a, b, frame(a), frame(b), section_));
     }
 }
