@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev          # the fuzz preset: clang and libFuzzer
   libbullet-dev                        # contact obstacles (pkg-config bullet-float64)
+  python3 python3-matplotlib           # tools/plot-hand-forces.py (Fig. 5), tools/plot-snapshots.py
   libosmesa6-dev libpng-dev calculix-ccx   # planned components
 )
 

@@ -34,13 +34,18 @@ namespace flexgraph {
 
 namespace {
 
-/// The hand's pose at q: a Vec3 hand has the identity orientation.
-Rigid3 handPose(const MechanicalState& hand, const Configuration& q, Index i) {
+/// The hand's pose at q, where the hand's values sit at `layout`: a Vec3
+/// hand has the identity orientation.
+Rigid3 handPose(const MechanicalState& hand, const StateLayout& layout, const Configuration& q, Index i) {
     if (hand.kind() == StateKind::Rigid3)
-        return q.frame(hand.layout(), i);
+        return q.frame(layout, i);
     Rigid3 pose;
-    pose.center = q.point(hand.layout(), i);
+    pose.center = q.point(layout, i);
     return pose;
+}
+
+Rigid3 handPose(const MechanicalState& hand, const Configuration& q, Index i) {
+    return handPose(hand, hand.layout(), q, i);
 }
 
 template <class Types>
@@ -153,7 +158,7 @@ void GraspConstraint<Types>::close() {
     object_->writePositions(now.q.data() + hand_->coordCount());
     const StateLayout handLayout{0, 0, hand_->size()};
     const StateLayout objectLayout{hand_->coordCount(), 0, object_->size()};
-    const Rigid3 h = handPose(*hand_, now, d_handIndex.value());
+    const Rigid3 h = handPose(*hand_, handLayout, now, d_handIndex.value());
     const auto& indices = d_indices.value();
     for (std::size_t k = 0; k < indices.size(); ++k) {
         const auto c = now.get<Types>(objectLayout, indices[k]);
@@ -161,7 +166,6 @@ void GraspConstraint<Types>::close() {
         if constexpr (Types::kind == StateKind::Rigid3)
             relative_[k] = (h.orientation.conjugate() * c.orientation).normalized();
     }
-    (void)handLayout;
 }
 
 template <class Types>

@@ -203,6 +203,33 @@ TEST(Grasp, EliminatedGradientAndHessianMatchFiniteDifferences) {
         }
 }
 
+// The offsets come from the states' own values wherever they sit in the
+// system: here the hand is the second state, and frames, not points, are held.
+TEST(Grasp, FramesHeldByAHandDeclaredAfterThemStayPut) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81" dt="0.01">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <Node name="object">
+    <MechanicalObject name="frames" template="Rigid3d"
+                      position="0.1 0 0 0 0 0.3826834323650898 0.9238795325112867  0.2 0.1 0 0 0 0 1"/>
+    <UniformMass template="Rigid3d" vertexMass="1 1 [0.01 0 0,0 0.01 0,0 0 0.01]"/>
+    <GraspConstraint template="Rigid3d" indices="0 1" hand="@/hand/frame"/>
+  </Node>
+  <Node name="hand">
+    <MechanicalObject name="frame" template="Rigid3d" position="0.3 0.2 0.1 0 0 0 1"/>
+    <FixedProjectiveConstraint template="Rigid3d" indices="0"/>
+  </Node>
+</Node>)");
+    const auto start = test::componentAt<MechanicalObjectRigid3>(*sim, "/object/frames").d_position.value();
+    for (int i = 0; i < 5; ++i)
+        sim->step();
+    const auto& now = test::componentAt<MechanicalObjectRigid3>(*sim, "/object/frames").d_position.value();
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_LT((now[i].center - start[i].center).norm(), 1e-15) << "frame " << i;
+        EXPECT_LT(now[i].orientation.angularDistance(start[i].orientation), 1e-15) << "frame " << i;
+    }
+}
+
 TEST(Grasp, ReleaseAndLateClosingFollowBackwardEuler) {
     // Point 0 is held until 0.1 s, then falls. Point 1 falls from the start
     // and is caught by the same fixed hand at 0.05 s.

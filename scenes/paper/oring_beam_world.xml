@@ -1,0 +1,65 @@
+<?xml version="1.0"?>
+<!-- The world of the paper's Section III (shared by oring_beam_success.xml and
+     oring_beam_failure.xml, which add the hands' planned paths as the node
+     "plan" with Trajectory components "left" and "right").
+
+     From the paper: ring inner diameter 49 mm and cross-section 3.1 mm (so a
+     centre-line radius of 26.05 mm and a section radius of 1.55 mm), cylinder
+     diameter 50 mm, E = 4.1 MPa, 40 beam nodes, K = 3e10 N/m per axis,
+     dt = 10 ms; the grasps are Dirichlet conditions (GraspConstraint), the
+     hands force controlled, f = K (x - x_ref) (HandController).
+
+     Chosen here, the paper gives none (each with its reason):
+       poissonRatio 0.49    rubber is nearly incompressible; only sets G (twist)
+       massDensity 1150     nitrile rubber, kg/m^3
+       grasped nodes 10, 30 two opposite points (front and back, Fig. 2), so
+                            that the left and right parts hang free: the left
+                            is hooked on the cylinder first, the right follows
+       angularStiffness 10  N m/rad: the hands hold orientation rigidly compared
+                            with one beam element (EI/L ~ 5e-3 N m/rad)
+       cylinder height 60 mm, top face at z = 0, axis along z
+       contact stiffness    1e4 N/m per contact point (3 per element: the nodes
+                            and 2 samples per edge), so that the ring's hoop
+                            pressure (~0.1 N per node at 2 % stretch) sinks it
+                            by ~10 um, under 1 % of its section
+       friction 0.8         rubber on machined metal, dry (0.5 to 1); the paper
+                            notes friction is not tuned either
+       rayleighMass 1 /s    the ring is hardly damped otherwise; this lets its
+                            swing settle in about a second -->
+<Node name="world">
+  <EulerImplicitSolver name="solver" rayleighMass="1" rayleighStiffness="0"/>
+  <SparseLDLSolver name="linear"/>
+  <HandForceLogger name="forces" filename="hand_forces.csv"/>
+
+  <CylinderObstacle name="cylinder" center="0 0 -0.03" axis="0 0 1" radius="0.025" height="0.06"/>
+  <RingGenerator name="ringShape" center="-0.012 0 0.015" axis="0 0 1" radius="0.02605" nbNodes="40"/>
+
+  <Node name="ring">
+    <MechanicalObject name="frames" template="Rigid3d" position="@../ringShape.position"/>
+    <MeshTopology name="centreLine" lines="@../ringShape.lines"/>
+    <BeamFEMForceField name="beam" youngModulus="4.1e6" poissonRatio="0.49" radius="1.55e-3"/>
+    <BeamMass name="mass" massDensity="1150"/>
+    <ObstacleContactForceField name="contact" obstacles="@/cylinder" contactRadius="1.55e-3" stiffness="1e4"
+                               samplesPerEdge="2" friction="0.8"/>
+    <GraspConstraint name="leftGrasp" template="Rigid3d" indices="10" hand="@/leftHand/frame"/>
+    <GraspConstraint name="rightGrasp" template="Rigid3d" indices="30" hand="@/rightHand/frame"/>
+    <RingPlacementCriterion name="seated" cylinderCenter="@/cylinder.center" cylinderAxis="@/cylinder.axis"
+                            cylinderHeight="@/cylinder.height" cylinderRadius="@/cylinder.radius"
+                            crossSectionRadius="1.55e-3"/>
+    <VTKExporter filename="ring" edges="1" exportEveryNumberOfSteps="10" exportAtBegin="1"/>
+  </Node>
+
+  <!-- Each hand starts at its grasped node, a frame with the world's axes
+       (the grasp keeps the node's orientation relative to it). The ring starts
+       flat, 15 mm above the top face, its centre 12 mm left of the axis. -->
+  <Node name="leftHand">
+    <MechanicalObject name="frame" template="Rigid3d" position="-0.012 0.02605 0.015  0 0 0 1"/>
+    <HandController name="control" template="Rigid3d" label="left" trajectory="@/plan/left" stiffness="3e10"
+                    angularStiffness="10"/>
+  </Node>
+  <Node name="rightHand">
+    <MechanicalObject name="frame" template="Rigid3d" position="-0.012 -0.02605 0.015  0 0 0 1"/>
+    <HandController name="control" template="Rigid3d" label="right" trajectory="@/plan/right" stiffness="3e10"
+                    angularStiffness="10"/>
+  </Node>
+</Node>

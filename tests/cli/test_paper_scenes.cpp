@@ -1,0 +1,116 @@
+// The paper's Section III scenes run by the flexgraph program, against the
+// paper's outcomes: the optimised path seats the ring (Fig. 3), the plain
+// straight path leaves part of it on the top face (Fig. 4), and after the
+// motion the failure run's residual vertical hand force is the larger
+// (Fig. 5). The runs are deterministic, and the Fig. 5 plot helper draws
+// both logs.
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+const std::string paper = std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/paper/";
+
+struct SceneRun {
+    std::string folder;
+    nlohmann::json summary;
+};
+
+SceneRun runScene(const std::string& name) {
+    SceneRun run{test::temporaryFolder(name), {}};
+    const test::CommandResult r =
+        test::runFlexgraph("run '" + paper + name + ".xml' --steps 450 --output '" + run.folder + "' --quiet");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    run.summary = nlohmann::json::parse(test::readFile(run.folder + "/summary.json"));
+    return run;
+}
+
+double finalVerticalForce(const SceneRun& run, const std::string& hand) {
+    return run.summary["results"]["/root/forces"]["hands"][hand]["finalForce"][2].get<double>();
+}
+
+class PaperScenes : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        success = new SceneRun(runScene("oring_beam_success"));
+        failure = new SceneRun(runScene("oring_beam_failure"));
+    }
+    static void TearDownTestSuite() {
+        delete success;
+        delete failure;
+    }
+    static SceneRun* success;
+    static SceneRun* failure;
+};
+
+SceneRun* PaperScenes::success = nullptr;
+SceneRun* PaperScenes::failure = nullptr;
+
+TEST_F(PaperScenes, TheOptimisedPathSeatsTheRing) {
+    const auto& s = success->summary;
+    ASSERT_TRUE(s.contains("success"));
+    EXPECT_TRUE(s["success"].get<bool>());
+    const auto& seated = s["results"]["/root/ring/seated"];
+    EXPECT_GT(seated["belowTopMargin"].get<double>(), 0.002); // measured 3.9 mm
+    EXPECT_NEAR(seated["windingNumber"].get<double>(), 1.0, 1e-9);
+    EXPECT_GE(seated["radialClearance"].get<double>(), 0.0015); // around the side, not through it
+    EXPECT_EQ(s["steps"].get<int>(), 450);
+    std::printf("success: margin %.4g m, Newton iterations %d (at most %d per step)\n",
+                seated["belowTopMargin"].get<double>(), s["newtonIterations"]["total"].get<int>(),
+                s["newtonIterations"]["maxPerStep"].get<int>());
+}
+
+TEST_F(PaperScenes, TheStraightPathLeavesTheRightPartOnTheTopFace) {
+    const auto& s = failure->summary;
+    EXPECT_FALSE(s["success"].get<bool>());
+    const auto& seated = s["results"]["/root/ring/seated"];
+    EXPECT_LT(seated["belowTopMargin"].get<double>(), -0.003); // measured -5.3 mm
+    // The highest node is on the right (+x) half: that part is stuck on top.
+    const auto& frames = s["states"]["/root/ring/frames"];
+    double highest = -1, xOfHighest = 0;
+    for (const auto& f : frames)
+        if (f[2].get<double>() > highest) {
+            highest = f[2].get<double>();
+            xOfHighest = f[0].get<double>();
+        }
+    EXPECT_GT(highest, 0.0);
+    EXPECT_GT(xOfHighest, 0.0);
+}
+
+TEST_F(PaperScenes, TheFailureKeepsTheLargerResidualVerticalForce) {
+    for (const std::string hand : {"left", "right"}) {
+        const double fs = std::abs(finalVerticalForce(*success, hand));
+        const double ff = std::abs(finalVerticalForce(*failure, hand));
+        std::printf("%s hand, final |fz|: success %.4g N, failure %.4g N\n", hand.c_str(), fs, ff);
+        EXPECT_GT(ff, 2 * fs) << hand; // measured 3.68 N against 0.76 N
+    }
+}
+
+TEST_F(PaperScenes, RunsAreDeterministic) {
+    const SceneRun again = runScene("oring_beam_success");
+    EXPECT_EQ(again.summary["states"], success->summary["states"]);
+    EXPECT_EQ(test::readFile(again.folder + "/hand_forces.csv"), test::readFile(success->folder + "/hand_forces.csv"));
+}
+
+TEST_F(PaperScenes, ThePlotHelperDrawsFigure5) {
+    const std::string png = success->folder + "/fig5.png";
+    const std::string command = "/usr/bin/python3 '" + std::string(FLEXGRAPH_SOURCE_DIR) +
+                                "/tools/plot-hand-forces.py' --run 'success=" + success->folder +
+                                "/hand_forces.csv' --run 'failure=" + failure->folder + "/hand_forces.csv' --output '" +
+                                png + "' > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const std::string bytes = test::readFile(png);
+    ASSERT_GT(bytes.size(), 1000u);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+} // namespace
+} // namespace flexgraph
