@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds flexgraph (Release) and runs
-# the teaching scene, writing output/hanging_chain/summary.json and VTK frames
-# (ParaView: open output/hanging_chain/chain.pvd).
+# the paper's O-ring scenes (Section III): the optimised path, which seats the
+# ring around the cylinder, and the plain straight path, which fails. For each
+# run it writes output/oring_<case>/summary.json ("success" and its margins),
+# VTK frames (ParaView: ring.pvd), the hands' force log and snapshot frames
+# (snapshots.png); output/fig5.png compares the vertical hand forces (Fig. 5).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,7 +12,21 @@ tools/install-deps.sh
 cmake --preset release
 cmake --build --preset release --target flexgraph
 
-scene=scenes/examples/hanging_chain.xml
-output=output/hanging_chain
-build/release/tools/flexgraph/flexgraph run "$scene" --steps 300 --output "$output"
-echo "frames: $(ls "$output"/*.vtu | wc -l) VTK files in $output"
+flexgraph=build/release/tools/flexgraph/flexgraph
+for case in success failure; do
+  output=output/oring_$case
+  "$flexgraph" run scenes/paper/oring_beam_$case.xml --steps 450 --output "$output"
+  tools/plot-snapshots.py "$output/ring.pvd" --times 0 1 2 3 4.5 --cylinder 0 0 -0.03 0.025 0.06 \
+    --highlight 10 30 --title "O-ring, $case case (scenes/paper/oring_beam_$case.xml)" \
+    --output "$output/snapshots.png"
+  /usr/bin/python3 - "$output/summary.json" "$case" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+r = s["results"]["/root/ring/seated"]
+print(f"{sys.argv[2]}: success = {str(s['success']).lower()}; margin below the top face "
+      f"{1e3 * r['belowTopMargin']:.2f} mm, winding number {r['windingNumber']:.3f}; "
+      f"{s['steps']} steps, {s['newtonIterations']['total']} Newton iterations, {s['wallTime']:.2f} s wall")
+PY
+done
+tools/plot-hand-forces.py --run success=output/oring_success/hand_forces.csv \
+  --run failure=output/oring_failure/hand_forces.csv --hand left --component fz --output output/fig5.png
