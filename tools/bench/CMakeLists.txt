@@ -6,3 +6,8 @@ find_package(benchmark 1.7 REQUIRED)
 # linear solver component.
 add_executable(bench_linear_solvers bench_linear_solvers.cpp)
 target_link_libraries(bench_linear_solvers PRIVATE flexgraph_components benchmark::benchmark)
+
+# Steps per second of the paper's O-ring success scene.
+add_executable(bench_oring bench_oring.cpp)
+target_link_libraries(bench_oring PRIVATE flexgraph_components benchmark::benchmark nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_oring PRIVATE FLEXGRAPH_SOURCE_DIR="${FLEXGRAPH_ROOT}")
