@@ -68,6 +68,7 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
         return succeed();
 
     travelled_.setZero(system_.dofCount());
+    lastStepFullNewton_ = false;
     double mu = 0;
     while (report.iterations < settings.maxIterations) {
         ++report.iterations;
@@ -83,13 +84,30 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
         report.finalResidual = residual;
         residualHistory_.push_back(residual);
 
-        if (converged(residual, previous, settings, report))
+        if (converged(residual, previous, settings, report) || decrementBelowRoundoff(value))
             return succeed();
         if (settings.failOnResidualGrowth && residual > previous)
             return fail("the residual grew from " + text::formatDouble(previous) + " to " +
                         text::formatDouble(residual));
     }
     return fail("not converged in " + std::to_string(settings.maxIterations) + " iterations");
+}
+
+bool NewtonMinimizer::decrementBelowRoundoff(double value) {
+    // Only a full, unregularised step says the factor is of H near q.
+    if (!lastStepFullNewton_)
+        return false;
+    rhs_ = -gradient_;
+    trialGradient_.setZero(rhs_.size());
+    const LinearSolver::Status s = linearSolver_.solve(rhs_, trialGradient_);
+    if (s != LinearSolver::Status::Ok)
+        return false;
+    // The Newton decrement -g.dx with the factor of the last step's H: when
+    // even it is below the energy's round-off, another iteration (assembly
+    // and factorisation) could not change q measurably.
+    // Relative to |E| alone: a unit-free test, strict when terms cancel.
+    const double decrement = -gradient_.dot(trialGradient_);
+    return decrement <= 64 * std::numeric_limits<double>::epsilon() * std::abs(value);
 }
 
 double NewtonMinimizer::evaluateGradient(Objective& objective, const Configuration& q) {
@@ -191,6 +209,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
             accept = freeNorm(trialGradient_) < freeNorm(gradient_);
         }
         if (accept) {
+            lastStepFullNewton_ = mu == 0 && alpha == 1.0;
             travelled_ += alpha * step_;
             step_ *= alpha;
             q.q.swap(trial_.q);

@@ -76,6 +76,9 @@ private:
                        NewtonReport& report);
     bool converged(double residual, double previous, const NewtonSettings& settings, const NewtonReport& report) const;
     double freeNorm(const DofVector& v) const;
+    /// Whether the Newton decrement at q, estimated with the factor of the
+    /// last step's Hessian, is below the round-off of the energy `value`.
+    bool decrementBelowRoundoff(double value);
     /// fullGradient_ and its reduction gradient_ at q; returns |gradient_|.
     double evaluateGradient(Objective& objective, const Configuration& q);
     /// True when |dx| is below what q can resolve in floating point.
@@ -89,6 +92,7 @@ private:
     DofVector fullGradient_;            ///< dF/dq with the slave entries: the constraint forces at a solution
     DofVector gradient_, step_, rhs_, diagonal_, shift_, trialGradient_, travelled_;
     Configuration trial_, start_;
+    bool lastStepFullNewton_ = false;     ///< the last accepted step: alpha = 1, mu = 0
     std::vector<double> residualHistory_; ///< reused between calls: no allocation per step
 };
 

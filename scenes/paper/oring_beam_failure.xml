@@ -13,11 +13,11 @@
   <DefaultAnimationLoop/>
   <Node name="plan">
     <Trajectory name="left" template="Rigid3d" interpolation="linear" times="0 4 4.5"
-        positions="-0.012 0.02605 0.015 0 0 0 1
+        positions="-0.015 0.02605 0.015 0 0 0 1
                    0 0.0285 -0.015 0 0 0 1
                    0 0.0285 -0.015 0 0 0 1"/>
     <Trajectory name="right" template="Rigid3d" interpolation="linear" times="0 4 4.5"
-        positions="-0.012 -0.02605 0.015 0 0 0 1
+        positions="-0.015 -0.02605 0.015 0 0 0 1
                    0 -0.0285 -0.015 0 0 0 1
                    0 -0.0285 -0.015 0 0 0 1"/>
   </Node>

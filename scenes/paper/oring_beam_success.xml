@@ -8,7 +8,7 @@
                 left part goes down outside the cylinder's left side ("the left
                 part is inserted and pulled downward", Fig. 3(c)); the hands
                 spread to y = +-28.5 mm to keep the grasped points off the side
-       1 - 2 s  pull horizontally (+x, 22 mm): the ring, hooked on the left
+       1 - 2 s  pull horizontally (+x, 25 mm): the ring, hooked on the left
                 side, stretches until its free right part clears the right rim
        2 - 3 s  lower vertically (21 mm) and level the ring: the right part
                 slides down the right side
@@ -24,15 +24,15 @@
   <DefaultAnimationLoop/>
   <Node name="plan">
     <Trajectory name="left" template="Rigid3d" interpolation="minimumJerk" times="0 1 2 3 4 4.5"
-        positions="-0.012 0.02605 0.015 0 0 0 1
-                   -0.012 0.0285 0.006 0 -0.3420201433 0 0.9396926208
+        positions="-0.015 0.02605 0.015 0 0 0 1
+                   -0.015 0.0285 0.006 0 -0.3420201433 0 0.9396926208
                    0.01 0.0285 0.006 0 -0.3420201433 0 0.9396926208
                    0.01 0.0285 -0.015 0 0 0 1
                    0 0.0285 -0.015 0 0 0 1
                    0 0.0285 -0.015 0 0 0 1"/>
     <Trajectory name="right" template="Rigid3d" interpolation="minimumJerk" times="0 1 2 3 4 4.5"
-        positions="-0.012 -0.02605 0.015 0 0 0 1
-                   -0.012 -0.0285 0.006 0 -0.3420201433 0 0.9396926208
+        positions="-0.015 -0.02605 0.015 0 0 0 1
+                   -0.015 -0.0285 0.006 0 -0.3420201433 0 0.9396926208
                    0.01 -0.0285 0.006 0 -0.3420201433 0 0.9396926208
                    0.01 -0.0285 -0.015 0 0 0 1
                    0 -0.0285 -0.015 0 0 0 1

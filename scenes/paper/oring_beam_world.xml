@@ -22,8 +22,12 @@
                             and 2 samples per edge), so that the ring's hoop
                             pressure (~0.1 N per node at 2 % stretch) sinks it
                             by ~10 um, under 1 % of its section
-       friction 0.8         rubber on machined metal, dry (0.5 to 1); the paper
-                            notes friction is not tuned either
+       friction 0.7         rubber on machined metal, dry (0.5 to 1); the paper
+                            notes friction is not tuned either. Both outcomes
+                            hold from 0.6 to 1 and from half to twice the
+                            contact stiffness (tests/cli/test_paper_scenes.cpp);
+                            at 0.5 the success run's Newton solve fails at
+                            t = 2.9 s (a known weakness)
        rayleighMass 1 /s    the ring is hardly damped otherwise; this lets its
                             swing settle in about a second -->
 <Node name="world">
@@ -32,7 +36,7 @@
   <HandForceLogger name="forces" filename="hand_forces.csv"/>
 
   <CylinderObstacle name="cylinder" center="0 0 -0.03" axis="0 0 1" radius="0.025" height="0.06"/>
-  <RingGenerator name="ringShape" center="-0.012 0 0.015" axis="0 0 1" radius="0.02605" nbNodes="40"/>
+  <RingGenerator name="ringShape" center="-0.015 0 0.015" axis="0 0 1" radius="0.02605" nbNodes="40"/>
 
   <Node name="ring">
     <MechanicalObject name="frames" template="Rigid3d" position="@../ringShape.position"/>
@@ -40,7 +44,7 @@
     <BeamFEMForceField name="beam" youngModulus="4.1e6" poissonRatio="0.49" radius="1.55e-3"/>
     <BeamMass name="mass" massDensity="1150"/>
     <ObstacleContactForceField name="contact" obstacles="@/cylinder" contactRadius="1.55e-3" stiffness="1e4"
-                               samplesPerEdge="2" friction="0.8"/>
+                               samplesPerEdge="2" friction="0.7"/>
     <GraspConstraint name="leftGrasp" template="Rigid3d" indices="10" hand="@/leftHand/frame"/>
     <GraspConstraint name="rightGrasp" template="Rigid3d" indices="30" hand="@/rightHand/frame"/>
     <RingPlacementCriterion name="seated" cylinderCenter="@/cylinder.center" cylinderAxis="@/cylinder.axis"
@@ -51,14 +55,14 @@
 
   <!-- Each hand starts at its grasped node, a frame with the world's axes
        (the grasp keeps the node's orientation relative to it). The ring starts
-       flat, 15 mm above the top face, its centre 12 mm left of the axis. -->
+       flat, 15 mm above the top face, its centre 15 mm left of the axis. -->
   <Node name="leftHand">
-    <MechanicalObject name="frame" template="Rigid3d" position="-0.012 0.02605 0.015  0 0 0 1"/>
+    <MechanicalObject name="frame" template="Rigid3d" position="-0.015 0.02605 0.015  0 0 0 1"/>
     <HandController name="control" template="Rigid3d" label="left" trajectory="@/plan/left" stiffness="3e10"
                     angularStiffness="10"/>
   </Node>
   <Node name="rightHand">
-    <MechanicalObject name="frame" template="Rigid3d" position="-0.012 -0.02605 0.015  0 0 0 1"/>
+    <MechanicalObject name="frame" template="Rigid3d" position="-0.015 -0.02605 0.015  0 0 0 1"/>
     <HandController name="control" template="Rigid3d" label="right" trajectory="@/plan/right" stiffness="3e10"
                     angularStiffness="10"/>
   </Node>

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,10 +26,10 @@ struct SceneRun {
     nlohmann::json summary;
 };
 
-SceneRun runScene(const std::string& name) {
+SceneRun runScene(const std::string& name, const std::string& folder = paper) {
     SceneRun run{test::temporaryFolder(name), {}};
     const test::CommandResult r =
-        test::runFlexgraph("run '" + paper + name + ".xml' --steps 450 --output '" + run.folder + "' --quiet");
+        test::runFlexgraph("run '" + folder + name + ".xml' --steps 450 --output '" + run.folder + "' --quiet");
     EXPECT_EQ(r.exitCode, 0) << r.output;
     run.summary = nlohmann::json::parse(test::readFile(run.folder + "/summary.json"));
     return run;
@@ -59,7 +61,7 @@ TEST_F(PaperScenes, TheOptimisedPathSeatsTheRing) {
     ASSERT_TRUE(s.contains("success"));
     EXPECT_TRUE(s["success"].get<bool>());
     const auto& seated = s["results"]["/root/ring/seated"];
-    EXPECT_GT(seated["belowTopMargin"].get<double>(), 0.002); // measured 3.9 mm
+    EXPECT_GT(seated["belowTopMargin"].get<double>(), 0.002); // measured 2.9 mm
     EXPECT_NEAR(seated["windingNumber"].get<double>(), 1.0, 1e-9);
     EXPECT_GE(seated["radialClearance"].get<double>(), 0.0015); // around the side, not through it
     EXPECT_EQ(s["steps"].get<int>(), 450);
@@ -91,6 +93,28 @@ TEST_F(PaperScenes, TheFailureKeepsTheLargerResidualVerticalForce) {
         const double ff = std::abs(finalVerticalForce(*failure, hand));
         std::printf("%s hand, final |fz|: success %.4g N, failure %.4g N\n", hand.c_str(), fs, ff);
         EXPECT_GT(ff, 2 * fs) << hand; // measured 3.68 N against 0.76 N
+    }
+}
+
+// The outcomes are not a knife edge: they hold over the plausible range of
+// the two contact parameters the paper does not give.
+TEST_F(PaperScenes, OutcomesHoldForFriction0p6To1AndHalfToTwiceTheContactStiffness) {
+    const std::string world = test::readFile(paper + "oring_beam_world.xml");
+    for (const auto& [from, to] :
+         std::vector<std::pair<std::string, std::string>>{{"friction=\"0.7\"", "friction=\"0.6\""},
+                                                          {"friction=\"0.7\"", "friction=\"1\""},
+                                                          {"stiffness=\"1e4\"", "stiffness=\"5e3\""},
+                                                          {"stiffness=\"1e4\"", "stiffness=\"2e4\""}}) {
+        const std::string folder = test::temporaryFolder("variant") + "/";
+        std::string variant = world;
+        ASSERT_NE(variant.find(from), std::string::npos) << from;
+        variant.replace(variant.find(from), from.size(), to);
+        test::writeFile(folder + "oring_beam_world.xml", variant);
+        for (const std::string name : {"oring_beam_success", "oring_beam_failure"})
+            test::writeFile(folder + name + ".xml", test::readFile(paper + name + ".xml"));
+        SCOPED_TRACE(to);
+        EXPECT_TRUE(runScene("oring_beam_success", folder).summary["success"].get<bool>());
+        EXPECT_FALSE(runScene("oring_beam_failure", folder).summary["success"].get<bool>());
     }
 }
 

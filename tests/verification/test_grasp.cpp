@@ -38,10 +38,11 @@ std::string springs(int first, int last) {
     return s.str();
 }
 
-std::string verticalChain() {
+/// Points 0..links of a vertical chain hanging from (x, 0, 0).
+std::string verticalChain(double x = 0) {
     std::ostringstream s;
     for (int i = 0; i <= links; ++i)
-        s << "0 0 " << -i * restLength << "  ";
+        s << x << " 0 " << -i * restLength << "  ";
     return s.str();
 }
 
@@ -85,8 +86,8 @@ TEST(Grasp, ChainHeldByAFixedHandMatchesTheClosedForm) {
 }
 
 /// A Vec3 chain hanging from two points of a Rigid3 hand frame, the hand held
-/// near its start by translational and angular springs; the chain hangs off
-/// centre, so the hand tilts and sinks.
+/// near its start by translational and angular springs; the chain hangs 4 cm
+/// off the hand's axis, so the hand tilts and sinks.
 std::string rigidHandScene() {
     return R"(<Node name="root" gravity="0 0 -9.81">
   <NewtonRaphsonSolver name="newton" absoluteResidualStoppingThreshold="1e-11" relativeInitialStoppingThreshold="0"/>
@@ -98,11 +99,11 @@ std::string rigidHandScene() {
   </Node>
   <Node name="chain">
     <MechanicalObject name="dofs" position="-0.05 0 0  )" +
-           verticalChain() + R"("/>
+           verticalChain(0.04) + R"("/>
     <UniformMass vertexMass="0.2"/>
     )" + springs(1, links + 1) +
            R"(
-    <SpringForceField spring="0 1 300 0 0.05"/>
+    <SpringForceField spring="0 1 300 0 0.09"/>
     <GraspConstraint name="grasp" indices="0 1" hand="@/hand/dofs"/>
   </Node>
 </Node>)";
@@ -114,9 +115,9 @@ TEST(Grasp, RigidHandEquilibriumBalancesTheHandSprings) {
     EXPECT_LE(sim->statistics().newtonIterations, 12);
     const auto& hand = test::componentAt<MechanicalObjectRigid3>(*sim, "/hand/dofs").d_position.value()[0];
     const auto& x = test::componentAt<MechanicalObject3>(*sim, "/chain/dofs").d_position.value();
-    // The grasped points keep their offsets (-0.05, 0, -0.05) and (0, 0, -0.05) in the hand frame.
+    // The grasped points keep their offsets (-0.05, 0, -0.05) and (0.04, 0, -0.05) in the hand frame.
     EXPECT_LT((x[0] - (hand.center + hand.orientation * Vec3(-0.05, 0, -0.05))).norm(), 1e-14);
-    EXPECT_LT((x[1] - (hand.center + hand.orientation * Vec3(0, 0, -0.05))).norm(), 1e-14);
+    EXPECT_LT((x[1] - (hand.center + hand.orientation * Vec3(0.04, 0, -0.05))).norm(), 1e-14);
     const double tilt = 2 * std::acos(std::min(1.0, std::abs(hand.orientation.w())));
     EXPECT_GT(tilt, 0.01) << "the off-centre load must tilt the hand";
 
@@ -126,6 +127,7 @@ TEST(Grasp, RigidHandEquilibriumBalancesTheHandSprings) {
     const Vec3 springForce = -500.0 * (hand.center - Vec3(0, 0, 0.05));
     const Eigen::AngleAxisd turn(hand.orientation);
     const Vec3 springMoment = -2.0 * turn.angle() * turn.axis();
+    EXPECT_GT(moment.norm(), 0.01); // the off-axis chain turns the hand
     EXPECT_LT((force - springForce).norm(), 1e-8 * force.norm());
     EXPECT_LT((moment - springMoment).norm(), 1e-8 * moment.norm());
     EXPECT_NEAR(force.z(), (links + 2) * mass * gravity, 1e-8);
