@@ -3,7 +3,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(flexgraph_test_support STATIC support/TestScene.cpp)
+# AllocationCounter.cpp replaces operator new in the programs that call it.
+add_library(flexgraph_test_support STATIC support/TestScene.cpp support/AllocationCounter.cpp)
 target_include_directories(flexgraph_test_support PUBLIC ${FLEXGRAPH_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexgraph_test_support PUBLIC flexgraph_components GTest::gtest)
 target_compile_definitions(flexgraph_test_support PUBLIC

@@ -14,14 +14,15 @@ is written to a temporary file and renamed, so a failed run leaves none.
 
 import argparse
 import csv
-import os
 import sys
-import tempfile
+
+import plotting  # tools/plotting.py
+
+TOOL = "plot-hand-forces"
 
 
 def fail(message):
-    print(f"plot-hand-forces: error: {message}", file=sys.stderr)
-    sys.exit(1)
+    plotting.fail(TOOL, message)
 
 
 def read_log(path, column):
@@ -72,12 +73,7 @@ def main():
     column = f"{args.hand}.{args.component}"
     curves = [(label, read_log(path, column)) for label, path in args.run]
 
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        fail("matplotlib is missing: install Debian's python3-matplotlib (tools/install-deps.sh)")
+    plt = plotting.pyplot(TOOL)
 
     unit = "N" if args.component.startswith("f") else "N m"
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -91,18 +87,7 @@ def main():
     ax.legend()
     fig.tight_layout()
 
-    directory = os.path.dirname(os.path.abspath(args.output))
-    if not os.path.isdir(directory):
-        fail(f"{args.output}: the folder {directory} does not exist")
-    handle, temporary = tempfile.mkstemp(suffix=".png", dir=directory)
-    os.close(handle)
-    try:
-        fig.savefig(temporary, dpi=120)
-        os.replace(temporary, args.output)
-    except Exception as e:  # no half-written PNG on any failure
-        os.unlink(temporary)
-        fail(f"{args.output}: {e}")
-    print(f"wrote {args.output}")
+    plotting.save_png(TOOL, fig, args.output, dpi=120)
 
 
 if __name__ == "__main__":

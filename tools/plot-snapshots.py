@@ -15,15 +15,16 @@ temporary file and renamed, so a failed run leaves none.
 
 import argparse
 import os
-import re
 import sys
-import tempfile
+
+import plotting  # tools/plotting.py
+
+TOOL = "plot-snapshots"
 import xml.etree.ElementTree as ElementTree
 
 
 def fail(message):
-    print(f"plot-snapshots: error: {message}", file=sys.stderr)
-    sys.exit(1)
+    plotting.fail(TOOL, message)
 
 
 def read_series(pvd):
@@ -102,12 +103,7 @@ def main():
     frames = read_series(args.series)
     chosen = [nearest(frames, t) for t in args.times]
     shots = [(t, read_frame(f)) for t, f in chosen]
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        fail("matplotlib is missing: install Debian's python3-matplotlib (tools/install-deps.sh)")
+    plt = plotting.pyplot(TOOL)
 
     fig, axes = plt.subplots(2, len(shots), figsize=(2.6 * len(shots), 5.2), squeeze=False)
     xs = [p[0] for _, (pts, _) in shots for p in pts]
@@ -131,18 +127,7 @@ def main():
         fig.suptitle(args.title)
     fig.tight_layout()
 
-    directory = os.path.dirname(os.path.abspath(args.output))
-    if not os.path.isdir(directory):
-        fail(f"{args.output}: the folder {directory} does not exist")
-    handle, temporary = tempfile.mkstemp(suffix=".png", dir=directory)
-    os.close(handle)
-    try:
-        fig.savefig(temporary, dpi=110)
-        os.replace(temporary, args.output)
-    except Exception as e:  # no half-written PNG on any failure
-        os.unlink(temporary)
-        fail(f"{args.output}: {e}")
-    print(f"wrote {args.output}")
+    plotting.save_png(TOOL, fig, args.output, dpi=110)
 
 
 if __name__ == "__main__":

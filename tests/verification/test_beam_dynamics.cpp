@@ -4,12 +4,9 @@
 // without allocating; and the cost of one energy + force + stiffness
 // evaluation of the 40-element ring, printed for the integrator.
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -17,39 +14,9 @@
 #include "components/state/MechanicalObject.h"
 #include "framework/linalg/SparseAssembler.h"
 
+#include "support/AllocationCounter.h"
 #include "support/BeamScenes.h"
 #include "support/TestScene.h"
-
-// The replacements pair malloc with free by design; GCC cannot see that.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> allocations{0};
-std::atomic<bool> counting{false};
-} // namespace
-
-void* operator new(std::size_t n) {
-    if (counting.load(std::memory_order_relaxed))
-        allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(n == 0 ? 1 : n))
-        return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-    return operator new(n);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace flexgraph {
 namespace {
@@ -114,17 +81,10 @@ const char* const paperRing = R"(<Node name="root" gravity="0 0 -9.81" dt="0.01"
 
 TEST(BeamDynamics, PaperRingStepsWithoutAllocating) {
     auto sim = test::makeSimulation(paperRing);
-    for (int i = 0; i < 5; ++i)
-        sim->step(); // warm up: patterns, factorisations, work vectors
-    allocations = 0;
-    counting = true;
     const auto start = std::chrono::steady_clock::now();
     const int steps = 100;
-    for (int i = 0; i < steps; ++i)
-        sim->step();
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, steps), 0);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    counting = false;
-    EXPECT_EQ(allocations.load(), 0);
     std::printf("[ cost ] paper ring hanging under gravity: %d steps of 10 ms in %.4g s wall (%.0fx real time), %ld "
                 "Newton iterations in all\n",
                 steps, seconds, steps * 0.01 / seconds, sim->statistics().newtonIterations);

@@ -1,54 +1,19 @@
 // Force-controlled hands allocate nothing in a time step: the controller's
 // setTime (trajectory evaluation), energy, force and stiffness, for Vec3d and
 // Rigid3d hands and every interpolation. Global operator new is counted while
-// steps run, as in test_no_allocation.cpp.
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// steps run (support/AllocationCounter.h).
 
 #include <gtest/gtest.h>
 
+#include "support/AllocationCounter.h"
 #include "support/TestScene.h"
-
-// The replacements pair malloc with free by design; GCC cannot see that.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> allocations{0};
-std::atomic<bool> counting{false};
-} // namespace
-
-void* operator new(std::size_t n) {
-    if (counting.load(std::memory_order_relaxed))
-        allocations.fetch_add(1, std::memory_order_relaxed);
-    if (void* p = std::malloc(n == 0 ? 1 : n))
-        return p;
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-    return operator new(n);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace flexgraph {
 namespace {
 
-// The gains are below the paper's 3e10 N/m: at 3e10 the Newton residual has a
-// round-off floor of about K ulp(x) (1e-8 to 1e-6 N), some steps miss the
-// solver's thresholds and are split, and the solver's failure report
-// allocates (see HandController.DISABLED_PaperStiffnessConvergesWithoutSplitting).
+// The gains are below the paper's 3e10 N/m: at 3e10 on this light rope, with
+// cubic or minimum-jerk references, one step in 30 still fails its first
+// Newton solve and is split, and the failure report allocates.
 const char* const hands = R"(<Node name="root" gravity="0 0 -9.81">
   <EulerImplicitSolver rayleighMass="0.1"/>
   <CholmodSolver/>
@@ -74,14 +39,8 @@ TEST_P(HandAllocation, NoneInATimeStep) {
     for (std::size_t at; (at = xml.find("INTERPOLATION")) != std::string::npos;)
         xml.replace(at, 13, GetParam());
     auto sim = test::makeSimulation(xml);
-    for (int i = 0; i < 3; ++i)
-        sim->step(); // warm up: patterns, factorisations, work vectors
-    allocations = 0;
-    counting = true;
-    for (int i = 0; i < 30; ++i) // through the keyframes and into the hold
-        sim->step();
-    counting = false;
-    EXPECT_EQ(allocations.load(), 0);
+    // 3 warm-up steps, then 30 through the keyframes and into the hold.
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 30, 3), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Interpolations, HandAllocation, ::testing::Values("linear", "cubic", "minimumJerk"));
