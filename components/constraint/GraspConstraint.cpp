@@ -13,8 +13,8 @@
 /// rotational stiffness (g_i: the energy gradient at p_i).
 ///
 /// Outputs: the force (N) and moment (N m, about the hand's origin) the hand
-/// applies to the object, from the converged solve; the force the object
-/// applies to the hand is their opposite.
+/// applies to the object, from the converged solve (also in summary.json);
+/// the force the object applies to the hand is their opposite.
 
 #include <algorithm>
 #include <cmath>
@@ -23,6 +23,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
+#include "framework/io/ResultReporter.h"
 #include "framework/math/Rotation.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
@@ -49,7 +50,7 @@ Rigid3 handPose(const MechanicalState& hand, const Configuration& q, Index i) {
 }
 
 template <class Types>
-class GraspConstraint final : public ProjectiveConstraint, public TimeDependent {
+class GraspConstraint final : public ProjectiveConstraint, public TimeDependent, public ResultReporter {
 public:
     Data<std::vector<Index>> d_indices{this, "indices", {}, "object points the hand holds"};
     Link<MechanicalState> l_object{
@@ -124,6 +125,16 @@ public:
     void enforce(Configuration& q) const override;
     void addMapStiffness(const Configuration& q, const DofVector& gradient, MatrixAccumulator& H) const override;
     void recordReactions(const Configuration& q, const DofVector& gradient) override;
+
+    /// summary.json "results": the grasp at the run's end.
+    nlohmann::ordered_json result() const override {
+        const auto vector = [](const Vec3& v) {
+            return nlohmann::ordered_json::array({v.x(), v.y(), v.z()});
+        };
+        return {{"active", d_active.value()},
+                {"reactionForce", vector(d_reactionForce.value())},
+                {"reactionMoment", vector(d_reactionMoment.value())}};
+    }
 
 private:
     /// Whether time t has reached T. Solve times are sums of steps (0.09 + 0.01

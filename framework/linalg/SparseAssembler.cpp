@@ -79,9 +79,21 @@ void SparseAssembler::record(int row, int col, double value) {
 }
 
 void SparseAssembler::addBlock(int row, int col, const Mat3& block) {
+    const auto free3 = [&](int first) {
+        return map_->isFree(first) && map_->isFree(first + 1) && map_->isFree(first + 2);
+    };
+    if (!free3(row) || !free3(col)) {
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r)
+                add(row + r, col + c, block(r, c));
+        return;
+    }
+    // The common case, all nine entries free: the same keys in the same
+    // order as add() would record, without its per-entry role checks.
     for (int c = 0; c < 3; ++c)
         for (int r = 0; r < 3; ++r)
-            add(row + r, col + c, block(r, c));
+            if (row + r >= col + c)
+                record(row + r, col + c, block(r, c));
 }
 
 void SparseAssembler::finish() {

@@ -118,6 +118,19 @@ TEST_F(PaperScenes, OutcomesHoldForFriction0p6To1AndHalfToTwiceTheContactStiffne
     }
 }
 
+// The hands are massless: the grasp force on the ring and the hand's feedback
+// force K (x - x_ref) balance, to the hands' resolution K ulp(x).
+TEST_F(PaperScenes, GraspForcesBalanceTheHandFeedback) {
+    for (const SceneRun* run : {success, failure})
+        for (const std::string hand : {"left", "right"}) {
+            const auto& grasp = run->summary["results"]["/root/ring/" + hand + "Grasp"];
+            ASSERT_TRUE(grasp["active"].get<bool>());
+            const auto& feedback = run->summary["results"]["/root/forces"]["hands"][hand]["finalForce"];
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(grasp["reactionForce"][k].get<double>(), -feedback[k].get<double>(), 1e-5) << hand;
+        }
+}
+
 TEST_F(PaperScenes, RunsAreDeterministic) {
     const SceneRun again = runScene("oring_beam_success");
     EXPECT_EQ(again.summary["states"], success->summary["states"]);
