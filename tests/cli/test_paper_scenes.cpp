@@ -39,24 +39,12 @@ double finalVerticalForce(const SceneRun& run, const std::string& hand) {
     return run.summary["results"]["/root/forces"]["hands"][hand]["finalForce"][2].get<double>();
 }
 
-class PaperScenes : public ::testing::Test {
-protected:
-    static void SetUpTestSuite() {
-        success = new SceneRun(runScene("oring_beam_success"));
-        failure = new SceneRun(runScene("oring_beam_failure"));
-    }
-    static void TearDownTestSuite() {
-        delete success;
-        delete failure;
-    }
-    static SceneRun* success;
-    static SceneRun* failure;
-};
+// The checks of one pair of runs, each a step of PaperScenes.AsInThePaper
+// (one test, so that the two runs are made once: they take ~13 s each under
+// AddressSanitizer).
 
-SceneRun* PaperScenes::success = nullptr;
-SceneRun* PaperScenes::failure = nullptr;
-
-TEST_F(PaperScenes, TheOptimisedPathSeatsTheRing) {
+void expectTheOptimisedPathSeatsTheRing(const SceneRun* success) {
+    SCOPED_TRACE("the optimised path seats the ring");
     const auto& s = success->summary;
     ASSERT_TRUE(s.contains("success"));
     EXPECT_TRUE(s["success"].get<bool>());
@@ -70,7 +58,8 @@ TEST_F(PaperScenes, TheOptimisedPathSeatsTheRing) {
                 s["newtonIterations"]["maxPerStep"].get<int>());
 }
 
-TEST_F(PaperScenes, TheStraightPathLeavesTheRightPartOnTheTopFace) {
+void expectTheStraightPathLeavesTheRightPartOnTheTopFace(const SceneRun* failure) {
+    SCOPED_TRACE("the straight path leaves the right part on the top face");
     const auto& s = failure->summary;
     EXPECT_FALSE(s["success"].get<bool>());
     const auto& seated = s["results"]["/root/ring/seated"];
@@ -87,7 +76,8 @@ TEST_F(PaperScenes, TheStraightPathLeavesTheRightPartOnTheTopFace) {
     EXPECT_GT(xOfHighest, 0.0);
 }
 
-TEST_F(PaperScenes, TheFailureKeepsTheLargerResidualVerticalForce) {
+void expectTheFailureKeepsTheLargerResidualVerticalForce(const SceneRun* success, const SceneRun* failure) {
+    SCOPED_TRACE("the failure keeps the larger residual vertical force");
     for (const std::string hand : {"left", "right"}) {
         const double fs = std::abs(finalVerticalForce(*success, hand));
         const double ff = std::abs(finalVerticalForce(*failure, hand));
@@ -98,7 +88,7 @@ TEST_F(PaperScenes, TheFailureKeepsTheLargerResidualVerticalForce) {
 
 // The outcomes are not a knife edge: they hold over the plausible range of
 // the two contact parameters the paper does not give.
-TEST_F(PaperScenes, OutcomesHoldForFriction0p6To1AndHalfToTwiceTheContactStiffness) {
+TEST(PaperScenes, OutcomesHoldForFriction0p6To1AndHalfToTwiceTheContactStiffness) {
     const std::string world = test::readFile(paper + "oring_beam_world.xml");
     for (const auto& [from, to] :
          std::vector<std::pair<std::string, std::string>>{{"friction=\"0.7\"", "friction=\"0.6\""},
@@ -120,7 +110,8 @@ TEST_F(PaperScenes, OutcomesHoldForFriction0p6To1AndHalfToTwiceTheContactStiffne
 
 // The hands are massless: the grasp force on the ring and the hand's feedback
 // force K (x - x_ref) balance, to the hands' resolution K ulp(x).
-TEST_F(PaperScenes, GraspForcesBalanceTheHandFeedback) {
+void expectGraspForcesBalanceTheHandFeedback(const SceneRun* success, const SceneRun* failure) {
+    SCOPED_TRACE("grasp forces balance the hand feedback");
     for (const SceneRun* run : {success, failure})
         for (const std::string hand : {"left", "right"}) {
             const auto& grasp = run->summary["results"]["/root/ring/" + hand + "Grasp"];
@@ -131,13 +122,14 @@ TEST_F(PaperScenes, GraspForcesBalanceTheHandFeedback) {
         }
 }
 
-TEST_F(PaperScenes, RunsAreDeterministic) {
-    const SceneRun again = runScene("oring_beam_success");
-    EXPECT_EQ(again.summary["states"], success->summary["states"]);
-    EXPECT_EQ(test::readFile(again.folder + "/hand_forces.csv"), test::readFile(success->folder + "/hand_forces.csv"));
+TEST(PaperScenes, RunsAreDeterministic) {
+    const SceneRun first = runScene("oring_beam_success"), again = runScene("oring_beam_success");
+    EXPECT_EQ(again.summary["states"], first.summary["states"]);
+    EXPECT_EQ(test::readFile(again.folder + "/hand_forces.csv"), test::readFile(first.folder + "/hand_forces.csv"));
 }
 
-TEST_F(PaperScenes, ThePlotHelperDrawsFigure5) {
+void expectThePlotHelperDrawsFigure5(const SceneRun* success, const SceneRun* failure) {
+    SCOPED_TRACE("the plot helper draws Fig. 5");
     const std::string png = success->folder + "/fig5.png";
     const std::string command = "/usr/bin/python3 '" + std::string(FLEXGRAPH_SOURCE_DIR) +
                                 "/tools/plot-hand-forces.py' --run 'success=" + success->folder +
@@ -147,6 +139,15 @@ TEST_F(PaperScenes, ThePlotHelperDrawsFigure5) {
     const std::string bytes = test::readFile(png);
     ASSERT_GT(bytes.size(), 1000u);
     EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST(PaperScenes, AsInThePaper) {
+    const SceneRun success = runScene("oring_beam_success"), failure = runScene("oring_beam_failure");
+    expectTheOptimisedPathSeatsTheRing(&success);
+    expectTheStraightPathLeavesTheRightPartOnTheTopFace(&failure);
+    expectTheFailureKeepsTheLargerResidualVerticalForce(&success, &failure);
+    expectGraspForcesBalanceTheHandFeedback(&success, &failure);
+    expectThePlotHelperDrawsFigure5(&success, &failure);
 }
 
 } // namespace
