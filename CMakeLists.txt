@@ -23,6 +23,11 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # GCC 12 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105651).
   add_compile_options(-Wno-restrict)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # The libraries are shared: without this, every call between two functions
+  # of one library goes through the PLT and is never inlined (interposition).
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(FLEXGRAPH_SANITIZE)
   add_compile_options(-fsanitize=${FLEXGRAPH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${FLEXGRAPH_SANITIZE})
