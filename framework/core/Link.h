@@ -3,13 +3,13 @@
 /// scene (e.g. newtonSolver="@newton"). Resolved at init; an unresolved link is
 /// an error. See PathResolver for the path forms.
 
-#include "framework/core/BaseData.h"
-#include "framework/core/Error.h"
-#include "framework/core/ValueTraits.h"
-
 #include <string>
 #include <typeinfo>
 #include <vector>
+
+#include "framework/core/BaseData.h"
+#include "framework/core/Error.h"
+#include "framework/core/ValueTraits.h"
 
 namespace flexgraph {
 
@@ -19,8 +19,7 @@ public:
     /// field of its owner follow the target's field.
     enum class Role { Object, Source };
 
-    BaseLink(Base* owner, std::string name, std::string help, std::string targetTypeName,
-             Role role = Role::Object)
+    BaseLink(Base* owner, std::string name, std::string help, std::string targetTypeName, Role role = Role::Object)
         : BaseData(owner, std::move(name), std::move(help), Kind::Input)
         , targetTypeName_(std::move(targetTypeName))
         , role_(role) {}
@@ -57,8 +56,7 @@ private:
 template <class T>
 class Link final : public BaseLink {
 public:
-    Link(Base* owner, std::string name, std::string help, std::string targetTypeName,
-         Role role = Role::Object)
+    Link(Base* owner, std::string name, std::string help, std::string targetTypeName, Role role = Role::Object)
         : BaseLink(owner, std::move(name), std::move(help), std::move(targetTypeName), role) {}
 
     /// The linked object; nullptr when the link was not written.

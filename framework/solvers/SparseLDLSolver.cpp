@@ -5,11 +5,10 @@
 /// 8x faster than AMD, see docs/performance.md), AMD (SOFA's default), or none.
 
 #include <iostream> // Eigen's MetisSupport uses std::cerr without including it
+#include <variant>
 
 #include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
-
-#include <variant>
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
