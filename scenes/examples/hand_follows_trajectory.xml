@@ -22,8 +22,9 @@
   <Node name="rope">
     <!-- With K = 3e10 N/m, a grasp point's force is only known to about
          K ulp(x) = 3e10 x 7e-18 m, a few 1e-7 N: the residual threshold is set
-         to 1e-6 N (the default 1e-10 N cannot be reached; Newton would stall
-         and split the step). -->
+         to 1e-6 N, the resolution of the force. (With the default 1e-10 N the
+         solves end on the Newton decrement at round-off instead, an iteration
+         later.) -->
     <EulerImplicitSolver name="solver" rayleighMass="0.5" newtonSolver="@newton"/>
     <NewtonRaphsonSolver name="newton" absoluteResidualStoppingThreshold="1e-6"/>
     <SparseLDLSolver name="linear"/>
