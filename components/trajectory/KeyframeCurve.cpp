@@ -43,6 +43,27 @@ Mat3 leftJacobian(const Vec3& r) {
     return Mat3::Identity() + b * s + c * s * s;
 }
 
+Vec3 leftJacobianRate(const Vec3& r, const Vec3& dr, const Vec3& v) {
+    // J_l = I + b S + c S^2 (S = [r]x): d/dt J_l v = (r.dr)(b'/a [r]x + c'/a S^2) v + b [dr]x v + c ([dr]x S + S [dr]x)
+    // v.
+    const double a = r.norm(), a2 = a * a;
+    double b, c, dbOverA, dcOverA;
+    if (a < 0.05) {
+        b = 0.5 - a2 / 24.0 + a2 * a2 / 720.0;
+        c = 1.0 / 6.0 - a2 / 120.0 + a2 * a2 / 5040.0;
+        dbOverA = -1.0 / 12.0 + a2 / 180.0 - a2 * a2 / 6720.0;
+        dcOverA = -1.0 / 60.0 + a2 / 1260.0 - a2 * a2 / 60480.0;
+    } else {
+        const double sa = std::sin(a), ca = std::cos(a);
+        b = (1.0 - ca) / a2;
+        c = (a - sa) / (a2 * a);
+        dbOverA = (a * sa - 2.0 * (1.0 - ca)) / (a2 * a2);
+        dcOverA = ((1.0 - ca) * a - 3.0 * (a - sa)) / (a2 * a2 * a);
+    }
+    const Vec3 rv = r.cross(v), dv = dr.cross(v);
+    return r.dot(dr) * (dbOverA * rv + dcOverA * r.cross(rv)) + b * dv + c * (dr.cross(rv) + r.cross(dv));
+}
+
 KeyframeCurve::KeyframeCurve(Keyframes keyframes, Interpolation mode)
     : k_(std::move(keyframes))
     , mode_(mode) {
@@ -122,7 +143,8 @@ TrajectorySample KeyframeCurve::minimumJerk(std::size_t i, double u, double h) c
     s.pose.orientation = (rotation::expMap(p * steps_[i]) * k_.poses[i].orientation).normalized();
     s.velocity = dp * delta;
     s.acceleration = ddp * delta;
-    s.angularVelocity = dp * steps_[i];
+    s.angularVelocity = dp * steps_[i]; // a fixed axis: w = s' theta, dw/dt = s'' theta
+    s.angularAcceleration = ddp * steps_[i];
     return s;
 }
 
@@ -143,8 +165,11 @@ TrajectorySample KeyframeCurve::cubic(std::size_t i, double u, double h) const {
     const Vec3 w0 = h * knotAngular_[i], w1 = h * endTangent_[i];
     const Vec3 r = b10 * w0 + b01 * steps_[i] + b11 * w1;
     const Vec3 dr = (d10 * w0 + d01 * steps_[i] + d11 * w1) / h;
+    const Vec3 ddr = (e10 * w0 + e01 * steps_[i] + e11 * w1) / (h * h);
     s.pose.orientation = (rotation::expMap(r) * k_.poses[i].orientation).normalized();
-    s.angularVelocity = leftJacobian(r) * dr;
+    const Mat3 jl = leftJacobian(r);
+    s.angularVelocity = jl * dr;
+    s.angularAcceleration = jl * ddr + leftJacobianRate(r, dr, dr);
     return s;
 }
 

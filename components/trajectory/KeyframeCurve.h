@@ -18,7 +18,8 @@
 /// Rotations go the shorter way (|theta_i| <= pi). Before the first and after
 /// the last keyframe the pose holds, with zero velocity.
 ///
-/// Units: s, m, m/s, m/s^2; rad/s for world-frame angular velocities.
+/// Units: s, m, m/s, m/s^2; rad/s and rad/s^2 for world-frame angular
+/// velocities and accelerations.
 
 #include <optional>
 #include <string_view>
@@ -37,9 +38,10 @@ const char* interpolationName(Interpolation mode);
 /// The pose and its derivatives at one time.
 struct TrajectorySample {
     Rigid3 pose;
-    Vec3 velocity = Vec3::Zero();        ///< m/s
-    Vec3 angularVelocity = Vec3::Zero(); ///< rad/s, world frame: dR/dt = [w]x R
-    Vec3 acceleration = Vec3::Zero();    ///< m/s^2 (translation only)
+    Vec3 velocity = Vec3::Zero();            ///< m/s
+    Vec3 angularVelocity = Vec3::Zero();     ///< rad/s, world frame: dR/dt = [w]x R
+    Vec3 acceleration = Vec3::Zero();        ///< m/s^2
+    Vec3 angularAcceleration = Vec3::Zero(); ///< rad/s^2, dw/dt in the world frame
 };
 
 class KeyframeCurve {
@@ -72,5 +74,7 @@ private:
 
 /// The left Jacobian of SO(3): d/dt exp(r) = [J_l(r) r']x exp(r).
 Mat3 leftJacobian(const Vec3& r);
+/// d/dt (J_l(r)) applied to v, for r moving at rate dr: (dJ_l/dr [dr]) v.
+Vec3 leftJacobianRate(const Vec3& r, const Vec3& dr, const Vec3& v);
 
 } // namespace flexgraph

@@ -19,7 +19,7 @@ class Trajectory : public Component {
 public:
     virtual StateKind kind() const = 0;
 
-    /// The reference at time t (s): pose, velocity, angular velocity, acceleration.
+    /// The reference at time t (s): pose, linear and angular velocity and acceleration.
     TrajectorySample evaluate(double t) const { return curve_.evaluate(t); }
     const KeyframeCurve& curve() const { return curve_; }
     /// The keyframes in use (orientations normalised; identity for Vec3d).

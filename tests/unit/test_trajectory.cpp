@@ -107,6 +107,8 @@ void expectC1(const KeyframeCurve& c, double velocityTolerance) {
         const Vec3 w = rotation::logMap(p.pose.orientation * m.pose.orientation.conjugate()) / (2 * h);
         EXPECT_LT((s.angularVelocity - w).norm(), 1e-7) << "t = " << t;
         EXPECT_LT((s.acceleration - (p.velocity - m.velocity) / (2 * h)).norm(), 1e-6) << "t = " << t;
+        EXPECT_LT((s.angularAcceleration - (p.angularVelocity - m.angularVelocity) / (2 * h)).norm(), 1e-6)
+            << "t = " << t;
     }
 }
 
@@ -141,6 +143,20 @@ TEST(KeyframeCurve, MinimumJerkStopsAtKeyframesWithZeroAcceleration) {
         EXPECT_LT((c.evaluate(mid).pose.center - (k.poses[i].center + 0.5 * dp)).norm(), 1e-15);
         EXPECT_LT((c.evaluate(mid).velocity - 15.0 / 8.0 * dp / h).norm(), 1e-13);
         EXPECT_LT(c.evaluate(mid).acceleration.norm(), 1e-12);
+    }
+}
+
+TEST(KeyframeCurve, LeftJacobianRateIsItsDerivative) {
+    // Across the switch from series to closed forms (|r| = 0.05) and at large angles.
+    const Vec3 dr(0.3, -0.2, 0.5), v(-1, 0.4, 2);
+    for (double a : {1e-3, 0.049, 0.051, 1.0, 2.8}) {
+        const Vec3 r = a * Vec3(0.2, 1, -0.4).normalized();
+        // Richardson-extrapolated central differences: O(e^4), and e large enough for round-off.
+        const auto central = [&](double e) {
+            return Vec3((leftJacobian(r + e * dr) * v - leftJacobian(r - e * dr) * v) / (2 * e));
+        };
+        const Vec3 fd = (4 * central(1e-3) - central(2e-3)) / 3;
+        EXPECT_LT((leftJacobianRate(r, dr, v) - fd).norm(), 1e-9) << "|r| = " << a;
     }
 }
 
