@@ -14,6 +14,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "components/engine/AxisBasis.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/math/Types.h"
 
@@ -83,21 +84,8 @@ public:
 private:
     /// The unit normal and the unit direction of frame 0 in the ring's plane.
     std::pair<Vec3, Vec3> planeAxes() const {
-        const Vec3 axis = d_axis.value();
-        if (!(axis.norm() > 0))
-            throw ComponentError("axis is zero: give the normal of the ring's plane");
-        const Vec3 normal = axis.normalized();
-        Vec3 start = d_startDirection.value();
-        if (!d_startDirection.isSet()) {
-            Eigen::Index least = 0;
-            normal.cwiseAbs().minCoeff(&least);
-            start = Vec3::Unit(least);
-        }
-        const double given = start.norm();
-        start -= start.dot(normal) * normal;
-        if (!(given > 0) || !(start.norm() > 1e-9 * given))
-            throw ComponentError("startDirection is zero or parallel to axis");
-        return {normal, start.normalized()};
+        return axisBasis(d_axis.value(), d_startDirection.value(), d_startDirection.isSet(),
+                         "the normal of the ring's plane");
     }
 };
 
