@@ -1,0 +1,28 @@
+#pragma once
+/// Reads Gmsh meshes (.msh, ASCII formats 2.2 and 4.1): nodes, and the
+/// linear elements a FEM scene uses (lines, triangles, quads, tetrahedra,
+/// hexahedra). Node tags are renumbered 0..n-1 in file order; elements keep
+/// Gmsh's vertex order. Points (type 15) are skipped; any other element type
+/// is an error, as are binary files. Errors are std::runtime_error with the
+/// text "FILE:LINE: what".
+
+#include <string>
+#include <vector>
+
+#include "framework/math/Types.h"
+
+namespace flexgraph {
+
+struct GmshMesh {
+    std::vector<Vec3> points;
+    std::vector<Edge> edges;
+    std::vector<Triangle> triangles;
+    std::vector<Quad> quads;
+    std::vector<Tetrahedron> tetrahedra;
+    std::vector<Hexahedron> hexahedra;
+    std::vector<int> tetrahedronLines; ///< the file line of each tetrahedron, for messages
+};
+
+GmshMesh readGmsh(const std::string& file);
+
+} // namespace flexgraph
