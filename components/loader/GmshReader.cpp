@@ -98,7 +98,7 @@ public:
     explicit GmshParser(const std::string& file)
         : in_(file) {}
 
-    GmshMesh parse() {
+    LoadedMesh parse() {
         bool sawNodes = false;
         while (in_.read()) {
             const auto& f = in_.current();
@@ -249,12 +249,12 @@ private:
     Scanner in_;
     int version_ = 0;
     std::unordered_map<long, Index> tags_;
-    GmshMesh mesh_;
+    LoadedMesh mesh_;
 };
 
 } // namespace
 
-GmshMesh readGmsh(const std::string& file) {
+LoadedMesh readGmsh(const std::string& file) {
     return GmshParser(file).parse();
 }
 

@@ -7,22 +7,11 @@
 /// text "FILE:LINE: what".
 
 #include <string>
-#include <vector>
 
-#include "framework/math/Types.h"
+#include "components/loader/LoadedMesh.h"
 
 namespace flexgraph {
 
-struct GmshMesh {
-    std::vector<Vec3> points;
-    std::vector<Edge> edges;
-    std::vector<Triangle> triangles;
-    std::vector<Quad> quads;
-    std::vector<Tetrahedron> tetrahedra;
-    std::vector<Hexahedron> hexahedra;
-    std::vector<int> tetrahedronLines; ///< the file line of each tetrahedron, for messages
-};
-
-GmshMesh readGmsh(const std::string& file);
+LoadedMesh readGmsh(const std::string& file);
 
 } // namespace flexgraph

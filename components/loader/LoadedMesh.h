@@ -1,0 +1,21 @@
+#pragma once
+/// The points and linear elements a mesh file holds, as the mesh readers
+/// (GmshReader.h, VtkReader.h) return them. Point indices are 0-based.
+
+#include <vector>
+
+#include "framework/math/Types.h"
+
+namespace flexgraph {
+
+struct LoadedMesh {
+    std::vector<Vec3> points;
+    std::vector<Edge> edges;
+    std::vector<Triangle> triangles;
+    std::vector<Quad> quads;
+    std::vector<Tetrahedron> tetrahedra;
+    std::vector<Hexahedron> hexahedra;
+    std::vector<int> tetrahedronLines; ///< the file line of each tetrahedron, for messages
+};
+
+} // namespace flexgraph

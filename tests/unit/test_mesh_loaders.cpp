@@ -1,0 +1,46 @@
+// MeshGmshLoader and MeshVTKLoader on the same two-tetrahedron mesh written
+// in Gmsh's ASCII formats 2.2 and 4.1 and as a legacy VTK file
+// (tests/data/meshes): the same points (Gmsh's tags 10..50 renumbered in file
+// order), the same elements, SOFA's scale3d and translation, and a topology
+// copying everything with src="@loader". The errors are in
+// tests/data/bad/gmsh_*.xml and vtk_*.xml.
+
+#include <gtest/gtest.h>
+
+#include "components/topology/MeshTopology.h"
+
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+/// The mesh loaded by the loader for its extension, and copied by a topology.
+std::unique_ptr<Simulation> load(const std::string& mesh, const std::string& extra = "") {
+    const std::string loader = mesh.ends_with(".vtk") ? "MeshVTKLoader" : "MeshGmshLoader";
+    const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/tests/data/meshes/" + mesh;
+    return test::makeSimulation("<Node name=\"root\">\n  <" + loader + " name=\"loader\" filename=\"" + file + "\" " +
+                                extra + "/>\n  <MeshTopology name=\"mesh\" src=\"@loader\"/>\n</Node>");
+}
+
+TEST(MeshLoaders, EveryFormatGivesTheSameMesh) {
+    for (const std::string file : {"two_tets_v2.msh", "two_tets_v4.msh", "two_tets.vtk"}) {
+        SCOPED_TRACE(file);
+        auto sim = load(file);
+        const auto& mesh = test::componentAt<MeshTopology>(*sim, "/mesh");
+        const std::vector<Vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+        EXPECT_EQ(mesh.points(), points);
+        EXPECT_EQ(mesh.tetrahedra(), (std::vector<Tetrahedron>{{0, 1, 2, 3}, {1, 2, 3, 4}}));
+        EXPECT_EQ(mesh.triangles(), (std::vector<Triangle>{{0, 1, 2}}));
+        EXPECT_EQ(mesh.edges(), (std::vector<Edge>{{0, 1}}));
+    }
+}
+
+TEST(MeshLoaders, ScalesThenTranslates) {
+    auto sim = load("two_tets.vtk", R"(scale3d="2 3 4" translation="1 0 -1")");
+    const auto& points = test::componentAt<MeshTopology>(*sim, "/mesh").points();
+    EXPECT_EQ(points[4], Vec3(3, 3, 3));
+    EXPECT_EQ(points[0], Vec3(1, 0, -1));
+}
+
+} // namespace
+} // namespace flexgraph
