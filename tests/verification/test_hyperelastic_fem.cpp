@@ -1,0 +1,123 @@
+// TetrahedronHyperelasticityFEMForceField for every material: the
+// derivative harness at large deformations, zero energy and force under
+// rigid motions, and the patch test: a homogeneous deformation x = F0 X gives
+// every element F = F0, the energy W(F0) times the volume, and no force on
+// the mesh's interior nodes (the centres of the torus' sections).
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "components/fem/material/HyperelasticMaterial.h"
+#include "framework/testing/ForceFieldChecker.h"
+
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+struct Case {
+    const char* material;
+    const char* parameters;
+    std::vector<double> values;
+};
+
+const std::vector<Case>& cases() {
+    static const std::vector<Case> c = {{"NeoHookean", "1e5 4e5", {1e5, 4e5}},
+                                        {"MooneyRivlin", "2e5 5e4 1e7", {2e5, 5e4, 1e7}},
+                                        {"StVenantKirchhoff", "1e5 4e5", {1e5, 4e5}}};
+    return c;
+}
+
+constexpr int slices = 8, circle = 5;
+
+std::string torus(const Case& c) {
+    return std::string(R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <TorusMeshGenerator name="torus" radius="0.02" crossSectionRadius="0.005" nbSlices="8" nbCircleNodes="5"/>
+  <MeshTopology name="mesh" position="@torus.position" tetrahedra="@torus.tetrahedra"/>
+  <MechanicalObject name="dofs" position="@torus.position"/>
+  <TetrahedronHyperelasticityFEMForceField name="fem" materialName=")") +
+           c.material + "\" ParameterSet=\"" + c.parameters + R"("/>
+</Node>)";
+}
+
+/// q with every point moved to map(rest point).
+template <class Map>
+Configuration mapped(const MechanicalSystem& system, Map map) {
+    Configuration q;
+    system.restConfiguration(q);
+    for (std::size_t i = 0; i < q.q.size(); i += 3) {
+        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
+        for (int k = 0; k < 3; ++k)
+            q.q[i + k] = x[k];
+    }
+    return q;
+}
+
+TEST(HyperelasticFEM, DerivativesMatchFiniteDifferences) {
+    for (const Case& c : cases()) {
+        SCOPED_TRACE(c.material);
+        auto sim = test::makeSimulation(torus(c));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        // Stretched 30 %, sheared, then jittered by a tenth of an element.
+        const Configuration large = mapped(system, [](const Vec3& x) -> Vec3 {
+            return Vec3(1.3 * x.x() + 0.2 * x.z(), 0.9 * x.y(), x.z() + 0.1 * x.x());
+        });
+        const Configuration q = testing::perturbed(system, large, 2e-4, 17);
+        const testing::DerivativeCheck r =
+            testing::checkForceField(*system.forceFields.front(), system, q, {.step = 1e-8, .tolerance = 1e-5});
+        EXPECT_TRUE(r.passed) << "force " << r.forceError << ", stiffness " << r.stiffnessError << " at " << r.worst;
+    }
+}
+
+TEST(HyperelasticFEM, RigidMotionsCarryNoEnergyOrForce) {
+    const Mat3 rotation = Eigen::AngleAxisd(2.1, Vec3(1, 2, -0.5).normalized()).toRotationMatrix();
+    for (const Case& c : cases()) {
+        SCOPED_TRACE(c.material);
+        auto sim = test::makeSimulation(torus(c));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        const Configuration q = mapped(system, [&](const Vec3& x) -> Vec3 { return rotation * x + Vec3(0.3, -1, 2); });
+        const ForceField& fem = *system.forceFields.front();
+        EXPECT_NEAR(fem.energy(q), 0.0, 1e-12);
+        DofVector f = DofVector::Zero(system.dofCount());
+        fem.addForce(q, f);
+        EXPECT_LT(f.lpNorm<Eigen::Infinity>(), 1e-9); // against ~1e2 N for a 10 % strain
+    }
+}
+
+TEST(HyperelasticFEM, PatchTestHomogeneousDeformation) {
+    Mat3 f0;
+    f0 << 1.2, 0.1, 0, 0, 0.9, 0.05, 0.02, 0, 1.1;
+    for (const Case& c : cases()) {
+        SCOPED_TRACE(c.material);
+        auto sim = test::makeSimulation(torus(c));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        Configuration rest;
+        system.restConfiguration(rest);
+        const Configuration q = mapped(system, [&](const Vec3& x) -> Vec3 { return f0 * x; });
+        const ForceField& fem = *system.forceFields.front();
+        // The mesh volume from the tetrahedra at rest: the energy of F0 is W(F0) V.
+        std::istringstream t(test::findByPath(sim->root(), "/root/torus")->findField("tetrahedra")->text());
+        double volume = 0;
+        for (int a, b, d, e; t >> a >> b >> d >> e;) {
+            const auto point = [&](int i) {
+                return Vec3(rest.q[3 * i], rest.q[3 * i + 1], rest.q[3 * i + 2]);
+            };
+            volume += (point(b) - point(a)).dot((point(d) - point(a)).cross(point(e) - point(a))) / 6;
+        }
+        const auto material = fem::makeHyperelasticMaterial(c.material, c.values);
+        const double w = std::visit([&](const auto& m) { return m.energy(f0); }, material);
+        EXPECT_NEAR(fem.energy(q), w * volume, 1e-12 * std::abs(w * volume));
+
+        DofVector f = DofVector::Zero(system.dofCount());
+        fem.addForce(q, f);
+        const double scale = f.lpNorm<Eigen::Infinity>();
+        for (int s = 0; s < slices; ++s) // node s * (circle + 1): the centre of section s, inside the mesh
+            EXPECT_LT(f.segment<3>(3 * s * (circle + 1)).norm(), 1e-10 * scale) << "centre of section " << s;
+    }
+}
+
+} // namespace
+} // namespace flexgraph
