@@ -1,0 +1,41 @@
+<?xml version="1.0"?>
+<!-- The paper's Section IV ring as a tetrahedral FEM model: the TorusMeshGenerator's
+     1088 nodes and 3072 tetrahedra (64 sections of a centre node plus 16
+     nodes; ring centre-line radius 26.05 mm, section radius 1.55 mm), grasped
+     at two opposite sections (0 and 32) by two hands that pull them 20 mm
+     apart, solved in one static step from rest (the hands' references move
+     from 0 to 10 mm outward each; StaticSolver solves for t = dt = 1 s).
+
+     Material: Mooney-Rivlin with E = 6 (c1 + c2) = 4.1 MPa (the paper's E),
+     c1 : c2 = 4 : 1 (a common rubber fit; the paper gives no constants), so
+     c1 = 0.55 MPa, c2 = 0.133 MPa, mu = 2 (c1 + c2) = 1.37 MPa. The bulk
+     modulus k0 = 100 mu: this pure-displacement model is only moderately
+     incompressible (Poisson's ratio 0.495); the element-pressure (u/p) model
+     of the paper, which allows K/mu of 1e3 to 1e5, is still to come.
+     Hands: K = 1e8 N/m (the ring's grasped sections follow them within 0.03 um),
+     and 1e3 N m/rad on orientation.
+     Run it with
+       flexgraph run scenes/paper/oring_fem_pull.xml --steps 1 --output out/fem_pull -->
+<Node name="root" gravity="0 0 0" dt="1">
+  <DefaultAnimationLoop/>
+  <StaticSolver name="solver"/>
+  <CholmodSolver name="linear"/>
+  <TorusMeshGenerator name="torus" radius="0.02605" crossSectionRadius="0.00155" nbSlices="64" nbCircleNodes="16"/>
+  <Node name="ring">
+    <MeshTopology name="mesh" position="@../torus.position" tetrahedra="@../torus.tetrahedra"/>
+    <MechanicalObject name="dofs" position="@../torus.position"/>
+    <TetrahedronHyperelasticityFEMForceField name="fem" materialName="MooneyRivlin" ParameterSet="5.5e5 1.33e5 1.37e8"/>
+    <GraspConstraint name="graspA" indices="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" hand="@/handA/frame"/>
+    <GraspConstraint name="graspB" indices="544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560" hand="@/handB/frame"/>
+  </Node>
+  <Node name="handA">
+    <MechanicalObject name="frame" template="Rigid3d" position="0.02605 0 0 0 0 0 1"/>
+    <Trajectory name="path" template="Rigid3d" times="0 1" positions="0.02605 0 0 0 0 0 1  0.03605 0 0 0 0 0 1"/>
+    <HandController template="Rigid3d" stiffness="1e8" angularStiffness="1e3"/>
+  </Node>
+  <Node name="handB">
+    <MechanicalObject name="frame" template="Rigid3d" position="-0.02605 0 0 0 0 0 1"/>
+    <Trajectory name="path" template="Rigid3d" times="0 1" positions="-0.02605 0 0 0 0 0 1  -0.03605 0 0 0 0 0 1"/>
+    <HandController template="Rigid3d" stiffness="1e8" angularStiffness="1e3"/>
+  </Node>
+</Node>

@@ -1,0 +1,44 @@
+// The paper's Section IV ring as a tetrahedral Mooney-Rivlin model (1088
+// nodes, 3072 tetrahedra), grasped at two opposite sections and pulled 20 mm
+// apart with StaticSolver from rest: it converges, and its Newton iteration
+// count, final energy and grasp force match the regression file
+// tests/data/regression/oring_fem_pull.json (FEBio's habit: gold values with
+// iteration counts). The two grasps pull equally and oppositely.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+TEST(FemRing, PulledApartMatchesTheRegressionFile) {
+    const std::string root = FLEXGRAPH_SOURCE_DIR;
+    const auto gold = nlohmann::json::parse(test::readFile(root + "/tests/data/regression/oring_fem_pull.json"));
+    const std::string out = test::temporaryFolder("fem-pull");
+    const test::CommandResult r = test::runFlexgraph("run '" + root + "/" + gold["scene"].get<std::string>() +
+                                                     "' --steps 1 --output '" + out + "' --quiet");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const auto s = nlohmann::json::parse(test::readFile(out + "/summary.json"));
+
+    // Exact for this build (g++ -O3); one more or less is allowed for other
+    // compilers (the ASan build is clang), whose last bits may differ.
+    EXPECT_NEAR(s["newtonIterations"]["total"].get<int>(), gold["newtonIterations"].get<int>(), 1);
+    EXPECT_EQ(s["loadIncrements"].get<int>(), 0); // from rest, without load stepping
+    const double energy = s["finalEnergy"]["potential"].get<double>();
+    EXPECT_NEAR(energy, gold["potentialEnergy"].get<double>(), 1e-9 * std::abs(energy));
+    const auto& a = s["results"]["/root/ring/graspA"]["reactionForce"];
+    const auto& b = s["results"]["/root/ring/graspB"]["reactionForce"];
+    const double fx = a[0].get<double>();
+    EXPECT_NEAR(fx, gold["graspForceX"].get<double>(), 1e-6 * std::abs(fx));
+    for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(a[k].get<double>(), -b[k].get<double>(), 1e-6 * std::abs(fx));
+    std::printf("1088-node ring pulled 20 mm apart: %d Newton iterations, energy %.9g J, pull %.6g N, %.3g s\n",
+                s["newtonIterations"]["total"].get<int>(), energy, fx, s["wallTime"].get<double>());
+}
+
+} // namespace
+} // namespace flexgraph
