@@ -18,10 +18,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "components/fem/RestTetrahedron.h"
 #include "components/fem/material/HyperelasticMaterial.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
-#include "framework/core/Text.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
@@ -147,18 +147,8 @@ private:
     }
 
     TetElement restElement(const Tetrahedron& t, std::size_t index, const std::vector<Vec3>& rest) const {
-        for (Index v : t)
-            if (v >= rest.size())
-                throw ComponentError("tetrahedron " + std::to_string(index) + " uses point " + std::to_string(v) +
-                                     ", but " + state_->path() + " has " + std::to_string(rest.size()));
-        Mat3 dm;
-        for (int a = 0; a < 3; ++a)
-            dm.col(a) = rest[t[a + 1]] - rest[t[0]];
-        const double volume = dm.determinant() / 6;
-        if (!(volume > 0))
-            throw ComponentError("tetrahedron " + std::to_string(index) + " is inverted or flat in the rest shape " +
-                                 "(volume " + text::formatDouble(volume) + " m^3): reorder its vertices");
-        return {{t[0], t[1], t[2], t[3]}, dm.inverse(), volume};
+        const Mat3 dm = fem::restEdges(t, index, rest, state_->path());
+        return {{t[0], t[1], t[2], t[3]}, dm.inverse(), dm.determinant() / 6};
     }
 
     const MechanicalState* state_ = nullptr;

@@ -11,9 +11,9 @@
 
 #include <cmath>
 
+#include "components/fem/RestTetrahedron.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
-#include "framework/core/Text.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
@@ -49,16 +49,7 @@ public:
         volumes_.clear();
         double total = 0;
         for (std::size_t e = 0; e < tetrahedra_.size(); ++e) {
-            const Tetrahedron& t = tetrahedra_[e];
-            for (Index v : t)
-                if (v >= rest.size())
-                    throw ComponentError("tetrahedron " + std::to_string(e) + " uses point " + std::to_string(v) +
-                                         ", but " + state_->path() + " has " + std::to_string(rest.size()));
-            const double volume =
-                (rest[t[1]] - rest[t[0]]).dot((rest[t[2]] - rest[t[0]]).cross(rest[t[3]] - rest[t[0]])) / 6;
-            if (!(volume > 0))
-                throw ComponentError("tetrahedron " + std::to_string(e) + " is inverted or flat (volume " +
-                                     text::formatDouble(volume) + " m^3)");
+            const double volume = fem::restEdges(tetrahedra_[e], e, rest, state_->path()).determinant() / 6;
             volumes_.push_back(volume);
             total += volume;
         }

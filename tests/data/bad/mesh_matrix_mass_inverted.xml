@@ -1,4 +1,4 @@
-<!-- expect: tetrahedron 0 is inverted or flat -->
+<!-- expect: tetrahedron 0 is inverted or flat in the rest shape -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>

@@ -1,0 +1,33 @@
+#pragma once
+/// The rest geometry of a linear tetrahedron, checked: what the FEM force
+/// field and MeshMatrixMass both need from a tetrahedral topology.
+
+#include <string>
+#include <vector>
+
+#include "framework/core/Error.h"
+#include "framework/core/Text.h"
+#include "framework/math/Types.h"
+
+namespace flexgraph::fem {
+
+/// Dm = [X1-X0 X2-X0 X3-X0] of tetrahedron `index` at the rest points. Throws
+/// ComponentError when it uses a point `rest` lacks (`stateName` says whose)
+/// or when its volume det(Dm) / 6 is not positive.
+inline Mat3 restEdges(const Tetrahedron& t, std::size_t index, const std::vector<Vec3>& rest,
+                      const std::string& stateName) {
+    for (Index v : t)
+        if (v >= rest.size())
+            throw ComponentError("tetrahedron " + std::to_string(index) + " uses point " + std::to_string(v) +
+                                 ", but " + stateName + " has " + std::to_string(rest.size()));
+    Mat3 dm;
+    for (int a = 0; a < 3; ++a)
+        dm.col(a) = rest[t[a + 1]] - rest[t[0]];
+    const double volume = dm.determinant() / 6;
+    if (!(volume > 0))
+        throw ComponentError("tetrahedron " + std::to_string(index) + " is inverted or flat in the rest shape " +
+                             "(volume " + text::formatDouble(volume) + " m^3): reorder its vertices");
+    return dm;
+}
+
+} // namespace flexgraph::fem
