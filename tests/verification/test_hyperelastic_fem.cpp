@@ -7,9 +7,11 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include "components/fem/material/HyperelasticMaterial.h"
+#include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
 #include "support/TestScene.h"
@@ -116,6 +118,31 @@ TEST(HyperelasticFEM, PatchTestHomogeneousDeformation) {
         const double scale = f.lpNorm<Eigen::Infinity>();
         for (int s = 0; s < slices; ++s) // node s * (circle + 1): the centre of section s, inside the mesh
             EXPECT_LT(f.segment<3>(3 * s * (circle + 1)).norm(), 1e-10 * scale) << "centre of section " << s;
+    }
+}
+
+// Far from equilibrium (compressed 40 % and sheared) the stiffness is
+// indefinite; projectToPSD makes every element's, hence the sum, positive
+// semi-definite.
+TEST(HyperelasticFEM, ProjectionMakesTheStiffnessPositiveSemiDefinite) {
+    for (const bool project : {false, true}) {
+        std::string xml = torus(cases()[0]);
+        if (project)
+            xml.replace(xml.find("name=\"fem\""), 10, "name=\"fem\" projectToPSD=\"true\"");
+        auto sim = test::makeSimulation(xml);
+        MechanicalSystem& system = test::firstSystem(*sim);
+        const Configuration q = testing::perturbed(
+            system, mapped(system, [](const Vec3& x) -> Vec3 { return Vec3(0.6 * x.x() + 0.3 * x.y(), x.y(), x.z()); }),
+            5e-4, 3);
+        DenseAccumulator k(system.dofCount());
+        system.forceFields.front()->addStiffness(q, k, 1.0);
+        const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(k.matrix).eigenvalues();
+        const double largest = eigenvalues.cwiseAbs().maxCoeff();
+        std::printf("projectToPSD=%d: smallest eigenvalue %.3g of %.3g\n", project, eigenvalues.minCoeff(), largest);
+        if (project)
+            EXPECT_GT(eigenvalues.minCoeff(), -1e-10 * largest);
+        else
+            EXPECT_LT(eigenvalues.minCoeff(), -1e-3 * largest); // the case is a real test of the projection
     }
 }
 
