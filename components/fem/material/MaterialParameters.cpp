@@ -25,4 +25,10 @@ std::string checkAbove(std::string_view material, std::string_view what, double 
            text::formatDouble(bound) + " Pa (" + std::string(reason) + "), got " + text::formatDouble(value);
 }
 
+std::string checkMuLambda(std::string_view material, std::span<const double> p) {
+    if (auto e = checkShape(material, "[mu lambda] (Pa)", 2, p); !e.empty())
+        return e;
+    return checkAbove(material, "mu (ParameterSet[0], shear modulus)", p[0], 0, true, "a solid resists shear");
+}
+
 } // namespace flexgraph::fem::parameters

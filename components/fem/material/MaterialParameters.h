@@ -17,4 +17,7 @@ std::string checkShape(std::string_view material, std::string_view layout, int c
 std::string checkAbove(std::string_view material, std::string_view what, double value, double bound, bool strict,
                        std::string_view reason);
 
+/// A [mu lambda] ParameterSet's shape, and mu > 0 (NeoHookean, StVenantKirchhoff).
+std::string checkMuLambda(std::string_view material, std::span<const double> parameters);
+
 } // namespace flexgraph::fem::parameters

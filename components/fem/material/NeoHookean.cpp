@@ -12,11 +12,7 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 } // namespace
 
 std::string NeoHookean::validate(std::span<const double> p) {
-    if (auto e = parameters::checkShape(name, "[mu lambda] (Pa)", parameterCount, p); !e.empty())
-        return e;
-    if (auto e =
-            parameters::checkAbove(name, "mu (ParameterSet[0], shear modulus)", p[0], 0, true, "a solid resists shear");
-        !e.empty())
+    if (auto e = parameters::checkMuLambda(name, p); !e.empty())
         return e;
     return parameters::checkAbove(name, "lambda (ParameterSet[1], first Lame parameter)", p[1], 0, false,
                                   "with lambda < 0 the energy has no lower bound as det F -> 0");

@@ -20,11 +20,7 @@ Mat3 greenStrain(const Mat3& F) {
 } // namespace
 
 std::string StVenantKirchhoff::validate(std::span<const double> p) {
-    if (auto e = parameters::checkShape(name, "[mu lambda] (Pa)", parameterCount, p); !e.empty())
-        return e;
-    if (auto e =
-            parameters::checkAbove(name, "mu (ParameterSet[0], shear modulus)", p[0], 0, true, "a solid resists shear");
-        !e.empty())
+    if (auto e = parameters::checkMuLambda(name, p); !e.empty())
         return e;
     return parameters::checkAbove(name, "lambda + 2 mu / 3 (the bulk modulus)", p[1] + 2 * p[0] / 3, 0, true,
                                   "a solid resists a change of volume");
