@@ -3,7 +3,6 @@
 // cameras get a folder each, bad input fails before any step, and a run that
 // fails keeps the frames it finished.
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -160,14 +159,13 @@ TEST(Snapshots, UnwritableFolderFailsBeforeAnyStep) {
     const std::string dir = test::temporaryFolder("snapshots-unwritable");
     test::writeFile(dir + "/file", "not a folder\n");
     const std::string scene = quoted((paperScenes / "oring_beam_success.xml").string());
-    const auto start = std::chrono::steady_clock::now();
     const test::CommandResult r = test::runFlexgraph("run " + scene + " --steps 450 --output " + quoted(dir + "/out") +
                                                      " --snapshots " + quoted(dir + "/file/snap"));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find(dir + "/file/snap"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir + "/out/summary.json"));
-    EXPECT_LT(seconds, 2.0) << "the 450 steps (about 4 s) should not have run";
+    // No step ran: the output folder holds no VTK frame and no force log.
+    EXPECT_TRUE(!fs::exists(dir + "/out") || fs::is_empty(dir + "/out"));
     const test::CommandResult rr = test::runFlexgraph("render " + scene + " --output " + quoted(dir + "/file/x"));
     EXPECT_EQ(rr.exitCode, 1) << rr.output;
     fs::remove_all(dir);

@@ -4,7 +4,6 @@
 // without allocating; and the cost of one energy + force + stiffness
 // evaluation of the 40-element ring, printed for the integrator.
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -81,58 +80,7 @@ const char* const paperRing = R"(<Node name="root" gravity="0 0 -9.81" dt="0.01"
 
 TEST(BeamDynamics, PaperRingStepsWithoutAllocating) {
     auto sim = test::makeSimulation(paperRing);
-    const auto start = std::chrono::steady_clock::now();
-    const int steps = 100;
-    EXPECT_EQ(test::allocationsDuringSteps(*sim, steps), 0);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("[ cost ] paper ring hanging under gravity: %d steps of 10 ms in %.4g s wall (%.0fx real time), %ld "
-                "Newton iterations in all\n",
-                steps, seconds, steps * 0.01 / seconds, sim->statistics().newtonIterations);
-}
-
-TEST(BeamDynamics, CostOfOneRingEvaluation) {
-    auto sim = test::makeSimulation(paperRing);
-    MechanicalSystem& system = test::firstSystem(*sim);
-    Configuration q;
-    DofVector v;
-    system.gather(q, v);
-    const ForceField& beam = test::componentAt<ForceField>(*sim, "/beam");
-    DofVector f = DofVector::Zero(system.dofCount());
-    /// Keeps one number per block: the element's own cost, without assembly.
-    struct Discard final : MatrixAccumulator {
-        double sum = 0;
-        void add(int, int, double v) override { sum += v; }
-        void addBlock(int, int, const Mat3& b) override { sum += b(0, 0); }
-    } discard;
-    SparseAssembler sparse;
-    sparse.configure(system.dofCount(), system.fixedDofs());
-    const int repeats = 20000;
-    double sink = 0;
-    using Clock = std::chrono::steady_clock;
-    const auto microseconds = [repeats](Clock::time_point a, Clock::time_point b) {
-        return 1e6 * std::chrono::duration<double>(b - a).count() / repeats;
-    };
-    const auto t0 = Clock::now();
-    for (int i = 0; i < repeats; ++i)
-        sink += beam.energy(q);
-    const auto t1 = Clock::now();
-    for (int i = 0; i < repeats; ++i)
-        beam.addForce(q, f);
-    const auto t2 = Clock::now();
-    for (int i = 0; i < repeats; ++i)
-        beam.addStiffness(q, discard, 1.0);
-    const auto t3 = Clock::now();
-    for (int i = 0; i < repeats; ++i) {
-        sparse.begin();
-        beam.addStiffness(q, sparse, 1.0);
-        sparse.finish();
-    }
-    const auto t4 = Clock::now();
-    sink += f[0] + discard.sum + sparse.matrix().valuePtr()[0];
-    std::printf("[ cost ] 40-element ring, per evaluation: energy %.3g us, force %.3g us, stiffness %.3g us "
-                "(element blocks only) or %.3g us (assembled by SparseAssembler); %d repeats, sink %g\n",
-                microseconds(t0, t1), microseconds(t1, t2), microseconds(t2, t3), microseconds(t3, t4), repeats, sink);
-    EXPECT_TRUE(std::isfinite(sink));
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 100), 0);
 }
 
 // The example scene: the paper's ring clamped at its top frame settles, with

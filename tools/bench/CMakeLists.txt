@@ -28,3 +28,8 @@ target_compile_definitions(bench_trajopt PRIVATE FLEXGRAPH_SOURCE_DIR="${FLEXGRA
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE flexgraph_components benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE FLEXGRAPH_SOURCE_DIR="${FLEXGRAPH_ROOT}")
+
+# The corotational beam force field alone on the paper's 40-node ring:
+# energy, force, stiffness per evaluation.
+add_executable(bench_beam bench_beam.cpp)
+target_link_libraries(bench_beam PRIVATE flexgraph_components benchmark::benchmark)
