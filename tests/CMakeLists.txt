@@ -11,6 +11,10 @@ target_compile_definitions(flexgraph_test_support PUBLIC
   FLEXGRAPH_SOURCE_DIR="${FLEXGRAPH_ROOT}"
   FLEXGRAPH_BINARY="$<TARGET_FILE:flexgraph>")
 
+# Programs whose tests take over 20 s on the 2-core machine: ctest label "slow"
+# (ctest -LE slow leaves them out).
+set(FLEXGRAPH_SLOW_TESTS planner_test_trajopt_replay)
+
 foreach(area unit verification cli planner render)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/test_*.cpp)
   foreach(source ${tests})
@@ -18,9 +22,13 @@ foreach(area unit verification cli planner render)
     add_executable(${area}_${name} ${source})
     target_link_libraries(${area}_${name} PRIVATE flexgraph_test_support GTest::gtest_main)
     add_dependencies(${area}_${name} flexgraph)
+    set(labels "")
+    if(${area}_${name} IN_LIST FLEXGRAPH_SLOW_TESTS)
+      set(labels slow)
+    endif()
     # PRE_TEST: tests are listed when ctest runs, so new data files (bad scenes) count at once.
     gtest_discover_tests(${area}_${name} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST
-                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} PROPERTIES LABELS "${labels}")
   endforeach()
 endforeach()
 

@@ -26,9 +26,10 @@ struct RingPlan {
     double seconds = 0; ///< setUp + optimise, wall clock
 };
 
-inline RingPlan planScene(const std::string& xml) {
+/// `name` is the scene's file name: includes are found next to it.
+inline RingPlan planScene(const std::string& xml, const std::string& name = "test.xml") {
     namespace fg = flexgraph;
-    auto sim = fg::test::makeSimulation(xml);
+    auto sim = fg::test::makeSimulation(xml, name);
     auto& planner = fg::test::componentAt<fg::TrajectoryOptimizer>(*sim, "/planner");
     RingPlan r;
     const auto start = std::chrono::steady_clock::now();

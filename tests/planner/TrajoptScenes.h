@@ -34,8 +34,9 @@ inline std::string chainScene(const std::string& planner, const std::string& pat
 </Node>)";
 }
 
-/// scenes/paper/oring_tetra_plan.xml with a coarser torus (slices x circle
-/// nodes) and the planner's attributes replaced by `planner`.
+/// scenes/paper/oring_tetra_plan.xml (its world, oring_tetra_world.xml, without
+/// the mass, friction and visuals, which do not change a plan) with a coarser
+/// torus (slices x circle nodes) and the planner's attributes replaced by `planner`.
 inline std::string ringScene(int slices, int circleNodes, const std::string& planner) {
     const int perSection = circleNodes + 1;
     std::string a, b;

@@ -1,4 +1,4 @@
-// The paper's Section IV plan, scenes/paper/oring_tetra_plan.xml: the 1088-node,
+// The paper's Section IV plan, scenes/paper/oring_tetra_plan.xml (the world of oring_tetra_world.xml): the 1088-node,
 // 3072-tet Mooney-Rivlin ring (mixed u/p), T = 10, the straight start through
 // the cylinder. After the plan: every sample's largest penetration <= 0.1 mm,
 // the ring seated at t = T. The planning time is recorded (the aim is < 10 s
@@ -14,10 +14,11 @@
 namespace {
 
 TEST(TrajectoryOptimizerPaperScene, PlansTheTetrahedralRingAroundTheCylinder) {
-    std::ifstream in(std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/paper/oring_tetra_plan.xml");
+    const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/paper/oring_tetra_plan.xml";
+    std::ifstream in(file);
     std::stringstream xml;
     xml << in.rdbuf();
-    const trajopt_test::RingPlan r = trajopt_test::planScene(xml.str());
+    const trajopt_test::RingPlan r = trajopt_test::planScene(xml.str(), file); // it includes oring_tetra_world.xml
     ASSERT_TRUE(r.converged) << r.failure;
     ASSERT_EQ(r.penetration.size(), 10u);
     for (std::size_t k = 0; k < r.penetration.size(); ++k)
