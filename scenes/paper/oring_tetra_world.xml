@@ -24,7 +24,10 @@
                         adds nothing
        contact          stiffness 1e5 N/m per node, contact radius 1 um (the nodes
                         are the contact points; the reported penetration is the
-                        overlap)
+                        overlap). The replay's outcome depends on it too: planned
+                        and replayed at 5e4 the plan still seats the ring and the
+                        straight path fails; at 2e5 both seat it; this plan (made
+                        at 1e5) replayed at 5e4 fails
        friction 0.3     lubricated rubber on steel (O-rings are greased for
                         assembly; dry, the beam scenes' 0.7). It acts in dynamics
                         only: the planner does not see it. The outcome depends on
