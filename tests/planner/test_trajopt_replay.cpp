@@ -5,11 +5,13 @@
 // the released ring stays seated around the cylinder. The same replay scene
 // with its own keyframes (the straight path the plan starts from) leaves the
 // ring's +-y parts on the top face: that run fails. One test, so that the plan
-// is made once (~7 s; each replay ~15 s on the 2-core machine: label "slow").
+// is made once. CPU time: the plan ~7 s, each replay ~17 s (label "slow");
+// the straight path runs beside the plan and its replay.
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,13 +26,20 @@ std::string quoted(const std::string& s) {
     return "'" + s + "'";
 }
 
-/// `flexgraph run` of the replay scene for 2 s (200 steps of 10 ms); its summary.
-nlohmann::json replay(const std::string& folder, const std::string& arguments) {
-    const flexgraph::test::CommandResult r =
-        flexgraph::test::runFlexgraph("run " + quoted(paper + "oring_tetra_replay.xml") +
-                                      " --steps 200 --quiet --output " + quoted(folder) + " " + arguments);
-    EXPECT_EQ(r.exitCode, 0) << r.output;
-    return nlohmann::json::parse(flexgraph::test::readFile(folder + "/summary.json"));
+struct Replay {
+    flexgraph::test::CommandResult command;
+    nlohmann::json summary;
+};
+
+/// `flexgraph run` of the replay scene for 2 s (200 steps of 10 ms). No
+/// assertion here: the straight path runs on a second thread.
+Replay replay(const std::string& folder, const std::string& arguments) {
+    Replay r{flexgraph::test::runFlexgraph("run " + quoted(paper + "oring_tetra_replay.xml") +
+                                           " --steps 200 --quiet --output " + quoted(folder) + " " + arguments),
+             {}};
+    if (r.command.exitCode == 0)
+        r.summary = nlohmann::json::parse(flexgraph::test::readFile(folder + "/summary.json"));
+    return r;
 }
 
 void expectSeatedOnItsOwn(const nlohmann::json& s) {
@@ -71,6 +80,10 @@ void expectStuckOnTheTopFace(const nlohmann::json& s) {
 
 TEST(TrajectoryOptimizerReplay, ThePlanSeatsTheRingInDynamicsAndTheStraightPathDoesNot) {
     const std::string folder = flexgraph::test::temporaryFolder("trajopt_replay");
+    // The straight path needs no plan: it runs alongside the plan and its replay.
+    std::future<Replay> straight =
+        std::async(std::launch::async, [&folder] { return replay(folder + "/straight", ""); });
+
     const std::string plan = folder + "/plan.json";
     const flexgraph::test::CommandResult planned =
         flexgraph::test::runFlexgraph("plan " + quoted(paper + "oring_tetra_plan.xml") + " --output " + quoted(plan));
@@ -79,8 +92,12 @@ TEST(TrajectoryOptimizerReplay, ThePlanSeatsTheRingInDynamicsAndTheStraightPathD
     const nlohmann::json report = nlohmann::json::parse(flexgraph::test::readFile(folder + "/plan.report.json"));
     EXPECT_TRUE(report["converged"].get<bool>());
 
-    expectSeatedOnItsOwn(replay(folder + "/replay", "--trajectory " + quoted(plan)));
-    expectStuckOnTheTopFace(replay(folder + "/straight", ""));
+    const Replay replayed = replay(folder + "/replay", "--trajectory " + quoted(plan));
+    ASSERT_EQ(replayed.command.exitCode, 0) << replayed.command.output;
+    expectSeatedOnItsOwn(replayed.summary);
+    const Replay plain = straight.get();
+    ASSERT_EQ(plain.command.exitCode, 0) << plain.command.output;
+    expectStuckOnTheTopFace(plain.summary);
 }
 
 } // namespace
