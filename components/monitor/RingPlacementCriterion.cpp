@@ -6,8 +6,12 @@
 ///      the ring's cross-section radius: depth_i = (t - p_i) . a - r >= 0,
 ///      with t the centre of the top face and a the unit axis;
 ///   2. the ring encircles the axis: the winding number of the closed polygon
-///      of the nodes (in state order) around the axis is +1 or -1.
-/// Reported margins (m): min depth_i, and the smallest distance of a node
+///      of the nodes (in state order) around the axis is +1 or -1;
+///   3. the ring is still on the cylinder: every node lies above the bottom
+///      face, (p_i - b) . a >= 0 with b the centre of the bottom face (a ring
+///      that slid off the free end would otherwise meet 1 and 2).
+/// Reported margins (m): min depth_i, min height above the bottom face, and
+/// the smallest distance of a node
 /// from the axis minus the cylinder radius (the radial clearance, negative
 /// when the centre line is inside the cylinder's radius; for information).
 
@@ -53,6 +57,7 @@ public:
         return {{"seated", m.seated()},
                 {"belowTopMargin", m.belowTop},
                 {"windingNumber", m.winding},
+                {"aboveBottomMargin", m.aboveBottom},
                 {"radialClearance", m.radialClearance},
                 {"lowestNode", m.lowestDepth}};
     }
@@ -62,9 +67,10 @@ private:
     struct Measures {
         double belowTop = 0;        ///< min over nodes of depth below the top face minus r (m)
         double lowestDepth = 0;     ///< max depth below the top face (m), for information
+        double aboveBottom = 0;     ///< min over nodes of height above the bottom face (m)
         double radialClearance = 0; ///< min distance from the axis minus the cylinder radius (m)
         double winding = 0;         ///< turns of the ring around the axis
-        bool seated() const { return belowTop >= 0 && std::abs(std::lround(winding)) == 1; }
+        bool seated() const { return belowTop >= 0 && aboveBottom >= 0 && std::abs(std::lround(winding)) == 1; }
     };
 
     Measures measure() const {
@@ -74,13 +80,14 @@ private:
         // A basis (u, w) of the plane normal to the axis, for the angles.
         const Vec3 u = a.unitOrthogonal(), w = a.cross(u);
         Measures m;
-        m.belowTop = m.radialClearance = std::numeric_limits<double>::infinity();
+        m.belowTop = m.aboveBottom = m.radialClearance = std::numeric_limits<double>::infinity();
         m.lowestDepth = -std::numeric_limits<double>::infinity();
         double turned = 0;
         for (std::size_t i = 0; i < nodes.size(); ++i) {
             const double depth = (top - nodes[i]).dot(a);
             m.belowTop = std::min(m.belowTop, depth - d_crossSection.value());
             m.lowestDepth = std::max(m.lowestDepth, depth);
+            m.aboveBottom = std::min(m.aboveBottom, d_height.value() - depth);
             const Vec3 radial = nodes[i] - d_center.value() - (nodes[i] - d_center.value()).dot(a) * a;
             m.radialClearance = std::min(m.radialClearance, radial.norm() - d_radius.value());
             const Vec3& next = nodes[(i + 1) % nodes.size()];
@@ -108,8 +115,8 @@ private:
 const bool registered = registerComponent<RingPlacementCriterion>(
     {.tag = "RingPlacementCriterion",
      .description = "Success test of the paper's O-ring task: every node below the cylinder's top face by the "
-                    "cross-section radius, and the ring around the axis (winding number 1); reports margins in "
-                    "summary.json"});
+                    "cross-section radius, above the bottom face, and the ring around the axis (winding number 1); "
+                    "reports margins in summary.json"});
 
 } // namespace
 } // namespace flexgraph

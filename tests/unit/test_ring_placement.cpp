@@ -48,6 +48,17 @@ TEST(RingPlacement, RingAroundTheSideIsSeatedWithItsMargins) {
     EXPECT_NEAR(r["belowTopMargin"].get<double>(), 0.02 - 0.005 - crossSection, 1e-15);
     EXPECT_NEAR(r["windingNumber"].get<double>(), 1.0, 1e-12);
     EXPECT_NEAR(r["radialClearance"].get<double>(), ringRadius - 0.025, 1e-15);
+    EXPECT_NEAR(r["aboveBottomMargin"].get<double>(), 0.005 + 0.02, 1e-15);
+}
+
+TEST(RingPlacement, ARingThatSlidOffTheBottomFails) {
+    // Around the axis and far below the top face, but 1 cm under the bottom face.
+    const auto j = summary(scene(Vec3(0, 0, -0.03)));
+    EXPECT_FALSE(j["success"].get<bool>());
+    const auto& r = j["results"]["/root/seated"];
+    EXPECT_NEAR(r["windingNumber"].get<double>(), 1.0, 1e-12);
+    EXPECT_GT(r["belowTopMargin"].get<double>(), 0.0);
+    EXPECT_NEAR(r["aboveBottomMargin"].get<double>(), -0.01, 1e-15);
 }
 
 TEST(RingPlacement, ANodeOnTheTopFaceFails) {
