@@ -51,6 +51,9 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 # (with both, every frame is black and no error is raised); PNG through libpng.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+# Colour bars' text (framework/render/ColorBar): FreeType and DejaVu Sans (fonts-dejavu-core).
+find_package(Freetype REQUIRED)
+set(FLEXGRAPH_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf CACHE FILEPATH "the colour bars' font")
 
 set(FLEXGRAPH_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 include(GNUInstallDirs)

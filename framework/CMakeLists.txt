@@ -6,8 +6,10 @@ add_library(flexgraph::framework ALIAS flexgraph_framework)
 target_include_directories(flexgraph_framework PUBLIC $<BUILD_INTERFACE:${FLEXGRAPH_ROOT}>)
 target_link_libraries(flexgraph_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json # ResultReporter.h
-  PRIVATE tinyxml2::tinyxml2 Cholmod::Cholmod Metis::Metis PkgConfig::OSMESA PkgConfig::PNG)
+  PRIVATE tinyxml2::tinyxml2 Cholmod::Cholmod Metis::Metis PkgConfig::OSMESA PkgConfig::PNG
+  Freetype::Freetype)
 target_compile_definitions(flexgraph_framework PUBLIC FLEXGRAPH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(flexgraph_framework PRIVATE FLEXGRAPH_FONT_FILE="${FLEXGRAPH_FONT_FILE}")
 # Installed headers live under <prefix>/include/flexgraph/framework/...: the same
 # "framework/core/X.h" spelling works in and out of the tree.
 target_include_directories(flexgraph_framework PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/flexgraph>)

@@ -12,6 +12,7 @@ packages=(
   libbullet-dev                        # contact obstacles (pkg-config bullet-float64)
   python3 python3-matplotlib           # tools/plot-hand-forces.py (Fig. 5), tools/plot-snapshots.py
   libosmesa6-dev libpng-dev            # off-screen snapshots (framework/render)
+  libfreetype-dev fonts-dejavu-core    # colour bars' labels (framework/render/ColorBar)
   calculix-ccx                         # ccx: tests/verification/test_calculix_comparison.cpp
 )
 

@@ -6,6 +6,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/StateComponent.h"
+#include "framework/mechanics/SystemBuilder.h"
 
 namespace flexgraph {
 
@@ -69,6 +70,21 @@ void BeamFEMForceField::init(InitContext& ctx) {
             throw ComponentError("line " + std::to_string(k) + " repeats line " + std::to_string(it->second) +
                                  " (frames " + std::to_string(a) + " and " + std::to_string(b) + ")");
         elements_.push_back(beam::makeElement(a, b, frame(a), frame(b), section_));
+    }
+    d_elementEnergyDensity.setValue(std::vector<double>(elements_.size(), 0.0));
+}
+
+void BeamFEMForceField::compileInto(SystemBuilder& builder) {
+    ForceField::compileInto(builder);
+    builder.addPublishListener(*this); // elementEnergyDensity follows the solved positions
+}
+
+void BeamFEMForceField::published(const Configuration& q) {
+    std::vector<double>& out = d_elementEnergyDensity.edit(); // sized in init: no allocation
+    const StateLayout& l = state_->layout();
+    for (std::size_t k = 0; k < elements_.size(); ++k) {
+        const beam::Element& el = elements_[k];
+        out[k] = beam::energy(el, q.frame(l, el.a), q.frame(l, el.b)) / el.restLength;
     }
 }
 

@@ -12,6 +12,8 @@
 /// any orientation at rest (SOFA assumes their x axis lies along the beam);
 /// `shearDeformation` adds Timoshenko shear (SOFA's shear areas are zero, so
 /// the default, false, is SOFA's Euler-Bernoulli element). Units: Pa, m, N.
+/// elementEnergyDensity (J/m) is each element's energy per rest length at the
+/// positions last solved for (e.g. BeamTubeModel colorField="@beam.elementEnergyDensity").
 
 #include <vector>
 
@@ -19,11 +21,12 @@
 #include "framework/core/Data.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
+#include "framework/mechanics/PublishListener.h"
 #include "framework/topology/Topology.h"
 
 namespace flexgraph {
 
-class BeamFEMForceField final : public ForceField {
+class BeamFEMForceField final : public ForceField, public PublishListener {
 public:
     Data<double> d_youngModulus{this, "youngModulus", 0.0, "Young's modulus E (Pa); required",
                                 rules::positive<double>()};
@@ -47,6 +50,14 @@ public:
     Data<bool> d_useSymmetricAssembly{this, "useSymmetricAssembly", false,
                                       "SOFA's option; accepted, and without effect: the stiffness is always "
                                       "the symmetric Hessian of the energy"};
+    Data<std::vector<double>> d_elementEnergyDensity{
+        this,
+        "elementEnergyDensity",
+        {},
+        "per beam element (in the order of the lines it uses), its energy per rest length (J/m) at the positions "
+        "last solved for; e.g. BeamTubeModel colorField=\"@beam.elementEnergyDensity\"",
+        {},
+        BaseData::Kind::Output};
     Link<MechanicalState> l_state{this, "mstate", "the Rigid3d state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology",
@@ -54,6 +65,9 @@ public:
                               "Topology"};
 
     void init(InitContext& ctx) override;
+    void compileInto(SystemBuilder& builder) override;
+    /// Refreshes elementEnergyDensity.
+    void published(const Configuration& q) override;
 
     double energy(const Configuration& q) const override;
     void addForce(const Configuration& q, DofVector& f) const override;

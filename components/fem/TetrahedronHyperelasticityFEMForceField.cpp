@@ -25,7 +25,10 @@
 /// element's 12 x 12 stiffness to positive semi-definite (the nodal terms
 /// already are), for robust Newton steps far from equilibrium; the energy and
 /// force stay exact. elementPressure (Pa) is each element's mean Cauchy
-/// stress tr(sigma)/3 at the configuration last published to the state.
+/// stress tr(sigma)/3 at the configuration last published to the state, and
+/// elementEnergyDensity (J/m^3) its share of E per rest volume: W(F) in
+/// displacement form, W(Fbar) + U(J) mixed, W(Fbar) + the mean of U(Jbar_n)
+/// over its corners nodalPressure, so that sum_e V_e w_e = E in each.
 
 #include <array>
 #include <cmath>
@@ -99,6 +102,14 @@ public:
                                                 "unknown; nodalPressure, its corners' mean nodal pressure",
                                                 {},
                                                 BaseData::Kind::Output};
+    Data<std::vector<double>> d_elementEnergyDensity{
+        this,
+        "elementEnergyDensity",
+        {},
+        "per tetrahedron, its strain energy per rest volume (J/m^3) at the positions last solved for (the sum over "
+        "the elements of volume times density is the energy); e.g. OglModel colorField=\"@fem.elementEnergyDensity\"",
+        {},
+        BaseData::Kind::Output};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology", "the tetrahedra; default: the topology in this node or an ancestor",
@@ -128,11 +139,12 @@ public:
         if (formulation_ == Formulation::NodalPressure)
             buildPatches();
         d_elementPressure.setValue(std::vector<double>(elements_.size(), 0.0));
+        d_elementEnergyDensity.setValue(std::vector<double>(elements_.size(), 0.0));
     }
 
     void compileInto(SystemBuilder& builder) override {
         ForceField::compileInto(builder);
-        builder.addPublishListener(*this); // elementPressure follows the solved positions
+        builder.addPublishListener(*this); // elementPressure and elementEnergyDensity follow the solved positions
     }
 
     double energy(const Configuration& q) const override {
@@ -213,17 +225,23 @@ public:
 
     void published(const Configuration& q) override {
         std::vector<double>& out = d_elementPressure.edit(); // sized in init: no allocation
+        std::vector<double>& density = d_elementEnergyDensity.edit();
         std::visit(
             [&](const auto& material) {
+                const auto iso = fem::isochoric(material);
                 for (std::size_t e = 0; e < elements_.size(); ++e) {
                     const Mat3 F = deformation(q, elements_[e]);
                     const double J = F.determinant();
-                    if (formulation_ == Formulation::Mixed)
+                    if (formulation_ == Formulation::Mixed) {
                         out[e] = kappa_ * (J - 1);
-                    else if (formulation_ == Formulation::NodalPressure)
+                        density[e] = iso.energy(F) + volumetric(J);
+                    } else if (formulation_ == Formulation::NodalPressure) {
                         out[e] = cornerPressure(q, e);
-                    else // tr(P F^T) / (3 J)
+                        density[e] = iso.energy(F) + cornerVolumetricEnergy(q, e);
+                    } else { // tr(P F^T) / (3 J)
                         out[e] = F.cwiseProduct(material.stress(F)).sum() / (3 * J);
+                        density[e] = material.energy(F);
+                    }
                 }
             },
             material_);
@@ -323,6 +341,15 @@ private:
         for (Index n : elements_[e].nodes)
             p += kappa_ * (nodalJacobian(q, static_cast<int>(n)) - 1) / 4;
         return p;
+    }
+
+    /// The mean of U(Jbar_n) over element e's corners (J/m^3): its share of the nodal energy per volume,
+    /// as node n's energy Vbar_n U(Jbar_n) is split over its elements by V_e / 4.
+    double cornerVolumetricEnergy(const Configuration& q, std::size_t e) const {
+        double u = 0;
+        for (Index n : elements_[e].nodes)
+            u += volumetric(nodalJacobian(q, static_cast<int>(n))) / 4;
+        return u;
     }
 
     double nodalVolumetricEnergy(const Configuration& q) const {

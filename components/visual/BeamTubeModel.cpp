@@ -5,10 +5,14 @@
 /// the frame's local y axis (else z when y runs along the line), so a stripe
 /// (`stripeColor`) drawn along that axis shows the twist. Chains of edges are
 /// followed in order; a chain that returns to its start is a closed tube.
+/// With colorField (ScalarColoring.h) the tube shows a scalar per frame or
+/// per edge (averaged to the frames by rest length), e.g. the beam's
+/// elementEnergyDensity (J/m) when its BeamFEMForceField uses every line.
 
 #include <algorithm>
 #include <map>
 
+#include "components/visual/ScalarColoring.h"
 #include "components/visual/VisualColor.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
@@ -78,6 +82,7 @@ public:
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology", "topology whose edges join the frames; default: the one in context",
                               "Topology"};
+    ScalarColoring coloring_{this, "edge"};
 
     void init(InitContext& ctx) override {
         if (!d_radius.isSet())
@@ -95,6 +100,7 @@ public:
                                          std::to_string(state_->size()) + " frames");
         chains_ = chainsOf(topology.edges());
         q_.resize(static_cast<std::size_t>(state_->coordCount()));
+        initColoring(topology);
     }
 
     void draw(RenderScene& scene) const override {
@@ -105,6 +111,13 @@ public:
         style.color = colorOf(d_color);
         style.stripe = colorOf(d_stripeColor);
         style.stripeWidth = d_stripe.value() ? 0.35 : 0.0;
+        std::vector<double> values;
+        std::pair<double, double> range;
+        if (coloring_.active()) {
+            values = coloring_.vertexValues();
+            range = coloring_.range(values);
+            coloring_.addBar(scene, range);
+        }
         SurfaceMesh& mesh = scene.addMesh();
         for (const Chain& c : chains_) {
             std::vector<Vec3> centres, axes;
@@ -124,11 +137,29 @@ public:
                 }
             }
             style.closed = c.closed;
+            style.nodeColors.clear();
+            for (Index i : c.nodes)
+                if (!values.empty())
+                    style.nodeColors.push_back(coloring_.color(values[i], range));
             appendTube(mesh, centres, axes, style);
         }
     }
 
 private:
+    /// Per-edge fields are averaged to the frames by rest length.
+    void initColoring(const Topology& topology) {
+        std::vector<Index> ends;
+        std::vector<double> lengths;
+        if (coloring_.active()) {
+            const std::vector<Vec3> rest = state_->restCenters();
+            for (const Edge& e : topology.edges()) {
+                ends.insert(ends.end(), e.begin(), e.end());
+                lengths.push_back((rest[e[1]] - rest[e[0]]).norm());
+            }
+        }
+        coloring_.init(state_->size(), ends, 2, lengths);
+    }
+
     const MechanicalState* state_ = nullptr;
     std::vector<Chain> chains_;
     mutable std::vector<double> q_; ///< the frames' coordinates, x y z qx qy qz qw each

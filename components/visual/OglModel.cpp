@@ -6,7 +6,12 @@
 /// also hold the inner faces), so the paper's tetrahedral ring is drawn by its
 /// outer faces; otherwise the topology's triangles are drawn. Normals are per vertex,
 /// area-weighted over the current triangles, recomputed for every frame.
+/// With colorField (ScalarColoring.h) the surface shows a scalar through a
+/// colour map, e.g. the FEM's elementEnergyDensity, each tetrahedron's value
+/// averaged to its corners by rest volume; `lighting="false"` draws the map's
+/// colours unshaded, exactly as the map gives them.
 
+#include "components/visual/ScalarColoring.h"
 #include "components/visual/VisualColor.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
@@ -27,6 +32,9 @@ public:
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology",
                               "topology giving the triangles (or tetrahedra); default: the one in context", "Topology"};
+    ScalarColoring coloring_{this, "tetrahedron"};
+    Data<bool> d_lighting{this, "lighting", true,
+                          "shade the surface; false: flat vertex colours (a colour map's values read exactly)"};
 
     void init(InitContext& ctx) override {
         state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
@@ -42,20 +50,50 @@ public:
                 if (i >= points)
                     throw ComponentError("triangle vertex " + std::to_string(i) + " is out of range: the state '" +
                                          state_->path() + "' has " + std::to_string(points) + " points");
+        initColoring(topology);
     }
 
     void draw(RenderScene& scene) const override {
         const std::vector<Vec3> points = state_->centers();
         const RenderColor color = colorOf(d_color);
+        std::vector<double> values;
+        std::pair<double, double> range;
+        if (coloring_.active()) {
+            values = coloring_.vertexValues();
+            range = coloring_.range(values);
+            coloring_.addBar(scene, range);
+        }
         SurfaceMesh& mesh = scene.addMesh();
-        for (const Vec3& p : points)
-            mesh.addVertex(p, Vec3::UnitZ(), color);
+        mesh.lit = d_lighting.value();
+        for (std::size_t i = 0; i < points.size(); ++i)
+            mesh.addVertex(points[i], Vec3::UnitZ(), values.empty() ? color : coloring_.color(values[i], range));
         for (const Triangle& t : triangles_)
             mesh.addTriangle(t[0], t[1], t[2]);
         mesh.computeNormals();
     }
 
 private:
+    /// Per-tetrahedron fields are averaged to the corners by rest volume.
+    void initColoring(const Topology& topology) {
+        std::vector<Index> corners;
+        std::vector<double> volumes;
+        if (!coloring_.active()) {
+            coloring_.init(0, corners, 4, volumes); // checks showColorBar alone
+            return;
+        }
+        const std::vector<Vec3> rest = state_->restCenters();
+        for (const Tetrahedron& t : topology.tetrahedra()) {
+            for (Index i : t)
+                if (i >= rest.size())
+                    throw ComponentError("tetrahedron vertex " + std::to_string(i) + " is out of range: the state '" +
+                                         state_->path() + "' has " + std::to_string(rest.size()) + " points");
+            corners.insert(corners.end(), t.begin(), t.end());
+            const Vec3& a = rest[t[0]];
+            volumes.push_back(std::abs((rest[t[1]] - a).dot((rest[t[2]] - a).cross(rest[t[3]] - a))) / 6);
+        }
+        coloring_.init(state_->size(), corners, 4, volumes);
+    }
+
     const MechanicalState* state_ = nullptr;
     std::vector<Triangle> triangles_;
 };

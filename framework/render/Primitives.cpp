@@ -117,7 +117,8 @@ void appendTube(SurfaceMesh& mesh, const std::vector<Vec3>& centres, const std::
             const Vec3 d = std::cos(a) * u + std::sin(a) * v;
             const double fromAxis = std::min(a, twoPi - a);
             const bool stripe = style.stripeWidth > 0 && fromAxis <= style.stripeWidth;
-            mesh.addVertex(centres[i] + style.radius * d, d, stripe ? style.stripe : style.color);
+            const RenderColor base = style.nodeColors.size() == n ? style.nodeColors[i] : style.color;
+            mesh.addVertex(centres[i] + style.radius * d, d, stripe ? style.stripe : base);
         }
     }
     const std::size_t segmentsAlong = style.closed ? n : n - 1;
@@ -134,8 +135,11 @@ void appendTube(SurfaceMesh& mesh, const std::vector<Vec3>& centres, const std::
     if (!style.closed) {
         const Vec3 t0 = (centres[1] - centres[0]).normalized(), t1 = (centres[n - 1] - centres[n - 2]).normalized();
         const Vec3 u0 = anyPerpendicular(t0), u1 = anyPerpendicular(t1);
-        appendDisk(mesh, centres[0], -t0, u0, t0.cross(u0), style.radius, style.color, m);
-        appendDisk(mesh, centres[n - 1], t1, u1, t1.cross(u1), style.radius, style.color, m);
+        const bool mapped = style.nodeColors.size() == n;
+        appendDisk(mesh, centres[0], -t0, u0, t0.cross(u0), style.radius, mapped ? style.nodeColors[0] : style.color,
+                   m);
+        appendDisk(mesh, centres[n - 1], t1, u1, t1.cross(u1), style.radius,
+                   mapped ? style.nodeColors[n - 1] : style.color, m);
     }
 }
 

@@ -29,6 +29,7 @@ struct TubeStyle {
     int segments = 16;
     bool closed = false;
     RenderColor color;
+    std::vector<RenderColor> nodeColors; ///< one per centre (a colour map); empty: color
     RenderColor stripe;
     double stripeWidth = 0; ///< rad; 0: no stripe
 };

@@ -7,6 +7,7 @@
 /// alike.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -25,6 +26,8 @@ struct SurfaceMesh {
     std::vector<Eigen::Vector3f> normals;   ///< unit, per vertex
     std::vector<RenderColor> colors;
     std::vector<std::uint32_t> indices; ///< three per triangle, counter-clockwise seen from outside
+    /// false: drawn in its vertex colours without shading (a colour map read exactly off the frame).
+    bool lit = true;
 
     std::uint32_t addVertex(const Vec3& p, const Vec3& n, RenderColor c);
     void addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
@@ -33,12 +36,23 @@ struct SurfaceMesh {
     std::size_t triangleCount() const { return indices.size() / 3; }
 };
 
+/// A colour bar drawn over the frame (framework/render/ColorBar.h): the map's
+/// gradient from `min` (bottom) to `max` (top) with tick labels, under a
+/// caption "title (unit)".
+struct ColorBar {
+    std::string map = "viridis"; ///< a ColorMap name
+    double min = 0, max = 1;     ///< the scalar range (max > min)
+    std::string title;           ///< UTF-8
+    std::string unit;            ///< UTF-8, e.g. "J/m³"
+};
+
 struct RenderScene {
     std::vector<SurfaceMesh> meshes;
     /// The world's up direction (unit): the ground plane is perpendicular to it, below everything.
     Vec3 up = Vec3::UnitY();
     bool ground = true;
     RenderColor background{1.0f, 1.0f, 1.0f};
+    std::vector<ColorBar> colorBars; ///< drawn at the frame's right edge, the first rightmost
 
     SurfaceMesh& addMesh() { return meshes.emplace_back(); }
     /// A point drawn as a sphere of `radius` (m).

@@ -11,6 +11,7 @@
 #include <GL/glext.h>
 // clang-format on
 
+#include "framework/render/ColorBar.h"
 #include "framework/render/OffscreenContext.h"
 #include "framework/render/Shaders.h"
 
@@ -92,12 +93,16 @@ struct Renderer::Impl {
     int targetWidth = 0, targetHeight = 0;
     std::vector<float> vertices;
     std::vector<std::uint32_t> indices;
+    std::unique_ptr<ColorBarPainter> overlay; ///< made at the first colour bar (loads the font)
 
-    /// Draws the meshes in one call: one upload of all vertices and indices (offset per mesh).
-    void draw(const std::vector<SurfaceMesh>& meshes) {
+    /// Draws the meshes that are `lit` (or not) in one call: one upload of all
+    /// their vertices and indices (offset per mesh).
+    void draw(const std::vector<SurfaceMesh>& meshes, bool lit = true) {
         vertices.clear();
         indices.clear();
         for (const SurfaceMesh& mesh : meshes) {
+            if (mesh.lit != lit)
+                continue;
             const auto offset = static_cast<std::uint32_t>(vertices.size() / 9);
             for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
                 const RenderColor& c = mesh.colors[i];
@@ -110,6 +115,7 @@ struct Renderer::Impl {
         }
         if (indices.empty())
             return;
+        glUniform1i(glGetUniformLocation(program, "lit"), lit ? 1 : 0);
         glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
                      GL_STREAM_DRAW);
@@ -262,6 +268,7 @@ Image Renderer::render(const RenderScene& scene, const CameraView& view) {
     r.setMatrix("projection", projectionMatrix(view, near, far));
     glUniform1i(glGetUniformLocation(r.program, "ground"), 0);
     r.draw(scene.meshes);
+    r.draw(scene.meshes, false);
     if (scene.ground) {
         glUniform1i(glGetUniformLocation(r.program, "ground"), 1);
         r.setVector("groundOrigin", ground.origin);
@@ -274,7 +281,13 @@ Image Renderer::render(const RenderScene& scene, const CameraView& view) {
     glFinish();
     if (const GLenum error = glGetError(); error != GL_NO_ERROR)
         throw std::runtime_error("renderer: OpenGL error " + std::to_string(error));
-    return r.downsample(view.width, view.height, s);
+    Image image = r.downsample(view.width, view.height, s);
+    if (!scene.colorBars.empty()) {
+        if (!r.overlay)
+            r.overlay = std::make_unique<ColorBarPainter>();
+        r.overlay->paint(image, scene.colorBars);
+    }
+    return image;
 }
 
 } // namespace flexgraph

@@ -33,6 +33,7 @@ uniform vec3 groundOrigin;
 uniform vec3 groundU;
 uniform vec3 groundV;
 uniform float groundCell;    // m
+uniform int lit;             // 0: the vertex colour as is (colour maps read exactly)
 out vec4 fragColor;
 
 vec3 light(vec3 n, vec3 v, vec3 l, vec3 c, float strength) {
@@ -54,7 +55,7 @@ void main() {
     }
     vec3 key = normalize(vec3(-0.45, 0.65, 0.6));
     vec3 fill = normalize(vec3(0.7, 0.1, 0.5));
-    vec3 rgb = 0.28 * c + light(n, v, key, c, 0.75) + light(n, v, fill, c, 0.3);
+    vec3 rgb = lit == 0 ? c : 0.28 * c + light(n, v, key, c, 0.75) + light(n, v, fill, c, 0.3);
     fragColor = vec4(pow(clamp(rgb, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
 }
 )";

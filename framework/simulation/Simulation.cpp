@@ -220,6 +220,7 @@ void Simulation::init() {
         system->solver->setup(*system);
         system->setTime(time_); // the model at the start, for outputs written before the first step
     }
+    refreshOutputs(); // element outputs of the initial state, for frames and exports before the first step
     for (const Diagnostic& d : diagnostics_.all())
         messages::emit(d);
 
@@ -256,6 +257,16 @@ double Simulation::totalEnergy() const {
         e += system->potentialEnergy(q) + system->kineticEnergy(q, v);
     }
     return e;
+}
+
+void Simulation::refreshOutputs() {
+    Configuration q;
+    DofVector v;
+    for (const auto& system : compiled_.systems) {
+        system->gather(q, v);
+        for (PublishListener* l : system->publishListeners)
+            l->published(q);
+    }
 }
 
 StepInfo Simulation::stepInfo(double dt) const {

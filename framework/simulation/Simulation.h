@@ -60,6 +60,10 @@ public:
 
     /// Potential plus kinetic energy of every system, at the current state.
     double totalEnergy() const;
+    /// Tells every PublishListener (a FEM force field's element outputs) the
+    /// states' current positions: init does, and code that sets states
+    /// directly (`flexgraph render --state`) must, so outputs match the state.
+    void refreshOutputs();
 
     // For animation loops.
     StepInfo stepInfo(double dt) const;

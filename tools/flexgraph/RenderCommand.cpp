@@ -79,6 +79,7 @@ int render(const RenderOptions& options) {
         Simulation sim(std::move(root));
         sim.init();
         const long frame = options.state.empty() ? 0 : applyStates(sim, options.state);
+        sim.refreshOutputs(); // element outputs (colour maps) of the states just set
         SnapshotRecorder recorder(sim, options.output, {}, options.supersample);
         recorder.record(frame);
         if (!options.quiet)

@@ -1,0 +1,6 @@
+<!-- expect: showColorBar needs colorField -->
+<Node name="root">
+  <MechanicalObject name="points" position="0 0 0  1 0 0  0 1 0"/>
+  <MeshTopology name="surface" triangles="0 1 2"/>
+  <OglModel name="visual" showColorBar="true"/>
+</Node>

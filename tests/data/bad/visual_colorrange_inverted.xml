@@ -1,0 +1,6 @@
+<!-- expect: must have min < max (the range is inverted or empty) -->
+<Node name="root">
+  <MechanicalObject name="points" position="0 0 0  1 0 0  0 1 0"/>
+  <MeshTopology name="surface" triangles="0 1 2"/>
+  <OglModel name="visual" colorField="0 1 2" colorRange="5 1"/>
+</Node>
