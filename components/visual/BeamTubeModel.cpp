@@ -82,7 +82,7 @@ public:
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology", "topology whose edges join the frames; default: the one in context",
                               "Topology"};
-    ScalarColoring coloring_{this, "edge"};
+    ScalarColoring coloring_{this, "edge", "edges"};
 
     void init(InitContext& ctx) override {
         if (!d_radius.isSet())

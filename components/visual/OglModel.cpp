@@ -32,7 +32,7 @@ public:
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology",
                               "topology giving the triangles (or tetrahedra); default: the one in context", "Topology"};
-    ScalarColoring coloring_{this, "tetrahedron"};
+    ScalarColoring coloring_{this, "tetrahedron", "tetrahedra"};
     Data<bool> d_lighting{this, "lighting", true,
                           "shade the surface; false: flat vertex colours (a colour map's values read exactly)"};
 

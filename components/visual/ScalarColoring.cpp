@@ -20,7 +20,7 @@ Rule<std::vector<double>> rangeRule() {
 
 } // namespace
 
-ScalarColoring::ScalarColoring(Base* owner, const std::string& elementName)
+ScalarColoring::ScalarColoring(Base* owner, const std::string& elementName, const std::string& elements)
     : d_field{owner,
               "colorField",
               {},
@@ -40,8 +40,8 @@ ScalarColoring::ScalarColoring(Base* owner, const std::string& elementName)
     , d_showBar{owner, "showColorBar", false, "draw a colour bar of colorField at the frame's right edge"}
     , d_title{owner, "colorBarTitle", "", "the colour bar's caption, e.g. 'strain energy density'"}
     , d_unit{owner, "colorBarUnit", "", "colorField's unit, shown after the caption, e.g. 'J/m³'"}
-    , elementName_(elementName) {
-}
+    , elementName_(elementName)
+    , elementsName_(elements) {}
 
 void ScalarColoring::init(std::size_t vertexCount, std::span<const Index> elementVertices, int corners,
                           std::span<const double> weights) {
@@ -59,7 +59,7 @@ void ScalarColoring::init(std::size_t vertexCount, std::span<const Index> elemen
     const std::size_t n = d_field.value().size();
     const std::string& on = d_on.value();
     const std::string sizes = std::to_string(vertexCount_) + " vertices or " + std::to_string(elementCount_) + " " +
-                              elementName_ + (elementCount_ == 1 ? "" : "s");
+                              (elementCount_ == 1 ? elementName_ : elementsName_);
     if (on == "auto" && n == vertexCount_ && n == elementCount_)
         throw ComponentError("colorField has " + std::to_string(n) + " values, as many as the " + sizes +
                              ": set colorFieldOn (vertices or elements)");

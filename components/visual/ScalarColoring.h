@@ -30,8 +30,8 @@ namespace flexgraph {
 
 class ScalarColoring {
 public:
-    /// `elementName`: what the field may hold one value for besides vertices ("tetrahedron", "segment").
-    ScalarColoring(Base* owner, const std::string& elementName);
+    /// `element`, `elements`: what the field may hold one value for besides vertices ("tetrahedron", "tetrahedra").
+    ScalarColoring(Base* owner, const std::string& element, const std::string& elements);
 
     Data<std::vector<double>> d_field;
     Data<std::string> d_on;
@@ -61,7 +61,7 @@ public:
     void addBar(RenderScene& scene, std::pair<double, double> range) const;
 
 private:
-    std::string elementName_;
+    std::string elementName_, elementsName_;
     std::size_t vertexCount_ = 0, elementCount_ = 0;
     bool perElement_ = false;
     int corners_ = 0;

@@ -88,11 +88,11 @@ ColorBarTicks colorBarTicks(double lo, double hi, const std::string& unit) {
         exponent = 3 * static_cast<int>(std::floor(std::log10(largest) / 3));
     const double scale = std::pow(10.0, -exponent);
     const double a = lo * scale, b = hi * scale;
-    const double raw = (b - a) / 5 * (1 - 1e-9); // five to ten intervals
-    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = 10 * decade;
-    for (double m : {1.0, 2.0, 5.0})
-        if (m * decade >= raw) {
+    // The largest of 1, 2, 5 or 10 times a power of ten giving at least four intervals (four to ten).
+    const double decade = std::pow(10.0, std::floor(std::log10((b - a) / 4)));
+    double step = decade;
+    for (double m : {10.0, 5.0, 2.0})
+        if ((b - a) / (m * decade) >= 4 * (1 - 1e-9)) {
             step = m * decade;
             break;
         }

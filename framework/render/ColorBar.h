@@ -1,7 +1,7 @@
 #pragma once
 /// Colour bars drawn over a rendered frame (2D, after the 3D pass): a
 /// vertical strip of the map's gradient, bottom = min, with a dark border,
-/// ticks at round values (1, 2 or 5 times a power of ten; 5 to 10 intervals) and
+/// ticks at round values (1, 2 or 5 times a power of ten; 4 to 10 intervals) and
 /// their labels to its right, and the caption "title (unit)" above it, on a
 /// pale panel. Sizes follow the frame's height (the strip is 45 % of it).
 /// Labels are scaled by an SI prefix on the unit when the values reach 10^4

@@ -37,7 +37,11 @@
     <TetrahedronHyperelasticityFEMForceField name="fem" materialName="MooneyRivlin" formulation="mixed" ParameterSet="5.5e5 1.33e5 1.37e8"/>
     <GraspConstraint name="graspA" indices="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" hand="@/handA/frame"/>
     <GraspConstraint name="graspB" indices="544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560" hand="@/handB/frame"/>
-    <OglModel name="surface" color="0.2 0.45 0.85"/>
+    <!-- The boundary surface coloured by each tetrahedron's strain energy density (J/m^3), averaged to the
+         corners by volume. The pulled ring reaches about 1.2e5 J/m^3 at the grasped sections; the fixed range
+         0 to 4e4 (higher values drawn yellow) shows the bending along the ring. docs/images/render_oring_fem_energy.png -->
+    <OglModel name="surface" colorField="@fem.elementEnergyDensity" colorMap="viridis" colorRange="0 4e4"
+              showColorBar="true" colorBarTitle="strain energy density" colorBarUnit="J/m³"/>
     <GraspPointsModel name="graspedA" indices="@graspA.indices" active="@graspA.active" radius="4e-4"/>
     <GraspPointsModel name="graspedB" indices="@graspB.indices" active="@graspB.active" radius="4e-4"/>
   </Node>

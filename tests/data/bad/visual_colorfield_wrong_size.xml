@@ -1,4 +1,4 @@
-<!-- expect: colorField (@/root/cube/fem.elementEnergyDensity) has 6 values: it needs one per vertex or per tetrahedron (3 vertices or 0 tetrahedrons) -->
+<!-- expect: colorField (@/root/cube/fem.elementEnergyDensity) has 6 values: it needs one per vertex or per tetrahedron (3 vertices or 0 tetrahedra) -->
 <Node name="root" gravity="0 0 0">
   <StaticSolver/>
   <SparseLDLSolver/>
