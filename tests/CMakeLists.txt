@@ -24,6 +24,11 @@ foreach(area unit verification cli planner render)
   endforeach()
 endforeach()
 
+# --video end to end (render/video.sh): ffmpeg is optional, so without it the test is skipped (77).
+add_test(NAME render.Video.FramesBecomeAnMp4 COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/render/video.sh
+         $<TARGET_FILE:flexgraph> ${FLEXGRAPH_ROOT} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(render.Video.FramesBecomeAnMp4 PROPERTIES SKIP_RETURN_CODE 77)
+
 # Plugins: the loader's error cases (plugins/), and the SDK installed into a
 # temporary prefix with plugins/example built against it out of tree (install/).
 add_subdirectory(plugins)
