@@ -14,6 +14,7 @@
 //   Gather                      the visual models' geometry at the state
 //   Render/<supersample>/<msaa> drawing + downsampling (the Renderer alone)
 //   RenderNoGround/<msaa>       the Renderer without the ground plane
+//   ColorBar                    the colour bar alone, painted into a 1280 x 720 image
 //   EncodePng                   libpng, to memory
 //   Frame/<supersample>/<msaa>  all three: what one snapshot costs
 //
@@ -32,6 +33,7 @@
 
 #include "components/BuiltinComponents.h"
 #include "framework/io/SceneLoader.h"
+#include "framework/render/ColorBar.h"
 #include "framework/render/Renderer.h"
 #include "framework/render/SnapshotRecorder.h"
 #include "framework/render/VisualModel.h"
@@ -121,6 +123,16 @@ void BM_RenderNoGround(benchmark::State& state) {
         benchmark::DoNotOptimize(renderer.render(scene, bench->view));
 }
 
+void BM_ColorBar(benchmark::State& state) {
+    const std::vector<fg::ColorBar> bars = bench->recorder->gatherScene().colorBars;
+    fg::ColorBarPainter painter;
+    fg::Image image{1280, 720, std::vector<std::uint8_t>(3 * 1280 * 720, 255)};
+    for (auto _ : state) {
+        painter.paint(image, bars);
+        benchmark::DoNotOptimize(image.rgb.data());
+    }
+}
+
 void BM_EncodePng(benchmark::State& state) {
     fg::Renderer renderer(2);
     const fg::Image image = renderer.render(bench->recorder->gatherScene(), bench->view);
@@ -148,6 +160,7 @@ BENCHMARK(BM_Render)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_RenderNoGround)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_ColorBar)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Frame)
     ->Args({1, 1, 0})
