@@ -232,5 +232,20 @@ TEST(ColorMap, ConstantFieldWithAutomaticRangeDrawsTheLowEnd) {
     EXPECT_NEAR(scene.meshes[0].colors[0].g, ColorMap::named("viridis")->at(0).g, 1e-7);
 }
 
+TEST(ColorMap, RenderFromASummaryColoursTheStatesItSets) {
+    // The pulled FEM ring coloured by elementEnergyDensity: `render --state` refreshes the force field's
+    // outputs for the states it sets (Simulation::refreshOutputs), so its frame is the run's, byte for byte.
+    const std::string dir = test::temporaryFolder("colour-state");
+    const std::string scene = "'" + std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/paper/oring_fem_pull.xml'";
+    const test::CommandResult run = test::runFlexgraph("run " + scene + " --steps 1 --output '" + dir +
+                                                       "/out' --snapshots '" + dir + "/snap' --every 1 --quiet");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const test::CommandResult render = test::runFlexgraph("render " + scene + " --state '" + dir +
+                                                          "/out/summary.json' --output '" + dir + "/render' --quiet");
+    ASSERT_EQ(render.exitCode, 0) << render.output;
+    EXPECT_EQ(test::readFile(dir + "/render/frame_000001.png"), test::readFile(dir + "/snap/frame_000001.png"));
+    EXPECT_NE(test::readFile(dir + "/snap/frame_000000.png"), test::readFile(dir + "/snap/frame_000001.png"));
+}
+
 } // namespace
 } // namespace flexgraph
