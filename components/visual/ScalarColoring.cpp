@@ -69,6 +69,8 @@ void ScalarColoring::init(std::size_t vertexCount, std::span<const Index> elemen
         throw ComponentError("colorField" + (d_field.hasLink() ? " (" + d_field.linkText() + ")" : std::string()) +
                              " has " + std::to_string(n) + " values: it needs one per vertex or per " + elementName_ +
                              " (" + sizes + ")");
+    if (elements && elementCount_ == 0)
+        throw ComponentError("colorFieldOn is elements but the topology has no " + elementsName_);
     perElement_ = elements;
 }
 
