@@ -111,13 +111,7 @@ public:
         style.color = colorOf(d_color);
         style.stripe = colorOf(d_stripeColor);
         style.stripeWidth = d_stripe.value() ? 0.35 : 0.0;
-        std::vector<double> values;
-        std::pair<double, double> range;
-        if (coloring_.active()) {
-            values = coloring_.vertexValues();
-            range = coloring_.range(values);
-            coloring_.addBar(scene, range);
-        }
+        const auto [values, range] = coloring_.prepare(scene);
         SurfaceMesh& mesh = scene.addMesh();
         for (const Chain& c : chains_) {
             std::vector<Vec3> centres, axes;

@@ -56,13 +56,7 @@ public:
     void draw(RenderScene& scene) const override {
         const std::vector<Vec3> points = state_->centers();
         const RenderColor color = colorOf(d_color);
-        std::vector<double> values;
-        std::pair<double, double> range;
-        if (coloring_.active()) {
-            values = coloring_.vertexValues();
-            range = coloring_.range(values);
-            coloring_.addBar(scene, range);
-        }
+        const auto [values, range] = coloring_.prepare(scene);
         SurfaceMesh& mesh = scene.addMesh();
         mesh.lit = d_lighting.value();
         for (std::size_t i = 0; i < points.size(); ++i)

@@ -41,7 +41,8 @@ ScalarColoring::ScalarColoring(Base* owner, const std::string& elementName, cons
     , d_title{owner, "colorBarTitle", "", "the colour bar's caption, e.g. 'strain energy density'"}
     , d_unit{owner, "colorBarUnit", "", "colorField's unit, shown after the caption, e.g. 'J/m³'"}
     , elementName_(elementName)
-    , elementsName_(elements) {}
+    , elementsName_(elements) {
+}
 
 void ScalarColoring::init(std::size_t vertexCount, std::span<const Index> elementVertices, int corners,
                           std::span<const double> weights) {
@@ -119,6 +120,16 @@ RenderColor ScalarColoring::color(double v, std::pair<double, double> range) con
 void ScalarColoring::addBar(RenderScene& scene, std::pair<double, double> range) const {
     if (d_showBar.value())
         scene.colorBars.push_back({map_->name(), range.first, range.second, d_title.value(), d_unit.value()});
+}
+
+ScalarColoring::Frame ScalarColoring::prepare(RenderScene& scene) const {
+    Frame frame;
+    if (!active())
+        return frame;
+    frame.values = vertexValues();
+    frame.range = range(frame.values);
+    addBar(scene, frame.range);
+    return frame;
 }
 
 } // namespace flexgraph

@@ -60,6 +60,15 @@ public:
     /// Adds the colour bar to the scene when showColorBar is set.
     void addBar(RenderScene& scene, std::pair<double, double> range) const;
 
+    /// One frame's colouring: the vertex values and their range (empty when inactive).
+    struct Frame {
+        std::vector<double> values;
+        std::pair<double, double> range;
+    };
+    /// The vertex values and range for this frame, with the colour bar added to
+    /// `scene`; an empty frame when no field is set.
+    Frame prepare(RenderScene& scene) const;
+
 private:
     std::string elementName_, elementsName_;
     std::size_t vertexCount_ = 0, elementCount_ = 0;
