@@ -1,7 +1,6 @@
 /// ChompPlanner: see ChompPlanner.h.
 
 #include "components/planner/ChompPlanner.h"
-#include "components/planner/PlannerSupport.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +11,7 @@
 
 #include "components/controller/HandController.h"
 #include "components/planner/Planner.h"
+#include "components/planner/PlannerSupport.h"
 #include "components/trajectory/TrajectoryFile.h"
 #include "framework/core/MultiLink.h"
 #include "framework/core/Node.h"
@@ -137,6 +137,7 @@ Evaluation ChompPlanner::evaluate(const Waypoints& x) {
         if (!e.ok())
             return e;
         const double internal = system_->potentialEnergy(q, 0.0);
+        e.states.push_back(q);
         if (k == 0 || k + 1 == times_.size()) {
             e.finalEnergy = internal;
             continue;
@@ -216,6 +217,32 @@ void ChompPlanner::tearDown() {
     system_->publish(q0_, v0_);
 }
 
+nlohmann::json ChompPlanner::outcome(const Evaluation& e) const {
+    nlohmann::json out = nlohmann::json::object();
+    if (!e.ok() || e.states.empty())
+        return out;
+    system_->publish(e.states.back(), DofVector::Zero(system_->dofCount()));
+    for (const ResultReporter* criterion : l_criteria.targets())
+        out[dynamic_cast<const Component&>(*criterion).path()] = criterion->result();
+    return out;
+}
+
+/// Armijo backtracking from step length alpha, down to a largest waypoint
+/// move of 1 um: below that no waypoint moves measurably, and the gradient no
+/// longer predicts U (contact and friction make the equilibria path
+/// dependent), so the search stops there.
+double ChompPlanner::lineSearch(const Waypoints& x, const Waypoints& direction, double slope, double alpha,
+                                const Evaluation& current, Evaluation& trial) {
+    const double armijo = 1e-4;
+    const double minimumAlpha = 1e-6 / std::max(1e-300, direction.cwiseAbs().maxCoeff());
+    for (; alpha >= minimumAlpha; alpha *= 0.5) {
+        trial = evaluate(x + alpha * direction);
+        if (trial.ok() && trial.cost <= current.cost + armijo * alpha * slope)
+            return alpha;
+    }
+    return 0;
+}
+
 PlanResult ChompPlanner::plan(CompiledScene& scene) {
     const auto clockStart = std::chrono::steady_clock::now();
     setUp(scene);
@@ -225,10 +252,10 @@ PlanResult ChompPlanner::plan(CompiledScene& scene) {
     PlanResult result;
     Evaluation current = evaluate(x);
     result.report["initial"] = iterationRecord(0, current, 0, 0);
+    const nlohmann::json initialOutcome = outcome(current);
     nlohmann::json history = nlohmann::json::array();
     history.push_back(result.report["initial"]);
-    double alpha = 1.0;
-    const double armijo = 1e-4;
+    double fraction = 1.0; // of the first trial's step length, halved by failed trials and doubled by accepted ones
     for (int it = 1; current.ok() && it <= static_cast<int>(d_iterations.value()); ++it) {
         const Waypoints direction = -metric_.solve(current.gradient);
         const double slope = (current.gradient.array() * direction.array()).sum();
@@ -236,19 +263,12 @@ PlanResult ChompPlanner::plan(CompiledScene& scene) {
             result.converged = true;
             break;
         }
-        // Steps below a micrometre change no waypoint measurably: the
-        // gradient no longer predicts U (contact and friction make the
-        // equilibrium path dependent), so the search stops there.
-        const double minimumAlpha = 1e-6 / std::max(1e-300, direction.cwiseAbs().maxCoeff());
+        // CHOMP's bounded step: the covariant step, scaled so that no waypoint moves more than maxStep.
+        const double largest = direction.cwiseAbs().maxCoeff();
+        const double fullStep = d_maxStep.value() > 0 ? std::min(1.0, d_maxStep.value() / largest) : 1.0;
         Evaluation trial;
-        bool accepted = false;
-        for (; alpha >= minimumAlpha; alpha *= 0.5) {
-            trial = evaluate(x + alpha * direction);
-            accepted = trial.ok() && trial.cost <= current.cost + armijo * alpha * slope;
-            if (accepted)
-                break;
-        }
-        if (!accepted) {
+        const double alpha = lineSearch(x, direction, slope, fraction * fullStep, current, trial);
+        if (alpha == 0) {
             result.failure = "the line search found no decrease of U at iteration " + std::to_string(it) +
                              " (steps down to 1 um tried); the metric gradient norm is " +
                              text::formatDouble(std::sqrt(-slope));
@@ -256,13 +276,13 @@ PlanResult ChompPlanner::plan(CompiledScene& scene) {
         }
         const double change = current.cost - trial.cost;
         x += alpha * direction;
-        history.push_back(iterationRecord(it, trial, (alpha * direction).cwiseAbs().maxCoeff(), alpha));
+        history.push_back(iterationRecord(it, trial, alpha * largest, alpha));
         current = std::move(trial);
-        if (alpha == 1.0 && change <= d_tolerance.value() * std::abs(current.cost)) {
+        if (alpha == 1.0 && change <= d_tolerance.value() * std::abs(current.cost)) { // a full, unbounded step
             result.converged = true;
             break;
         }
-        alpha = std::min(1.0, 2 * alpha);
+        fraction = std::min(1.0, 2 * alpha / fullStep);
     }
     if (!current.ok())
         result.failure = current.failure;
@@ -277,7 +297,11 @@ PlanResult ChompPlanner::plan(CompiledScene& scene) {
     result.report["waypoints"] = n;
     result.report["iterations"] = static_cast<int>(history.size()) - 1;
     result.report["history"] = std::move(history);
-    result.report["final"] = iterationRecord(result.report["iterations"].get<int>(), current, 0, alpha);
+    result.report["final"] = iterationRecord(result.report["iterations"].get<int>(), current, 0, fraction);
+    if (!l_criteria.targets().empty()) {
+        result.report["initial"]["outcome"] = initialOutcome;
+        result.report["final"]["outcome"] = outcome(current);
+    }
     result.report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
 
     tearDown();

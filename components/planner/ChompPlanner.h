@@ -24,9 +24,16 @@
 /// reduced Hessian at q*, S the hand's DOFs), so
 ///   dE*/dx_ref = -f + K S H^-1 f_ext     (one extra solve per waypoint). The covariant step is
 ///   d = -M^-1 grad U,  M = (w_s/dt) A0  (per coordinate),
-/// applied with a banded (tridiagonal) factorisation, and scaled by a
-/// backtracking line search on U (Armijo). With w_e = 0 one full step
-/// reaches the smoothness optimum: evenly spaced points on the segment.
+/// applied with a banded (tridiagonal) factorisation, optionally bounded so
+/// that no waypoint moves more than `maxStep` (CHOMP's step-size bound in the
+/// workspace), and scaled by a backtracking line search on U (Armijo). With
+/// w_e = 0 one full step reaches the smoothness optimum: evenly spaced points
+/// on the segment. The gradient holds the friction anchors fixed: it is exact
+/// without friction (tested); with it, U also depends on the earlier
+/// waypoints through the anchors, which the gradient does not see.
+/// `criteria` (e.g. a RingPlacementCriterion) are judged on the equilibrium
+/// at the end pose after the initial and the planned path and recorded in the
+/// report: the planner's own prediction of the outcome, not a cost.
 
 #include <memory>
 #include <string>
@@ -37,6 +44,7 @@
 #include "components/controller/HandController.h"
 #include "components/planner/Planner.h"
 #include "framework/core/MultiLink.h"
+#include "framework/io/ResultReporter.h"
 #include "framework/mechanics/MechanicalSystem.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/NewtonMinimizer.h"
@@ -95,8 +103,9 @@ private:
 struct Evaluation {
     double cost = std::numeric_limits<double>::infinity();
     double smoothness = 0;
-    double energy = 0;      ///< w_e sum_k E*(x_k)
-    double finalEnergy = 0; ///< E* at the end pose, after the path (J)
+    double energy = 0;                 ///< w_e sum_k E*(x_k)
+    double finalEnergy = 0;            ///< E* at the end pose, after the path (J)
+    std::vector<Configuration> states; ///< the equilibria at t_0 .. t_N+1, in path order
     int newtonIterations = 0;
     Waypoints gradient;
     std::string failure; ///< the waypoint whose static solve failed, if any
@@ -137,6 +146,15 @@ public:
                                      rules::positive<double>()};
     Data<unsigned> d_newtonIterations{this, "newtonIterations", 50, "static solves: maximum Newton iterations",
                                       rules::positive<unsigned>()};
+    Data<double> d_maxStep{this, "maxStep", 0.0,
+                           "largest waypoint move (m) of a step's first trial: the covariant step is scaled "
+                           "down to it before the line search (0: no bound, the full step first)",
+                           rules::nonNegative<double>()};
+    MultiLink<ResultReporter> l_criteria{this, "criteria",
+                                         "success criteria (e.g. RingPlacementCriterion) judged on the "
+                                         "equilibrium at the end pose after the initial and the planned path; "
+                                         "recorded in the report, they do not enter the cost",
+                                         "ResultReporter"};
 
     void init(InitContext& ctx) override;
 
@@ -162,6 +180,11 @@ private:
     std::vector<Keyframes> keyframes(const chomp::Waypoints& x) const;
     void useKeyframes(const std::vector<Keyframes>& k) const;
     nlohmann::json iterationRecord(int iteration, const chomp::Evaluation& e, double step, double alpha) const;
+    /// The criteria's results at the end equilibrium of e (publishes it).
+    nlohmann::json outcome(const chomp::Evaluation& e) const;
+    /// One line search along the covariant step from x; returns its step length, 0 if none decreased U.
+    double lineSearch(const chomp::Waypoints& x, const chomp::Waypoints& direction, double slope, double alpha,
+                      const chomp::Evaluation& current, chomp::Evaluation& trial);
 
     LinearSolver* linearSolver_ = nullptr;
     double endTime_ = 0;

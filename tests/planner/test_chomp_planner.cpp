@@ -17,6 +17,7 @@
 
 #include "components/planner/ChompPlanner.h"
 #include "components/trajectory/TrajectoryFile.h"
+
 #include "support/TestScene.h"
 
 namespace fg = flexgraph;
@@ -63,6 +64,25 @@ TEST(ChompPlanner, SmoothnessAloneGivesEvenlySpacedPointsOnTheSegment) {
             EXPECT_NEAR(k.times[j], 2.0 * s, 1e-15);
             EXPECT_LT((k.poses[j].center - (start[h] + s * (end[h] - start[h]))).norm(), 1e-12) << h << " " << j;
         }
+    }
+}
+
+TEST(ChompPlanner, MaxStepBoundsEveryWaypointMoveAndReachesTheSameOptimum) {
+    std::string xml = ropeScene(0.0, detour);
+    xml.replace(xml.find("iterations=\"200\""), 16, "iterations=\"200\" maxStep=\"0.01\"");
+    xml.replace(xml.find("tolerance=\"1e-2\""), 16, "tolerance=\"1e-12\""); // past the bounded steps
+    auto sim = fg::test::makeSimulation(xml);
+    auto& planner = componentAt<fg::ChompPlanner>(*sim, "/planner");
+    const fg::PlanResult r = planner.plan(const_cast<fg::CompiledScene&>(sim->compiled()));
+    ASSERT_TRUE(r.converged) << r.failure;
+    EXPECT_GT(r.report["iterations"].get<int>(), 2); // the detour is up to ~8 cm off the segment
+    for (const auto& record : r.report["history"])
+        EXPECT_LE(record["largestWaypointMove"].get<double>(), 0.01 * (1 + 1e-12));
+    const fg::Vec3 start(0, 0, 0), end(0.02, 0, 0.05);
+    const fg::Keyframes& k = r.trajectory[0];
+    for (std::size_t j = 0; j < k.times.size(); ++j) {
+        const double s = static_cast<double>(j) / 9.0;
+        EXPECT_LT((k.poses[j].center - (start + s * (end - start))).norm(), 1e-9) << j;
     }
 }
 
