@@ -227,6 +227,13 @@ nlohmann::json ChompPlanner::outcome(const Evaluation& e) const {
     return out;
 }
 
+void ChompPlanner::recordOutcomes(nlohmann::json& report, const nlohmann::json& initial, const Evaluation& e) const {
+    if (l_criteria.targets().empty())
+        return;
+    report["initial"]["outcome"] = initial;
+    report["final"]["outcome"] = outcome(e);
+}
+
 /// Armijo backtracking from step length alpha, down to a largest waypoint
 /// move of 1 um: below that no waypoint moves measurably, and the gradient no
 /// longer predicts U (contact and friction make the equilibria path
@@ -298,10 +305,7 @@ PlanResult ChompPlanner::plan(CompiledScene& scene) {
     result.report["iterations"] = static_cast<int>(history.size()) - 1;
     result.report["history"] = std::move(history);
     result.report["final"] = iterationRecord(result.report["iterations"].get<int>(), current, 0, fraction);
-    if (!l_criteria.targets().empty()) {
-        result.report["initial"]["outcome"] = initialOutcome;
-        result.report["final"]["outcome"] = outcome(current);
-    }
+    recordOutcomes(result.report, initialOutcome, current);
     result.report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
 
     tearDown();

@@ -182,6 +182,7 @@ private:
     nlohmann::json iterationRecord(int iteration, const chomp::Evaluation& e, double step, double alpha) const;
     /// The criteria's results at the end equilibrium of e (publishes it).
     nlohmann::json outcome(const chomp::Evaluation& e) const;
+    void recordOutcomes(nlohmann::json& report, const nlohmann::json& initial, const chomp::Evaluation& e) const;
     /// One line search along the covariant step from x; returns its step length, 0 if none decreased U.
     double lineSearch(const chomp::Waypoints& x, const chomp::Waypoints& direction, double slope, double alpha,
                       const chomp::Evaluation& current, chomp::Evaluation& trial);
