@@ -33,6 +33,8 @@ void ChompPlanner::init(InitContext& ctx) {
         throw ComponentError("no hands: set hands=\"@path/to/HandController ...\"");
     for (HandController* h : l_hands.targets())
         ctx.require(*h);
+    if (d_keepCriteria.value() && l_criteria.targets().empty())
+        throw ComponentError("keepCriteria=\"true\" needs criteria=\"@path/to/criterion ...\"");
     try {
         endTime_ = planning::planEndTime(l_hands.targets(), d_startTime.value(), d_endTime.value());
     } catch (const std::invalid_argument& e) {
@@ -138,8 +140,11 @@ Evaluation ChompPlanner::evaluate(const Waypoints& x) {
             return e;
         const double internal = system_->potentialEnergy(q, 0.0);
         e.states.push_back(q);
-        if (k == 0 || k + 1 == times_.size()) {
+        if (k == 0)
+            continue;
+        if (k + 1 == times_.size()) { // the end pose: fixed, so no gradient with the anchors held
             e.finalEnergy = internal;
+            e.energy += d_energyWeight.value() * internal;
             continue;
         }
         e.energy += d_energyWeight.value() * internal;
@@ -227,6 +232,16 @@ nlohmann::json ChompPlanner::outcome(const Evaluation& e) const {
     return out;
 }
 
+bool ChompPlanner::meetsCriteria(const Evaluation& e) const {
+    if (!e.ok() || e.states.empty())
+        return false;
+    system_->publish(e.states.back(), DofVector::Zero(system_->dofCount()));
+    for (const ResultReporter* criterion : l_criteria.targets())
+        if (criterion->success() != true)
+            return false;
+    return true;
+}
+
 void ChompPlanner::recordOutcomes(nlohmann::json& report, const nlohmann::json& initial, const Evaluation& e) const {
     if (l_criteria.targets().empty())
         return;
@@ -235,61 +250,97 @@ void ChompPlanner::recordOutcomes(nlohmann::json& report, const nlohmann::json& 
 }
 
 /// Armijo backtracking from step length alpha, down to a largest waypoint
-/// move of 1 um: below that no waypoint moves measurably, and the gradient no
+/// move of stepTolerance (default 1 um): below that no waypoint moves measurably, and the gradient no
 /// longer predicts U (contact and friction make the equilibria path
-/// dependent), so the search stops there.
+/// dependent), so the search stops there. With keepCriteria a trial must
+/// also meet the criteria at its end equilibrium.
 double ChompPlanner::lineSearch(const Waypoints& x, const Waypoints& direction, double slope, double alpha,
-                                const Evaluation& current, Evaluation& trial) {
+                                const Evaluation& current, Evaluation& trial, bool& atBoundary) {
     const double armijo = 1e-4;
-    const double minimumAlpha = 1e-6 / std::max(1e-300, direction.cwiseAbs().maxCoeff());
+    const double floor = d_stepTolerance.value() > 0 ? d_stepTolerance.value() : 1e-6;
+    const double minimumAlpha = floor / std::max(1e-300, direction.cwiseAbs().maxCoeff());
     for (; alpha >= minimumAlpha; alpha *= 0.5) {
         trial = evaluate(x + alpha * direction);
-        if (trial.ok() && trial.cost <= current.cost + armijo * alpha * slope)
+        const bool decrease = trial.ok() && trial.cost <= current.cost + armijo * alpha * slope;
+        const bool feasible = !d_keepCriteria.value() || meetsCriteria(trial);
+        if (decrease && feasible)
             return alpha;
+        atBoundary = decrease && !feasible;
     }
     return 0;
 }
 
-PlanResult ChompPlanner::plan(CompiledScene& scene) {
-    const auto clockStart = std::chrono::steady_clock::now();
-    setUp(scene);
-    const int n = static_cast<int>(d_waypoints.value());
-    Waypoints x = initialWaypoints();
+/// Why the descent stops after a line search that found no step.
+void ChompPlanner::noStep(int iteration, bool atBoundary, double slope, PlanResult& result) const {
+    const std::string norm = text::formatDouble(std::sqrt(std::max(0.0, -slope)));
+    if (atBoundary) {
+        result.converged = true;
+        result.report["convergence"] = "criteria boundary: the covariant step lowers U but fails the criteria at "
+                                       "every trial length down to the step floor (metric gradient norm " +
+                                       norm + ")";
+    } else if (d_stepTolerance.value() > 0) {
+        result.converged = true;
+        result.report["convergence"] =
+            "step tolerance: no step moving a waypoint by stepTolerance or more lowers U (metric gradient norm " +
+            norm + ")";
+    } else {
+        result.failure = "the line search found no decrease of U at iteration " + std::to_string(iteration) +
+                         " (steps down to the 1 um floor tried); the metric gradient norm is " + norm;
+    }
+}
 
-    PlanResult result;
-    Evaluation current = evaluate(x);
-    result.report["initial"] = iterationRecord(0, current, 0, 0);
-    const nlohmann::json initialOutcome = outcome(current);
-    nlohmann::json history = nlohmann::json::array();
-    history.push_back(result.report["initial"]);
+double ChompPlanner::descend(Waypoints& x, Evaluation& current, PlanResult& result, nlohmann::json& history) {
     double fraction = 1.0; // of the first trial's step length, halved by failed trials and doubled by accepted ones
-    for (int it = 1; current.ok() && it <= static_cast<int>(d_iterations.value()); ++it) {
+    for (int it = 1; current.ok() && result.failure.empty() && it <= static_cast<int>(d_iterations.value()); ++it) {
         const Waypoints direction = -metric_.solve(current.gradient);
         const double slope = (current.gradient.array() * direction.array()).sum();
         if (std::sqrt(std::max(0.0, -slope)) <= d_tolerance.value()) {
             result.converged = true;
+            result.report["convergence"] = "metric gradient norm below tolerance";
             break;
         }
         // CHOMP's bounded step: the covariant step, scaled so that no waypoint moves more than maxStep.
         const double largest = direction.cwiseAbs().maxCoeff();
         const double fullStep = d_maxStep.value() > 0 ? std::min(1.0, d_maxStep.value() / largest) : 1.0;
         Evaluation trial;
-        const double alpha = lineSearch(x, direction, slope, fraction * fullStep, current, trial);
+        bool atBoundary = false;
+        const double alpha = lineSearch(x, direction, slope, fraction * fullStep, current, trial, atBoundary);
         if (alpha == 0) {
-            result.failure = "the line search found no decrease of U at iteration " + std::to_string(it) +
-                             " (steps down to 1 um tried); the metric gradient norm is " +
-                             text::formatDouble(std::sqrt(-slope));
+            noStep(it, atBoundary, slope, result);
             break;
         }
         const double change = current.cost - trial.cost;
         x += alpha * direction;
         history.push_back(iterationRecord(it, trial, alpha * largest, alpha));
         current = std::move(trial);
-        if (alpha == 1.0 && change <= d_tolerance.value() * std::abs(current.cost)) { // a full, unbounded step
+        if (change <= d_relativeTolerance.value() * std::abs(current.cost)) {
             result.converged = true;
+            result.report["convergence"] = "relative decrease of U below relativeTolerance";
             break;
         }
         fraction = std::min(1.0, 2 * alpha / fullStep);
+    }
+    return fraction;
+}
+
+PlanResult ChompPlanner::plan(CompiledScene& scene) {
+    const auto clockStart = std::chrono::steady_clock::now();
+    setUp(scene);
+    Waypoints x = initialWaypoints();
+
+    PlanResult result;
+    Evaluation current = evaluate(x);
+    result.report["initial"] = iterationRecord(0, current, 0, 0);
+    const nlohmann::json initialOutcome = outcome(current);
+    if (d_keepCriteria.value() && !meetsCriteria(current))
+        result.failure =
+            "keepCriteria: the initial path's end equilibrium does not meet the criteria " + initialOutcome.dump();
+    nlohmann::json history = nlohmann::json::array();
+    history.push_back(result.report["initial"]);
+    const double fraction = descend(x, current, result, history);
+    if (result.converged && !l_criteria.targets().empty() && !meetsCriteria(current)) {
+        result.converged = false;
+        result.failure = "the plan's end equilibrium does not meet the criteria " + outcome(current).dump();
     }
     if (!current.ok())
         result.failure = current.failure;
@@ -301,7 +352,7 @@ PlanResult ChompPlanner::plan(CompiledScene& scene) {
         result.report["bestIterate"] = nlohmann::json::parse(formatTrajectoryJson(result.trajectory));
     result.report["planner"] = path();
     result.report["method"] = "CHOMP";
-    result.report["waypoints"] = n;
+    result.report["waypoints"] = static_cast<int>(d_waypoints.value());
     result.report["iterations"] = static_cast<int>(history.size()) - 1;
     result.report["history"] = std::move(history);
     result.report["final"] = iterationRecord(result.report["iterations"].get<int>(), current, 0, fraction);

@@ -31,9 +31,26 @@
 /// on the segment. The gradient holds the friction anchors fixed: it is exact
 /// without friction (tested); with it, U also depends on the earlier
 /// waypoints through the anchors, which the gradient does not see.
+/// The end pose's equilibrium E*(x_N+1), reached from waypoint N's, is part of
+/// U (w_e E*(x_N+1)): without it U is lowest for paths that keep the object
+/// away from the obstacle until the last interval and drop it there. The end
+/// pose is fixed, so its gradient term is zero with the anchors held fixed.
 /// `criteria` (e.g. a RingPlacementCriterion) are judged on the equilibrium
 /// at the end pose after the initial and the planned path and recorded in the
-/// report: the planner's own prediction of the outcome, not a cost.
+/// report: the planner's own prediction of the outcome. With keepCriteria the
+/// line search accepts a step only if the trial's end equilibrium still meets
+/// every criterion (feasibility-preserving descent from a start that meets
+/// them, e.g. a user's coarse sketch): U is then minimised over the paths
+/// that the model predicts to succeed. Converged: the metric gradient norm
+/// below `tolerance`, or an accepted step lowering U by less than
+/// relativeTolerance |U|, or (stepTolerance > 0) when no step moving a
+/// waypoint by stepTolerance or more lowers U: with friction the gradient
+/// holds the anchors fixed and so is inexact, and the descent ends where it
+/// no longer predicts U; or (keepCriteria) at the criteria's boundary: the
+/// covariant step lowers U but leaves the criteria at every trial length,
+/// down to the step floor (the report's "convergence" says
+/// which; the boundary is a constrained stop along CHOMP's direction, not a
+/// projected-gradient optimum).
 
 #include <memory>
 #include <string>
@@ -104,7 +121,7 @@ struct Evaluation {
     double cost = std::numeric_limits<double>::infinity();
     double smoothness = 0;
     double energy = 0;                 ///< w_e sum_k E*(x_k)
-    double finalEnergy = 0;            ///< E* at the end pose, after the path (J)
+    double finalEnergy = 0;            ///< E* at the end pose, after the path (J); w_e times it is in cost
     std::vector<Configuration> states; ///< the equilibria at t_0 .. t_N+1, in path order
     int newtonIterations = 0;
     Waypoints gradient;
@@ -138,8 +155,19 @@ public:
     Data<unsigned> d_iterations{this, "iterations", 100, "maximum CHOMP iterations", rules::positive<unsigned>()};
     Data<double> d_tolerance{this, "tolerance", 1e-9,
                              "converged when the metric norm of the gradient, sqrt(g^T M^-1 g), is below this "
-                             "(sqrt(J)), or when a full step changes U by less than tolerance |U|",
+                             "(sqrt(J))",
                              rules::positive<double>()};
+    Data<double> d_relativeTolerance{this, "relativeTolerance", 1e-9,
+                                     "converged when an accepted step lowers U by less than this times |U| (1)",
+                                     rules::positive<double>()};
+    Data<double> d_stepTolerance{this, "stepTolerance", 0.0,
+                                 "converged when no step with a largest waypoint move of at least this (m) "
+                                 "lowers U (the line search's floor; an x tolerance); 0: the floor is 1 um and "
+                                 "reaching it is a failure",
+                                 rules::nonNegative<double>()};
+    Data<bool> d_keepCriteria{this, "keepCriteria", false,
+                              "accept a step only if the end equilibrium still meets every criterion (needs "
+                              "criteria, and an initial path that meets them)"};
     Data<double> d_residualTolerance{this, "residualTolerance", 1e-6,
                                      "static solves: |residual| (N) at which Newton stops; above the "
                                      "round-off of stiff hand springs (HandController.h)",
@@ -182,10 +210,18 @@ private:
     nlohmann::json iterationRecord(int iteration, const chomp::Evaluation& e, double step, double alpha) const;
     /// The criteria's results at the end equilibrium of e (publishes it).
     nlohmann::json outcome(const chomp::Evaluation& e) const;
+    /// Whether every criterion judges the end equilibrium of e a success (publishes it).
+    bool meetsCriteria(const chomp::Evaluation& e) const;
     void recordOutcomes(nlohmann::json& report, const nlohmann::json& initial, const chomp::Evaluation& e) const;
-    /// One line search along the covariant step from x; returns its step length, 0 if none decreased U.
+    /// One line search along the covariant step from x; returns its step length, 0 if none decreased U
+    /// (with keepCriteria: and met the criteria), down to the step floor. atBoundary: its shortest trial lowered
+    /// U but failed them.
     double lineSearch(const chomp::Waypoints& x, const chomp::Waypoints& direction, double slope, double alpha,
-                      const chomp::Evaluation& current, chomp::Evaluation& trial);
+                      const chomp::Evaluation& current, chomp::Evaluation& trial, bool& atBoundary);
+
+    /// CHOMP's iterations from x and its evaluation (both updated); returns the last step fraction.
+    double descend(chomp::Waypoints& x, chomp::Evaluation& current, PlanResult& result, nlohmann::json& history);
+    void noStep(int iteration, bool atBoundary, double slope, PlanResult& result) const;
 
     LinearSolver* linearSolver_ = nullptr;
     double endTime_ = 0;

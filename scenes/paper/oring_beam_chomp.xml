@@ -51,14 +51,19 @@
   <DefaultAnimationLoop/>
   <ChompPlanner name="planner" hands="@/leftHand/control @/rightHand/control" linearSolver="@/linear"
                 nbWaypoints="16" startTime="0" endTime="4" smoothnessWeight="1e-3" energyWeight="1"
-                iterations="60" criteria="@/ring/seated"/>
+                iterations="60" criteria="@/ring/seated" keepCriteria="true"
+                maxStep="0.002" relativeTolerance="1e-6" stepTolerance="1e-6"/>
   <Node name="plan">
-    <Trajectory name="left" template="Rigid3d" interpolation="linear" times="0 4 4.5"
+    <Trajectory name="left" template="Rigid3d" interpolation="linear" times="0 1 2.5 4 4.5"
         positions="-0.015 0.02605 0.015 0 0 0 1
+                   -0.015 0.0285 -0.003 0 0 0 1
+                   0.01 0.0285 -0.003 0 0 0 1
                    0 0.0285 -0.015 0 0 0 1
                    0 0.0285 -0.015 0 0 0 1"/>
-    <Trajectory name="right" template="Rigid3d" interpolation="linear" times="0 4 4.5"
+    <Trajectory name="right" template="Rigid3d" interpolation="linear" times="0 1 2.5 4 4.5"
         positions="-0.015 -0.02605 0.015 0 0 0 1
+                   -0.015 -0.0285 -0.003 0 0 0 1
+                   0.01 -0.0285 -0.003 0 0 0 1
                    0 -0.0285 -0.015 0 0 0 1
                    0 -0.0285 -0.015 0 0 0 1"/>
   </Node>

@@ -6,11 +6,14 @@
 //    ends unseated, on a horizontal-then-vertical path (positions only, no
 //    tilt) seated, as the dynamic runs of the same paths in the failure
 //    scene's world (`flexgraph run --trajectory`) report;
-//  - planning the scene lowers U by orders of magnitude and reports the
-//    criterion at the plan's end equilibrium; the plan does not seat the ring
-//    in the dynamic replay (the known gap, scenes/paper/oring_beam_chomp.xml).
+//  - planned from the scene's coarse sketch (4 keyframes: lower, pull
+//    horizontally, go down) with keepCriteria, the plan converges, writes
+//    plan.json, and replayed in the failure scene's world seats the ring
+//    ("success": true) where the straight line does not; the test prints
+//    what CHOMP changed against the sketch (U, smoothness, jerk, peak force).
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -19,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "components/planner/ChompPlanner.h"
+#include "components/trajectory/KeyframeCurve.h"
 #include "components/trajectory/TrajectoryFile.h"
 
 #include "support/TestScene.h"
@@ -56,14 +60,35 @@ fg::chomp::Waypoints sampled(const Path& p, Eigen::Index n) {
     return w;
 }
 
-/// The path as a trajectory file with a hold to 4.5 s.
+// The scene's sketch (scenes/paper/oring_beam_chomp.xml): lower to the top
+// face's height beside the cylinder (1 s), pull horizontally (2.5 s), go down
+// to the end pose (4 s).
+const Path sketch{{0, 1, 2.5, 4}, {-0.015, -0.015, 0.01, 0}, {0.015, -0.003, -0.003, -0.015}};
+
+/// The failure scene's straight line at the planner's interior times.
+fg::chomp::Waypoints straightLine(Eigen::Index n) {
+    fg::chomp::Waypoints w(n, 6);
+    for (Eigen::Index k = 0; k < n; ++k) {
+        const double u = (k + 1.0) / (n + 1);
+        for (int h = 0; h < 2; ++h) {
+            const double sign = h == 0 ? 1 : -1;
+            w.row(k).segment<3>(3 * h) << -0.015 + u * 0.015, sign * (0.02605 + u * (0.0285 - 0.02605)),
+                0.015 + u * (-0.03);
+        }
+    }
+    return w;
+}
+
+/// The path as a trajectory file (its keyframes) with a hold to 4.5 s.
 void writePath(const Path& p, const std::string& file) {
     std::vector<fg::Keyframes> hands(2);
     const char* names[2] = {"left", "right"};
     for (int h = 0; h < 2; ++h) {
         hands[h].hand = names[h];
         hands[h].kind = fg::StateKind::Rigid3;
-        for (double t : {0.0, 1.0, 2.0, 3.0, 4.0, 4.5}) {
+        std::vector<double> times = p.t;
+        times.push_back(4.5);
+        for (double t : times) {
             fg::Rigid3 pose;
             pose.center = p.at(std::min(t, 4.0), h);
             pose.orientation = fg::Quat::Identity();
@@ -76,13 +101,15 @@ void writePath(const Path& p, const std::string& file) {
 
 /// `flexgraph run` of the failure scene's world with the hands on `plan`
 /// (empty: the scene's own straight line); its ring criterion.
-nlohmann::json replay(const std::string& plan, const std::string& folder) {
+nlohmann::json replaySummary(const std::string& plan, const std::string& folder) {
     const std::string trajectory = plan.empty() ? "" : " --trajectory '" + plan + "'";
     const fg::test::CommandResult r = fg::test::runFlexgraph("run '" + paper + "oring_beam_failure.xml' --steps 450" +
                                                              trajectory + " --output '" + folder + "' --quiet");
     EXPECT_EQ(r.exitCode, 0) << r.output;
-    const nlohmann::json summary = nlohmann::json::parse(fg::test::readFile(folder + "/summary.json"));
-    return summary["results"]["/root/ring/seated"];
+    return nlohmann::json::parse(fg::test::readFile(folder + "/summary.json"));
+}
+nlohmann::json replay(const std::string& plan, const std::string& folder) {
+    return replaySummary(plan, folder)["results"]["/root/ring/seated"];
 }
 
 TEST(ChompBeamRing, TheQuasiStaticModelSeesThePathDependence) {
@@ -100,7 +127,7 @@ TEST(ChompBeamRing, TheQuasiStaticModelSeesThePathDependence) {
         system.publish(e.states.back(), fg::DofVector::Zero(system.dofCount()));
         return criterion->result();
     };
-    const fg::chomp::Waypoints straight = planner.initialWaypoints();
+    const fg::chomp::Waypoints straight = straightLine(planner.initialWaypoints().rows());
     const nlohmann::ordered_json quasiStaticStraight = endOutcome(straight);
     const nlohmann::ordered_json quasiStaticBent = endOutcome(sampled(horizontalThenVertical, straight.rows()));
     planner.tearDown();
@@ -118,27 +145,86 @@ TEST(ChompBeamRing, TheQuasiStaticModelSeesThePathDependence) {
                 quasiStaticBent["belowTopMargin"].get<double>(), dynamicBent["belowTopMargin"].get<double>());
 }
 
-TEST(ChompBeamRing, PlanLowersTheCostButItsPathDoesNotSeatTheRing) {
+/// The integral of |jerk|^2 (m^2/s^5) of a trajectory file's hand centres,
+/// sampled at the planner's waypoint times t_k = 4 k / 17, k = 0..17
+/// (third differences), both hands.
+double jerkCost(const std::string& file) {
+    const std::vector<fg::Keyframes> hands = fg::readTrajectoryFile(file);
+    const int n = 17;
+    const double dt = 4.0 / n;
+    double sum = 0;
+    for (const fg::Keyframes& k : hands) {
+        const fg::KeyframeCurve curve(k, fg::Interpolation::Linear);
+        std::vector<fg::Vec3> x;
+        for (int i = 0; i <= n; ++i)
+            x.push_back(curve.evaluate(i * dt).pose.center);
+        for (int i = 0; i + 3 <= n; ++i)
+            sum += (x[i + 3] - 3 * x[i + 2] + 3 * x[i + 1] - x[i]).squaredNorm() / std::pow(dt, 6) * dt;
+    }
+    return sum;
+}
+
+TEST(ChompBeamRing, PlanFromTheSketchSeatsTheRingWhereTheStraightLineFails) {
     const std::string folder = fg::test::temporaryFolder("chomp-beam-plan");
     const fg::test::CommandResult run =
         fg::test::runFlexgraph("plan '" + paper + "oring_beam_chomp.xml' --output '" + folder + "/plan.json'");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
     const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.json"));
-    const double initial = report["initial"]["cost"].get<double>(), final = report["final"]["cost"].get<double>();
-    std::printf("plan: exit %d, %d iterations, %.3g s, U %.4g -> %.4g J, %s\n", run.exitCode,
-                report["iterations"].get<int>(), report["seconds"].get<double>(), initial, final,
-                report["failure"].get<std::string>().c_str());
-    EXPECT_LT(final, 1e-2 * initial);
-    EXPECT_FALSE(report["initial"]["outcome"]["/root/ring/seated"]["seated"].get<bool>());
-    // The known gap: no converged plan (exit 1, no plan.json) and its best
-    // iterate leaves the ring on the top face when replayed. When this
-    // changes, update the scene's header and docs/architecture.md.
+    ASSERT_TRUE(report["converged"].get<bool>());
+    const nlohmann::json& initial = report["initial"];
+    const nlohmann::json& final = report["final"];
+    EXPECT_LT(final["cost"].get<double>(), initial["cost"].get<double>());
+    EXPECT_LT(final["smoothness"].get<double>(), initial["smoothness"].get<double>());
+    // The model's prediction, kept along the descent: seated from the sketch to the plan.
+    EXPECT_TRUE(initial["outcome"]["/root/ring/seated"]["seated"].get<bool>());
+    EXPECT_TRUE(final["outcome"]["/root/ring/seated"]["seated"].get<bool>());
+
+    writePath(sketch, folder + "/sketch.json");
+    const nlohmann::json planned = replaySummary(folder + "/plan.json", folder + "/replay");
+    const nlohmann::json drawn = replaySummary(folder + "/sketch.json", folder + "/sketch");
+    const nlohmann::json straight = replaySummary("", folder + "/straight");
+    EXPECT_TRUE(planned["success"].get<bool>()) << planned["results"].dump();
+    EXPECT_GT(planned["results"]["/root/ring/seated"]["belowTopMargin"].get<double>(), 0.0);
+    EXPECT_FALSE(straight["success"].get<bool>()) << straight["results"].dump();
+
+    const auto margins = [](const nlohmann::json& s) {
+        const nlohmann::json& r = s["results"]["/root/ring/seated"];
+        return std::string(s["success"].get<bool>() ? "success" : "failure") + ", below-top margin " +
+               std::to_string(r["belowTopMargin"].get<double>() * 1e3) + " mm, radial clearance " +
+               std::to_string(r["radialClearance"].get<double>() * 1e3) + " mm, winding " +
+               std::to_string(r["windingNumber"].get<double>()) + ", peak hand force " +
+               std::to_string(s["results"]["/root/forces"]["hands"]["left"]["peakForce"].get<double>()) + " N";
+    };
+    std::printf("plan: %s; %d iterations, %.3g s; U %.4g -> %.4g J (energy %.4g -> %.4g J, smoothness %.4g -> "
+                "%.4g J); jerk cost sketch %.4g, plan %.4g m^2/s^5\n",
+                report["convergence"].get<std::string>().c_str(), report["iterations"].get<int>(),
+                report["seconds"].get<double>(), initial["cost"].get<double>(), final["cost"].get<double>(),
+                initial["energy"].get<double>(), final["energy"].get<double>(), initial["smoothness"].get<double>(),
+                final["smoothness"].get<double>(), jerkCost(folder + "/sketch.json"), jerkCost(folder + "/plan.json"));
+    // What CHOMP bought over the sketch: a lower peak hand force.
+    EXPECT_LT(planned["results"]["/root/forces"]["hands"]["left"]["peakForce"].get<double>(),
+              drawn["results"]["/root/forces"]["hands"]["left"]["peakForce"].get<double>());
+    std::printf("replayed in the failure world:\n  plan:     %s\n  sketch:   %s\n  straight: %s\n",
+                margins(planned).c_str(), margins(drawn).c_str(), margins(straight).c_str());
+}
+
+TEST(ChompBeamRing, WithoutKeepCriteriaTheDescentLeavesTheSeatingBasin) {
+    // The same plan with keepCriteria off: U keeps falling past the seated
+    // paths, and the planner refuses the result (exit 1, no plan.json).
+    const std::string folder = fg::test::temporaryFolder("chomp-beam-free");
+    std::string xml = fg::test::readFile(paper + "oring_beam_chomp.xml");
+    xml.replace(xml.find("keepCriteria=\"true\""), 19, "keepCriteria=\"false\"");
+    fg::test::writeFile(folder + "/chomp.xml", xml); // beside a copy of the world it includes
+    fg::test::writeFile(folder + "/oring_beam_world.xml", fg::test::readFile(paper + "oring_beam_world.xml"));
+    const fg::test::CommandResult run =
+        fg::test::runFlexgraph("plan '" + folder + "/chomp.xml' --output '" + folder + "/plan.json'");
     EXPECT_EQ(run.exitCode, 1) << run.output;
-    ASSERT_TRUE(report.contains("bestIterate"));
-    fg::test::writeFile(folder + "/best.json", report["bestIterate"].dump());
-    const nlohmann::json dynamic = replay(folder + "/best.json", folder + "/replay");
-    std::printf("best iterate: model's end equilibrium %s; dynamic replay %s\n",
-                report["final"]["outcome"]["/root/ring/seated"].dump().c_str(), dynamic.dump().c_str());
-    EXPECT_FALSE(dynamic["seated"].get<bool>());
+    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.json"));
+    EXPECT_FALSE(report["converged"].get<bool>());
+    EXPECT_NE(report["failure"].get<std::string>().find("does not meet the criteria"), std::string::npos);
+    EXPECT_FALSE(report["final"]["outcome"]["/root/ring/seated"]["seated"].get<bool>());
+    std::printf("without keepCriteria: U %.4g -> %.4g J, end equilibrium %s\n", report["initial"]["cost"].get<double>(),
+                report["final"]["cost"].get<double>(), report["final"]["outcome"].dump().c_str());
 }
 
 } // namespace
