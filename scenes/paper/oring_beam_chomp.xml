@@ -1,52 +1,43 @@
 <?xml version="1.0"?>
 <!-- CHOMP on the paper's Section III world (oring_beam_world.xml): the hands'
-     path is planned from the straight line of oring_beam_failure.xml, with the
-     40-node beam ring's internal energy at equilibrium (elastic plus the
-     cylinder's contact penalty) from quasi-static solves at each waypoint:
+     path is planned from a coarse user sketch, with the 40-node beam ring's
+     internal energy at equilibrium (elastic plus the cylinder's contact
+     penalty) from quasi-static solves at each waypoint and at the end pose:
        flexgraph plan scenes/paper/oring_beam_chomp.xml --output out/chomp/plan.json
-     Weights (the paper gives none): smoothnessWeight 1e-3 J s/m^2 makes the
-     straight 4 s path's smoothness cost (~3e-7 J) small against the ring's
-     energy along it (~4e-2 J, mostly contact penalty), so the energy shapes
-     the path.
-     criteria="@/ring/seated": the report records the RingPlacementCriterion
-     at the end equilibrium of the initial and the planned path (the planner's
-     own prediction of the outcome; it is not in the cost).
-
-     Status (a known gap, measured; tests/planner/test_chomp_beam_ring.cpp):
-     60 iterations, 0.8 to 3.6 s (shared 2-core machine), U 4.13e-2 -> 6.1e-5 J, not converged (exit 1, no
-     plan.json; the report's bestIterate holds the last path). Replayed in
-     the failure scene's world the best iterate leaves the ring on the top
-     face (belowTopMargin -4.4 mm), as the straight line does (-5.1 mm).
-     What is known about why:
-     - not the model: the waypoint equilibria are solved one after the other
-       from the previous one with the friction anchored there, and that model
-       reproduces the dynamic outcomes: straight line unseated (quasi-static
-       margin -5.1 mm), a horizontal-then-vertical path seated (+1.5 mm
-       quasi-static, +2.2 mm dynamic);
-     - not the missing tilt: that path moves positions only;
-     - the cost: U is lowest for paths that keep the ring off the cylinder
-       until the last interval (the plan lifts the ring to z = 73 mm and
-       lowers it 40 mm in the last 0.24 s; the end pose's equilibrium is not
-       in U, and so large a jump between waypoints lets the static solve
-       tunnel through the top face: the best iterate's end equilibrium is
-       seated in the model, +13.5 mm, and not in the dynamic run); the seating path costs 20x the straight
-       line's energy (0.87 J: it stretches the ring);
-     - the landscape: seating is a branch choice. Along the segment from the
-       straight line to the seating path the end state's margin stays
-       between -4.6 and -5.7 mm up to 70 % of the way, is seated at 80 %,
-       unseated (winding 0) at 90 %, seated at 100 %. A smoothed seating
-       term (height above the top face minus the section radius, plus the
-       radial distance to the rim) on the end state, or on the last
-       waypoint's, was tried with finite-difference gradients: the descent
-       stalls unseated in 2 to 5 iterations. Of 300 random smooth
-       perturbations of the straight line (covariance sigma^2 A0^-1, sigma
-       2, 4, 8 mm) none seated, most static solves failed. The
-       paper's CHOMP obstacle cost on the contact-free ring (ref. [5]'s
-       formulation; tried in the same way) keeps the ring above the top
-       face and drops it at the end too: replayed, unseated.
-     A local method from the straight line needs a different start (the
-     paper, Section IV: "another framework to explore the candidate of the
-     initial guess"). -->
+       flexgraph run scenes/paper/oring_beam_failure.xml --steps 450 \
+           --trajectory out/chomp/plan.json --output out/chomp/replay
+     The sketch (plan/left, plan/right; 4 keyframes, linear) is the paper's
+     "pull horizontally first, then vertically" drawn coarsely: lower the ring
+     to the top face's height with the hands at x = -15 mm (1 s), pull
+     horizontally to x = +10 mm (2.5 s), go down to the end pose (4 s). It is
+     not the success scene's tuned path (no tilt, no minimum-jerk timing).
+     CHOMP resamples it into 16 waypoints per hand and descends on
+     U = w_s F_smooth + w_e (sum of E* over the waypoints and the end pose).
+     Why a sketch: from the failure scene's straight line no descent seats the
+     ring (seating is a branch choice of the contact with friction; U is
+     lowest on unseated paths; the paper's Section IV leaves the initial guess
+     to "another framework"). keepCriteria="true" keeps the descent in the
+     seating basin: a step is accepted only if the model's end equilibrium
+     still meets criteria="@/ring/seated". Without it U falls to 3.97e-2 J on
+     a path whose end equilibrium is unseated (margin -4.0 mm) and the
+     planner refuses it (exit 1).
+     Weights (the paper gives none): smoothnessWeight 1e-3 J s/m^2 keeps the
+     smoothness (~1e-6 J) small against the energy (~0.1 J): the energy
+     shapes the path. maxStep 2 mm bounds each step's largest waypoint move.
+     Convergence: the gradient holds the friction anchors fixed, so with
+     friction it is inexact, and the descent ends where no step moving a
+     waypoint by stepTolerance = 1 um or more lowers U (the report's
+     "convergence" states it).
+     Measured (tests/planner/test_chomp_beam_ring.cpp, release, shared 2-core
+     machine): 8 iterations, 0.6 s; U 0.421 -> 0.108 J (smoothness 8.5e-7 ->
+     7.0e-7 J); jerk cost (third differences at the waypoints) 0.137 -> 0.130
+     m^2/s^5. Replayed in the failure scene's world (450 steps):
+       plan     success, below-top margin +1.19 mm, radial clearance +1.58 mm,
+                winding 1, peak hand force 4.73 N
+       sketch   success, +2.04 mm, +1.58 mm, winding 1, peak force 11.46 N
+       straight failure, -5.09 mm, -19.4 mm, peak force 4.07 N
+     CHOMP lowers the stretch (energy, peak force) of a seating sketch; it
+     does not find the seating path by itself. -->
 <Node name="root" dt="0.01" gravity="0 0 -9.81">
   <DefaultAnimationLoop/>
   <ChompPlanner name="planner" hands="@/leftHand/control @/rightHand/control" linearSolver="@/linear"
