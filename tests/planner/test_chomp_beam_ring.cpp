@@ -213,7 +213,7 @@ TEST(ChompBeamRing, WithoutKeepCriteriaTheDescentLeavesTheSeatingBasin) {
     // paths, and the planner refuses the result (exit 1, no plan.json).
     const std::string folder = fg::test::temporaryFolder("chomp-beam-free");
     std::string xml = fg::test::readFile(paper + "oring_beam_chomp.xml");
-    xml.replace(xml.find("keepCriteria=\"true\""), 19, "keepCriteria=\"false\"");
+    xml.replace(xml.find("keepCriteria=\"true\"", xml.find("<ChompPlanner")), 19, "keepCriteria=\"false\"");
     fg::test::writeFile(folder + "/chomp.xml", xml); // beside a copy of the world it includes
     fg::test::writeFile(folder + "/oring_beam_world.xml", fg::test::readFile(paper + "oring_beam_world.xml"));
     const fg::test::CommandResult run =
