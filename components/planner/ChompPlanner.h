@@ -181,7 +181,8 @@ public:
     MultiLink<ResultReporter> l_criteria{this, "criteria",
                                          "success criteria (e.g. RingPlacementCriterion) judged on the "
                                          "equilibrium at the end pose after the initial and the planned path; "
-                                         "recorded in the report, they do not enter the cost",
+                                         "recorded in the report; a plan that fails them is not written "
+                                         "(with keepCriteria they also bound the line search)",
                                          "ResultReporter"};
 
     void init(InitContext& ctx) override;

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -225,6 +226,31 @@ TEST(ChompBeamRing, WithoutKeepCriteriaTheDescentLeavesTheSeatingBasin) {
     EXPECT_FALSE(report["final"]["outcome"]["/root/ring/seated"]["seated"].get<bool>());
     std::printf("without keepCriteria: U %.4g -> %.4g J, end equilibrium %s\n", report["initial"]["cost"].get<double>(),
                 report["final"]["cost"].get<double>(), report["final"]["outcome"].dump().c_str());
+}
+
+TEST(ChompBeamRing, KeepCriteriaRefusesAStartThatDoesNotMeetThem) {
+    // The chomp scene from the failure scene's straight line: its end
+    // equilibrium is unseated, so there is no seating basin to keep.
+    const std::string folder = fg::test::temporaryFolder("chomp-beam-straight");
+    const auto planNode = [](const std::string& xml) {
+        const std::size_t a = xml.find("<Node name=\"plan\">");
+        return std::make_pair(a, xml.find("</Node>", a) + 7 - a);
+    };
+    std::string xml = fg::test::readFile(paper + "oring_beam_chomp.xml");
+    const std::string failure = fg::test::readFile(paper + "oring_beam_failure.xml");
+    const auto [from, length] = planNode(xml);
+    const auto [failureFrom, failureLength] = planNode(failure);
+    xml.replace(from, length, failure.substr(failureFrom, failureLength));
+    fg::test::writeFile(folder + "/chomp.xml", xml);
+    fg::test::writeFile(folder + "/oring_beam_world.xml", fg::test::readFile(paper + "oring_beam_world.xml"));
+    const fg::test::CommandResult run =
+        fg::test::runFlexgraph("plan '" + folder + "/chomp.xml' --output '" + folder + "/plan.json'");
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.json"));
+    EXPECT_EQ(report["iterations"].get<int>(), 0);
+    EXPECT_NE(report["failure"].get<std::string>().find("keepCriteria: the initial path"), std::string::npos)
+        << report["failure"];
+    EXPECT_FALSE(std::filesystem::exists(folder + "/plan.json"));
 }
 
 } // namespace
