@@ -29,6 +29,10 @@ def save_png(tool, fig, path, dpi):
         fail(tool, f"{path}: the folder {directory} does not exist")
     handle, temporary = tempfile.mkstemp(suffix=".png", dir=directory)
     os.close(handle)
+    # mkstemp makes the file private (0600); give it the mode a plain open would.
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(temporary, 0o666 & ~umask)
     try:
         fig.savefig(temporary, dpi=dpi)
         os.replace(temporary, path)

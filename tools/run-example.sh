@@ -7,6 +7,8 @@
 # frames (frames/frame_NNNNNN.png, off-screen OpenGL) with their labelled film
 # strip (a)-(g) as in Fig. 3 (film_strip.png), and the matplotlib views
 # (snapshots.png); output/fig5.png compares the vertical hand forces (Fig. 5).
+# Then the ChompPlanner refines a sketched path for the beam ring and its plan
+# is replayed in the straight path's world (output/oring_chomp/).
 # Then the Section IV loop on the tetrahedral ring: the TrajectoryOptimizer
 # plans the insertion (output/oring_tetra/plan.json and plan.report.json), the
 # plan is replayed in dynamics, grasps released at 1.2 s, and the run reports
@@ -45,6 +47,16 @@ for case in success failure; do
 done
 tools/plot-hand-forces.py --run success=output/oring_success/hand_forces.csv \
   --run failure=output/oring_failure/hand_forces.csv --hand left --component fz --output output/fig5.png
+
+# Section III's planner: CHOMP refines a coarse sketch (horizontal, then vertical)
+# on the beam ring; its plan is replayed in the straight path's world.
+output=output/oring_chomp
+"$flexgraph" plan scenes/paper/oring_beam_chomp.xml --output "$output/plan.json" --quiet
+"$flexgraph" run scenes/paper/oring_beam_failure.xml --steps 450 --trajectory "$output/plan.json" --output "$output" \
+  --snapshots "$output/frames" --at-times 0,0.75,1.5,2,2.5,3,4.5
+tools/film-strip.py --folder "$output/frames" --steps 0 75 150 200 250 300 450 --dt 0.01 --columns 4 \
+  --title "O-ring, the CHOMP plan replayed (scenes/paper/oring_beam_chomp.xml)" --output "$output/film_strip.png"
+report_success "$output/summary.json" "chomp plan"
 
 # Section IV: plan the tetrahedral ring's insertion, replay the plan in dynamics.
 output=output/oring_tetra
