@@ -54,7 +54,7 @@
   <CylinderObstacle name="cylinder" center="0 0 -0.03" axis="0 0 1" radius="0.025" height="0.06"/>
   <ObstacleModel name="cylinderView" obstacle="@cylinder"/>
   <!-- Snapshots (flexgraph run --snapshots DIR): from the front, to the right and above, as for the beam. -->
-  <OffscreenCamera name="camera" position="0.085 -0.17 0.08" lookAt="0 0 -0.012" up="0 0 1" fieldOfView="28"
+  <OffscreenCamera name="camera" position="0.085 -0.17 0.08" lookAt="0 0 -0.016" up="0 0 1" fieldOfView="30"
                    width="1280" height="720"/>
   <TorusMeshGenerator name="torus" center="0 0 0.004" radius="0.02605" crossSectionRadius="0.00155" nbSlices="64"
                       nbCircleNodes="16"/>

@@ -79,6 +79,17 @@ TEST(Snapshots, TetrahedralRingSceneCoversItsStatedRange) {
     EXPECT_FALSE(c.touchesBorder);
 }
 
+// The scenes that share the tetrahedral world (the plan and its dynamic
+// replay) and the CHOMP scene (the beam world), at their start.
+TEST(Snapshots, PlanningScenesCoverTheirStatedRange) {
+    for (const char* scene : {"oring_tetra_plan.xml", "oring_tetra_replay.xml", "oring_beam_chomp.xml"}) {
+        const Coverage c = objectCoverage(scene, 0);
+        EXPECT_GT(c.objects, 0.12) << scene;
+        EXPECT_LT(c.objects, 0.35) << scene;
+        EXPECT_FALSE(c.touchesBorder) << scene << ": the cylinder should be wholly in view";
+    }
+}
+
 TEST(Snapshots, RenderCommandIsDeterministic) {
     const std::string a = test::temporaryFolder("render-a"), b = test::temporaryFolder("render-b");
     const std::string scene = quoted((paperScenes / "oring_beam_success.xml").string());
