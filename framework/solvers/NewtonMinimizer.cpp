@@ -87,11 +87,17 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
 
     travelled_.setZero(system_.dofCount());
     lastStepFullNewton_ = false;
+    decrement_ = -1;
     double mu = 0;
+    bool chord = false; // this iteration may reuse the last factorisation
     while (report.iterations < settings.maxIterations) {
         ++report.iterations;
         sawInvalidTrial_ = false;
-        const StepResult result = regularizedStep(objective, q, value, mu, settings, report);
+        StepResult result = chord ? chordStep(objective, q, value, settings) : StepResult::Rejected;
+        if (result == StepResult::Accepted)
+            ++report.chordSteps;
+        else if (result != StepResult::AtRoundoff)
+            result = regularizedStep(objective, q, value, mu, settings, report);
         if (result == StepResult::AtRoundoff)
             return succeed();
         if (result != StepResult::Accepted)
@@ -108,17 +114,22 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
         if (settings.failOnResidualGrowth && residual > previous)
             return fail("the residual grew from " + text::formatDouble(previous) + " to " +
                         text::formatDouble(residual));
+        // The old factor is still a good model of H when the last iteration
+        // shrank the decrement by rho (quadratic or fast linear convergence).
+        chord = settings.reuseFactorization > 0 && decrement_ >= 0 &&
+                decrement_ <= settings.reuseFactorization * stepDecrement_;
     }
     return fail("not converged in " + std::to_string(settings.maxIterations) + " iterations");
 }
 
 bool NewtonMinimizer::decrementBelowRoundoff(double value) {
     // Only a full, unregularised step says the factor is of H near q.
+    decrement_ = -1;
     if (!lastStepFullNewton_)
         return false;
     rhs_ = -gradient_;
-    trialGradient_.setZero(rhs_.size());
-    const LinearSolver::Status s = linearSolver_.solve(rhs_, trialGradient_);
+    chordStep_.setZero(rhs_.size());
+    const LinearSolver::Status s = linearSolver_.solve(rhs_, chordStep_);
     if (s != LinearSolver::Status::Ok)
         return false;
     // The Newton decrement -g.dx with the factor of the last step's H: when
@@ -128,7 +139,8 @@ bool NewtonMinimizer::decrementBelowRoundoff(double value) {
     // That factor may be of an indefinite H (the step was a descent anyway):
     // then a negative decrement says nothing about convergence (a cube
     // stretched 30 % stopped at a 10 N residual).
-    const double decrement = -gradient_.dot(trialGradient_);
+    const double decrement = -gradient_.dot(chordStep_);
+    decrement_ = std::isfinite(decrement) ? decrement : -1;
     // A negative decrement says the old factor is indefinite along g (LDL^T
     // accepts such matrices), not that q is converged: with it, solves of
     // the friction-0.5 O-ring stopped at a residual of 1e6 N.
@@ -245,6 +257,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
         }
         if (accept) {
             lastStepFullNewton_ = mu == 0 && alpha == 1.0;
+            stepDecrement_ = -slope;
             travelled_ += alpha * step_;
             step_ *= alpha;
             q.q.swap(trial_.q);
@@ -260,6 +273,38 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     if (-slope <= roundoff)
         return mu == 0 ? StepResult::AtRoundoff : StepResult::RegularizedAtRoundoff;
     return StepResult::Rejected;
+}
+
+NewtonMinimizer::StepResult NewtonMinimizer::chordStep(Objective& objective, Configuration& q, double& value,
+                                                       const NewtonSettings& settings) {
+    step_ = chordStep_;
+    system_.expand(q, step_);
+    if (atRoundoff(step_, q))
+        return StepResult::AtRoundoff; // as a full step would be: q cannot resolve it
+    const double slope = gradient_.dot(step_);
+    if (!(slope < 0))
+        return StepResult::Rejected;
+    system_.retract(q, step_, 1.0, trial_);
+    system_.enforceConstraints(trial_);
+    const double trialValue = objective.valueAndGradient(trial_, trialFullGradient_);
+    if (!std::isfinite(trialValue))
+        return StepResult::Rejected;
+    bool accept = trialValue <= value + settings.armijoCoefficient * slope;
+    const double roundoff = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(value));
+    if (!accept && std::abs(trialValue - value) <= roundoff) {
+        trialGradient_ = trialFullGradient_;
+        system_.reduce(trial_, trialGradient_);
+        accept = freeNorm(trialGradient_) < freeNorm(gradient_);
+    }
+    if (!accept)
+        return StepResult::Rejected;
+    // The factor stays that of the last full step's H: lastStepFullNewton_
+    // keeps its value, so the round-off test still uses it.
+    stepDecrement_ = -slope;
+    travelled_ += step_;
+    q.q.swap(trial_.q);
+    value = trialValue;
+    return StepResult::Accepted;
 }
 
 std::string NewtonMinimizer::failureReport(Objective& objective, const Configuration& q, const std::string& why) {

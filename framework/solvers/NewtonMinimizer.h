@@ -18,6 +18,14 @@
 /// Also converged: a Newton correction at the round-off level of q, since no
 /// further iterate can differ (with small time steps the residual's own
 /// round-off, eps |q| M / h^2, may exceed any fixed force threshold).
+///
+/// Optionally (reuseFactorization = rho > 0) an iteration reuses the last
+/// factorisation instead of assembling and factorising H again (a chord, or
+/// modified Newton, step dx = -H_old^-1 g): only while the Newton decrement
+/// g.H_old^-1 g shrank by at least rho over the last iteration, so the
+/// iterates still converge fast, and with the same line-search acceptance; a
+/// rejected chord step falls back to a full Newton step. The stopping tests
+/// are unchanged, so the solution is the same to the solver's tolerance.
 
 #include <string>
 #include <vector>
@@ -41,6 +49,9 @@ struct NewtonSettings {
     double armijoCoefficient = 1e-4; ///< sufficient-decrease factor
     bool regularize = true;
     bool restoreOnFailure = false; ///< on failure return the start instead of the last iterate
+    /// Chord steps with the last factor while the Newton decrement falls by
+    /// at least this factor per iteration (0: off, every iteration factorises).
+    double reuseFactorization = 0;
 };
 
 struct NewtonReport {
@@ -48,6 +59,7 @@ struct NewtonReport {
     int iterations = 0;
     int linearSolves = 0;
     int regularizedSteps = 0;
+    int chordSteps = 0; ///< iterations that reused the last factorisation
     double initialResidual = 0;
     double finalResidual = 0;
     std::string failure; ///< empty when converged
@@ -77,6 +89,10 @@ private:
     /// Tries one regularised Newton step at q; on success q holds the new iterate.
     StepResult tryStep(Objective& objective, Configuration& q, double& value, double mu, const NewtonSettings& settings,
                        NewtonReport& report);
+    /// A chord step from q along -H_old^-1 g (chordStep_, solved by
+    /// decrementBelowRoundoff), full length only; Rejected if it does not
+    /// decrease the energy enough.
+    StepResult chordStep(Objective& objective, Configuration& q, double& value, const NewtonSettings& settings);
     bool converged(double residual, double previous, const NewtonSettings& settings, const NewtonReport& report) const;
     double freeNorm(const DofVector& v) const;
     /// Whether the Newton decrement at q, estimated with the factor of the
@@ -98,10 +114,13 @@ private:
     DofVector trialFullGradient_;       ///< dF/dq at the line search's last trial
     DofVector gradient_, step_, rhs_, diagonal_, shift_, trialGradient_, travelled_;
     Configuration trial_, start_;
-    Configuration invalidTrial_; ///< the last trial the model rejected (infinite energy)
-    bool sawInvalidTrial_ = false; ///< in the current iteration
+    Configuration invalidTrial_;          ///< the last trial the model rejected (infinite energy)
+    bool sawInvalidTrial_ = false;        ///< in the current iteration
     bool lastStepFullNewton_ = false;     ///< the last accepted step: alpha = 1, mu = 0
     bool hessianAssembled_ = false;       ///< H at q is in hessian_ (but for the map stiffness and finish)
+    double stepDecrement_ = 0;            ///< the Newton decrement -g.dx at the start of the last accepted step
+    double decrement_ = -1;               ///< the decrement at q with the last factor (< 0: none)
+    DofVector chordStep_;                 ///< -H_old^-1 g at q, from decrementBelowRoundoff
     std::vector<double> residualHistory_; ///< reused between calls: no allocation per step
 };
 

@@ -17,6 +17,7 @@ NewtonSettings NewtonRaphsonSolver::settings() const {
     s.armijoCoefficient = d_armijo.value();
     s.regularize = d_regularize.value();
     s.restoreOnFailure = !d_updateStateWhenDiverged.value();
+    s.reuseFactorization = d_reuseFactorization.value();
     return s;
 }
 

@@ -42,6 +42,11 @@ public:
                           rules::inRange(0.0, 0.5)};
     Data<bool> d_regularize{this, "regularize", true,
                             "add a Levenberg-Marquardt shift when the step is not a descent (flexgraph)"};
+    Data<double> d_reuseFactorization{
+        this, "reuseFactorization", 0.0,
+        "0 is off; rho > 0: an iteration reuses the last factorisation (a chord step, no assembly) while the "
+        "last iteration shrank the Newton decrement by at least rho; same stopping tests (flexgraph)",
+        rules::inRange(0.0, 0.5)};
     Data<bool> d_updateStateWhenDiverged{this, "updateStateWhenDiverged", true,
                                          "on failure keep the last iterate (true) or the start (false)"};
     Data<bool> d_warnWhenLineSearchFails{this, "warnWhenLineSearchFails", true,

@@ -33,6 +33,10 @@
 <Node name="world">
   <EulerImplicitSolver name="solver" rayleighMass="1" rayleighStiffness="0"/>
   <SparseLDLSolver name="linear"/>
+  <!-- Newton iterations whose last one shrank the Newton decrement tenfold
+       reuse that factorisation (chord steps): the same stopping test, about
+       a third fewer assemblies and factorisations (docs/performance.md). -->
+  <NewtonRaphsonSolver name="newton" reuseFactorization="0.1"/>
   <HandForceLogger name="forces" filename="hand_forces.csv"/>
 
   <CylinderObstacle name="cylinder" center="0 0 -0.03" axis="0 0 1" radius="0.025" height="0.06"/>
