@@ -74,10 +74,16 @@ private:
         objective_->beginStep(q_, v_, h, {d_rayleighMass.value(), d_rayleighStiffness.value()});
         predict(h);
         system_->enforceConstraints(guess_);
-        const double guessValue = objective_->value(guess_);
-        if (std::isfinite(guessValue))
+        // With factorisation reuse Newton starts without a Hessian, and
+        // the guess' gradient comes in the same pass as its value.
+        const bool withGradient = settings_.reuseFactorization > 0;
+        const double guessValue =
+            withGradient ? objective_->valueAndGradient(guess_, guessGradient_) : objective_->value(guess_);
+        const bool useGuess = std::isfinite(guessValue);
+        if (useGuess)
             q_.q.swap(guess_.q);
-        const NewtonReport r = runNewton(*objective_, q_, std::isfinite(guessValue) ? &guessValue : nullptr);
+        const NewtonReport r = runNewton(*objective_, q_, useGuess ? &guessValue : nullptr,
+                                         useGuess && withGradient ? &guessGradient_ : nullptr);
         report.newtonIterations += r.iterations;
         report.linearSolves += r.linearSolves;
         report.residual = r.finalResidual;
@@ -111,6 +117,7 @@ private:
     std::unique_ptr<IncrementalPotential> objective_;
     Configuration q_, qStart_, guess_;
     DofVector v_, vStart_, predicted_;
+    DofVector guessGradient_;    ///< the objective's gradient at the guess (with reuseFactorization)
     DofVector previousVelocity_; ///< v0 of the last converged (sub)step
     double previousStep_ = 0;    ///< its h (s); 0 before the first
 };

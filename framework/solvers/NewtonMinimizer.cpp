@@ -38,7 +38,7 @@ bool NewtonMinimizer::atRoundoff(const DofVector& dx, const Configuration& q) co
 }
 
 NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, const NewtonSettings& settings,
-                                       const double* startValue) {
+                                       const double* startValue, const DofVector* startGradient) {
     NewtonReport report;
     hessian_.configure(system_.dofMap());
     gradient_.resize(system_.dofCount());
@@ -69,27 +69,26 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
             const std::string why = system_.explainInvalidEnergy(q);
             return why.empty() ? std::string() : ": " + why;
         }());
-    // The gradient and, since a solve rarely ends at its start, the Hessian
-    // for the first iteration, in one pass.
-    system_.linearizeConstraints(q); // the assembler maps slave entries with it
-    hessian_.begin();
-    objective.gradientAndHessian(q, fullGradient_, hessian_);
-    hessianAssembled_ = true;
-    gradient_ = fullGradient_;
-    system_.reduce(q, gradient_);
-    double residual = freeNorm(gradient_);
+    reuseRatio_ = settings.reuseFactorization;
+    const bool reuse = reuseRatio_ > 0 && factorReusable();
+    double residual = this->startGradient(objective, q, reuse, startValue != nullptr ? startGradient : nullptr);
     report.initialResidual = report.finalResidual = residual;
     residualHistory_.push_back(residual);
     if (residual <= settings.absoluteResidual) {
-        hessian_.finish();
+        if (hessianAssembled_)
+            hessian_.finish();
+        hessianAssembled_ = false;
         return succeed();
     }
 
     travelled_.setZero(system_.dofCount());
-    lastStepFullNewton_ = false;
+    lastStepFullNewton_ = lastStepChord_ = false;
     decrement_ = -1;
+    // A previous solve's factor (the last time step's): a first chord step
+    // is tried with it, and kept if it decreases the energy enough.
+    stepDecrement_ = std::numeric_limits<double>::infinity();
     double mu = 0;
-    bool chord = false; // this iteration may reuse the last factorisation
+    bool chord = reuse && solveChord(); // this iteration may reuse the last factorisation
     while (report.iterations < settings.maxIterations) {
         ++report.iterations;
         sawInvalidTrial_ = false;
@@ -122,15 +121,54 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
     return fail("not converged in " + std::to_string(settings.maxIterations) + " iterations");
 }
 
-bool NewtonMinimizer::decrementBelowRoundoff(double value) {
-    // Only a full, unregularised step says the factor is of H near q.
+double NewtonMinimizer::startGradient(Objective& objective, const Configuration& q, bool reuse,
+                                      const DofVector* given) {
+    if (reuse) {
+        // The first iteration will try the old factor: H only if it fails.
+        if (given != nullptr)
+            fullGradient_ = *given;
+        else
+            objective.gradient(q, fullGradient_);
+        hessianAssembled_ = false;
+    } else {
+        // The gradient and, since a solve rarely ends at its start, the
+        // Hessian for the first iteration, in one pass.
+        system_.linearizeConstraints(q); // the assembler maps slave entries with it
+        hessian_.begin();
+        objective.gradientAndHessian(q, fullGradient_, hessian_);
+        hessianAssembled_ = true;
+    }
+    gradient_ = fullGradient_;
+    system_.reduce(q, gradient_);
+    return freeNorm(gradient_);
+}
+
+bool NewtonMinimizer::factorReusable() const {
+    // The linear solver holds our last factor, unregularised, of a system
+    // with the same unknowns.
+    return factorUnregularized_ && linearSolver_.factorizationCount() == factorCount_ &&
+           system_.dofMap().structureVersion() == factorMapVersion_ && system_.dofCount() == factorSize_;
+}
+
+bool NewtonMinimizer::solveChord() {
     decrement_ = -1;
-    if (!lastStepFullNewton_)
-        return false;
     rhs_ = -gradient_;
     chordStep_.setZero(rhs_.size());
-    const LinearSolver::Status s = linearSolver_.solve(rhs_, chordStep_);
-    if (s != LinearSolver::Status::Ok)
+    if (linearSolver_.solve(rhs_, chordStep_) != LinearSolver::Status::Ok)
+        return false;
+    const double decrement = -gradient_.dot(chordStep_);
+    decrement_ = std::isfinite(decrement) ? decrement : -1;
+    return decrement_ >= 0;
+}
+
+bool NewtonMinimizer::decrementBelowRoundoff(double value) {
+    // Only a full, unregularised step says the factor is of H near q; after
+    // a chord step, only if it shrank the decrement by rho (below).
+    decrement_ = -1;
+    if (!lastStepFullNewton_ && !lastStepChord_)
+        return false;
+    solveChord();
+    if (lastStepChord_ && !(decrement_ <= reuseRatio_ * stepDecrement_))
         return false;
     // The Newton decrement -g.dx with the factor of the last step's H: when
     // even it is below the energy's round-off, another iteration (assembly
@@ -139,8 +177,7 @@ bool NewtonMinimizer::decrementBelowRoundoff(double value) {
     // That factor may be of an indefinite H (the step was a descent anyway):
     // then a negative decrement says nothing about convergence (a cube
     // stretched 30 % stopped at a 10 N residual).
-    const double decrement = -gradient_.dot(chordStep_);
-    decrement_ = std::isfinite(decrement) ? decrement : -1;
+    const double decrement = decrement_;
     // A negative decrement says the old factor is indefinite along g (LDL^T
     // accepts such matrices), not that q is converged: with it, solves of
     // the friction-0.5 O-ring stopped at a residual of 1e6 N.
@@ -216,6 +253,10 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     }
 
     const LinearSolver::Status fs = linearSolver_.factorize(h, hessian_.patternVersion());
+    factorCount_ = linearSolver_.factorizationCount();
+    factorMapVersion_ = system_.dofMap().structureVersion();
+    factorSize_ = system_.dofCount();
+    factorUnregularized_ = fs == LinearSolver::Status::Ok && mu == 0;
     if (fs != LinearSolver::Status::Ok)
         return StepResult::Rejected;
     rhs_ = -gradient_;
@@ -257,6 +298,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
         }
         if (accept) {
             lastStepFullNewton_ = mu == 0 && alpha == 1.0;
+            lastStepChord_ = false;
             stepDecrement_ = -slope;
             travelled_ += alpha * step_;
             step_ *= alpha;
@@ -298,8 +340,8 @@ NewtonMinimizer::StepResult NewtonMinimizer::chordStep(Objective& objective, Con
     }
     if (!accept)
         return StepResult::Rejected;
-    // The factor stays that of the last full step's H: lastStepFullNewton_
-    // keeps its value, so the round-off test still uses it.
+    lastStepChord_ = true;
+    lastStepFullNewton_ = false;
     stepDecrement_ = -slope;
     travelled_ += step_;
     q.q.swap(trial_.q);

@@ -27,6 +27,7 @@
 /// rejected chord step falls back to a full Newton step. The stopping tests
 /// are unchanged, so the solution is the same to the solver's tolerance.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -73,9 +74,11 @@ public:
 
     /// Minimises from q (updated in place: the last accepted iterate).
     /// `startValue`, if given, is the objective at q, so it is not evaluated
-    /// again (q must already satisfy the constraints).
+    /// again (q must already satisfy the constraints); `startGradient`, if
+    /// also given, is the objective's gradient there (used when the solve
+    /// starts with the old factor, which needs no Hessian).
     NewtonReport minimize(Objective& objective, Configuration& q, const NewtonSettings& settings,
-                          const double* startValue = nullptr);
+                          const double* startValue = nullptr, const DofVector* startGradient = nullptr);
 
     /// |g| at the start and after each iteration of the last minimize call.
     const std::vector<double>& residualHistory() const { return residualHistory_; }
@@ -98,6 +101,16 @@ private:
     /// Whether the Newton decrement at q, estimated with the factor of the
     /// last step's Hessian, is below the round-off of the energy `value`.
     bool decrementBelowRoundoff(double value);
+    /// fullGradient_ and gradient_ (reduced) at the solve's start, with H
+    /// assembled in the same pass unless `reuse` (the old factor is tried
+    /// first); returns |gradient_|.
+    double startGradient(Objective& objective, const Configuration& q, bool reuse, const DofVector* given);
+    /// Whether the linear solver still holds this minimiser's last factor,
+    /// unregularised, for the current unknowns.
+    bool factorReusable() const;
+    /// chordStep_ = -H_old^-1 g and decrement_ = g.H_old^-1 g with the
+    /// current factor; false if the solve fails or the decrement is negative.
+    bool solveChord();
     /// fullGradient_ and its reduction gradient_ at the iterate the line
     /// search just accepted, from the gradient it evaluated there
     /// (trialFullGradient_); returns |gradient_|.
@@ -114,13 +127,20 @@ private:
     DofVector trialFullGradient_;       ///< dF/dq at the line search's last trial
     DofVector gradient_, step_, rhs_, diagonal_, shift_, trialGradient_, travelled_;
     Configuration trial_, start_;
-    Configuration invalidTrial_;          ///< the last trial the model rejected (infinite energy)
-    bool sawInvalidTrial_ = false;        ///< in the current iteration
-    bool lastStepFullNewton_ = false;     ///< the last accepted step: alpha = 1, mu = 0
-    bool hessianAssembled_ = false;       ///< H at q is in hessian_ (but for the map stiffness and finish)
-    double stepDecrement_ = 0;            ///< the Newton decrement -g.dx at the start of the last accepted step
-    double decrement_ = -1;               ///< the decrement at q with the last factor (< 0: none)
-    DofVector chordStep_;                 ///< -H_old^-1 g at q, from decrementBelowRoundoff
+    Configuration invalidTrial_;      ///< the last trial the model rejected (infinite energy)
+    bool sawInvalidTrial_ = false;    ///< in the current iteration
+    bool lastStepFullNewton_ = false; ///< the last accepted step: alpha = 1, mu = 0
+    bool hessianAssembled_ = false;   ///< H at q is in hessian_ (but for the map stiffness and finish)
+    double stepDecrement_ = 0;        ///< the Newton decrement -g.dx at the start of the last accepted step
+    double decrement_ = -1;           ///< the decrement at q with the last factor (< 0: none)
+    DofVector chordStep_;             ///< -H_old^-1 g at q, from solveChord
+    double reuseRatio_ = 0;           ///< settings.reuseFactorization of this solve
+    bool lastStepChord_ = false;      ///< the last accepted step was a chord step
+    // The linear solver's factor: ours while its count is unchanged.
+    int factorCount_ = -1;
+    int factorSize_ = -1;
+    std::uint64_t factorMapVersion_ = 0;
+    bool factorUnregularized_ = false;
     std::vector<double> residualHistory_; ///< reused between calls: no allocation per step
 };
 

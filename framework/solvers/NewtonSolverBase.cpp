@@ -25,8 +25,9 @@ NewtonSettings NewtonSolverBase::newtonSettings() const {
     return NewtonRaphsonSolver().settings();
 }
 
-NewtonReport NewtonSolverBase::runNewton(Objective& objective, Configuration& q, const double* value) {
-    NewtonReport r = minimizer_->minimize(objective, q, settings_, value);
+NewtonReport NewtonSolverBase::runNewton(Objective& objective, Configuration& q, const double* value,
+                                         const DofVector* gradient) {
+    NewtonReport r = minimizer_->minimize(objective, q, settings_, value, gradient);
     const bool warnLineSearch = newton_ == nullptr || newton_->d_warnWhenLineSearchFails.value();
     if (r.regularizedSteps > 0 && warnLineSearch && d_printLog.value())
         messages::emit({Severity::Warning, location(), path(),

@@ -31,7 +31,8 @@ protected:
     virtual NewtonSettings newtonSettings() const;
     /// Runs Newton and emits the warnings the settings ask for; `value`, if
     /// given, is the objective at q (already evaluated by the caller).
-    NewtonReport runNewton(Objective& objective, Configuration& q, const double* value = nullptr);
+    NewtonReport runNewton(Objective& objective, Configuration& q, const double* value = nullptr,
+                           const DofVector* gradient = nullptr);
 
     MechanicalSystem* system_ = nullptr;
     LinearSolver* linearSolver_ = nullptr;
