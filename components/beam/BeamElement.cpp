@@ -241,6 +241,37 @@ void addPrimitiveHessians(const Kinematics& k, const Primitives& tau, Hessian& h
             tau[8] * (k.p[8] * eye - ab.transpose());
 }
 
+/// tau = (ds/dp)^T sigma, from strainJacobian's few non-zero entries.
+Primitives primitiveStresses(const Kinematics& k, const double* sigma) {
+    const Primitives& p = k.p;
+    const double twist = 1 + p[8], endA = 1 + p[1], endB = 1 + p[4];
+    Primitives tau;
+    tau[0] = sigma[0];
+    tau[1] = -2 * (p[2] * sigma[2] + p[3] * sigma[3]) / (endA * endA);
+    tau[2] = 2 * sigma[2] / endA;
+    tau[3] = 2 * sigma[3] / endA;
+    tau[4] = -2 * (p[5] * sigma[4] + p[6] * sigma[5]) / (endB * endB);
+    tau[5] = 2 * sigma[4] / endB;
+    tau[6] = 2 * sigma[5] / endB;
+    tau[7] = 2 * sigma[1] / twist;
+    tau[8] = -2 * p[7] * sigma[1] / (twist * twist);
+    return tau;
+}
+
+/// g = (dp/dq)^T tau without the 3 x 9 gradient blocks: the n . a_k and
+/// n . b_k columns are linear in a_k, b_k, so they sum to one vector per end
+/// (wa = sum_k tau_k a_k, wb = sum_k tau_k b_k), as in addPrimitiveHessians.
+void primitiveForce(const Kinematics& k, const Primitives& tau, Vec12& gradient) {
+    const Vec3& n = k.n;
+    const Vec3 wa = k.a * tau.segment<3>(1), wb = k.b * tau.segment<3>(4), w = wa + wb;
+    const Vec3 chordForce = tau[0] * n + (w - n.dot(w) * n) / k.length;
+    Vec3 twist = k.a.col(2).cross(k.b.col(1)) - k.a.col(1).cross(k.b.col(2)), trace = Vec3::Zero();
+    for (int i = 0; i < 3; ++i)
+        trace += k.a.col(i).cross(k.b.col(i));
+    const Vec3 shared = tau[7] * twist + tau[8] * trace;
+    gradient << -chordForce, wa.cross(n) + shared, chordForce, wb.cross(n) - shared;
+}
+
 Eigen::Matrix<double, 6, 6> constitutive(const Element& e) {
     Eigen::Matrix<double, 6, 6> c = Eigen::Matrix<double, 6, 6>::Zero();
     c(0, 0) = e.axial;
@@ -291,13 +322,12 @@ double evaluate(const Element& e, const Rigid3& xa, const Rigid3& xb, Vec12& gra
     const Kinematics k = kinematics(e, xa, xb);
     double sigma[6];
     stresses(e, k.strain, sigma);
-    const Gradients<primitiveCount> gp = primitiveGradients(k);
-    const Eigen::Matrix<double, 6, primitiveCount> f = strainJacobian(k);
-    const Primitives tau = f.transpose() * Eigen::Map<const Eigen::Matrix<double, 6, 1>>(sigma);
-    const Vec3 chordForce = gp.chord * tau;
-    gradient << -chordForce, gp.rotA * tau, chordForce, gp.rotB * tau;
+    const Primitives tau = primitiveStresses(k, sigma);
+    primitiveForce(k, tau, gradient);
     if (hessian != nullptr) {
         // J^T C J with J = (ds/dp)(dp/dq), then the curvature of s(p) and of p(q).
+        const Gradients<primitiveCount> gp = primitiveGradients(k);
+        const Eigen::Matrix<double, 6, primitiveCount> f = strainJacobian(k);
         *hessian = {Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
         addGram(*hessian, strainGradients(gp, f), constitutive(e));
         addStrainCurvature(k, sigma, gp, *hessian);
