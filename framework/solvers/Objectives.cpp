@@ -95,12 +95,15 @@ void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v
     system_.addInertialForce(q0_, v0_, inertialForce_);
     mass_.multiply(v0_, mv0_);
 
-    // The Hessian's constant part M / h^2 + C / h, replayed each iteration.
+    // The Hessian's constant part M / h^2 + C / h, replayed each iteration;
+    // without C' it is M scaled, replayed from M itself (the same values).
+    massScale_ = 1.0 / (h * h) + damping.rayleighMass / h;
+    if (!hasDampingMatrix_)
+        return;
     stepMatrix_.configure(n, noneFixed_);
     stepMatrix_.begin();
-    addSymmetricLower(mass_.matrix(), 1.0 / (h * h) + damping.rayleighMass / h, stepMatrix_);
-    if (hasDampingMatrix_)
-        addSymmetricLower(damping_matrix_.matrix(), 1.0 / h, stepMatrix_);
+    addSymmetricLower(mass_.matrix(), massScale_, stepMatrix_);
+    addSymmetricLower(damping_matrix_.matrix(), 1.0 / h, stepMatrix_);
     stepMatrix_.finish();
 }
 
@@ -170,15 +173,23 @@ double IncrementalPotential::valueAndGradient(const Configuration& q, DofVector&
     return phi;
 }
 
+void IncrementalPotential::addStepMatrix(SparseAssembler& H) const {
+    // M / h^2 + C / h, frozen at q0
+    if (hasDampingMatrix_)
+        addSymmetricLower(stepMatrix_.matrix(), 1.0, H);
+    else
+        addSymmetricLower(mass_.matrix(), massScale_, H);
+}
+
 void IncrementalPotential::hessian(const Configuration& q, SparseAssembler& H) {
-    addSymmetricLower(stepMatrix_.matrix(), 1.0, H); // M / h^2 + C / h, frozen at q0
+    addStepMatrix(H);
     system_.addStiffness(q, H, 1.0);
 }
 
 void IncrementalPotential::gradientAndHessian(const Configuration& q, DofVector& g, SparseAssembler& H) {
     updateDifference(q);
     stepGradient();
-    addSymmetricLower(stepMatrix_.matrix(), 1.0, H); // M / h^2 + C / h, frozen at q0
+    addStepMatrix(H);
     forces_.setZero(a_.size());
     system_.addForceAndStiffness(q, forces_, H, 1.0);
     g = a_ - forces_;

@@ -69,6 +69,8 @@ private:
     void updateDifference(const Configuration& q);
     /// 1/(2 h^2) y.My - d.f_in + 1/(2 h) d.Cd.
     double stepEnergy() const;
+    /// H += M / h^2 + C / h.
+    void addStepMatrix(SparseAssembler& H) const;
 
     const MechanicalSystem& system_;
     Configuration q0_;
@@ -77,7 +79,8 @@ private:
     Damping damping_;
     SparseAssembler mass_, damping_matrix_; ///< M and C' = beta K + C_ff at q0 (C = alpha M + C')
     SparseAssembler stepMatrix_;            ///< M / h^2 + C / h: the Hessian's part that is constant in a step
-    bool hasDampingMatrix_ = false;         ///< whether C' is assembled
+    bool hasDampingMatrix_ = false;         ///< whether C' is assembled (else stepMatrix_ is not: M is scaled)
+    double massScale_ = 0;                  ///< 1 / h^2 + alpha / h
     DofVector d_, y_, md_, my_, cd_, mv0_, product_, a_, forces_;
     std::vector<Mat3> jacobians_;
     std::vector<std::uint8_t> noneFixed_;
