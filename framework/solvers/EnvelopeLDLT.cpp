@@ -154,6 +154,8 @@ void EnvelopeLDLT::allocate(const SparseMatrix& a) {
     for (int k = 1; k < n_; ++k)
         lastRow_[k] = std::max(lastRow_[k], lastRow_[k - 1]);
     d_.assign(static_cast<std::size_t>(n_), 0.0);
+    inverseD_.assign(static_cast<std::size_t>(n_), 0.0);
+    scaled_.assign(static_cast<std::size_t>(n_), 0.0);
     work_.assign(static_cast<std::size_t>(n_), 0.0);
     scratch_.assign(static_cast<std::size_t>(n_), 0.0);
     slots_.resize(static_cast<std::size_t>(a.nonZeros()));
@@ -189,6 +191,7 @@ bool EnvelopeLDLT::factorize(const SparseMatrix& a) {
         if (!(dk != 0) || !std::isfinite(dk))
             return false;
         const double inverse = 1.0 / dk; // one division per column
+        inverseD_[k] = inverse;          // and none in the solves
         const int last = lastRow_[k];
         for (int j = k + 1; j <= last; ++j) // c_j = A_jk, zero outside row j's envelope
             c[j] = first_[j] <= k ? values_[rowStart_[j] + static_cast<std::size_t>(k - first_[j])] : 0.0;
@@ -213,24 +216,26 @@ bool EnvelopeLDLT::allPivotsPositive() const {
 }
 
 void EnvelopeLDLT::solve(const DofVector& b, DofVector& x) {
+    // L y = P b, then z = D^-1 y alongside (y stays for the later rows),
+    // then L^T P x = z.
     double* y = scratch_.data();
+    double* z = scaled_.data();
     for (int i = 0; i < n_; ++i) {
         const double* li = values_.data() + rowStart_[i];
         const double* yf = y + first_[i];
         y[i] = b[perm_[i]] - dot(li, yf, i - first_[i]);
+        z[i] = y[i] * inverseD_[i];
     }
-    for (int i = 0; i < n_; ++i)
-        y[i] /= d_[i];
     for (int i = n_ - 1; i >= 0; --i) {
         const double* li = values_.data() + rowStart_[i];
-        double* yf = y + first_[i];
-        const double yi = y[i];
+        double* zf = z + first_[i];
+        const double zi = z[i];
         for (int k = 0; k < i - first_[i]; ++k)
-            yf[k] -= li[k] * yi;
+            zf[k] -= li[k] * zi;
     }
     x.resize(n_);
     for (int i = 0; i < n_; ++i)
-        x[perm_[i]] = y[i];
+        x[perm_[i]] = z[i];
 }
 
 } // namespace flexgraph

@@ -60,8 +60,10 @@ private:
     std::vector<std::size_t> rowStart_; ///< row i's entries at values_[rowStart_[i] + (k - f_i)]
     std::vector<long> slots_;           ///< per non-zero of A: its place in values_, or -1 - i for D_i
     std::vector<double> values_, d_;
-    std::vector<double> work_;    ///< column k of the matrix being factorised, A_jk
-    std::vector<double> scratch_; ///< the permuted right-hand side
+    std::vector<double> inverseD_; ///< 1 / D_i, so that solves multiply
+    std::vector<double> work_;     ///< column k of the matrix being factorised, A_jk
+    std::vector<double> scratch_;  ///< the permuted right-hand side
+    std::vector<double> scaled_;   ///< D^-1 L^-1 P b during a solve
 };
 
 } // namespace flexgraph
