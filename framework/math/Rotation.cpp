@@ -46,4 +46,26 @@ Mat3 invLeftJacobian(const Vec3& theta) {
     return Mat3::Identity() - 0.5 * k + c * k * k;
 }
 
+Vec3 logMapWithInvLeftJacobian(const Quat& qIn, Mat3& inverseJacobian) {
+    Quat q = qIn.normalized();
+    if (q.w() < 0)
+        q.coeffs() = -q.coeffs(); // same rotation, angle in [0, pi]
+    const Vec3 v = q.vec();
+    const double s = v.norm();
+    Vec3 theta;
+    double a = 0;
+    if (s < 1e-12) {
+        theta = 2.0 * v; // as logMap
+        a = theta.norm();
+    } else {
+        a = 2.0 * std::atan2(s, q.w());
+        theta = (a / s) * v;
+    }
+    // J_l^{-1} = I - K/2 + c K^2, c as in invLeftJacobian (same series below 1e-5).
+    const double c = a < 1e-5 ? 1.0 / 12.0 + a * a / 720.0 : 1.0 / (a * a) - q.w() / (2.0 * a * s);
+    const Mat3 k = skew(theta);
+    inverseJacobian = Mat3::Identity() - 0.5 * k + c * k * k;
+    return theta;
+}
+
 } // namespace flexgraph::rotation

@@ -23,4 +23,10 @@ Quat retract(const Quat& q, const Vec3& w);
 /// perturbation dphi of R changes theta by invLeftJacobian(theta) * dphi.
 Mat3 invLeftJacobian(const Vec3& theta);
 
+/// theta = logMap(q) and invLeftJacobian(theta) together, without
+/// trigonometric calls beyond the log's atan2: with q = (cos(a/2),
+/// sin(a/2) u), (1 + cos a) / (2 a sin a) = cot(a/2) / (2 a) = w / (2 a |v|).
+/// Equal to the two separate calls to round-off.
+Vec3 logMapWithInvLeftJacobian(const Quat& q, Mat3& inverseJacobian);
+
 } // namespace flexgraph::rotation

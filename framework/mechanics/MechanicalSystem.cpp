@@ -108,11 +108,15 @@ void MechanicalSystem::difference(const Configuration& a, const Configuration& b
                 continue;
             }
             const Rigid3 ra = a.frame(l, k), rb = b.frame(l, k);
-            const Vec3 theta = rotation::logMap(ra.orientation * rb.orientation.conjugate());
+            const Quat relative = ra.orientation * rb.orientation.conjugate();
             d.segment<3>(l.dofOffset + 6 * i) = ra.center - rb.center;
-            d.segment<3>(l.dofOffset + 6 * i + 3) = theta;
-            if (jacobians != nullptr)
-                jacobians->push_back(rotation::invLeftJacobian(theta));
+            if (jacobians == nullptr) {
+                d.segment<3>(l.dofOffset + 6 * i + 3) = rotation::logMap(relative);
+                continue;
+            }
+            Mat3 j;
+            d.segment<3>(l.dofOffset + 6 * i + 3) = rotation::logMapWithInvLeftJacobian(relative, j);
+            jacobians->push_back(j);
         }
     }
 }
