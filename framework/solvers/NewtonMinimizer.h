@@ -24,8 +24,13 @@
 /// modified Newton, step dx = -H_old^-1 g): only while the Newton decrement
 /// g.H_old^-1 g shrank by at least rho over the last iteration, so the
 /// iterates still converge fast, and with the same line-search acceptance; a
-/// rejected chord step falls back to a full Newton step. The stopping tests
-/// are unchanged, so the solution is the same to the solver's tolerance.
+/// rejected chord step falls back to a full Newton step. A solve also starts
+/// with the previous solve's factor (the last time step's) when the linear
+/// solver still holds it, unregularised, for the same unknowns; then no
+/// Hessian is assembled unless that first chord step fails. After a chord
+/// step the round-off decrement test counts only if the step shrank the
+/// decrement by rho. The stopping tests are otherwise unchanged, so the
+/// solution is the same to the solver's tolerance.
 
 #include <cstdint>
 #include <string>
