@@ -16,6 +16,7 @@
 /// the last term being the curvature of the side (1/R on the surface).
 /// The same cylinder is also a Bullet btCylinderShapeZ (BulletShape.h).
 
+#include <algorithm>
 #include <cmath>
 
 #include "components/contact/BulletShape.h"
@@ -99,6 +100,10 @@ bool CylinderObstacle::analyticClosest(const Vec3& p, double range, SurfacePoint
     const Vec3 ez = Vec3::UnitZ();
     const Vec3 radial(p.x(), p.y(), 0);
     const double rho = radial.norm();
+    // phi >= max(rho - r, |z| - h/2) in every region: a point that far is
+    // out of range without the rest (most of the ring's samples, most steps).
+    if (std::max(rho - radius_, std::abs(p.z()) - halfHeight_) >= range)
+        return false;
     const Vec3 er = rho > 0 ? Vec3(radial / rho) : Vec3::UnitX();
     const PlanarDistance f = rectangleDistance(rho, p.z(), radius_, halfHeight_);
     if (f.phi >= range)
