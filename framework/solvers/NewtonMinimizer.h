@@ -18,7 +18,21 @@
 /// Also converged: a Newton correction at the round-off level of q, since no
 /// further iterate can differ (with small time steps the residual's own
 /// round-off, eps |q| M / h^2, may exceed any fixed force threshold).
+///
+/// Optionally (reuseFactorization = rho > 0) an iteration reuses the last
+/// factorisation instead of assembling and factorising H again (a chord, or
+/// modified Newton, step dx = -H_old^-1 g): only while the Newton decrement
+/// g.H_old^-1 g shrank by at least rho over the last iteration, so the
+/// iterates still converge fast, and with the same line-search acceptance; a
+/// rejected chord step falls back to a full Newton step. A solve also starts
+/// with the previous solve's factor (the last time step's) when the linear
+/// solver still holds it, unregularised, for the same unknowns; then no
+/// Hessian is assembled unless that first chord step fails. After a chord
+/// step the round-off decrement test counts only if the step shrank the
+/// decrement by rho. The stopping tests are otherwise unchanged, so the
+/// solution is the same to the solver's tolerance.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,6 +55,9 @@ struct NewtonSettings {
     double armijoCoefficient = 1e-4; ///< sufficient-decrease factor
     bool regularize = true;
     bool restoreOnFailure = false; ///< on failure return the start instead of the last iterate
+    /// Chord steps with the last factor while the Newton decrement falls by
+    /// at least this factor per iteration (0: off, every iteration factorises).
+    double reuseFactorization = 0;
 };
 
 struct NewtonReport {
@@ -48,6 +65,7 @@ struct NewtonReport {
     int iterations = 0;
     int linearSolves = 0;
     int regularizedSteps = 0;
+    int chordSteps = 0; ///< iterations that reused the last factorisation
     double initialResidual = 0;
     double finalResidual = 0;
     std::string failure; ///< empty when converged
@@ -61,9 +79,11 @@ public:
 
     /// Minimises from q (updated in place: the last accepted iterate).
     /// `startValue`, if given, is the objective at q, so it is not evaluated
-    /// again (q must already satisfy the constraints).
+    /// again (q must already satisfy the constraints); `startGradient`, if
+    /// also given, is the objective's gradient there (used when the solve
+    /// starts with the old factor, which needs no Hessian).
     NewtonReport minimize(Objective& objective, Configuration& q, const NewtonSettings& settings,
-                          const double* startValue = nullptr);
+                          const double* startValue = nullptr, const DofVector* startGradient = nullptr);
 
     /// |g| at the start and after each iteration of the last minimize call.
     const std::vector<double>& residualHistory() const { return residualHistory_; }
@@ -77,11 +97,25 @@ private:
     /// Tries one regularised Newton step at q; on success q holds the new iterate.
     StepResult tryStep(Objective& objective, Configuration& q, double& value, double mu, const NewtonSettings& settings,
                        NewtonReport& report);
+    /// A chord step from q along -H_old^-1 g (chordStep_, solved by
+    /// decrementBelowRoundoff), full length only; Rejected if it does not
+    /// decrease the energy enough.
+    StepResult chordStep(Objective& objective, Configuration& q, double& value, const NewtonSettings& settings);
     bool converged(double residual, double previous, const NewtonSettings& settings, const NewtonReport& report) const;
     double freeNorm(const DofVector& v) const;
     /// Whether the Newton decrement at q, estimated with the factor of the
     /// last step's Hessian, is below the round-off of the energy `value`.
     bool decrementBelowRoundoff(double value);
+    /// fullGradient_ and gradient_ (reduced) at the solve's start, with H
+    /// assembled in the same pass unless `reuse` (the old factor is tried
+    /// first); returns |gradient_|.
+    double startGradient(Objective& objective, const Configuration& q, bool reuse, const DofVector* given);
+    /// Whether the linear solver still holds this minimiser's last factor,
+    /// unregularised, for the current unknowns.
+    bool factorReusable() const;
+    /// chordStep_ = -H_old^-1 g and decrement_ = g.H_old^-1 g with the
+    /// current factor; false if the solve fails or the decrement is negative.
+    bool solveChord();
     /// fullGradient_ and its reduction gradient_ at the iterate the line
     /// search just accepted, from the gradient it evaluated there
     /// (trialFullGradient_); returns |gradient_|.
@@ -98,10 +132,20 @@ private:
     DofVector trialFullGradient_;       ///< dF/dq at the line search's last trial
     DofVector gradient_, step_, rhs_, diagonal_, shift_, trialGradient_, travelled_;
     Configuration trial_, start_;
-    Configuration invalidTrial_; ///< the last trial the model rejected (infinite energy)
-    bool sawInvalidTrial_ = false; ///< in the current iteration
-    bool lastStepFullNewton_ = false;     ///< the last accepted step: alpha = 1, mu = 0
-    bool hessianAssembled_ = false;       ///< H at q is in hessian_ (but for the map stiffness and finish)
+    Configuration invalidTrial_;      ///< the last trial the model rejected (infinite energy)
+    bool sawInvalidTrial_ = false;    ///< in the current iteration
+    bool lastStepFullNewton_ = false; ///< the last accepted step: alpha = 1, mu = 0
+    bool hessianAssembled_ = false;   ///< H at q is in hessian_ (but for the map stiffness and finish)
+    double stepDecrement_ = 0;        ///< the Newton decrement -g.dx at the start of the last accepted step
+    double decrement_ = -1;           ///< the decrement at q with the last factor (< 0: none)
+    DofVector chordStep_;             ///< -H_old^-1 g at q, from solveChord
+    double reuseRatio_ = 0;           ///< settings.reuseFactorization of this solve
+    bool lastStepChord_ = false;      ///< the last accepted step was a chord step
+    // The linear solver's factor: ours while its count is unchanged.
+    int factorCount_ = -1;
+    int factorSize_ = -1;
+    std::uint64_t factorMapVersion_ = 0;
+    bool factorUnregularized_ = false;
     std::vector<double> residualHistory_; ///< reused between calls: no allocation per step
 };
 
