@@ -32,9 +32,12 @@ namespace fg = flexgraph;
 
 namespace {
 
+/// The plan scene; its file name resolves its include (oring_tetra_world.xml).
+const std::filesystem::path planScene =
+    std::filesystem::path(FLEXGRAPH_SOURCE_DIR) / "scenes" / "paper" / "oring_tetra_plan.xml";
+
 std::string sceneText(int samples, int threads) {
-    const std::filesystem::path file =
-        std::filesystem::path(FLEXGRAPH_SOURCE_DIR) / "scenes" / "paper" / "oring_tetra_plan.xml";
+    const std::filesystem::path& file = planScene;
     std::ifstream in(file);
     std::stringstream s;
     s << in.rdbuf();
@@ -61,7 +64,7 @@ Loaded load(int samples, int threads) {
     fg::Diagnostics notices;
     Loaded l;
     l.sim = std::make_unique<fg::Simulation>(
-        fg::loadSceneFromText(sceneText(samples, threads), "oring_tetra_plan.xml", notices));
+        fg::loadSceneFromText(sceneText(samples, threads), planScene.string(), notices));
     l.sim->init();
     for (const auto& c : l.sim->root().components())
         if (auto* p = dynamic_cast<fg::TrajectoryOptimizer*>(c.get()))
