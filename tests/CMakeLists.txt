@@ -44,6 +44,20 @@ target_compile_definitions(unit_test_plugin_loader PRIVATE FLEXGRAPH_TEST_PLUGIN
 add_dependencies(unit_test_plugin_loader ${FLEXGRAPH_TEST_PLUGINS})
 add_subdirectory(install)
 
+# Benchmarks (tools/bench): each program runs one of its cheapest benchmarks
+# once, so that a scene a benchmark loads (and its includes) cannot break
+# unnoticed; these are not timings. bench_linear_solvers is left out: its
+# set-up alone checks every solver on a 30k-DOF lattice (minutes).
+if(FLEXGRAPH_BUILD_BENCHMARKS)
+  foreach(smoke "bench_oring;OringSuccess/physics" "bench_fem_torus;Fem/energy"
+                "bench_trajopt;NewtonIteration/5/1" "bench_render;BM_Gather/0" "bench_beam;Beam/energy")
+    list(GET smoke 0 program)
+    list(GET smoke 1 filter)
+    add_test(NAME bench.${program}.Runs
+             COMMAND ${program} --benchmark_filter=^${filter} --benchmark_min_time=0.001 --benchmark_repetitions=1)
+  endforeach()
+endif()
+
 if(FLEXGRAPH_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
