@@ -37,9 +37,7 @@ bool NewtonMinimizer::atRoundoff(const DofVector& dx, const Configuration& q) co
     return dx.lpNorm<Eigen::Infinity>() <= 64 * std::numeric_limits<double>::epsilon() * scale;
 }
 
-NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, const NewtonSettings& settings,
-                                       const double* startValue, const DofVector* startGradient) {
-    NewtonReport report;
+void NewtonMinimizer::prepare(Configuration& q, const NewtonSettings& settings) {
     hessian_.configure(system_.dofMap());
     gradient_.resize(system_.dofCount());
     system_.enforceConstraints(q);
@@ -47,40 +45,51 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
     if (settings.restoreOnFailure)
         start_.q = q.q;
     sawInvalidTrial_ = false;
-    const auto fail = [&](const std::string& why) {
-        report.failure = failureReport(objective, q, why);
-        if (sawInvalidTrial_)
-            if (const std::string invalid = system_.explainInvalidEnergy(invalidTrial_); !invalid.empty())
-                report.failure += "; the line search backed off from configurations the model rejects: " + invalid;
-        if (settings.restoreOnFailure)
-            q.q = start_.q;
-        return report;
-    };
+}
 
-    const auto succeed = [&]() {
-        report.converged = true;
-        system_.recordReactions(q, fullGradient_);
-        return report;
-    };
+NewtonReport NewtonMinimizer::fail(NewtonReport& report, Objective& objective, Configuration& q,
+                                   const NewtonSettings& settings, const std::string& why) {
+    report.failure = failureReport(objective, q, why);
+    if (sawInvalidTrial_)
+        if (const std::string invalid = system_.explainInvalidEnergy(invalidTrial_); !invalid.empty())
+            report.failure += "; the line search backed off from configurations the model rejects: " + invalid;
+    if (settings.restoreOnFailure)
+        q.q = start_.q;
+    return report;
+}
 
+NewtonReport NewtonMinimizer::succeed(NewtonReport& report, const Configuration& q) {
+    report.converged = true;
+    system_.recordReactions(q, fullGradient_);
+    return report;
+}
+
+NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, const NewtonSettings& settings,
+                                       const double* startValue, const DofVector* startGradient) {
+    NewtonReport report;
+    prepare(q, settings);
     double value = startValue != nullptr ? *startValue : objective.value(q);
-    if (!std::isfinite(value))
-        return fail("the starting configuration is invalid (infinite energy)" + [&] {
-            const std::string why = system_.explainInvalidEnergy(q);
-            return why.empty() ? std::string() : ": " + why;
-        }());
+    if (!std::isfinite(value)) {
+        const std::string why = system_.explainInvalidEnergy(q);
+        return fail(report, objective, q, settings,
+                    "the starting configuration is invalid (infinite energy)" + (why.empty() ? why : ": " + why));
+    }
     reuseRatio_ = settings.reuseFactorization;
     const bool reuse = reuseRatio_ > 0 && factorReusable();
-    double residual = this->startGradient(objective, q, reuse, startValue != nullptr ? startGradient : nullptr);
+    const double residual = this->startGradient(objective, q, reuse, startValue != nullptr ? startGradient : nullptr);
     report.initialResidual = report.finalResidual = residual;
     residualHistory_.push_back(residual);
     if (residual <= settings.absoluteResidual) {
         if (hessianAssembled_)
             hessian_.finish();
         hessianAssembled_ = false;
-        return succeed();
+        return succeed(report, q);
     }
+    return iterate(objective, q, value, residual, reuse, settings, report);
+}
 
+NewtonReport NewtonMinimizer::iterate(Objective& objective, Configuration& q, double value, double residual, bool reuse,
+                                      const NewtonSettings& settings, NewtonReport& report) {
     travelled_.setZero(system_.dofCount());
     lastStepFullNewton_ = lastStepChord_ = false;
     decrement_ = -1;
@@ -98,9 +107,9 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
         else if (result != StepResult::AtRoundoff)
             result = regularizedStep(objective, q, value, mu, settings, report);
         if (result == StepResult::AtRoundoff)
-            return succeed();
+            return succeed(report, q);
         if (result != StepResult::Accepted)
-            return fail("no step reduces the energy, even regularised");
+            return fail(report, objective, q, settings, "no step reduces the energy, even regularised");
         mu = mu < 1e-7 ? 0 : mu * 0.1;
 
         const double previous = residual;
@@ -109,16 +118,18 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
         residualHistory_.push_back(residual);
 
         if (converged(residual, previous, settings, report) || decrementBelowRoundoff(value))
-            return succeed();
+            return succeed(report, q);
         if (settings.failOnResidualGrowth && residual > previous)
-            return fail("the residual grew from " + text::formatDouble(previous) + " to " +
-                        text::formatDouble(residual));
+            return fail(report, objective, q, settings,
+                        "the residual grew from " + text::formatDouble(previous) + " to " +
+                            text::formatDouble(residual));
         // The old factor is still a good model of H when the last iteration
         // shrank the decrement by rho (quadratic or fast linear convergence).
         chord = settings.reuseFactorization > 0 && decrement_ >= 0 &&
                 decrement_ <= settings.reuseFactorization * stepDecrement_;
     }
-    return fail("not converged in " + std::to_string(settings.maxIterations) + " iterations");
+    return fail(report, objective, q, settings,
+                "not converged in " + std::to_string(settings.maxIterations) + " iterations");
 }
 
 double NewtonMinimizer::startGradient(Objective& objective, const Configuration& q, bool reuse,

@@ -91,6 +91,20 @@ public:
 private:
     enum class StepResult { Accepted, Rejected, Failed, AtRoundoff, RegularizedAtRoundoff };
 
+    /// Per-solve state: the assembler's layout, constraints enforced on q,
+    /// the history cleared, the start kept if a failure restores it.
+    void prepare(Configuration& q, const NewtonSettings& settings);
+    /// The Newton iterations from q, whose objective is `value` and whose
+    /// reduced gradient (norm `residual`) is in gradient_; `reuse`: the
+    /// first step is tried with the previous solve's factor.
+    NewtonReport iterate(Objective& objective, Configuration& q, double value, double residual, bool reuse,
+                         const NewtonSettings& settings, NewtonReport& report);
+    /// Completes `report` as a failure for `why` (restoring the start if asked).
+    NewtonReport fail(NewtonReport& report, Objective& objective, Configuration& q, const NewtonSettings& settings,
+                      const std::string& why);
+    /// Completes `report` as converged at q and records the reactions.
+    NewtonReport succeed(NewtonReport& report, const Configuration& q);
+
     /// Assembles H at q and tries steps with growing regularisation mu until one is accepted.
     StepResult regularizedStep(Objective& objective, Configuration& q, double& value, double& mu,
                                const NewtonSettings& settings, NewtonReport& report);
