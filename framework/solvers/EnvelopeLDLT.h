@@ -40,6 +40,8 @@ public:
     /// x = A^-1 b with the last factorisation (x is resized).
     void solve(const DofVector& b, DofVector& x);
 
+    /// The ordering of the last order() call: perm[new] = old.
+    const std::vector<int>& permutation() const { return perm_; }
     /// D in the permuted order.
     const std::vector<double>& diagonal() const { return d_; }
     bool allPivotsPositive() const;

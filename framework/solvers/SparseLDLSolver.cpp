@@ -6,7 +6,8 @@
 /// Banded systems (beams, rings of beams) are factorised in envelope storage
 /// after a reverse Cuthill-McKee ordering instead (EnvelopeLDLT.h) when the
 /// envelope is small, by default: the same factorisation without pivoting, to
-/// round-off, about 4x faster on the paper's 252-DOF O-ring.
+/// round-off, about 4x faster on the paper's 252-DOF O-ring; in dense node
+/// blocks of 6 (or 3) when the unknowns split so (BlockEnvelopeLDLT.h).
 
 #include <iostream> // Eigen's MetisSupport uses std::cerr without including it
 #include <variant>
@@ -16,6 +17,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/solvers/BlockEnvelopeLDLT.h"
 #include "framework/solvers/EnvelopeLDLT.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/OrderingMethod.h"
@@ -39,6 +41,10 @@ public:
                                  "4 times the matrix's non-zeros (banded systems: beams, rings), 'always', "
                                  "or 'never' (flexgraph)",
                                  rules::oneOf({"auto", "always", "never"})};
+    Data<bool> d_envelopeBlocks{this, "envelopeBlocks", true,
+                                "factorise the envelope in dense 6 x 6 (else 3 x 3) blocks of consecutive "
+                                "unknowns (Rigid3, Vec3 nodes) when their count divides so; the same "
+                                "factorisation up to round-off, faster (flexgraph)"};
 
     void init(InitContext& ctx) override {
         OrderingMethod* ordering = l_ordering.get();
@@ -68,13 +74,13 @@ public:
             useEnvelope_ = chooseEnvelope(a);
         if (useEnvelope_) {
             if (reanalyse) {
-                envelope_.allocate(a);
+                analyseEnvelope(a);
                 ++analysisCount_;
                 analysedPattern_ = patternVersion;
             }
-            if (!envelope_.factorize(a))
+            if (!factorizeEnvelope(a))
                 return Status::Singular;
-            return envelope_.allPivotsPositive() ? Status::Ok : indefinite();
+            return envelopePivotsPositive() ? Status::Ok : indefinite();
         }
         const auto run = [&](auto& solver) {
             if (reanalyse) {
@@ -92,7 +98,12 @@ public:
 
     Status solve(const DofVector& b, DofVector& x) override {
         if (useEnvelope_) {
-            envelope_.solve(b, x);
+            if (blockSize_ == 6)
+                blocks6_.solve(b, x);
+            else if (blockSize_ == 3)
+                blocks3_.solve(b, x);
+            else
+                envelope_.solve(b, x);
             return x.allFinite() ? Status::Ok : Status::Singular;
         }
         std::visit([&](auto& solver) { x = solver.solve(b); }, solver_);
@@ -109,6 +120,29 @@ private:
         return mode == "always" || size <= 4 * static_cast<std::size_t>(a.nonZeros());
     }
 
+    /// The block size (6, 3, or 1: scalar) and its envelope storage.
+    void analyseEnvelope(const SparseMatrix& a) {
+        blockSize_ = !d_envelopeBlocks.value()       ? 1
+                     : BlockEnvelopeLDLT<6>::fits(a) ? 6
+                     : BlockEnvelopeLDLT<3>::fits(a) ? 3
+                                                     : 1;
+        if (blockSize_ == 6)
+            blocks6_.analyzePattern(a);
+        else if (blockSize_ == 3)
+            blocks3_.analyzePattern(a);
+        else
+            envelope_.allocate(a);
+    }
+    bool factorizeEnvelope(const SparseMatrix& a) {
+        return blockSize_ == 6   ? blocks6_.factorize(a)
+               : blockSize_ == 3 ? blocks3_.factorize(a)
+                                 : envelope_.factorize(a);
+    }
+    bool envelopePivotsPositive() const {
+        return blockSize_ == 6   ? blocks6_.allPivotsPositive()
+               : blockSize_ == 3 ? blocks3_.allPivotsPositive()
+                                 : envelope_.allPivotsPositive();
+    }
     Status indefinite() {
         // LDL^T solves indefinite systems; the Newton loop checks the
         // direction itself, so only record it.
@@ -122,7 +156,10 @@ private:
 
     std::uint64_t analysedPattern_ = 0;
     bool useEnvelope_ = false;
+    int blockSize_ = 1;
     EnvelopeLDLT envelope_;
+    BlockEnvelopeLDLT<6> blocks6_;
+    BlockEnvelopeLDLT<3> blocks3_;
     std::variant<AmdLdlt, MetisLdlt, NaturalLdlt> solver_;
 };
 
