@@ -45,9 +45,8 @@ void solveDiagonal(double* v, const double* f, const double* inverseD) {
 } // namespace
 
 template <int B>
-void BlockEnvelopeLDLT<B>::analyzePattern(const SparseMatrix& a) {
+std::vector<int> BlockEnvelopeLDLT<B>::orderNodes(const SparseMatrix& a) {
     const int n = static_cast<int>(a.cols());
-    nodes_ = n / B;
     const int* outer = a.outerIndexPtr();
     const int* inner = a.innerIndexPtr();
     // The node graph, ordered as EnvelopeLDLT orders a scalar pattern.
@@ -68,7 +67,16 @@ void BlockEnvelopeLDLT<B>::analyzePattern(const SparseMatrix& a) {
     std::vector<int> inverse(perm_.size());
     for (std::size_t i = 0; i < perm_.size(); ++i)
         inverse[static_cast<std::size_t>(perm_[i])] = static_cast<int>(i);
+    return inverse;
+}
 
+template <int B>
+void BlockEnvelopeLDLT<B>::analyzePattern(const SparseMatrix& a) {
+    const int n = static_cast<int>(a.cols());
+    nodes_ = n / B;
+    const std::vector<int> inverse = orderNodes(a);
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
     first_.resize(static_cast<std::size_t>(nodes_));
     for (int i = 0; i < nodes_; ++i)
         first_[i] = i;

@@ -38,6 +38,9 @@ public:
 
 private:
     static constexpr int BB = B * B;
+    /// perm_ by reverse Cuthill-McKee on the node graph of `lower`; returns
+    /// its inverse (old node -> new).
+    std::vector<int> orderNodes(const SparseMatrix& lower);
     /// One row of blocks: U_IJ into row_, L_IJ into lower_, S_I factorised.
     bool factorizeRow(int i);
 
