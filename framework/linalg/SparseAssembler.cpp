@@ -94,6 +94,24 @@ void SparseAssembler::addBlock(int row, int col, const Mat3& block) {
     if (row + 2 < col)
         return; // strictly above the diagonal: stored by symmetry
     if (row >= col + 3) {
+        // While the pass replays the pattern, the nine keys are checked at
+        // once and the values stored without record()'s per-entry branches.
+        const std::size_t i = cursor_;
+        if (matchesPattern_ && i + 9 <= patternKeys_.size()) {
+            const std::uint64_t* expected = patternKeys_.data() + i;
+            bool same = true;
+            for (int c = 0; c < 3; ++c)
+                for (int r = 0; r < 3; ++r)
+                    same &= expected[3 * c + r] == key(row + r, col + c);
+            if (same) {
+                double* v = values_.data() + i; // values_ holds at least the pattern's length
+                for (int c = 0; c < 3; ++c)
+                    for (int r = 0; r < 3; ++r)
+                        v[3 * c + r] = block(r, c);
+                cursor_ = i + 9;
+                return;
+            }
+        }
         for (int c = 0; c < 3; ++c)
             for (int r = 0; r < 3; ++r)
                 record(row + r, col + c, block(r, c));
