@@ -194,12 +194,20 @@ void multiplySymmetricLower(const SparseMatrix& a, const DofVector& x, DofVector
     const int* inner = a.innerIndexPtr();
     const double* values = a.valuePtr();
     for (int col = 0; col < a.cols(); ++col) {
+        // Rows ascend in a column of the lower triangle: the diagonal, if
+        // stored, comes first, and the loop below it needs no test.
+        int k = outer[col];
+        const int end = outer[col + 1];
+        const double xc = x[col];
+        if (k < end && inner[k] == col) {
+            y[col] += values[k] * xc;
+            ++k;
+        }
         double sum = 0;
-        for (int k = outer[col]; k < outer[col + 1]; ++k) {
+        for (; k < end; ++k) {
             const int row = inner[k];
-            y[row] += values[k] * x[col];
-            if (row != col)
-                sum += values[k] * x[row]; // the mirrored upper entry (col, row)
+            y[row] += values[k] * xc;
+            sum += values[k] * x[row]; // the mirrored upper entry (col, row)
         }
         y[col] += sum;
     }

@@ -28,7 +28,8 @@ namespace flexgraph {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-/// y = A x for a symmetric A stored as its lower triangle; y is resized, and
+/// y = A x for a symmetric A stored as its lower triangle (rows ascending in
+/// each column, as Eigen keeps a compressed matrix); y is resized, and
 /// nothing else is allocated.
 void multiplySymmetricLower(const SparseMatrix& lower, const DofVector& x, DofVector& y);
 
