@@ -75,6 +75,8 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
                     "the starting configuration is invalid (infinite energy)" + (why.empty() ? why : ": " + why));
     }
     reuseRatio_ = settings.reuseFactorization;
+    decrementTolerance_ = settings.decrementTolerance;
+    correctionTolerance_ = settings.correctionTolerance;
     const bool reuse = reuseRatio_ > 0 && factorReusable();
     const double residual = this->startGradient(objective, q, reuse, startValue != nullptr ? startGradient : nullptr);
     report.initialResidual = report.finalResidual = residual;
@@ -192,7 +194,17 @@ bool NewtonMinimizer::decrementBelowRoundoff(double value) {
     // A negative decrement says the old factor is indefinite along g (LDL^T
     // accepts such matrices), not that q is converged: with it, solves of
     // the friction-0.5 O-ring stopped at a residual of 1e6 N.
-    return decrement >= 0 && decrement <= 64 * std::numeric_limits<double>::epsilon() * std::abs(value);
+    if (!(decrement >= 0))
+        return false;
+    if (decrement <= 64 * std::numeric_limits<double>::epsilon() * std::abs(value))
+        return true;
+    // The physical rule: the correction still to come, estimated with a
+    // factor that has just shown it models H (full step, or a chord step
+    // that shrank the decrement by rho), changes the energy by less than
+    // the stated tolerance and moves no DOF by more than its length or
+    // angle tolerance.
+    return decrementTolerance_ > 0 && decrement <= decrementTolerance_ &&
+           (correctionTolerance_ <= 0 || chordStep_.lpNorm<Eigen::Infinity>() <= correctionTolerance_);
 }
 
 double NewtonMinimizer::acceptedGradient(const Configuration& q) {

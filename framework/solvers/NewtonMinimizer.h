@@ -58,6 +58,12 @@ struct NewtonSettings {
     /// Chord steps with the last factor while the Newton decrement falls by
     /// at least this factor per iteration (0: off, every iteration factorises).
     double reuseFactorization = 0;
+    /// A physical stopping rule (0: off): converged when the Newton decrement
+    /// g.H^-1 g estimated with the factor in hand (J) is at most this ...
+    double decrementTolerance = 0;
+    /// ... and every component of that estimated correction -H^-1 g is at
+    /// most this (m for positions, rad for rotations; 0: no such condition).
+    double correctionTolerance = 0;
 };
 
 struct NewtonReport {
@@ -118,7 +124,8 @@ private:
     bool converged(double residual, double previous, const NewtonSettings& settings, const NewtonReport& report) const;
     double freeNorm(const DofVector& v) const;
     /// Whether the Newton decrement at q, estimated with the factor of the
-    /// last step's Hessian, is below the round-off of the energy `value`.
+    /// last step's Hessian, is below the round-off of the energy `value`
+    /// (or below the physical tolerances, when they are set).
     bool decrementBelowRoundoff(double value);
     /// fullGradient_ and gradient_ (reduced) at the solve's start, with H
     /// assembled in the same pass unless `reuse` (the old factor is tried
@@ -154,6 +161,8 @@ private:
     double decrement_ = -1;           ///< the decrement at q with the last factor (< 0: none)
     DofVector chordStep_;             ///< -H_old^-1 g at q, from solveChord
     double reuseRatio_ = 0;           ///< settings.reuseFactorization of this solve
+    double decrementTolerance_ = 0;   ///< settings.decrementTolerance of this solve
+    double correctionTolerance_ = 0;  ///< settings.correctionTolerance of this solve
     bool lastStepChord_ = false;      ///< the last accepted step was a chord step
     // The linear solver's factor: ours while its count is unchanged.
     int factorCount_ = -1;

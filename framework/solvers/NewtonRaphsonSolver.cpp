@@ -18,6 +18,8 @@ NewtonSettings NewtonRaphsonSolver::settings() const {
     s.regularize = d_regularize.value();
     s.restoreOnFailure = !d_updateStateWhenDiverged.value();
     s.reuseFactorization = d_reuseFactorization.value();
+    s.decrementTolerance = d_decrementTolerance.value();
+    s.correctionTolerance = d_correctionTolerance.value();
     return s;
 }
 

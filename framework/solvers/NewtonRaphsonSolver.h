@@ -47,6 +47,17 @@ public:
         "0 is off; rho > 0: an iteration reuses the last factorisation (a chord step, no assembly) while the "
         "last iteration shrank the Newton decrement by at least rho; same stopping tests (flexgraph)",
         rules::inRange(0.0, 0.5)};
+    Data<double> d_decrementTolerance{
+        this, "newtonDecrementThreshold", 0.0,
+        "0 is off; > 0: also stop when the Newton decrement g.H^-1 g (J) estimated with the factor in hand "
+        "after an iteration that validated it is at most this, and the estimated correction is within "
+        "estimateCorrectionThreshold (flexgraph)",
+        rules::nonNegative<double>()};
+    Data<double> d_correctionTolerance{
+        this, "estimateCorrectionThreshold", 0.0,
+        "with newtonDecrementThreshold: the largest component of the estimated remaining correction "
+        "-H^-1 g allowed (m for positions, rad for rotations); 0: no condition (flexgraph)",
+        rules::nonNegative<double>()};
     Data<bool> d_updateStateWhenDiverged{this, "updateStateWhenDiverged", true,
                                          "on failure keep the last iterate (true) or the start (false)"};
     Data<bool> d_warnWhenLineSearchFails{this, "warnWhenLineSearchFails", true,

@@ -35,8 +35,13 @@
   <SparseLDLSolver name="linear"/>
   <!-- Newton iterations whose last one shrank the Newton decrement tenfold
        reuse that factorisation (chord steps): the same stopping test, about
-       a third fewer assemblies and factorisations (docs/performance.md). -->
-  <NewtonRaphsonSolver name="newton" reuseFactorization="0.1"/>
+       a third fewer assemblies and factorisations (docs/performance.md).
+       A solve also ends when the Newton decrement g.H^-1 g still to come,
+       estimated with a factor the last iteration validated, is below
+       1e-11 J (the ring's elastic energy is ~1e-2 J): a third fewer
+       iterations than polishing to round-off; the success margin moves by
+       1.1e-7 m, the hand forces by at most 1.7e-4 N. -->
+  <NewtonRaphsonSolver name="newton" reuseFactorization="0.1" newtonDecrementThreshold="1e-11"/>
   <HandForceLogger name="forces" filename="hand_forces.csv"/>
 
   <CylinderObstacle name="cylinder" center="0 0 -0.03" axis="0 0 1" radius="0.025" height="0.06"/>
