@@ -46,6 +46,17 @@ public:
                                 "unknowns (Rigid3, Vec3 nodes) when their count divides so; the same "
                                 "factorisation up to round-off, faster (flexgraph)"};
 
+    /// f applied to the envelope factorisation in use (block size 6, 3 or 1);
+    /// `self` is *this, const or not.
+    template <class Self, class F>
+    static decltype(auto) withEnvelope(Self& self, F&& f) {
+        if (self.blockSize_ == 6)
+            return f(self.blocks6_);
+        if (self.blockSize_ == 3)
+            return f(self.blocks3_);
+        return f(self.envelope_);
+    }
+
     void init(InitContext& ctx) override {
         OrderingMethod* ordering = l_ordering.get();
         if (ordering == nullptr)
@@ -78,9 +89,9 @@ public:
                 ++analysisCount_;
                 analysedPattern_ = patternVersion;
             }
-            if (!factorizeEnvelope(a))
+            if (!withEnvelope(*this, [&](auto& e) { return e.factorize(a); }))
                 return Status::Singular;
-            return envelopePivotsPositive() ? Status::Ok : indefinite();
+            return withEnvelope(*this, [](const auto& e) { return e.allPivotsPositive(); }) ? Status::Ok : indefinite();
         }
         const auto run = [&](auto& solver) {
             if (reanalyse) {
@@ -98,12 +109,7 @@ public:
 
     Status solve(const DofVector& b, DofVector& x) override {
         if (useEnvelope_) {
-            if (blockSize_ == 6)
-                blocks6_.solve(b, x);
-            else if (blockSize_ == 3)
-                blocks3_.solve(b, x);
-            else
-                envelope_.solve(b, x);
+            withEnvelope(*this, [&](auto& e) { e.solve(b, x); });
             return x.allFinite() ? Status::Ok : Status::Singular;
         }
         std::visit([&](auto& solver) { x = solver.solve(b); }, solver_);
@@ -132,16 +138,6 @@ private:
             blocks3_.analyzePattern(a);
         else
             envelope_.allocate(a);
-    }
-    bool factorizeEnvelope(const SparseMatrix& a) {
-        return blockSize_ == 6   ? blocks6_.factorize(a)
-               : blockSize_ == 3 ? blocks3_.factorize(a)
-                                 : envelope_.factorize(a);
-    }
-    bool envelopePivotsPositive() const {
-        return blockSize_ == 6   ? blocks6_.allPivotsPositive()
-               : blockSize_ == 3 ? blocks3_.allPivotsPositive()
-                                 : envelope_.allPivotsPositive();
     }
     Status indefinite() {
         // LDL^T solves indefinite systems; the Newton loop checks the
