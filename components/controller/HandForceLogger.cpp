@@ -13,8 +13,8 @@ namespace flexgraph {
 namespace fs = std::filesystem;
 
 void HandForceLogger::init(InitContext&) {
-    if (d_filename.isSet() && fs::path(d_filename.value().text).filename().empty())
-        throw ComponentError("filename '" + d_filename.value().text + "' names no file");
+    if (const std::string why = outputPathViolation(fileName()); !why.empty())
+        throw ComponentError("the force log's file '" + fileName() + "' " + why);
     controllers_.clear();
     statistics_.clear();
     csv_.clear();
@@ -42,11 +42,6 @@ void HandForceLogger::compileInto(SystemBuilder& builder) {
 }
 
 void HandForceLogger::onSimulationStart(const StepInfo& info) {
-    // A stale log of an earlier run must not survive a run that fails.
-    if (const fs::path file = target(info); !file.empty()) {
-        std::error_code ignored; // an unwritable folder is reported when the log is written
-        fs::remove(file, ignored);
-    }
     csv_ = "time";
     for (const HandController* c : controllers_) {
         for (const char* axis : {"fx", "fy", "fz", "mx", "my", "mz"}) {
@@ -83,24 +78,24 @@ void HandForceLogger::record(double time) {
     csv_ += '\n';
 }
 
+std::string HandForceLogger::fileName() const {
+    return d_filename.value().text.empty() ? name() + ".csv" : d_filename.value().text;
+}
+
 fs::path HandForceLogger::target(const StepInfo& info) const {
-    fs::path file = d_filename.value().text.empty() ? fs::path(name() + ".csv") : fs::path(d_filename.value().text);
-    if (file.is_relative()) {
-        if (info.outputDirectory.empty())
-            return {}; // the run writes no outputs
-        file = fs::path(info.outputDirectory) / file;
-    }
-    return file;
+    if (info.outputDirectory.empty())
+        return {}; // the run writes no outputs
+    return insideOutputFolder(info.outputDirectory, fileName());
 }
 
 void HandForceLogger::onSimulationEnd(const StepInfo& info) {
-    const fs::path file = target(info);
-    if (file.empty())
-        return;
     try {
+        const fs::path file = target(info);
+        if (file.empty())
+            return;
         ensureWritableDirectory(file.parent_path().string());
         writeFileAtomically(file.string(), csv_);
-    } catch (const std::runtime_error& e) {
+    } catch (const std::exception& e) {
         throw SceneError(location(), path(), e.what());
     }
 }

@@ -8,8 +8,9 @@
 /// Columns: time (s), then for each hand, in scene order, <hand>.fx
 /// <hand>.fy <hand>.fz (N) and for Rigid3d hands <hand>.mx <hand>.my
 /// <hand>.mz (N m). The first row is the start of the run, then one row
-/// after each step. The file is written once, atomically, when the run ends;
-/// a failed run leaves none. Numbers are shortest round-trip text, so the
+/// after each step. The file is written once, atomically, when the run ends,
+/// inside the run's output folder (framework/io/OutputPath.h); a failed run
+/// leaves none. Numbers are shortest round-trip text, so the
 /// file is the same bit for bit run after run. The run summary gets each
 /// hand's peak |f| (and when), and its final force (and moment).
 
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "components/controller/HandController.h"
+#include "framework/io/OutputPath.h"
 #include "framework/io/ResultReporter.h"
 #include "framework/mechanics/Controller.h"
 
@@ -35,8 +37,9 @@ struct HandForceStatistics {
 class HandForceLogger final : public Controller, public ResultReporter {
 public:
     Data<FilePath> d_filename{this, "filename", FilePath(),
-                              "CSV file, taken in the run's output folder when relative; default: "
-                              "<name>.csv. Not written when the run has no output folder and the name is relative"};
+                              "CSV file, relative to the run's output folder and inside it; default: "
+                              "<name>.csv. Not written when the run has no output folder",
+                              rules::outputFile()};
 
     void init(InitContext& ctx) override;
     void compileInto(SystemBuilder& builder) override;
@@ -56,6 +59,8 @@ public:
 
 private:
     void record(double time);
+    /// The file's name relative to the output folder.
+    std::string fileName() const;
     /// The file to write; empty when the run writes no outputs.
     std::filesystem::path target(const StepInfo& info) const;
 

@@ -8,6 +8,7 @@
 
 #include "framework/core/Error.h"
 #include "framework/io/AtomicFile.h"
+#include "framework/io/OutputPath.h"
 #include "framework/render/Renderer.h"
 #include "framework/render/VisualModel.h"
 #include "framework/simulation/Simulation.h"
@@ -49,8 +50,15 @@ SnapshotRecorder::SnapshotRecorder(const Simulation& simulation, std::string dir
         if (!names.insert(camera->name()).second)
             throw SceneError(camera->location(), camera->path(),
                              "another camera is named '" + camera->name() + "': frames go to a folder per camera name");
-        const std::string folder =
-            scene.cameras.size() == 1 ? directory : (fs::path(directory) / camera->name()).string();
+        std::string folder = directory;
+        if (scene.cameras.size() > 1) {
+            try {
+                folder = insideOutputFolder(directory, camera->name()).string();
+            } catch (const ComponentError& e) {
+                throw SceneError(camera->location(), camera->path(),
+                                 std::string("its name is the folder of its frames: ") + e.what());
+            }
+        }
         targets_.push_back({folder, camera->path()});
     }
     if (targets_.empty())
