@@ -8,10 +8,15 @@
 /// Files, counting from N = 0: XML format `<base><N>.vtu` (VTK XML
 /// UnstructuredGrid), legacy format `<base>_<N>.vtk` (VTK legacy
 /// UNSTRUCTURED_GRID); with overwrite, `<base>.vtu` or `<base>.vtk`. A ParaView
-/// collection `<base>.pvd` lists every file written with its simulated time
-/// and is rewritten after each file. Every file is written atomically.
+/// collection `<base>.pvd` lists every file written with its simulated time.
+/// It is written when the run ends, and as a checkpoint after the 1st, 2nd,
+/// 4th, 8th, ... file, so that a run cut short still has one and the cost of
+/// the collection stays linear in the number of files (rewriting it after
+/// every file made 4x the steps cost 9 to 11x the time). Every file is
+/// written atomically, inside the run's output folder (OutputPath.h).
 
 #include <algorithm>
+#include <bit>
 #include <concepts>
 #include <cstdint>
 #include <filesystem>
@@ -23,6 +28,7 @@
 #include "framework/core/PathResolver.h"
 #include "framework/core/Text.h"
 #include "framework/io/AtomicFile.h"
+#include "framework/io/OutputPath.h"
 #include "framework/mechanics/Controller.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/Topology.h"
@@ -247,8 +253,9 @@ std::string pvdText(const Collection& entries, const fs::path& folder) {
 class VTKExporter final : public Controller {
 public:
     Data<FilePath> d_filename{this, "filename", FilePath(),
-                              "output base name ('.vtu'/'.vtk' dropped), taken in the run's output "
-                              "folder when relative; default: the component's name"};
+                              "output base name ('.vtu'/'.vtk' dropped), relative to the run's output folder and "
+                              "inside it; default: the component's name",
+                              rules::outputFile()};
     Data<bool> d_xmlFormat{this, "XMLformat", true,
                            "true: VTK XML UnstructuredGrid (.vtu), false: legacy VTK (.vtk); ASCII"};
     Data<std::vector<Vec3>> d_position{this, "position", std::vector<Vec3>(),
@@ -300,6 +307,8 @@ public:
     void onSimulationEnd(const StepInfo& info) override {
         if (d_exportAtEnd.value())
             write(info);
+        if (!collection_.empty())
+            writeCollection(info);
     }
 
 private:
@@ -421,22 +430,21 @@ private:
         return s;
     }
 
-    /// The file name without its .vtu/.vtk extension (the component's name by default).
-    fs::path baseName() const {
+    /// The file name without its .vtu/.vtk extension (the component's name by
+    /// default), relative to the output folder; throws when it would leave it.
+    std::string baseName() const {
         std::string name = d_filename.value().text.empty() ? this->name() : d_filename.value().text;
         if (name.ends_with(".vtu") || name.ends_with(".vtk"))
             name.resize(name.size() - 4);
-        if (fs::path(name).filename().empty())
-            throw ComponentError("filename '" + d_filename.value().text + "' names no file");
+        if (const std::string why = outputPathViolation(name); !why.empty())
+            throw ComponentError("the output base name '" + name + "' " + why);
         return name;
     }
 
-    /// The output path without extension: a relative name is taken in the output folder.
+    /// The output path without extension, in the output folder (the working folder when there is none).
     fs::path basePath(const StepInfo& info) const {
-        fs::path p = baseName();
-        if (p.is_relative() && !info.outputDirectory.empty())
-            p = fs::path(info.outputDirectory) / p;
-        return fs::absolute(p).lexically_normal();
+        const fs::path folder = info.outputDirectory.empty() ? fs::path(".") : fs::path(info.outputDirectory);
+        return fs::absolute(insideOutputFolder(folder, baseName())).lexically_normal();
     }
 
     fs::path dataFile(const fs::path& base) const {
@@ -462,6 +470,12 @@ private:
         if (d_overwrite.value())
             collection_.clear();
         collection_.emplace_back(file, info.time);
+        if (std::has_single_bit(collection_.size()) && !d_overwrite.value())
+            writeCollection(info); // a checkpoint
+    }
+
+    void writeCollection(const StepInfo& info) const {
+        const fs::path base = basePath(info);
         const fs::path pvd = base.parent_path() / (base.filename().string() + ".pvd");
         writeFileAtomically(pvd.string(), pvdText(collection_, base.parent_path()));
     }

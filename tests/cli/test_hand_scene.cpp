@@ -84,7 +84,7 @@ TEST(HandScene, LogsTheFeedbackOfBothHandsDeterministically) {
     fs::remove_all(second);
 }
 
-TEST(HandScene, AFailedRunLeavesNoForceLog) {
+TEST(HandScene, AFailedRunWritesNoForceLog) {
     // One Newton iteration cannot pull the heavy chain to equilibrium: the run fails at step 1.
     const std::string dir = test::temporaryFolder("hand-fail");
     test::writeFile(dir + "/scene.xml", R"(<Node name="root" gravity="0 0 -9.81">
@@ -106,8 +106,10 @@ TEST(HandScene, AFailedRunLeavesNoForceLog) {
     const test::CommandResult r = test::runFlexgraph("run '" + dir + "/scene.xml' --steps 3 --output '" + out + "'");
     EXPECT_EQ(r.exitCode, 1) << r.output;
     EXPECT_NE(r.output.find("not converged in 1 iterations"), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(out + "/forces.csv"));
+    // The earlier run's log is a previous result: a failed run leaves it as it was.
+    EXPECT_EQ(test::readFile(out + "/forces.csv"), "stale log of an earlier run\n");
     EXPECT_FALSE(fs::exists(out + "/summary.json"));
+    EXPECT_TRUE(fs::exists(out + "/failed.json"));
     fs::remove_all(dir);
 }
 

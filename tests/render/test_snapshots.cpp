@@ -3,6 +3,7 @@
 // cameras get a folder each, bad input fails before any step, and a run that
 // fails keeps the frames it finished.
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -133,7 +134,8 @@ TEST(Snapshots, RunWritesFramesAtTheChosenTimesAndRenderReadsTheSummary) {
     ASSERT_EQ(r.exitCode, 0) << r.output;
     for (const char* f : {"frame_000000.png", "frame_000010.png", "frame_000025.png"})
         EXPECT_TRUE(fs::exists(dir + "/snap/" + f)) << f;
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir + "/snap"), fs::directory_iterator()), 3);
+    // The three frames and the transaction's manifest (OutputTransaction.h).
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir + "/snap"), fs::directory_iterator()), 4);
     // The summary's final states give the same frame as the run's last one.
     const test::CommandResult rr =
         test::runFlexgraph("render " + scene + " --state " + quoted(dir + "/out/summary.json") + " --output " +
@@ -202,8 +204,10 @@ TEST(Snapshots, BadScheduleAndMissingVisualsFailBeforeAnyStep) {
     fs::remove_all(dir);
 }
 
-TEST(Snapshots, AFailedRunKeepsItsFinishedFrames) {
-    // The exporter's folder is a file: its first export, at step 3, fails the run.
+// A run that fails commits no frame: the frames it rendered are kept in
+// snap/failed-run/ for inspection, whole, and snap/ itself is as it was.
+TEST(Snapshots, AFailedRunKeepsItsFramesAsideForInspection) {
+    // A file stands where the exporter writes a folder: the run's outputs cannot be saved.
     const std::string dir = test::temporaryFolder("snapshots-failure");
     test::writeFile(dir + "/scene.xml", R"(<Node name="root" gravity="0 0 -9.81">
   <EulerImplicitSolver/> <SparseLDLSolver/>
@@ -217,18 +221,25 @@ TEST(Snapshots, AFailedRunKeepsItsFinishedFrames) {
     fs::create_directories(dir + "/out");
     test::writeFile(dir + "/out/blocker", "a file where the exporter wants a folder\n");
     const test::CommandResult r =
-        test::runFlexgraph("run " + quoted(dir + "/scene.xml") + " --steps 6 --output " + quoted(dir + "/out") +
+        test::runFlexgraph("run " + quoted(dir + "/scene.xml") + " --steps 3 --output " + quoted(dir + "/out") +
                            " --snapshots " + quoted(dir + "/snap") + " --every 1");
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    std::vector<std::string> names;
-    for (const fs::directory_entry& e : fs::directory_iterator(dir + "/snap"))
-        names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"frame_000000.png", "frame_000001.png", "frame_000002.png"}));
-    for (const std::string& n : names) {
-        const Image image = decodePng(test::readFile(dir + "/snap/" + n)); // whole, readable frames
+    EXPECT_NE(r.output.find("is a file, where the run wrote a folder"), std::string::npos) << r.output;
+    const auto names = [](const std::string& folder) {
+        std::vector<std::string> out;
+        for (const fs::directory_entry& e : fs::directory_iterator(folder))
+            out.push_back(e.path().filename().string());
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    EXPECT_EQ(names(dir + "/snap"), (std::vector<std::string>{"failed-run", "failed.json"}));
+    EXPECT_EQ(names(dir + "/snap/failed-run"), (std::vector<std::string>{"frame_000000.png", "frame_000001.png",
+                                                                         "frame_000002.png", "frame_000003.png"}));
+    for (const std::string& n : names(dir + "/snap/failed-run")) {
+        const Image image = decodePng(test::readFile(dir + "/snap/failed-run/" + n)); // whole, readable frames
         EXPECT_EQ(image.width, 64);
     }
+    EXPECT_EQ(test::readFile(dir + "/out/blocker"), "a file where the exporter wants a folder\n");
     fs::remove_all(dir);
 }
 
