@@ -357,10 +357,15 @@ std::string formatTrajectoryCsv(const std::vector<Keyframes>& hands) {
     return out;
 }
 
-void writeTrajectoryFile(const std::string& path, const std::vector<Keyframes>& hands) {
+void checkTrajectoryFileName(const std::string& path) {
     const std::string ext = extensionOf(path);
     if (ext != ".json" && ext != ".csv")
         throw std::invalid_argument(path + ": unknown trajectory file type '" + ext + "'; use .json or .csv");
+}
+
+void writeTrajectoryFile(const std::string& path, const std::vector<Keyframes>& hands) {
+    checkTrajectoryFileName(path);
+    const std::string ext = extensionOf(path);
     writeFileAtomically(path, ext == ".json" ? formatTrajectoryJson(hands) : formatTrajectoryCsv(hands));
 }
 

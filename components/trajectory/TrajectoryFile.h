@@ -35,6 +35,9 @@ std::vector<Keyframes> parseTrajectoryCsv(const std::string& content, const std:
 std::string formatTrajectoryJson(const std::vector<Keyframes>& hands);
 std::string formatTrajectoryCsv(const std::vector<Keyframes>& hands);
 
+/// Throws std::invalid_argument unless `path` ends in .json or .csv.
+void checkTrajectoryFileName(const std::string& path);
+
 /// Writes the hands atomically to a .json or .csv file, by extension.
 /// Throws std::invalid_argument (bad content) or std::runtime_error (I/O).
 void writeTrajectoryFile(const std::string& path, const std::vector<Keyframes>& hands);

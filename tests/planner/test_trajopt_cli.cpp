@@ -3,7 +3,7 @@
 // each announces its message in a first-line `<!-- expect: FRAGMENT -->`.
 // The plan exits with 1, says why (naming FILE:LINE: for scene errors), and
 // writes no trajectory file; a plan that does not converge still writes its
-// report, with the best iterate.
+// report, with the best iterate, as plan.report.failed.json.
 
 #include <filesystem>
 #include <fstream>
@@ -48,7 +48,8 @@ TEST(TrajectoryOptimizerCli, RefusesEveryBadPlanWithAClearMessageAndNoTrajectory
         EXPECT_NE(r.output.find(fragment), std::string::npos) << e.path() << "\n" << r.output;
         EXPECT_FALSE(fs::exists(output)) << e.path();
         if (fragment == "did not converge") {
-            std::ifstream in(dir + "/plan.report.json");
+            EXPECT_FALSE(fs::exists(dir + "/plan.report.json")); // kept for a converged plan's report
+            std::ifstream in(dir + "/plan.report.failed.json");
             ASSERT_TRUE(in.good());
             const nlohmann::json report = nlohmann::json::parse(in);
             EXPECT_FALSE(report["converged"].get<bool>());
