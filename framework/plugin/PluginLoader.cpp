@@ -29,6 +29,8 @@ Registry& registry() {
     return r;
 }
 
+bool scenePluginsAllowedFlag = false;
+
 bool isPath(const std::string& request) {
     return request.find('/') != std::string::npos ||
            (request.size() > 3 && request.compare(request.size() - 3, 3, ".so") == 0);
@@ -64,10 +66,9 @@ std::string searchedList(const std::vector<std::string>& candidates) {
 
 /// The candidate files for a request, in search order.
 std::vector<std::string> candidates(const std::string& request, const std::string& baseFolder) {
-    const fs::path base = baseFolder.empty() ? fs::path(".") : fs::path(baseFolder);
     if (isPath(request)) {
         const fs::path p(request);
-        return {(p.is_absolute() ? p : base / p).lexically_normal().string()};
+        return {(p.is_absolute() || baseFolder.empty() ? p : fs::path(baseFolder) / p).lexically_normal().string()};
     }
     std::vector<std::string> out;
     for (const std::string& folder : pluginSearchFolders(baseFolder))
@@ -158,8 +159,22 @@ std::string open(const std::string& path, LoadedPlugin& out) {
 
 } // namespace
 
+void setScenePluginsAllowed(bool allowed) {
+    scenePluginsAllowedFlag = allowed;
+}
+
+bool scenePluginsAllowed() {
+    return scenePluginsAllowedFlag;
+}
+
+bool isPluginPath(const std::string& request) {
+    return isPath(request);
+}
+
 std::vector<std::string> pluginSearchFolders(const std::string& baseFolder) {
-    std::vector<std::string> out{baseFolder.empty() ? "." : baseFolder};
+    std::vector<std::string> out;
+    if (!baseFolder.empty())
+        out.push_back(baseFolder);
     if (const char* env = std::getenv("FLEXGRAPH_PLUGIN_PATH")) {
         const std::string list = env;
         for (std::size_t start = 0; start <= list.size();) {

@@ -1,7 +1,9 @@
 /// RequiredPlugin: names the plugins a scene needs. SOFA's own module names
 /// (Sofa.Component.Mass, ...) are satisfied by flexgraph's built-in
 /// components; any other name is a flexgraph plugin, loaded by PluginLoader
-/// from the scene's folder, FLEXGRAPH_PLUGIN_PATH or the install's plugin folder.
+/// from FLEXGRAPH_PLUGIN_PATH or the install's plugin folder, and from the
+/// scene's folder or by path only with --allow-scene-plugins (docs/plugins.md,
+/// "Trust model").
 
 #include "framework/simulation/RequiredPlugin.h"
 
@@ -34,13 +36,34 @@ void RequiredPlugin::parsed(Diagnostics& diagnostics) {
                                "'" + plugin + "' is a SOFA module; flexgraph's built-in components stand in for it");
             continue;
         }
+        if (isPluginPath(plugin) && !scenePluginsAllowed()) {
+            diagnostics.error(location(), path(),
+                              "'" + plugin +
+                                  "' is a library path: a scene names plugins by name only, found on "
+                                  "FLEXGRAPH_PLUGIN_PATH or in the install's plugin folder (run with "
+                                  "--allow-scene-plugins to trust this scene's libraries)");
+            continue;
+        }
         try {
-            const LoadedPlugin& p = loadPlugin(plugin, sceneFolder());
-            diagnostics.notice(location(), path(), "plugin '" + p.name + "' " + p.version + " loaded from " + p.path);
+            const LoadedPlugin& p = loadPlugin(plugin, scenePluginsAllowed() ? sceneFolder() : std::string());
+            diagnostics.notice(location(), path(),
+                               "plugin '" + p.name + "' " + p.version + " loaded: native code from " + p.path);
         } catch (const PluginError& e) {
-            diagnostics.error(location(), path(), e.what());
+            diagnostics.error(location(), path(), std::string(e.what()) + untrustedHint(plugin));
         }
     }
+}
+
+std::string RequiredPlugin::untrustedHint(const std::string& plugin) const {
+    if (scenePluginsAllowed())
+        return {};
+    std::error_code ec;
+    for (const std::string& file : {"lib" + plugin + ".so", plugin + ".so"})
+        if (const std::filesystem::path p = std::filesystem::path(sceneFolder()) / file; std::filesystem::exists(p, ec))
+            return "\n  (" + p.string() +
+                   " is beside the scene but not searched: a scene's own libraries load only with "
+                   "--allow-scene-plugins)";
+    return {};
 }
 
 std::string RequiredPlugin::sceneFolder() const {

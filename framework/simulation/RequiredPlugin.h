@@ -19,7 +19,8 @@ public:
         this,
         "pluginName",
         {},
-        "plugins to load, by name or library path (relative to the scene); when empty, the component's name"};
+        "plugins to load, by name (a library path, relative to the scene, only with --allow-scene-plugins); "
+        "when empty, the component's name"};
 
     /// The plugin names asked for: pluginName, else the name.
     std::vector<std::string> requestedNames() const;
@@ -28,6 +29,8 @@ public:
     void parsed(Diagnostics& diagnostics) override;
 
 private:
+    /// A note for a plugin not found, when the scene's folder holds it but is not trusted.
+    std::string untrustedHint(const std::string& plugin) const;
     /// The folder of the scene file this component was read from.
     std::string sceneFolder() const;
 };

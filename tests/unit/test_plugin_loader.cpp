@@ -24,6 +24,14 @@ std::string testPlugin(const std::string& name) {
     return std::string(FLEXGRAPH_TEST_PLUGIN_DIR) + "/lib" + name + ".so";
 }
 
+/// Trusts scenes' own libraries (--allow-scene-plugins) while it lives.
+struct TrustScenePlugins {
+    TrustScenePlugins() { setScenePluginsAllowed(true); }
+    TrustScenePlugins(const TrustScenePlugins&) = delete;
+    TrustScenePlugins& operator=(const TrustScenePlugins&) = delete;
+    ~TrustScenePlugins() { setScenePluginsAllowed(false); }
+};
+
 /// Writes a scene requiring `plugin` into `folder` and loads it; returns the error text ("" if it loaded).
 std::string loadRequiring(const std::string& folder, const std::string& plugin, const std::string& body = "") {
     const std::string scene = folder + "/scene.xml";
@@ -43,6 +51,7 @@ std::string loadRequiring(const std::string& folder, const std::string& plugin, 
 
 /// Loads a broken plugin by path and expects `fragment` in the error, with the factory unchanged.
 void expectRefused(const std::string& name, const std::string& fragment) {
+    const TrustScenePlugins trust; // the broken plugins are named by path
     const std::size_t before = ObjectFactory::instance().entryCount();
     const std::string folder = test::temporaryFolder("plugin_" + name);
     const std::string error = loadRequiring(folder, testPlugin(name));
@@ -56,6 +65,7 @@ void expectRefused(const std::string& name, const std::string& fragment) {
 }
 
 TEST(PluginLoader, NotFoundNamesEveryPathSearched) {
+    const TrustScenePlugins trust; // the scene's folder is searched too
     const std::string folder = test::temporaryFolder("plugin_not_found");
     ::setenv("FLEXGRAPH_PLUGIN_PATH", "/nonexistent/one:/nonexistent/two", 1);
     const std::string error = loadRequiring(folder, "NoSuchPlugin");
@@ -98,15 +108,36 @@ TEST(PluginLoader, TagOfABuiltinComponent) {
 }
 
 TEST(PluginLoader, TwoPluginsRegisteringOneTag) {
+    const TrustScenePlugins trust;
     const std::string folder = test::temporaryFolder("plugin_twins");
     EXPECT_EQ(loadRequiring(folder, testPlugin("twin_a")), "");
     expectRefused("twin_b", "component 'TwinForceField<Vec3d>' from plugin " +
                                 fs::canonical(testPlugin("twin_b")).string() + " is already registered by TwinA");
 }
 
-// The scene's folder comes before FLEXGRAPH_PLUGIN_PATH: the same file name
-// holds TwinA next to the scene and TwinB on the path.
+// A scene is untrusted: by default its own folder is not searched, a library
+// path is refused before anything is opened, and the error says why.
+TEST(PluginLoader, SceneLibrariesAreNotLoadedByDefault) {
+    const std::string sceneFolder = test::temporaryFolder("plugin_untrusted");
+    fs::copy_file(testPlugin("twin_a"), sceneFolder + "/libTwin.so");
+    std::string error = loadRequiring(sceneFolder, "Twin");
+    EXPECT_NE(error.find("plugin 'Twin' not found"), std::string::npos) << error;
+    EXPECT_NE(error.find(sceneFolder + "/libTwin.so is beside the scene but not searched"), std::string::npos) << error;
+    EXPECT_EQ(error.find("searched:\n    " + sceneFolder), std::string::npos) << error;
+    for (const std::string& path : {std::string("./libTwin.so"), std::string("../x.so"), sceneFolder + "/libTwin.so"}) {
+        error = loadRequiring(sceneFolder, path);
+        EXPECT_NE(error.find("'" + path + "' is a library path: a scene names plugins by name only"), std::string::npos)
+            << error;
+        EXPECT_NE(error.find("--allow-scene-plugins"), std::string::npos) << error;
+    }
+    EXPECT_TRUE(loadedPlugins().empty()) << "no library was opened";
+}
+
+// With --allow-scene-plugins the scene's folder comes before
+// FLEXGRAPH_PLUGIN_PATH: the same file name holds TwinA next to the scene and
+// TwinB on the path.
 TEST(PluginLoader, SceneFolderBeforePluginPath) {
+    const TrustScenePlugins trust;
     const std::string sceneFolder = test::temporaryFolder("plugin_order_scene");
     const std::string pathFolder = test::temporaryFolder("plugin_order_path");
     fs::copy_file(testPlugin("twin_a"), sceneFolder + "/libTwin.so");
@@ -169,6 +200,35 @@ TEST(PluginLoader, RunWithCommandLinePlugin) {
     // The spring of 10 N/m holds the plugin's 2 N at z = 0.2 m.
     EXPECT_NE(test::readFile(folder + "/out/summary.json").find("[0.0,0.0,0.2]"), std::string::npos)
         << test::readFile(folder + "/out/summary.json");
+}
+
+// `flexgraph check` on a downloaded folder runs none of its code unless told
+// to, and says which native libraries a scene loads.
+TEST(PluginLoader, CheckTrustsTheSceneFolderOnlyWhenAllowed) {
+    const std::string folder = test::temporaryFolder("plugin_check_trust");
+    fs::copy_file(testPlugin("twin_a"), folder + "/libTwin.so");
+    test::writeFile(folder + "/scene.xml", R"(<Node name="root">
+  <RequiredPlugin pluginName="Twin"/>
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject position="0 0 0"/>
+  <RestShapeSpringsForceField stiffness="10"/>
+  <TwinForceField force="0 0 2"/>
+</Node>
+)");
+    const std::string scene = "'" + folder + "/scene.xml'";
+    const test::CommandResult refused = test::runFlexgraph("check " + scene);
+    EXPECT_EQ(refused.exitCode, 1) << refused.output;
+    EXPECT_NE(refused.output.find("scene.xml:2:"), std::string::npos) << refused.output;
+    EXPECT_NE(refused.output.find("only with --allow-scene-plugins"), std::string::npos) << refused.output;
+    const test::CommandResult trusted = test::runFlexgraph("check --allow-scene-plugins " + scene);
+    EXPECT_EQ(trusted.exitCode, 0) << trusted.output;
+    EXPECT_NE(trusted.output.find("native libraries loaded: 1\n  " + fs::canonical(folder + "/libTwin.so").string() +
+                                  " (plugin TwinA 1.2.3)"),
+              std::string::npos)
+        << trusted.output;
+    const test::CommandResult plain =
+        test::runFlexgraph("check '" + std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/examples/hanging_chain.xml'");
+    EXPECT_NE(plain.output.find("native libraries loaded: none"), std::string::npos) << plain.output;
 }
 
 TEST(PluginLoader, CommandLinePluginAndDoc) {

@@ -96,10 +96,16 @@ int main(int argc, char** argv) {
     docCommand->add_option("tag", docTag, "component tag");
 
     std::vector<std::string> plugins;
-    for (CLI::App* command : {runCommand, checkCommand, docCommand})
+    bool allowScenePlugins = false;
+    for (CLI::App* command : {runCommand, checkCommand, docCommand, renderCommand, planCommand}) {
         command->add_option("--plugin", plugins, "plugin library to load first (repeatable)")->allow_extra_args(false);
+        command->add_flag("--allow-scene-plugins", allowScenePlugins,
+                          "trust the scene: its RequiredPlugin may load native libraries from the scene's folder "
+                          "or by path (docs/plugins.md, trust model)");
+    }
 
     CLI11_PARSE(app, argc, argv);
+    setScenePluginsAllowed(allowScenePlugins);
     if (!loadPlugins(plugins))
         return 1;
     if (runCommand->parsed())

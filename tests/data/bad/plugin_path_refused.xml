@@ -1,6 +1,6 @@
-<!-- expect: plugin 'plugins/libNoSuchPlugin.so' not found; searched: -->
+<!-- expect: 'plugins/libNoSuchPlugin.so' is a library path: a scene names plugins by name only -->
 <Node name="root">
-  <!-- A library path is taken from the scene's folder: the one file tried is named. -->
+  <!-- A scene may not name a library path (it would run code it brought along): refused before any file is opened. -->
   <RequiredPlugin pluginName="plugins/libNoSuchPlugin.so"/>
   <StaticSolver/>
   <SparseLDLSolver/>
