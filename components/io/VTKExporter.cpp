@@ -465,7 +465,9 @@ private:
         const fs::path base = basePath(info);
         ensureWritableDirectory(base.parent_path().string());
         const fs::path file = dataFile(base);
-        writeFileAtomically(file.string(), d_xmlFormat.value() ? vtuText(s, cells_) : legacyText(s, cells_, info.time));
+        // One file per export: synced once, when the run's outputs are committed.
+        writeFileAtomically(file.string(), d_xmlFormat.value() ? vtuText(s, cells_) : legacyText(s, cells_, info.time),
+                            Durability::AtCommit);
         ++fileCount_;
         if (d_overwrite.value())
             collection_.clear();

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
@@ -11,13 +12,13 @@ namespace flexgraph {
 
 namespace fs = std::filesystem;
 
-void writeFileAtomically(const std::string& path, std::string_view content) {
+void writeFileAtomically(const std::string& path, std::string_view content, Durability durability) {
     const std::string temporary = path + ".tmp" + std::to_string(::getpid());
     std::FILE* f = std::fopen(temporary.c_str(), "wb");
     if (f == nullptr)
         throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
     const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-    const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+    const bool flushed = std::fflush(f) == 0 && (durability == Durability::AtCommit || ::fsync(::fileno(f)) == 0);
     const bool closed = std::fclose(f) == 0;
     if (!written || !flushed || !closed) {
         const int err = errno;
@@ -29,6 +30,16 @@ void writeFileAtomically(const std::string& path, std::string_view content) {
         std::remove(temporary.c_str());
         throw std::runtime_error("cannot write '" + path + "': " + std::strerror(err));
     }
+}
+
+void syncFileSystem(const std::string& folder) {
+    const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const bool synced = fd >= 0 && ::syncfs(fd) == 0;
+    const int err = errno;
+    if (fd >= 0)
+        ::close(fd);
+    if (!synced)
+        throw std::runtime_error("cannot flush '" + folder + "' to disk: " + std::strerror(err));
 }
 
 void ensureWritableDirectory(const std::string& dir) {

@@ -167,6 +167,7 @@ void OutputTransaction::checkCommit() const {
 void OutputTransaction::commit() {
     checkCommit();
     const std::vector<std::string> files = stagedFiles(staging_);
+    syncFileSystem(staging_.string()); // the staged files reach the disk before they replace anything
     for (const std::string& f : files) {
         fs::create_directories((folder_ / f).parent_path());
         fs::rename(staging_ / f, folder_ / f);

@@ -95,8 +95,8 @@ Image decodePng(const std::string& bytes) {
     return image;
 }
 
-void writePng(const std::string& path, const Image& image) {
-    writeFileAtomically(path, encodePng(image));
+void writePng(const std::string& path, const Image& image, Durability durability) {
+    writeFileAtomically(path, encodePng(image), durability);
 }
 
 } // namespace flexgraph

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/io/AtomicFile.h"
+
 namespace flexgraph {
 
 struct Image {
@@ -22,6 +24,6 @@ std::string encodePng(const Image& image);
 Image decodePng(const std::string& bytes);
 
 /// Writes the PNG atomically (AtomicFile): a reader never sees half a frame.
-void writePng(const std::string& path, const Image& image);
+void writePng(const std::string& path, const Image& image, Durability durability = Durability::Now);
 
 } // namespace flexgraph

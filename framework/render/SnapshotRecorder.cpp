@@ -96,7 +96,7 @@ void SnapshotRecorder::record(long number) {
                                     ? framingView(scene.bounds(), scene.up, defaultWidth, defaultHeight)
                                     : compiled.cameras[k]->view();
         const std::string file = (fs::path(targets_[k].folder) / frameName(number)).string();
-        writePng(file, renderer_->render(scene, view));
+        writePng(file, renderer_->render(scene, view), Durability::AtCommit); // synced at the run's commit
         written_.push_back(file);
     }
     lastRecorded_ = number;
