@@ -2,13 +2,13 @@
 /// the Newton solver is in TrajectoryNewton.cpp.
 
 #include "components/planner/TrajectoryOptimizer.h"
-#include "components/planner/PlannerSupport.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
 
+#include "components/planner/PlannerSupport.h"
 #include "components/trajectory/TrajectoryFile.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"

@@ -101,8 +101,7 @@ int editDistance(std::string_view a, std::string_view b) {
     return row[y.size()];
 }
 
-std::optional<std::string> closestName(std::string_view word,
-                                       std::span<const std::string> candidates) {
+std::optional<std::string> closestName(std::string_view word, std::span<const std::string> candidates) {
     // Accept up to a third of the word's length in edits (at least 2), so that
     // "totalMas" finds "totalMass" but "x" does not find "dt".
     const int budget = std::max<int>(2, static_cast<int>(word.size()) / 3);

@@ -34,8 +34,7 @@ std::string toLower(std::string_view s);
 int editDistance(std::string_view a, std::string_view b);
 
 /// The candidate closest to `word`, or nothing when none is plausibly meant.
-std::optional<std::string> closestName(std::string_view word,
-                                       std::span<const std::string> candidates);
+std::optional<std::string> closestName(std::string_view word, std::span<const std::string> candidates);
 
 /// "; did you mean 'x'?" or "".
 std::string suggestion(std::string_view word, std::span<const std::string> candidates);

@@ -4,9 +4,6 @@
 /// that says what was expected. Lists are SOFA's flat, white-space separated
 /// numbers: a list of Vec3 is "x0 y0 z0 x1 y1 z1 ...".
 
-#include "framework/core/Text.h"
-#include "framework/math/Types.h"
-
 #include <array>
 #include <cmath>
 #include <limits>
@@ -15,6 +12,9 @@
 #include <string_view>
 #include <type_traits>
 #include <vector>
+
+#include "framework/core/Text.h"
+#include "framework/math/Types.h"
 
 namespace flexgraph {
 
@@ -139,8 +139,8 @@ template <class T>
 T parseTuple(std::string_view s) {
     const auto toks = text::tokens(s);
     if (static_cast<int>(toks.size()) != Tuple<T>::size)
-        throw ParseError("expected " + std::to_string(Tuple<T>::size) + " numbers (" +
-                         Tuple<T>::name + "), got " + std::to_string(toks.size()));
+        throw ParseError("expected " + std::to_string(Tuple<T>::size) + " numbers (" + Tuple<T>::name + "), got " +
+                         std::to_string(toks.size()));
     T t{};
     for (int i = 0; i < Tuple<T>::size; ++i)
         Tuple<T>::set(t, i, toks[i]);
@@ -215,8 +215,7 @@ struct ValueTraits<std::vector<Index>> {
 
 /// Single tuples: Vec3, Rigid3, Edge, ...
 template <class T>
-    requires detail::IsTuple<T>::value && (!std::is_same_v<T, double>)
-struct ValueTraits<T> {
+requires detail::IsTuple<T>::value &&(!std::is_same_v<T, double>)struct ValueTraits<T> {
     static std::string typeName() { return detail::Tuple<T>::name; }
     static void print(const T& v, std::string& out) { detail::Tuple<T>::print(v, out); }
     static T parse(std::string_view s) { return detail::parseTuple<T>(s); }
@@ -224,8 +223,7 @@ struct ValueTraits<T> {
 
 /// Lists of tuples: "x0 y0 z0 x1 y1 z1 ..." for std::vector<Vec3>.
 template <class T>
-    requires detail::IsTuple<T>::value
-struct ValueTraits<std::vector<T>> {
+requires detail::IsTuple<T>::value struct ValueTraits<std::vector<T>> {
     static std::string typeName() { return std::string("list of ") + detail::Tuple<T>::name; }
     static void print(const std::vector<T>& v, std::string& out) {
         for (std::size_t i = 0; i < v.size(); ++i) {

@@ -1,17 +1,17 @@
 #include "framework/io/SceneLoader.h"
 
-#include "framework/core/DisplayOnly.h"
-#include "framework/core/ObjectFactory.h"
-#include "framework/core/Text.h"
-#include "framework/mechanics/MechanicalState.h"
-
-#include <tinyxml2.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include <tinyxml2.h>
+
+#include "framework/core/DisplayOnly.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+#include "framework/mechanics/MechanicalState.h"
 
 namespace flexgraph {
 
@@ -48,8 +48,8 @@ public:
         }
         if (std::string_view(rootElement->Name()) != "Node") {
             diagnostics_.error({file, rootElement->GetLineNum()}, "",
-                               "the root element of a scene must be <Node>, not <" +
-                                   std::string(rootElement->Name()) + ">");
+                               "the root element of a scene must be <Node>, not <" + std::string(rootElement->Name()) +
+                                   ">");
             return nullptr;
         }
         auto root = std::make_unique<Node>("root");
@@ -72,8 +72,8 @@ private:
         std::error_code ec;
         if (!fs::is_regular_file(file, ec)) {
             diagnostics_.error(from.known() ? from : SourceLocation{file, 0}, "",
-                               "cannot open scene file '" + file + "': " +
-                                   (fs::exists(file, ec) ? "not a regular file" : "no such file"));
+                               "cannot open scene file '" + file +
+                                   "': " + (fs::exists(file, ec) ? "not a regular file" : "no such file"));
             return false;
         }
         if (fs::file_size(file, ec) > maxSceneBytes) {
@@ -217,7 +217,8 @@ private:
             if (std::string_view(a->Name()) != "name")
                 diagnostics_.error({targetFile, root->GetLineNum()}, node.path(),
                                    "the root <Node> of an included file takes no attributes but 'name' "
-                                   "(its children are inserted into " + node.path() + ")");
+                                   "(its children are inserted into " +
+                                       node.path() + ")");
         includeStack_.push_back(key);
         readChildren(node, *root, targetFile);
         includeStack_.pop_back();

@@ -27,7 +27,7 @@ struct CompiledScene {
     std::vector<Controller*> controllers;
     AnimationLoop* animationLoop = nullptr;
     std::vector<const VisualModel*> visualModels; ///< what off-screen snapshots draw, in graph order
-    std::vector<const RenderCamera*> cameras;      ///< the scene's snapshot cameras, in graph order
+    std::vector<const RenderCamera*> cameras;     ///< the scene's snapshot cameras, in graph order
 };
 
 class SystemBuilder {

@@ -12,6 +12,7 @@
 #include "components/trajectory/Trajectory.h"
 #include "components/trajectory/TrajectoryFile.h"
 #include "framework/io/SceneLoader.h"
+
 #include "support/TestScene.h"
 
 namespace flexgraph {
