@@ -37,6 +37,9 @@ add_test(NAME render.Video.FramesBecomeAnMp4 COMMAND sh ${CMAKE_CURRENT_SOURCE_D
          $<TARGET_FILE:flexgraph> ${FLEXGRAPH_ROOT} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.Video.FramesBecomeAnMp4 PROPERTIES SKIP_RETURN_CODE 77)
 
+# The C++ sources are formatted as .clang-format says (clang-format-14, as tools/install-deps.sh installs).
+add_test(NAME format.ClangFormat COMMAND bash ${FLEXGRAPH_ROOT}/tools/check-format.sh ${FLEXGRAPH_ROOT})
+
 # Plugins: the loader's error cases (plugins/), and the SDK installed into a
 # temporary prefix with plugins/example built against it out of tree (install/).
 add_subdirectory(plugins)

@@ -8,7 +8,8 @@ packages=(
   build-essential cmake ninja-build
   libeigen3-dev libsuitesparse-dev libmetis-dev libopenblas-dev libtinyxml2-dev libfmt-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
-  clang-14 libclang-rt-14-dev          # the fuzz preset: clang and libFuzzer
+  clang-14 libclang-rt-14-dev          # the asan, fuzz and tsan presets: clang, its sanitizers and libFuzzer
+  clang-format-14                      # tools/check-format.sh (ctest format.ClangFormat)
   libbullet-dev                        # contact obstacles (pkg-config bullet-float64)
   python3 python3-matplotlib           # tools/plot-hand-forces.py (Fig. 5), tools/plot-snapshots.py
   libosmesa6-dev libpng-dev            # off-screen snapshots (framework/render)
