@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/SparseCholesky>
 
@@ -18,6 +19,7 @@
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/mechanics/MechanicalSystem.h"
+#include "framework/solvers/LineSearch.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/NewtonMinimizer.h"
 #include "framework/solvers/Objectives.h"
@@ -256,18 +258,20 @@ void ChompPlanner::recordOutcomes(nlohmann::json& report, const nlohmann::json& 
 /// also meet the criteria at its end equilibrium.
 double ChompPlanner::lineSearch(const Waypoints& x, const Waypoints& direction, double slope, double alpha,
                                 const Evaluation& current, Evaluation& trial, bool& atBoundary) {
-    const double armijo = 1e-4;
     const double floor = d_stepTolerance.value() > 0 ? d_stepTolerance.value() : 1e-6;
     const double minimumAlpha = floor / std::max(1e-300, direction.cwiseAbs().maxCoeff());
-    for (; alpha >= minimumAlpha; alpha *= 0.5) {
-        trial = evaluate(x + alpha * direction);
-        const bool decrease = trial.ok() && trial.cost <= current.cost + armijo * alpha * slope;
+    const linesearch::Backtracking trials{.initial = alpha, .smallest = minimumAlpha};
+    const std::optional<double> accepted = linesearch::backtrack(trials, [&](double length) {
+        trial = evaluate(x + length * direction);
+        const bool decrease = trial.ok() && linesearch::sufficientDecrease(trial.cost, current.cost, length, slope,
+                                                                           linesearch::armijoCoefficient);
         const bool feasible = !d_keepCriteria.value() || meetsCriteria(trial);
         if (decrease && feasible)
-            return alpha;
+            return true;
         atBoundary = decrease && !feasible;
-    }
-    return 0;
+        return false;
+    });
+    return accepted.value_or(0);
 }
 
 /// Why the descent stops after a line search that found no step.

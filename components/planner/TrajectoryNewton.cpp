@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <thread>
 
 #include "components/planner/TrajectoryOptimizer.h"
 #include "framework/core/Text.h"
+#include "framework/solvers/LineSearch.h"
 
 namespace flexgraph {
 
@@ -19,7 +21,6 @@ double since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-constexpr double roundOff = 64 * std::numeric_limits<double>::epsilon();
 constexpr double largestShift = 1e8;
 
 } // namespace
@@ -97,7 +98,7 @@ bool TrajectoryOptimizer::newtonStep(double mu, trajopt::Step& step) {
     auto t = Clock::now();
     std::vector<char> factorised(T, 0);
     forEachSample([&](std::size_t k) {
-        for (double shift = mu; shift <= largestShift; shift = std::max(1e-8, 10 * shift))
+        for (double shift = mu; shift <= largestShift; shift = linesearch::ShiftSchedule::raised(shift))
             if (samples_[k]->factorize(shift)) {
                 factorised[k] = 1;
                 return;
@@ -226,13 +227,14 @@ void TrajectoryOptimizer::moveTo(const trajopt::Step& step, double alpha) {
 double TrajectoryOptimizer::lineSearch(const trajopt::Step& step, double value, double& alpha) {
     const auto t = Clock::now();
     double result = std::numeric_limits<double>::infinity();
-    for (alpha = 1; alpha >= 1e-10; alpha *= 0.5) {
-        const double f = valueAlong(step, alpha);
-        if (f <= value + 1e-4 * alpha * step.slope) {
-            result = f;
-            break;
-        }
-    }
+    const std::optional<double> accepted = linesearch::backtrack({.smallest = 1e-10}, [&](double trial) {
+        const double f = valueAlong(step, trial);
+        if (!linesearch::sufficientDecrease(f, value, trial, step.slope, linesearch::armijoCoefficient))
+            return false;
+        result = f;
+        return true;
+    });
+    alpha = accepted.value_or(0);
     seconds_[3] += since(t);
     return result;
 }
@@ -269,11 +271,11 @@ bool TrajectoryOptimizer::solveStage(double tolerance, nlohmann::json& history, 
         while (!std::isfinite(next)) {
             if (newtonStep(mu, step) && step.slope < 0) {
                 next = lineSearch(step, value, alpha);
-                if (!std::isfinite(next) && -step.slope <= roundOff * std::abs(value))
+                if (!std::isfinite(next) && linesearch::negligibleAgainst(-step.slope, value))
                     return true; // no decrease is measurable: converged at round-off
             }
             if (!std::isfinite(next)) {
-                mu = std::max(1e-8, 10 * mu);
+                mu = linesearch::ShiftSchedule::raised(mu);
                 if (mu > largestShift) {
                     failure = "no descent step at iteration " + std::to_string(it) +
                               " even with regularisation 1e8; KKT residual " + text::formatDouble(r) + " N";
@@ -289,10 +291,10 @@ bool TrajectoryOptimizer::solveStage(double tolerance, nlohmann::json& history, 
         // Levenberg-Marquardt's update: short steps mean the quadratic model
         // is poor (contacts switching, strong nonlinearity): shift more.
         if (alpha == 1)
-            mu = mu > 1e-8 ? mu / 10 : 0;
+            mu = linesearch::ShiftSchedule::lowered(mu);
         else if (alpha < 0.1)
             mu = std::max(1e-6, 10 * mu);
-        if (alpha == 1 && -step.slope <= roundOff * std::abs(next))
+        if (alpha == 1 && linesearch::negligibleAgainst(-step.slope, next))
             return true;
     }
     if (residual() <= tolerance)

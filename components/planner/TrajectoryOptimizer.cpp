@@ -13,6 +13,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
+#include "framework/solvers/LineSearch.h"
 
 namespace flexgraph {
 
@@ -214,18 +215,17 @@ bool TrajectoryOptimizer::relaxObject(std::size_t k, double tolerance, std::stri
             return true;
         double shift = 0;
         while (!s.factorize(shift))
-            shift = std::max(1e-8, 10 * shift);
+            shift = linesearch::ShiftSchedule::raised(shift);
         const Eigen::VectorXd dz = s.objectStep(noHandStep);
         const double slope = s.gz.dot(dz);
-        double alpha = 1;
-        for (; alpha > 1e-12; alpha *= 0.5) {
+        const auto decreases = [&](double alpha) {
             s.step(q_[k], dz, noHandStep, alpha, trial);
-            if (s.energy(trial) <= s.value + 1e-4 * alpha * slope)
-                break;
-        }
-        if (alpha <= 1e-12) {
+            return linesearch::sufficientDecrease(s.energy(trial), s.value, alpha, slope,
+                                                  linesearch::armijoCoefficient);
+        };
+        if (!linesearch::backtrack({.smallest = 1e-12}, decreases)) {
             // No decrease is measurable: at round-off the static solve is done.
-            if (-slope <= 64 * 2.2e-16 * std::abs(s.value))
+            if (linesearch::negligibleAgainst(-slope, s.value))
                 return true;
             failure = "the static solve of sample " + std::to_string(k + 1) + " (t = " + text::formatDouble(times_[k]) +
                       " s) found no descent; residual " + text::formatDouble(s.gz.norm()) + " N";

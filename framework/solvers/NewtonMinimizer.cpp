@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "framework/core/Text.h"
 
@@ -34,7 +35,7 @@ bool NewtonMinimizer::atRoundoff(const DofVector& dx, const Configuration& q) co
     double scale = 1.0;
     for (double c : q.q)
         scale = std::max(scale, std::abs(c));
-    return dx.lpNorm<Eigen::Infinity>() <= 64 * std::numeric_limits<double>::epsilon() * scale;
+    return dx.lpNorm<Eigen::Infinity>() <= linesearch::relativeRoundoff * scale;
 }
 
 void NewtonMinimizer::prepare(Configuration& q, const NewtonSettings& settings) {
@@ -112,7 +113,7 @@ NewtonReport NewtonMinimizer::iterate(Objective& objective, Configuration& q, do
             return succeed(report, q);
         if (result != StepResult::Accepted)
             return fail(report, objective, q, settings, "no step reduces the energy, even regularised");
-        mu = mu < 1e-7 ? 0 : mu * 0.1;
+        mu = linesearch::ShiftSchedule::lowered(mu);
 
         const double previous = residual;
         residual = acceptedGradient(q); // the line search evaluated it with the value
@@ -196,7 +197,7 @@ bool NewtonMinimizer::decrementBelowRoundoff(double value) {
     // the friction-0.5 O-ring stopped at a residual of 1e6 N.
     if (!(decrement >= 0))
         return false;
-    if (decrement <= 64 * std::numeric_limits<double>::epsilon() * std::abs(value))
+    if (linesearch::negligibleAgainst(decrement, value))
         return true;
     // The physical rule: the correction still to come, estimated with a
     // factor that has just shown it models H (full step, or a chord step
@@ -227,7 +228,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::regularizedStep(Objective& objectiv
     hessian_.finish();
     const SparseMatrix& h = hessian_.matrix();
     hessianValues_.assign(h.valuePtr(), h.valuePtr() + h.nonZeros());
-    // mu grows tenfold per rejected attempt, starting at 1e-8 (14 attempts).
+    // mu grows tenfold per rejected attempt, starting at 1e-8 (14 attempts: up to 1e5).
     for (int attempt = 0; attempt < 14; ++attempt) {
         const StepResult result = tryStep(objective, q, value, mu, settings, report);
         if (result == StepResult::RegularizedAtRoundoff) {
@@ -243,7 +244,7 @@ NewtonMinimizer::StepResult NewtonMinimizer::regularizedStep(Objective& objectiv
             return result;
         if (!settings.regularize)
             return StepResult::Failed;
-        mu = mu == 0 ? 1e-8 : mu * 10;
+        mu = linesearch::ShiftSchedule::raised(mu);
         ++report.regularizedSteps;
     }
     return StepResult::Failed;
@@ -296,10 +297,10 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     if (!(slope < 0))
         return StepResult::Rejected; // not a descent direction: H is indefinite here
 
-    // Backtracking: halve the step until the energy decreases enough.
-    double alpha = 1.0;
-    const double roundoff = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(value));
-    for (int k = 0; k < settings.maxLineSearchIterations; ++k, alpha *= settings.lineSearchShrink) {
+    // Backtracking: shrink the step until the energy decreases enough.
+    const linesearch::Backtracking trials{.shrink = settings.lineSearchShrink,
+                                          .maxTrials = settings.maxLineSearchIterations};
+    const std::optional<double> accepted = linesearch::backtrack(trials, [&](double alpha) {
         system_.retract(q, step_, alpha, trial_);
         system_.enforceConstraints(trial_);
         // The gradient with the value: a trial is mostly accepted, and then
@@ -310,32 +311,28 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
                 invalidTrial_.q = trial_.q;
                 sawInvalidTrial_ = true;
             }
-            continue;
+            return false;
         }
-        bool accept = trialValue <= value + settings.armijoCoefficient * alpha * slope;
-        if (!accept && std::abs(trialValue - value) <= roundoff) {
-            // Near the minimum the energy change drowns in round-off; accept if the residual falls.
-            trialGradient_ = trialFullGradient_;
-            system_.reduce(trial_, trialGradient_);
-            accept = freeNorm(trialGradient_) < freeNorm(gradient_);
-        }
-        if (accept) {
-            lastStepFullNewton_ = mu == 0 && alpha == 1.0;
-            lastStepChord_ = false;
-            stepDecrement_ = -slope;
-            travelled_ += alpha * step_;
-            step_ *= alpha;
-            q.q.swap(trial_.q);
-            value = trialValue;
-            return StepResult::Accepted;
-        }
-    }
+        if (!linesearch::sufficientDecrease(trialValue, value, alpha, slope, settings.armijoCoefficient) &&
+            !(linesearch::changeWithinRoundoff(trialValue, value) && trialResidualFalls()))
+            return false;
+        lastStepFullNewton_ = mu == 0 && alpha == 1.0;
+        lastStepChord_ = false;
+        stepDecrement_ = -slope;
+        travelled_ += alpha * step_;
+        step_ *= alpha;
+        q.q.swap(trial_.q);
+        value = trialValue;
+        return true;
+    });
+    if (accepted)
+        return StepResult::Accepted;
     // No trial lowered the energy or the residual, and the decrease the
     // model predicts (the Newton decrement -g.dx) is below the energy's
     // round-off: q is a minimiser as far as the energy can tell. This is
     // how a solve ends when a stiff term (a 3e10 N/m hand) holds the
     // residual at K ulp(x), far above any absolute threshold.
-    if (-slope <= roundoff)
+    if (-slope <= linesearch::energyRoundoff(value))
         return mu == 0 ? StepResult::AtRoundoff : StepResult::RegularizedAtRoundoff;
     return StepResult::Rejected;
 }
@@ -354,14 +351,8 @@ NewtonMinimizer::StepResult NewtonMinimizer::chordStep(Objective& objective, Con
     const double trialValue = objective.valueAndGradient(trial_, trialFullGradient_);
     if (!std::isfinite(trialValue))
         return StepResult::Rejected;
-    bool accept = trialValue <= value + settings.armijoCoefficient * slope;
-    const double roundoff = 64 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(value));
-    if (!accept && std::abs(trialValue - value) <= roundoff) {
-        trialGradient_ = trialFullGradient_;
-        system_.reduce(trial_, trialGradient_);
-        accept = freeNorm(trialGradient_) < freeNorm(gradient_);
-    }
-    if (!accept)
+    if (!linesearch::sufficientDecrease(trialValue, value, 1.0, slope, settings.armijoCoefficient) &&
+        !(linesearch::changeWithinRoundoff(trialValue, value) && trialResidualFalls()))
         return StepResult::Rejected;
     lastStepChord_ = true;
     lastStepFullNewton_ = false;
@@ -370,6 +361,13 @@ NewtonMinimizer::StepResult NewtonMinimizer::chordStep(Objective& objective, Con
     q.q.swap(trial_.q);
     value = trialValue;
     return StepResult::Accepted;
+}
+
+bool NewtonMinimizer::trialResidualFalls() {
+    // Near the minimum the energy change drowns in round-off: the residual decides.
+    trialGradient_ = trialFullGradient_;
+    system_.reduce(trial_, trialGradient_);
+    return freeNorm(trialGradient_) < freeNorm(gradient_);
 }
 
 std::string NewtonMinimizer::failureReport(Objective& objective, const Configuration& q, const std::string& why) {

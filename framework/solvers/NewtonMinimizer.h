@@ -37,6 +37,7 @@
 #include <vector>
 
 #include "framework/mechanics/MechanicalSystem.h"
+#include "framework/solvers/LineSearch.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/Objective.h"
 
@@ -51,8 +52,8 @@ struct NewtonSettings {
     double relativeCorrection = 0;         ///< stop when |dx| <= this * |q (-) q_start| (0: off)
     bool failOnResidualGrowth = false;     ///< fail as soon as an iteration raises |g|
     int maxLineSearchIterations = 12;
-    double lineSearchShrink = 0.5;   ///< step factor between line-search trials
-    double armijoCoefficient = 1e-4; ///< sufficient-decrease factor
+    double lineSearchShrink = 0.5;                            ///< step factor between line-search trials
+    double armijoCoefficient = linesearch::armijoCoefficient; ///< sufficient-decrease factor
     bool regularize = true;
     bool restoreOnFailure = false; ///< on failure return the start instead of the last iterate
     /// Chord steps with the last factor while the Newton decrement falls by
@@ -141,6 +142,10 @@ private:
     /// search just accepted, from the gradient it evaluated there
     /// (trialFullGradient_); returns |gradient_|.
     double acceptedGradient(const Configuration& q);
+    /// Whether the reduced gradient at trial_ (from trialFullGradient_) is
+    /// smaller than at q: the acceptance of a trial whose energy change is
+    /// within round-off.
+    bool trialResidualFalls();
     /// True when |dx| is below what q can resolve in floating point.
     bool atRoundoff(const DofVector& dx, const Configuration& q) const;
     std::string failureReport(Objective& objective, const Configuration& q, const std::string& why);
