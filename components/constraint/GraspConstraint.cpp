@@ -95,9 +95,11 @@ public:
         if (d_releaseTime.isSet() && !(d_releaseTime.value() > d_graspTime.value()))
             throw ComponentError("releaseTime " + text::formatDouble(d_releaseTime.value()) +
                                  " s must be after graspTime " + text::formatDouble(d_graspTime.value()) + " s");
-        offsets_.resize(d_indices.value().size());
-        relative_.resize(d_indices.value().size());
-        firstTerm_.resize(d_indices.value().size());
+        indices_ = d_indices.value();
+        handIndex_ = d_handIndex.value();
+        offsets_.resize(indices_.size());
+        relative_.resize(indices_.size());
+        firstTerm_.resize(indices_.size());
     }
 
     std::vector<const MechanicalState*> states() const override { return {object_, hand_}; }
@@ -110,10 +112,11 @@ public:
     void setTime(double t) override {
         const bool active =
             reached(t, d_graspTime.value()) && (!d_releaseTime.isSet() || !reached(t, d_releaseTime.value()));
-        if (active == d_active.value())
+        if (active == active_)
             return;
         if (active)
             close();
+        active_ = active;
         d_active.setValue(active);
         ++version_;
     }
@@ -144,9 +147,7 @@ private:
     bool rigidHand() const { return hand_->kind() == StateKind::Rigid3; }
     /// Whether the object's orientations are bound too.
     bool bindsOrientation() const { return Types::kind == StateKind::Rigid3 && rigidHand(); }
-    int handDof() const {
-        return hand_->layout().dofOffset + dofSize(hand_->kind()) * static_cast<int>(d_handIndex.value());
-    }
+    int handDof() const { return hand_->layout().dofOffset + dofSize(hand_->kind()) * static_cast<int>(handIndex_); }
 
     /// Records the offsets of the grasped points in the hand's frame, from
     /// the states' current values.
@@ -154,6 +155,12 @@ private:
 
     const MechanicalState* object_ = nullptr;
     const MechanicalState* hand_ = nullptr;
+    // The fields the slave hooks need, copied in init (and active_ in
+    // setTime): they run on the planner's threads, and evaluation reads no
+    // Data (ForceField.h).
+    std::vector<Index> indices_;
+    Index handIndex_ = 0;
+    bool active_ = false;
     std::vector<Vec3> offsets_;  ///< o_i, hand frame (m)
     std::vector<Quat> relative_; ///< Q_i = R_h^T R_i
     std::vector<int> firstTerm_; ///< each point's first slave term in the DofMap
@@ -169,8 +176,8 @@ void GraspConstraint<Types>::close() {
     object_->writePositions(now.q.data() + hand_->coordCount());
     const StateLayout handLayout{0, 0, hand_->size()};
     const StateLayout objectLayout{hand_->coordCount(), 0, object_->size()};
-    const Rigid3 h = handPose(*hand_, handLayout, now, d_handIndex.value());
-    const auto& indices = d_indices.value();
+    const Rigid3 h = handPose(*hand_, handLayout, now, handIndex_);
+    const auto& indices = indices_;
     for (std::size_t k = 0; k < indices.size(); ++k) {
         const auto c = now.get<Types>(objectLayout, indices[k]);
         offsets_[k] = h.orientation.conjugate() * (Types::center(c) - h.center);
@@ -181,10 +188,10 @@ void GraspConstraint<Types>::close() {
 
 template <class Types>
 void GraspConstraint<Types>::declareDofs(DofMap& map) {
-    if (!d_active.value())
+    if (!active_)
         return;
     const int h = handDof();
-    const auto& indices = d_indices.value();
+    const auto& indices = indices_;
     for (std::size_t k = 0; k < indices.size(); ++k) {
         const int d = dofIndex<Types>(object_->layout(), indices[k]);
         if (!rigidHand()) {
@@ -211,9 +218,9 @@ void GraspConstraint<Types>::declareDofs(DofMap& map) {
 
 template <class Types>
 void GraspConstraint<Types>::updateCoefficients(const Configuration& q, DofMap& map) const {
-    if (!d_active.value() || !rigidHand())
+    if (!active_ || !rigidHand())
         return;
-    const Rigid3 h = handPose(*hand_, q, d_handIndex.value());
+    const Rigid3 h = handPose(*hand_, q, handIndex_);
     for (std::size_t k = 0; k < offsets_.size(); ++k) {
         const Vec3 r = h.orientation * offsets_[k];
         const int t = firstTerm_[k];
@@ -228,10 +235,10 @@ void GraspConstraint<Types>::updateCoefficients(const Configuration& q, DofMap& 
 
 template <class Types>
 void GraspConstraint<Types>::enforce(Configuration& q) const {
-    if (!d_active.value())
+    if (!active_)
         return;
-    const Rigid3 h = handPose(*hand_, q, d_handIndex.value());
-    const auto& indices = d_indices.value();
+    const Rigid3 h = handPose(*hand_, q, handIndex_);
+    const auto& indices = indices_;
     for (std::size_t k = 0; k < indices.size(); ++k) {
         auto c = q.get<Types>(object_->layout(), indices[k]);
         const Vec3 p = h.center + h.orientation * offsets_[k];
@@ -249,11 +256,11 @@ void GraspConstraint<Types>::enforce(Configuration& q) const {
 template <class Types>
 void GraspConstraint<Types>::addMapStiffness(const Configuration& q, const DofVector& gradient,
                                              MatrixAccumulator& H) const {
-    if (!d_active.value() || !rigidHand())
+    if (!active_ || !rigidHand())
         return;
-    const Rigid3 h = handPose(*hand_, q, d_handIndex.value());
+    const Rigid3 h = handPose(*hand_, q, handIndex_);
     Mat3 block = Mat3::Zero();
-    const auto& indices = d_indices.value();
+    const auto& indices = indices_;
     for (std::size_t k = 0; k < indices.size(); ++k) {
         const Vec3 r = h.orientation * offsets_[k];
         const Vec3 g = gradient.segment<3>(dofIndex<Types>(object_->layout(), indices[k]));
@@ -264,16 +271,16 @@ void GraspConstraint<Types>::addMapStiffness(const Configuration& q, const DofVe
 
 template <class Types>
 void GraspConstraint<Types>::recordReactions(const Configuration& q, const DofVector& gradient) {
-    if (!d_active.value()) {
+    if (!active_) {
         d_reactionForce.setValue(Vec3::Zero());
         d_reactionMoment.setValue(Vec3::Zero());
         return;
     }
     // At a solution the slave entries of the gradient (inertia minus applied
     // forces) are exactly what the hand must supply.
-    const Rigid3 h = handPose(*hand_, q, d_handIndex.value());
+    const Rigid3 h = handPose(*hand_, q, handIndex_);
     Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
-    for (Index i : d_indices.value()) {
+    for (Index i : indices_) {
         const int d = dofIndex<Types>(object_->layout(), i);
         const Vec3 f = gradient.segment<3>(d);
         force += f;

@@ -126,6 +126,7 @@ public:
             throw ComponentError(e.what());
         }
         kappa_ = std::visit([](const auto& m) { return m.bulkModulus(); }, material_);
+        projectToPSD_ = d_projectToPSD.value();
         const std::string& f = d_formulation.value();
         formulation_ = f == "mixed"           ? Formulation::Mixed
                        : f == "nodalPressure" ? Formulation::NodalPressure
@@ -296,7 +297,7 @@ private:
         for (std::size_t e = 0; e < elements_.size(); ++e) {
             const TetElement& el = elements_[e];
             Mat12 k = fem::elementStiffness(el.restInverse, tangentOf(e, deformation(q, el)), el.volume);
-            if (d_projectToPSD.value())
+            if (projectToPSD_)
                 k = positivePart(k);
             for (int a = 0; a < 4; ++a)
                 for (int c = 0; c < 4; ++c)
@@ -415,7 +416,8 @@ private:
     const MechanicalState* state_ = nullptr;
     fem::HyperelasticMaterial material_;
     Formulation formulation_ = Formulation::Displacement;
-    double kappa_ = 0; ///< the material's bulk modulus (Pa)
+    double kappa_ = 0;          ///< the material's bulk modulus (Pa)
+    bool projectToPSD_ = false; ///< projectToPSD, copied in init: evaluation reads no Data (ForceField.h)
     std::vector<TetElement> elements_;
     fem::NodePatches patches_; ///< nodalPressure only
 };

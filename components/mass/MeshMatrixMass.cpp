@@ -62,6 +62,7 @@ public:
                 points_.mass[v] += volumes_[e] / 4;
         }
         points_.gravity = node()->gravity();
+        lumping_ = d_lumping.value();
     }
 
     double energy(const Configuration& q) const override { return points_.energy(q, state_->layout()); }
@@ -70,7 +71,7 @@ public:
 
     void addMassMatrix(const Configuration&, MatrixAccumulator& M, double scale) const override {
         const StateLayout& l = state_->layout();
-        if (d_lumping.value()) {
+        if (lumping_) {
             points_.addMassMatrix(l, M, scale);
             return;
         }
@@ -86,7 +87,7 @@ public:
         const auto velocity = [&](Index i) -> Vec3 {
             return v.segment<3>(dofIndex<Vec3Types>(l, i));
         };
-        if (d_lumping.value())
+        if (lumping_)
             return points_.kineticEnergy(l, v);
         double e = 0;
         for (std::size_t k = 0; k < tetrahedra_.size(); ++k) {
@@ -110,6 +111,7 @@ private:
     std::vector<Tetrahedron> tetrahedra_;
     std::vector<double> volumes_; ///< per tetrahedron, its mass after init (kg)
     LumpedPointMass points_;      ///< the lumped (row-sum) mass per point, and gravity
+    bool lumping_ = false;        ///< lumping, copied in init: evaluation reads no Data (ForceField.h)
 };
 
 const bool registered = registerComponent<MeshMatrixMass>(

@@ -33,7 +33,16 @@ void BaseData::linkTo(const BaseData& source) {
     }
 }
 
+namespace {
+thread_local std::uint64_t fieldReadsOnThisThread = 0;
+} // namespace
+
+std::uint64_t BaseData::readsOnThisThread() {
+    return fieldReadsOnThisThread;
+}
+
 void BaseData::pullFromSource() const {
+    ++fieldReadsOnThisThread;
     if (source_ == nullptr || source_->version() == sourceVersionSeen_)
         return;
     // Record first: a cycle through links then ends instead of recursing.

@@ -59,6 +59,11 @@ public:
     void linkTo(const BaseData& source);
     const BaseData* source() const { return source_; }
 
+    /// How many field values (Data::value, edit, text) this thread has read.
+    /// Force fields read none while they evaluate (ForceField.h); the tests
+    /// check that with this count.
+    static std::uint64_t readsOnThisThread();
+
 protected:
     /// Copies the source's value when it changed since the last copy.
     void pullFromSource() const;

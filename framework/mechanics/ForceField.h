@@ -11,7 +11,14 @@
 /// displacements, and world-frame rotation vectors on Rigid3 frames.
 ///
 /// Implementations are const and keep no per-configuration cache, so they can
-/// be evaluated at any configuration, in any order, from several threads.
+/// be evaluated at any configuration, in any order, from several threads (the
+/// TrajectoryOptimizer evaluates one sample per thread). For that, evaluation
+/// reads no Data field: reading one is not thread safe (a linked field copies
+/// its source into itself on the first read after the source changed, see
+/// BaseData::pullFromSource). Copy every parameter evaluation needs into a
+/// plain member in init, or where it changes (setTime); the same holds for a
+/// ProjectiveConstraint's slave hooks and an ObstacleContact's measure.
+/// tests/unit/test_evaluation_reads_no_data.cpp checks every shipped scene.
 
 #include <limits>
 #include <string>
