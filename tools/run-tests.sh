@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds the release preset and runs its tests.
 #   tools/run-tests.sh          release build + ctest
-#   tools/run-tests.sh --full   also the asan preset (build + ctest) and 60 s of fuzzing with it
+#   tools/run-tests.sh --full   also the asan preset (build + ctest) and 60 s of fuzzing with it,
+#                               and the tsan preset (the threaded tests' programs only, and those tests)
 # Exits non-zero on any failure.
 set -euo pipefail
 
-usage() { sed -n '2,5s/^# \{0,1\}//p' "$0"; }
+usage() { sed -n '2,6s/^# \{0,1\}//p' "$0"; }
 full=0
 for arg in "$@"; do
   case "$arg" in
@@ -34,9 +35,11 @@ build_and_test() {
 
 build_and_test release
 if [ "$full" -eq 1 ]; then
-  # The asan build also holds the fuzz targets (see CMakePresets.json): no third build.
+  # The asan build also holds the fuzz targets (see CMakePresets.json): no separate fuzz build.
   build_and_test asan
   phase "asan: 60 s of fuzzing"
   bash tools/fuzz/run-fuzzer.sh build/asan 60
+  # The tsan build preset builds only the programs of the threaded tests.
+  build_and_test tsan
 fi
 phase "all passed"
