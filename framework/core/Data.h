@@ -123,6 +123,16 @@ Rule<T> nonNegative() {
             }};
 }
 
+/// v >= lo; `why` (may be empty) is added to the message.
+template <class T>
+Rule<T> atLeast(T lo, std::string why = {}) {
+    const std::string d = ">= " + printValue(lo);
+    return {d, [lo, d, why](const T& v) {
+                return v >= lo ? std::string()
+                               : "must be " + d + ", not " + printValue(v) + (why.empty() ? "" : ": " + why);
+            }};
+}
+
 template <class T>
 Rule<T> inRange(T lo, T hi) {
     const std::string d = "in [" + printValue(lo) + ", " + printValue(hi) + "]";

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "framework/core/NameRule.h"
+
 namespace flexgraph {
 
 Node::Node(std::string name) {
@@ -23,6 +25,8 @@ const Node& Node::root() const {
 }
 
 void Node::checkNameFree(const std::string& name) const {
+    if (const auto problem = nameProblem(name))
+        throw ComponentError("the name '" + printableName(name) + "' " + *problem);
     if (child(name) != nullptr)
         throw ComponentError("the name '" + name + "' is already used by a child node of " + path());
     if (component(name) != nullptr)
@@ -32,6 +36,7 @@ void Node::checkNameFree(const std::string& name) const {
 Node& Node::addChild(std::unique_ptr<Node> c) {
     checkNameFree(c->name());
     c->parent_ = this;
+    childByName_.emplace(c->name(), c.get());
     children_.push_back(std::move(c));
     return *children_.back();
 }
@@ -41,10 +46,8 @@ Component& Node::addComponent(std::unique_ptr<Component> c) {
         // SOFA names an unnamed object after its class; add a number if taken.
         std::string base = c->tag().empty() ? std::string("component") : c->tag();
         // Start numbering after the components of the same tag, so that naming
-        // n unnamed components costs O(n) lookups each, not O(n^2).
-        int k = 1;
-        for (const auto& existing : components_)
-            k += existing->tag() == c->tag();
+        // n unnamed components costs O(n) lookups in all, not O(n^2).
+        int k = 1 + componentsPerTag_[c->tag()];
         std::string candidate = k == 1 ? base : base + std::to_string(k);
         while (child(candidate) != nullptr || component(candidate) != nullptr)
             candidate = base + std::to_string(++k);
@@ -53,22 +56,20 @@ Component& Node::addComponent(std::unique_ptr<Component> c) {
         checkNameFree(c->name());
     }
     c->node_ = this;
+    ++componentsPerTag_[c->tag()];
+    componentByName_.emplace(c->name(), c.get());
     components_.push_back(std::move(c));
     return *components_.back();
 }
 
 Node* Node::child(std::string_view n) const {
-    for (const auto& c : children_)
-        if (c->name() == n)
-            return c.get();
-    return nullptr;
+    const auto it = childByName_.find(n);
+    return it == childByName_.end() ? nullptr : it->second;
 }
 
 Component* Node::component(std::string_view n) const {
-    for (const auto& c : components_)
-        if (c->name() == n)
-            return c.get();
-    return nullptr;
+    const auto it = componentByName_.find(n);
+    return it == componentByName_.end() ? nullptr : it->second;
 }
 
 std::string Node::path() const {

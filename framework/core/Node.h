@@ -4,6 +4,8 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "framework/core/Base.h"
@@ -23,6 +25,7 @@ public:
     const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
 
     /// Adds a child; names must be unique within a node (throws ComponentError).
+    /// Names are fixed once added: the node looks its children up by name in a hash table.
     Node& addChild(std::unique_ptr<Node> child);
     /// Adds a component; an unnamed one is named after its tag.
     Component& addComponent(std::unique_ptr<Component> component);
@@ -39,18 +42,42 @@ public:
     /// False when this node or an ancestor has activated="false".
     bool isActive() const;
 
-    Data<double> d_dt{this, "dt", 0.01, "time step (s), inherited by child nodes", rules::positive<double>()};
+    /// The shortest time step accepted (s). Much shorter steps are mistakes:
+    /// the inertia term M / dt^2 of an implicit step then dwarfs any stiffness
+    /// below double precision, and 1 / dt^2 overflows below 1.5e-154 s.
+    static constexpr double minTimeStep = 1e-12;
+    Data<double> d_dt{this, "dt", 0.01, "time step (s), inherited by child nodes",
+                      rules::atLeast<double>(minTimeStep, "the inertia M / dt^2 of a shorter step dwarfs any "
+                                                          "stiffness below double precision")};
     Data<Vec3> d_gravity{this, "gravity", Vec3(0, -9.81, 0), "gravity acceleration (m/s^2), inherited by child nodes"};
+    /// The run's length, on the root node: `flexgraph run` without --steps runs
+    /// endTime / dt steps (framework/simulation/RunLength.h).
+    Data<double> d_endTime{this, "endTime", 0.0,
+                           "on the root node: simulated time of a run (s); flexgraph run without --steps runs "
+                           "endTime / dt steps, which must be a whole number",
+                           rules::positive<double>()};
     Data<bool> d_animate{this, "animate", false, "SOFA's start-animating flag; runs are driven by 'flexgraph run'"};
     Data<bool> d_activated{this, "activated", true,
                            "when false, this node and its subtree take no part in the simulation"};
 
 private:
+    /// Lets the name tables be searched with a string_view, without a copy.
+    struct NameHash {
+        using is_transparent = void;
+        std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+    };
+    template <class T>
+    using NameTable = std::unordered_map<std::string, T*, NameHash, std::equal_to<>>;
+
     void checkNameFree(const std::string& name) const;
 
     Node* parent_ = nullptr;
     std::vector<std::unique_ptr<Node>> children_;
     std::vector<std::unique_ptr<Component>> components_;
+    // Name lookups in O(1), so that loading n siblings costs O(n), not O(n^2).
+    NameTable<Node> childByName_;
+    NameTable<Component> componentByName_;
+    std::unordered_map<std::string, int> componentsPerTag_; ///< for naming unnamed components
 };
 
 /// Context lookup, as SOFA does it: the components of type T in `start`, else
