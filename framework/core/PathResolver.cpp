@@ -1,9 +1,9 @@
 #include "framework/core/PathResolver.h"
 
+#include <vector>
+
 #include "framework/core/Node.h"
 #include "framework/core/Text.h"
-
-#include <vector>
 
 namespace flexgraph::paths {
 
@@ -40,13 +40,12 @@ std::vector<std::string> namesIn(const Node& node) {
 }
 
 /// Walks `segments` from `node`; the last one may name a component.
-Base* walk(const Node* node, const std::vector<std::string_view>& segments, std::size_t first,
-           std::string& why) {
+Base* walk(const Node* node, const std::vector<std::string_view>& segments, std::size_t first, std::string& why) {
     Base* current = const_cast<Node*>(node);
     for (std::size_t i = first; i < segments.size(); ++i) {
         const std::string_view s = segments[i];
         if (node == nullptr) {
-            why = "'" + std::string(segments[i - 1]) + "' is a component, not a node";
+            why = text::quoted(segments[i - 1]) + " is a component, not a node";
             return nullptr;
         }
         if (s == ".")
@@ -63,8 +62,8 @@ Base* walk(const Node* node, const std::vector<std::string_view>& segments, std:
         Base* next = childObject(*node, s);
         if (next == nullptr) {
             const auto names = namesIn(*node);
-            why = "node " + node->path() + " has no child or component named '" + std::string(s) +
-                  "'" + text::suggestion(s, names);
+            why = "node " + node->path() + " has no child or component named " + text::quoted(s) +
+                  text::suggestion(s, names);
             return nullptr;
         }
         current = next;
@@ -93,8 +92,8 @@ Base* findObject(const Node& from, std::string_view path, std::string& why) {
         for (const Node* n = &from; n != nullptr; n = n->parent())
             if (Base* b = childObject(*n, segments[0]))
                 return b;
-        why = "no component or node named '" + std::string(segments[0]) + "' in " + from.path() +
-              " or its ancestors" + text::suggestion(segments[0], namesIn(from));
+        why = "no component or node named " + text::quoted(segments[0]) + " in " + from.path() + " or its ancestors" +
+              text::suggestion(segments[0], namesIn(from));
         return nullptr;
     }
     return walk(&from, segments, 0, why);
@@ -103,9 +102,8 @@ Base* findObject(const Node& from, std::string_view path, std::string& why) {
 BaseData* findField(const Node& from, std::string_view path, std::string& why) {
     const std::size_t slash = path.rfind('/');
     const std::size_t dot = path.rfind('.');
-    const bool hasField = dot != std::string_view::npos &&
-                          (slash == std::string_view::npos || dot > slash) && dot + 1 < path.size() &&
-                          path.substr(slash == std::string_view::npos ? 0 : slash + 1) != "..";
+    const bool hasField = dot != std::string_view::npos && (slash == std::string_view::npos || dot > slash) &&
+                          dot + 1 < path.size() && path.substr(slash == std::string_view::npos ? 0 : slash + 1) != "..";
     if (!hasField || dot == 0 || path[dot - 1] == '/') {
         why = "a link to a value is written '@object.field' (e.g. '@box.indices')";
         return nullptr;
@@ -119,8 +117,7 @@ BaseData* findField(const Node& from, std::string_view path, std::string& why) {
         std::vector<std::string> names;
         for (const BaseData* f : owner->fields())
             names.push_back(f->name());
-        why = owner->path() + " has no field '" + std::string(fieldName) + "'" +
-              text::suggestion(fieldName, names);
+        why = owner->path() + " has no field " + text::quoted(fieldName) + text::suggestion(fieldName, names);
     }
     return field;
 }

@@ -84,6 +84,20 @@ std::string toLower(std::string_view s) {
     return out;
 }
 
+std::string abbreviated(std::string_view token) {
+    if (token.size() <= maxEchoedLength)
+        return std::string(token);
+    // Cut on a UTF-8 character boundary: continuation bytes are 10xxxxxx.
+    std::size_t cut = maxEchoedLength;
+    while (cut > 0 && (static_cast<unsigned char>(token[cut]) & 0xC0) == 0x80)
+        --cut;
+    return std::string(token.substr(0, cut)) + "...(" + std::to_string(token.size()) + " bytes)";
+}
+
+std::string quoted(std::string_view token) {
+    return "'" + abbreviated(token) + "'";
+}
+
 int editDistance(std::string_view a, std::string_view b) {
     const std::string x = toLower(a), y = toLower(b);
     std::vector<int> row(y.size() + 1);
@@ -101,14 +115,20 @@ int editDistance(std::string_view a, std::string_view b) {
     return row[y.size()];
 }
 
-std::optional<std::string> closestName(std::string_view word,
-                                       std::span<const std::string> candidates) {
+std::optional<std::string> closestName(std::string_view word, std::span<const std::string> candidates) {
     // Accept up to a third of the word's length in edits (at least 2), so that
     // "totalMas" finds "totalMass" but "x" does not find "dt".
+    if (word.size() > maxSuggestedLength)
+        return std::nullopt;
     const int budget = std::max<int>(2, static_cast<int>(word.size()) / 3);
     int best = std::numeric_limits<int>::max();
     const std::string* bestName = nullptr;
     for (const std::string& c : candidates) {
+        // The distance is at least the difference in length: skip hopeless candidates.
+        const auto lengthGap =
+            static_cast<std::size_t>(std::abs(static_cast<long>(c.size()) - static_cast<long>(word.size())));
+        if (lengthGap > static_cast<std::size_t>(budget))
+            continue;
         const int d = editDistance(word, c);
         if (d < best) {
             best = d;

@@ -5,10 +5,7 @@ namespace flexgraph {
 namespace detail {
 
 std::string quoteToken(std::string_view token) {
-    constexpr std::size_t limit = 40;
-    if (token.size() > limit)
-        return "'" + std::string(token.substr(0, limit)) + "...'";
-    return "'" + std::string(token) + "'";
+    return text::quoted(token);
 }
 
 double parseNumber(std::string_view token) {

@@ -1,17 +1,19 @@
 #include "framework/io/SceneLoader.h"
 
-#include "framework/core/DisplayOnly.h"
-#include "framework/core/ObjectFactory.h"
-#include "framework/core/Text.h"
-#include "framework/mechanics/MechanicalState.h"
-
-#include <tinyxml2.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
+
+#include <tinyxml2.h>
+
+#include "framework/core/DisplayOnly.h"
+#include "framework/core/NameRule.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+#include "framework/io/XmlTagScan.h"
+#include "framework/mechanics/MechanicalState.h"
 
 namespace flexgraph {
 
@@ -23,6 +25,12 @@ constexpr int maxIncludeDepth = 32;
 // Index ranges ("0-999") in one scene may stand for at most this many indices in all.
 constexpr std::size_t maxExpandedIndices = 50'000'000;
 constexpr std::uintmax_t maxSceneBytes = 256u << 20;
+// Budgets on the whole scene, includes expanded: include fan-out (files that
+// include the next one twice) would otherwise grow it exponentially. Real
+// scenes hold a few hundred elements; meshes come from mesh files.
+constexpr std::size_t maxSceneElements = 250'000;       // nodes, components and includes
+constexpr std::size_t maxIncludesExpanded = 10'000;     // <include> elements read
+constexpr std::uintmax_t maxIncludedBytes = 256u << 20; // XML read in all files
 
 class Loader {
 public:
@@ -37,7 +45,7 @@ public:
     }
 
     std::unique_ptr<Node> loadText(std::string_view xml, const std::string& file) {
-        includeStack_.push_back(canonical(file));
+        includeStack_.push_back({canonical(file), {}});
         tinyxml2::XMLDocument doc;
         if (!parse(doc, xml, file))
             return nullptr;
@@ -49,14 +57,19 @@ public:
         if (std::string_view(rootElement->Name()) != "Node") {
             diagnostics_.error({file, rootElement->GetLineNum()}, "",
                                "the root element of a scene must be <Node>, not <" +
-                                   std::string(rootElement->Name()) + ">");
+                                   text::abbreviated(rootElement->Name()) + ">");
             return nullptr;
         }
         auto root = std::make_unique<Node>("root");
         root->setLocation({file, rootElement->GetLineNum()});
         setAttributes(*root, *rootElement, file, {"name"});
-        if (const char* n = rootElement->Attribute("name"))
+        if (const char* n = rootElement->Attribute("name")) {
+            if (const auto problem = nameProblem(n)) {
+                diagnostics_.error(root->location(), "", "the name '" + printableName(n) + "' " + *problem);
+                return nullptr;
+            }
             root->setName(n);
+        }
         readChildren(*root, *rootElement, file);
         return root;
     }
@@ -72,8 +85,8 @@ private:
         std::error_code ec;
         if (!fs::is_regular_file(file, ec)) {
             diagnostics_.error(from.known() ? from : SourceLocation{file, 0}, "",
-                               "cannot open scene file '" + file + "': " +
-                                   (fs::exists(file, ec) ? "not a regular file" : "no such file"));
+                               "cannot open scene file '" + file +
+                                   "': " + (fs::exists(file, ec) ? "not a regular file" : "no such file"));
             return false;
         }
         if (fs::file_size(file, ec) > maxSceneBytes) {
@@ -102,18 +115,42 @@ private:
         if (xml.empty()) // a document without elements, reported by the caller like a comment-only one
             return true;
         if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
+            if (doc.ErrorID() == tinyxml2::XML_ERROR_MISMATCHED_ELEMENT)
+                if (const auto bad = xml::findMismatchedClose(xml)) {
+                    reportMismatchedClose(*bad, file);
+                    return false;
+                }
             diagnostics_.error({file, std::max(1, doc.ErrorLineNum())}, "", "malformed XML: " + describeError(doc));
+            return false;
+        }
+        // tinyxml2 ignores a closing tag after the root element ("</Node>" once too often).
+        if (const auto stray = xml::findMismatchedClose(xml); stray && stray->open.empty()) {
+            reportMismatchedClose(*stray, file);
             return false;
         }
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (root != nullptr && root->NextSiblingElement() != nullptr) {
             const tinyxml2::XMLElement* second = root->NextSiblingElement();
             diagnostics_.error({file, second->GetLineNum()}, "",
-                               "malformed XML: a second top-level element <" + std::string(second->Name()) +
+                               "malformed XML: a second top-level element <" + text::abbreviated(second->Name()) +
                                    ">; a scene file has one root <Node>");
             return false;
         }
         return true;
+    }
+
+    /// At the bad closing tag, naming the element it should close (tinyxml2
+    /// reports the line where that element opened).
+    void reportMismatchedClose(const xml::MismatchedClose& bad, const std::string& file) {
+        const std::string closing = "</" + text::abbreviated(bad.closing) + ">";
+        if (bad.open.empty()) {
+            diagnostics_.error({file, bad.line}, "", "malformed XML: closing tag " + closing + " with no element open");
+            return;
+        }
+        diagnostics_.error({file, bad.line}, "",
+                           "malformed XML: closing tag " + closing + " does not match <" + text::abbreviated(bad.open) +
+                               ">, opened on line " + std::to_string(bad.openLine) + "; close it with </" +
+                               text::abbreviated(bad.open) + ">");
     }
 
     /// tinyxml2's error in the scene author's words, e.g. "bad attribute in <MechanicalObject>".
@@ -144,13 +181,19 @@ private:
         // tinyxml2's detail, if any, ends with "XMLElement name=TAG": say which element.
         const std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
         if (const auto name = detail.rfind("name="); name != std::string::npos)
-            what += " in <" + detail.substr(name + 5) + ">";
+            what += " in <" + text::abbreviated(std::string_view(detail).substr(name + 5)) + ">";
         return what;
     }
 
     void readChildren(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
-        for (const tinyxml2::XMLElement* child = element.FirstChildElement(); child != nullptr;
+        for (const tinyxml2::XMLElement* child = element.FirstChildElement(); child != nullptr && !overBudget_;
              child = child->NextSiblingElement()) {
+            if (++elementsRead_ > maxSceneElements) {
+                reportOverBudget({file, child->GetLineNum()}, node,
+                                 "the scene expands to more than " + std::to_string(maxSceneElements) +
+                                     " elements (nodes, components, includes)");
+                return;
+            }
             const std::string_view tag = child->Name();
             if (tag == "Node")
                 readNode(node, *child, file);
@@ -170,6 +213,9 @@ private:
             return;
         }
         setAttributes(*node, element, file, {"name"});
+        if (node->d_endTime.isSet())
+            diagnostics_.error(node->location(), parent.path() + "/" + node->name(),
+                               "endTime is the length of the whole run: set it on the root node only");
         try {
             Node& added = parent.addChild(std::move(node));
             readChildren(added, element, file);
@@ -187,23 +233,32 @@ private:
         }
         for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a; a = a->Next())
             if (std::string_view(a->Name()) != "href")
-                diagnostics_.error(here, node.path(),
-                                   "unknown attribute '" + std::string(a->Name()) + "' of <include>");
+                diagnostics_.error(here, node.path(), "unknown attribute " + text::quoted(a->Name()) + " of <include>");
         const fs::path target = fs::path(href).is_absolute() ? fs::path(href) : fs::path(file).parent_path() / href;
         const std::string targetFile = target.lexically_normal().string();
         const std::string key = canonical(targetFile);
-        for (const std::string& open : includeStack_)
-            if (open == key) {
-                diagnostics_.error(here, node.path(), "cyclic include of '" + std::string(href) + "'");
+        for (const IncludeLevel& open : includeStack_)
+            if (open.file == key) {
+                diagnostics_.error(here, node.path(), "cyclic include of " + text::quoted(href));
                 return;
             }
         if (includeStack_.size() >= maxIncludeDepth) {
             diagnostics_.error(here, node.path(), "includes nested more than 32 deep");
             return;
         }
+        if (++includesExpanded_ > maxIncludesExpanded) {
+            reportOverBudget(here, node,
+                             "the scene expands more than " + std::to_string(maxIncludesExpanded) +
+                                 " <include> elements");
+            return;
+        }
         std::string text;
         if (!readFile(targetFile, here, text))
             return;
+        if ((bytesIncluded_ += text.size()) > maxIncludedBytes) {
+            reportOverBudget(here, node, "the scene's files, includes expanded, hold more than 256 MiB of XML");
+            return;
+        }
         tinyxml2::XMLDocument doc;
         if (!parse(doc, text, targetFile))
             return;
@@ -217,10 +272,24 @@ private:
             if (std::string_view(a->Name()) != "name")
                 diagnostics_.error({targetFile, root->GetLineNum()}, node.path(),
                                    "the root <Node> of an included file takes no attributes but 'name' "
-                                   "(its children are inserted into " + node.path() + ")");
-        includeStack_.push_back(key);
+                                   "(its children are inserted into " +
+                                       node.path() + ")");
+        includeStack_.push_back({key, here});
         readChildren(node, *root, targetFile);
         includeStack_.pop_back();
+    }
+
+    /// Reports a scene budget exceeded, once, with the chain of includes that
+    /// led here (fan-out is the usual cause), and stops reading.
+    void reportOverBudget(const SourceLocation& where, const Node& node, const std::string& what) {
+        std::string chain;
+        for (const IncludeLevel& level : includeStack_)
+            if (level.site.known())
+                chain += (chain.empty() ? "" : " > ") + level.site.file + ":" + std::to_string(level.site.line);
+        diagnostics_.error(where, node.path(),
+                           what + ": the loader's bound on one scene, against include fan-out" +
+                               (chain.empty() ? "" : " (reached through the includes at " + chain + ")"));
+        overBudget_ = true;
     }
 
     /// The variant to create: the template written, else the one matching
@@ -230,7 +299,7 @@ private:
         const auto variants = ObjectFactory::instance().variants(tag);
         if (variants.empty()) {
             diagnostics_.error(where, path,
-                               "unknown component <" + tag + ">" +
+                               "unknown component <" + text::abbreviated(tag) + ">" +
                                    text::suggestion(tag, ObjectFactory::instance().tagsAndAliases()));
             return nullptr;
         }
@@ -242,7 +311,7 @@ private:
             for (const auto* v : variants)
                 known += (known.empty() ? "" : ", ") + (v->info.templateName.empty() ? "(none)" : v->info.templateName);
             diagnostics_.error(where, path,
-                               "template '" + std::string(templ) + "' is not available for <" + tag +
+                               "template " + text::quoted(templ) + " is not available for <" + tag +
                                    ">; available: " + known);
             return nullptr;
         }
@@ -266,7 +335,7 @@ private:
         std::string tag = element.Name();
         const SourceLocation where{file, element.GetLineNum()};
         const char* nameAttr = element.Attribute("name");
-        const std::string path = node.path() + "/" + (nameAttr ? nameAttr : tag);
+        const std::string path = node.path() + "/" + (nameAttr ? printableName(nameAttr) : text::abbreviated(tag));
         if (tag == "Object") {
             // SOFA's old syntax: <Object type="MechanicalObject" .../>.
             const char* type = element.Attribute("type");
@@ -305,11 +374,11 @@ private:
     /// A component is written with attributes only. Anything inside its element
     /// is an error: it is usually a missing '/>' that swallowed the tags after it.
     bool holdsOnlyAttributes(const tinyxml2::XMLElement& element, const std::string& file, const std::string& path) {
-        const std::string tag = element.Name();
+        const std::string tag = text::abbreviated(element.Name());
         for (const tinyxml2::XMLNode* n = element.FirstChild(); n != nullptr; n = n->NextSibling()) {
             if (const tinyxml2::XMLElement* inner = n->ToElement()) {
                 diagnostics_.error({file, inner->GetLineNum()}, path,
-                                   "<" + std::string(inner->Name()) + "> is inside <" + tag +
+                                   "<" + text::abbreviated(inner->Name()) + "> is inside <" + tag +
                                        ">, which cannot hold elements (end <" + tag + "> with '/>')");
                 return false;
             }
@@ -357,8 +426,8 @@ private:
             return;
         }
         diagnostics_.error(where, object.path(),
-                           "unknown attribute '" + std::string(name) + "' of <" + element.Name() + ">" +
-                               text::suggestion(name, object.fieldNames()));
+                           "unknown attribute " + text::quoted(name) + " of <" + text::abbreviated(element.Name()) +
+                               ">" + text::suggestion(name, object.fieldNames()));
     }
 
     void setField(Base& object, BaseData& field, std::string_view value, const SourceLocation& where) {
@@ -374,8 +443,19 @@ private:
         }
     }
 
+    /// A file being read: its canonical path and the <include> that opened it
+    /// (unknown for the scene file itself).
+    struct IncludeLevel {
+        std::string file;
+        SourceLocation site;
+    };
+
     Diagnostics& diagnostics_;
-    std::vector<std::string> includeStack_;
+    std::vector<IncludeLevel> includeStack_;
+    std::size_t elementsRead_ = 0;
+    std::size_t includesExpanded_ = 0;
+    std::uintmax_t bytesIncluded_ = 0;
+    bool overBudget_ = false; ///< a budget was exceeded: stop reading (one error, not thousands)
 };
 
 } // namespace
