@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "framework/core/Error.h"
+#include "framework/core/ValueTraits.h"
 #include "framework/math/Rotation.h"
 #include "framework/mechanics/ForceField.h"
 
@@ -284,6 +285,30 @@ Eigen::Matrix<double, 6, 6> constitutive(const Element& e) {
 
 } // namespace
 
+namespace {
+
+/// The element's stiffness coefficients are finite, and those that must be
+/// positive are normal numbers: E, the section and the length may be valid
+/// one by one and still overflow or underflow together.
+void checkStiffness(const Element& e) {
+    const struct {
+        const char* what;
+        double value;
+        bool positive;
+    } coefficients[] = {{"axial stiffness E A / L (N/m)", e.axial, true},
+                        {"torsional stiffness G J / L (N m)", e.torsion, true},
+                        {"bending stiffness (4 + phi) E I / (L (1 + phi)) (N m)", e.bendDiagonal, true},
+                        {"bending coupling (2 - phi) E I / (L (1 + phi)) (N m)", e.bendCross, false}};
+    for (const auto& c : coefficients)
+        if (!std::isfinite(c.value) || (c.positive && !(std::isnormal(c.value) && c.value > 0)))
+            throw ComponentError("the beam between frames " + std::to_string(e.a) + " and " + std::to_string(e.b) +
+                                 " (rest length " + printValue(e.restLength) + " m) has the " + c.what + " " +
+                                 printValue(c.value) +
+                                 ": youngModulus, the section and the length overflow or underflow together");
+}
+
+} // namespace
+
 Element makeElement(Index a, Index b, const Rigid3& restA, const Rigid3& restB, const Section& section) {
     Element e;
     e.a = a;
@@ -303,6 +328,7 @@ Element makeElement(Index a, Index b, const Rigid3& restA, const Rigid3& restB, 
     e.torsion = section.shearModulus() * section.polarMoment() / l;
     e.bendDiagonal = (4 + phi) * ei / (l * (1 + phi));
     e.bendCross = (2 - phi) * ei / (l * (1 + phi));
+    checkStiffness(e);
     return e;
 }
 

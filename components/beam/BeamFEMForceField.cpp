@@ -1,5 +1,6 @@
 #include "components/beam/BeamFEMForceField.h"
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -18,6 +19,24 @@ void BeamFEMForceField::checkSection() const {
     if (!(d_radiusInner.value() < d_radius.value()))
         throw ComponentError("radiusInner (" + printValue(d_radiusInner.value()) + ") must be smaller than radius (" +
                              printValue(d_radius.value()) + ")");
+}
+
+void BeamFEMForceField::checkSectionProperties() const {
+    // r^4 underflows to 0 (or a denormal) for r below about 1e-77 m, and
+    // overflows above about 1e77 m: the section must be computable.
+    const struct {
+        const char* what;
+        double value;
+        const char* unit;
+    } properties[] = {{"area pi (r^2 - ri^2)", section_.area(), "m^2"},
+                      {"second moment of area pi (r^4 - ri^4) / 4", section_.secondMoment(), "m^4"}};
+    for (const auto& p : properties)
+        if (!std::isnormal(p.value) || p.value < 0)
+            throw ComponentError("radius " + printValue(d_radius.value()) + " m and radiusInner " +
+                                 printValue(d_radiusInner.value()) + " m give a section " + p.what + " of " +
+                                 printValue(p.value) + " " + p.unit +
+                                 ", which is not a positive normal double: the section is too " +
+                                 (p.value > 1 ? "large" : "small") + " to compute with");
 }
 
 std::vector<Edge> BeamFEMForceField::selectedLines(const Topology& topology) const {
@@ -48,6 +67,7 @@ void BeamFEMForceField::init(InitContext& ctx) {
                                  "useSymmetricAssembly has no effect: the stiffness is always the symmetric Hessian");
     section_ = {d_youngModulus.value(), d_poissonRatio.value(), d_radius.value(), d_radiusInner.value(),
                 d_shear.value()};
+    checkSectionProperties();
 
     std::vector<double> coords(state_->coordCount());
     state_->writeRestPositions(coords.data());

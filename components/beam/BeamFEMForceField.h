@@ -83,6 +83,8 @@ public:
 
 private:
     void checkSection() const;
+    /// The section's area and moments are positive normal numbers (no underflow, no overflow).
+    void checkSectionProperties() const;
     std::vector<Edge> selectedLines(const Topology& topology) const;
     /// Writes scale times one element's Hessian into K.
     void addElementHessian(const beam::Element& el, const beam::Hessian& h, MatrixAccumulator& K, double scale) const;

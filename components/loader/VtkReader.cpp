@@ -1,6 +1,7 @@
 #include "components/loader/VtkReader.h"
 
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include "framework/core/Text.h"
@@ -119,6 +120,34 @@ int verticesOf(long type, Tokens& in) {
     }
 }
 
+/// The point count at the start of cell `c`'s line, 1 to 64.
+std::size_t cellSize(Tokens& in, std::size_t c) {
+    const std::string t = in.expect("the point count of cell " + std::to_string(c));
+    const auto v = text::parseInteger(t, 0, std::numeric_limits<std::int64_t>::max());
+    if (!v)
+        in.fail("cell " + std::to_string(c) + ": its point count " + text::quoted(t) + " is not a whole number");
+    if (*v == 0)
+        in.fail("cell " + std::to_string(c) + " lists no points (its point count is 0)");
+    if (*v > 64)
+        in.fail("cell " + std::to_string(c) + " lists " + std::to_string(*v) + " points; a cell has at most 64");
+    return static_cast<std::size_t>(*v);
+}
+
+/// A point index of cell `c`, checked against the POINTS read before.
+Index pointIndex(Tokens& in, std::size_t c, long points) {
+    const std::string t = in.expect("a point index of cell " + std::to_string(c));
+    const auto v = text::parseInteger(t, 0, std::numeric_limits<std::int64_t>::max());
+    if (!v)
+        in.fail("cell " + std::to_string(c) + ": point index " + text::quoted(t) + " is not a whole number >= 0");
+    if (points == 0)
+        in.fail("cell " + std::to_string(c) + " refers to point " + std::to_string(*v) +
+                " but the file has no points (POINTS 0)");
+    if (*v >= points)
+        in.fail("cell " + std::to_string(c) + " refers to point " + std::to_string(*v) + " but the file has " +
+                std::to_string(points) + " points (0 to " + std::to_string(points - 1) + ")");
+    return static_cast<Index>(*v);
+}
+
 void readCells(Tokens& in, LoadedMesh& mesh) {
     if (in.expect("CELLS") != "CELLS")
         in.fail("expected CELLS");
@@ -128,10 +157,10 @@ void readCells(Tokens& in, LoadedMesh& mesh) {
     std::vector<std::vector<Index>> cells(static_cast<std::size_t>(n));
     std::vector<int> lines(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
-        cells[c].resize(static_cast<std::size_t>(in.integer(1, 64)));
+        cells[c].resize(cellSize(in, c));
         lines[c] = in.lineNumber();
         for (Index& v : cells[c])
-            v = static_cast<Index>(in.integer(0, points - 1));
+            v = pointIndex(in, c, points);
     }
     if (in.expect("CELL_TYPES") != "CELL_TYPES" || in.integer(0, maxCount) != n)
         in.fail("expected CELL_TYPES with one type per cell");

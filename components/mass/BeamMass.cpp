@@ -10,6 +10,8 @@
 /// thin rod; this component has no SOFA counterpart (BeamAdapter computes
 /// its mass inside its force field). Units: kg/m^3, kg, kg m^2.
 
+#include <cmath>
+
 #include <Eigen/Eigenvalues>
 
 #include "components/beam/BeamFEMForceField.h"
@@ -49,10 +51,20 @@ public:
                 inertia_[node] += offset * diagonal.asDiagonal() * offset.transpose(); // in the frame's body axes
             }
         }
-        for (int i = 0; i < state_->size(); ++i)
-            if (!(mass_[i] > 0))
+        std::vector<bool> onBeam(mass_.size(), false);
+        for (const beam::Element& e : beam.elements())
+            onBeam[e.a] = onBeam[e.b] = true;
+        for (int i = 0; i < state_->size(); ++i) {
+            if (!onBeam[i])
                 throw ComponentError("frame " + std::to_string(i) + " of " + state_->path() + " is on no beam of " +
                                      beam.path() + ", so it has no mass");
+            // rho A L / 2 can underflow or overflow though each factor is valid.
+            if (!std::isnormal(mass_[i]))
+                throw ComponentError("frame " + std::to_string(i) + " of " + state_->path() + " gets the mass " +
+                                     printValue(mass_[i]) + " kg (massDensity " + printValue(rho) +
+                                     " kg/m^3 x section area " + printValue(s.area()) +
+                                     " m^2 x half its beams' length), which is not a positive normal double");
+        }
         gravity_ = node()->gravity();
     }
 
