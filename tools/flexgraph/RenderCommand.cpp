@@ -4,6 +4,8 @@
 /// point or frame, keyed by the state's path). The frame is numbered by the
 /// summary's step count (0 without one).
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -16,6 +18,7 @@
 #include "framework/io/SceneLoader.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/render/SnapshotRecorder.h"
+#include "framework/simulation/RunLength.h"
 #include "framework/simulation/Simulation.h"
 
 #include "Commands.h"
@@ -37,32 +40,73 @@ Json readJson(const std::string& file) {
     }
 }
 
+/// A failure at a place of the summary, e.g. `out/summary.json: states["/root/ring/state"][3][1]: ...`.
+[[noreturn]] void failAt(const std::string& file, const std::string& where, const std::string& what) {
+    throw std::runtime_error(file + ": " + where + ": " + what);
+}
+
+std::string typeOf(const Json& j) {
+    return j.is_number_float() ? "the number " + j.dump() : std::string(j.type_name());
+}
+
+/// One state's entries: `state->size()` arrays of `per` finite numbers each.
+std::vector<double> readPoints(const std::string& file, const std::string& where, const Json& points,
+                               const MechanicalState& state) {
+    const std::size_t count = static_cast<std::size_t>(state.size()), per = coordSize(state.kind());
+    if (!points.is_array())
+        failAt(file, where, "expected an array of points, found " + typeOf(points));
+    if (points.size() != count)
+        failAt(file, where,
+               "has " + std::to_string(points.size()) + " entries, the scene's state has " + std::to_string(count));
+    std::vector<double> q;
+    q.reserve(count * per);
+    for (std::size_t i = 0; i < count; ++i) {
+        const Json& p = points[i];
+        const std::string at = where + "[" + std::to_string(i) + "]";
+        if (!p.is_array() || p.size() != per)
+            failAt(file, at,
+                   "expected an array of " + std::to_string(per) + " numbers, found " +
+                       (p.is_array() ? "an array of " + std::to_string(p.size()) : typeOf(p)));
+        for (std::size_t k = 0; k < per; ++k) {
+            if (!p[k].is_number() || !std::isfinite(p[k].get<double>()))
+                failAt(file, at + "[" + std::to_string(k) + "]", "expected a finite number, found " + typeOf(p[k]));
+            q.push_back(p[k].get<double>());
+        }
+    }
+    return q;
+}
+
+/// The summary's "steps", the frame number: a whole number >= 0 (0 when absent).
+long readSteps(const std::string& file, const Json& summary) {
+    if (!summary.contains("steps"))
+        return 0;
+    const Json& steps = summary["steps"];
+    if (!steps.is_number_integer() || steps.get<std::int64_t>() < 0 ||
+        (steps.is_number_unsigned() && steps.get<std::uint64_t>() > std::uint64_t(maxRunSteps)))
+        failAt(file, "steps",
+               "expected a whole number of steps from 0 to " + std::to_string(maxRunSteps) + ", found " +
+                   typeOf(steps));
+    return steps.get<long>();
+}
+
 /// Sets every state the summary lists; returns the summary's step count.
 long applyStates(Simulation& sim, const std::string& file) {
     const Json summary = readJson(file);
+    if (!summary.is_object())
+        failAt(file, "the top level", "expected a JSON object (a run's summary.json), found " + typeOf(summary));
     if (!summary.contains("states") || !summary["states"].is_object())
         throw std::runtime_error(file + ": no \"states\" object (write it with flexgraph run)");
+    const long steps = readSteps(file, summary);
     for (const auto& [path, points] : summary["states"].items()) {
+        const std::string where = "states[" + Json(path).dump() + "]";
         std::string why;
         auto* state = dynamic_cast<MechanicalState*>(paths::findObject(sim.root(), path, why));
         if (state == nullptr)
-            throw std::runtime_error(file + ": state '" + path + "' is not a mechanical state of the scene" +
-                                     (why.empty() ? "" : ": " + why));
-        const int per = coordSize(state->kind());
-        if (!points.is_array() || static_cast<int>(points.size()) != state->size())
-            throw std::runtime_error(file + ": state '" + path + "' has " + std::to_string(points.size()) +
-                                     " entries, the scene's has " + std::to_string(state->size()));
-        std::vector<double> q;
-        for (const Json& p : points) {
-            if (!p.is_array() || static_cast<int>(p.size()) != per)
-                throw std::runtime_error(file + ": state '" + path + "': each entry needs " + std::to_string(per) +
-                                         " numbers");
-            for (const Json& x : p)
-                q.push_back(x.get<double>());
-        }
+            failAt(file, where, "not a mechanical state of the scene" + (why.empty() ? "" : ": " + why));
+        const std::vector<double> q = readPoints(file, where, points, *state);
         state->readPositions(q.data());
     }
-    return summary.value("steps", 0L);
+    return steps;
 }
 
 } // namespace
