@@ -1,9 +1,12 @@
 #include "framework/io/RunSummary.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "framework/core/Text.h"
 #include "framework/io/ResultReporter.h"
 #include "framework/mechanics/MechanicalState.h"
 
@@ -22,12 +25,43 @@ void collectStates(const Node& node, Json& out) {
         std::vector<double> q(static_cast<std::size_t>(state->coordCount()));
         state->writePositions(q.data());
         Json points = Json::array();
+        if (const auto bad = std::find_if_not(q.begin(), q.end(), [](double x) { return std::isfinite(x); });
+            bad != q.end())
+            throw SceneError(state->location(), state->path(),
+                             "position " + std::to_string((bad - q.begin()) / per) + " is " + text::formatDouble(*bad) +
+                                 ", not a finite number: the run failed");
         for (int i = 0; i < state->size(); ++i)
             points.push_back(std::vector<double>(q.begin() + per * i, q.begin() + per * (i + 1)));
         out[state->path()] = std::move(points);
     }
     for (const auto& child : node.children())
         collectStates(*child, out);
+}
+
+/// The JSON path ("/peakForce/left") of the first number in `j` that is not
+/// finite, and that number; nothing when all are finite. (JSON has no inf or
+/// nan: nlohmann would write them as null.)
+std::optional<std::pair<std::string, double>> firstNonFinite(const Json& j, const std::string& at = "") {
+    if (j.is_number_float() && !std::isfinite(j.get<double>()))
+        return std::pair{at.empty() ? std::string("/") : at, j.get<double>()};
+    if (j.is_object()) {
+        for (const auto& [key, value] : j.items())
+            if (auto bad = firstNonFinite(value, at + "/" + key))
+                return bad;
+    } else if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i)
+            if (auto bad = firstNonFinite(j[i], at + "/" + std::to_string(i)))
+                return bad;
+    }
+    return std::nullopt;
+}
+
+/// A result that is not a finite number fails the run, naming who made it.
+void requireFinite(const Json& j, const Base& owner, const std::string& what) {
+    if (const auto bad = firstNonFinite(j))
+        throw SceneError(owner.location(), owner.path(),
+                         what + " " + bad->first + " is " + text::formatDouble(bad->second) +
+                             ", not a finite number: the run failed (look for an overflowing parameter)");
 }
 
 /// The reporters' results by path, and the conjunction of their verdicts.
@@ -37,6 +71,7 @@ void collectResults(const Node& node, Json& results, std::optional<bool>& succes
         if (reporter == nullptr)
             continue;
         results[c->path()] = reporter->result();
+        requireFinite(results[c->path()], *c, "the result");
         if (const std::optional<bool> verdict = reporter->success())
             success = success.value_or(true) && *verdict;
     }
@@ -92,6 +127,7 @@ std::string runSummaryJson(const Simulation& sim, const RunInfo& info) {
         kinetic += system->kineticEnergy(q, v);
     }
     j["finalEnergy"] = {{"potential", potential}, {"kinetic", kinetic}, {"total", potential + kinetic}};
+    requireFinite(j["finalEnergy"], sim.root(), "the final energy");
     Json results = Json::object();
     std::optional<bool> success;
     collectResults(sim.root(), results, success);

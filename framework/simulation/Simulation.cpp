@@ -1,11 +1,15 @@
 #include "framework/simulation/Simulation.h"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <thread>
 
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/PathResolver.h"
+#include "framework/core/Text.h"
+#include "framework/mechanics/MechanicalState.h"
 #include "framework/simulation/AnimationLoop.h"
 
 namespace flexgraph {
@@ -101,7 +105,8 @@ private:
             std::string why;
             target = paths::findObject(from, path, why);
             if (target == nullptr)
-                throw ComponentError("unresolved link " + link.name() + "=\"@" + path + "\": " + why);
+                throw ComponentError("unresolved link " + link.name() + "=\"@" + text::abbreviated(path) +
+                                     "\": " + why);
             link.bind(target);
         }
         if (link.role() != BaseLink::Role::Source)
@@ -125,7 +130,8 @@ private:
         std::string why;
         BaseData* source = paths::findField(from, path, why);
         if (source == nullptr)
-            throw ComponentError("unresolved link " + field.name() + "=\"" + field.linkText() + "\": " + why);
+            throw ComponentError("unresolved link " + field.name() + "=\"" + text::abbreviated(field.linkText()) +
+                                 "\": " + why);
         if (source->owner() == &owner && source == &field)
             throw ComponentError("field '" + field.name() + "' is linked to itself");
         // The source's owner computes its outputs in init: run it first.
@@ -220,6 +226,11 @@ void Simulation::init() {
         system->solver->setup(*system);
         system->setTime(time_); // the model at the start, for outputs written before the first step
     }
+    std::size_t scratch = 0;
+    for (const auto& system : compiled_.systems)
+        for (const MechanicalState* state : system->states)
+            scratch = std::max<std::size_t>(scratch, std::max(state->coordCount(), state->dofCount()));
+    stateScratch_.resize(scratch);
     refreshOutputs(); // element outputs of the initial state, for frames and exports before the first step
     for (const Diagnostic& d : diagnostics_.all())
         messages::emit(d);
@@ -237,6 +248,35 @@ void Simulation::step() {
             c->onSimulationStart(info);
     }
     compiled_.animationLoop->step(*this, dt());
+    checkStatesFinite();
+}
+
+void Simulation::checkStatesFinite() {
+    double* values = stateScratch_.data();
+    const auto firstNonFinite = [values](int count) {
+        return std::find_if_not(values, values + count, [](double x) { return std::isfinite(x); }) - values;
+    };
+    for (const auto& system : compiled_.systems)
+        for (const MechanicalState* state : system->states) {
+            state->writePositions(values);
+            long bad = firstNonFinite(state->coordCount());
+            const char* what = "position";
+            int per = coordSize(state->kind());
+            if (bad == state->coordCount()) {
+                state->writeVelocities(values);
+                bad = firstNonFinite(state->dofCount());
+                what = "velocity";
+                per = dofSize(state->kind());
+                if (bad == state->dofCount())
+                    continue;
+            }
+            throw SceneError(state->location(), state->path(),
+                             "step " + std::to_string(statistics_.steps) + " at t = " + text::formatDouble(time_) +
+                                 " s left a non-finite " + what + " (" + text::formatDouble(values[bad]) +
+                                 ") at point " + std::to_string(bad / per) +
+                                 ": the run is stopped; look for an overflowing parameter (a stiffness, a "
+                                 "mass, a load) in the components acting on this state");
+        }
 }
 
 void Simulation::finish() {

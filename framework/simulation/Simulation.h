@@ -73,6 +73,10 @@ public:
 private:
     class Initializer;
 
+    /// Throws SceneError naming the state when a position or velocity is not
+    /// finite: a run must not go on, or report results, from such a state.
+    void checkStatesFinite();
+
     std::unique_ptr<Node> root_;
     CompiledScene compiled_;
     std::unique_ptr<AnimationLoop> defaultLoop_;
@@ -83,6 +87,7 @@ private:
     bool started_ = false;
     bool finished_ = false;
     std::string outputDirectory_;
+    std::vector<double> stateScratch_; ///< sized at init: checking the states allocates nothing in a step
 };
 
 } // namespace flexgraph
