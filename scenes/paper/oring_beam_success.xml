@@ -16,11 +16,11 @@
        4 - 4.5 s hold
      Keyframes are joined by minimum-jerk segments. The paper's optimised path
      (from its ref. [5]) is not published; this one has the shape the paper
-     describes and was tuned by hand. Run it (450 steps = 4.5 s) with
-       flexgraph run scenes/paper/oring_beam_success.xml --steps 450 --output out/success
+     describes and was tuned by hand. Run it (450 steps = the root's endTime 4.5 s) with
+       flexgraph run scenes/paper/oring_beam_success.xml --output out/success
      summary.json reports "success" with the RingPlacementCriterion's margins;
      out/success/hand_forces.csv is the data of Fig. 5 (tools/plot-hand-forces.py). -->
-<Node name="root" dt="0.01" gravity="0 0 -9.81">
+<Node name="root" dt="0.01" gravity="0 0 -9.81" endTime="4.5">
   <DefaultAnimationLoop/>
   <Node name="plan">
     <Trajectory name="left" template="Rigid3d" interpolation="minimumJerk" times="0 1 2 3 4 4.5"

@@ -22,9 +22,9 @@
      of both formulations are regression values: tests/cli/test_fem_ring.cpp).
      Hands: K = 1e8 N/m (the ring's grasped sections follow them within 0.03 um),
      and 1e3 N m/rad on orientation.
-     Run it with
-       flexgraph run scenes/paper/oring_fem_pull.xml --steps 1 --output out/fem_pull -->
-<Node name="root" gravity="0 0 0" dt="1">
+     Run it (one step: endTime = dt = 1 s) with
+       flexgraph run scenes/paper/oring_fem_pull.xml --output out/fem_pull -->
+<Node name="root" gravity="0 0 0" dt="1" endTime="1">
   <DefaultAnimationLoop/>
   <StaticSolver name="solver"/>
   <CholmodSolver name="linear"/>

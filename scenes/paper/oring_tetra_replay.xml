@@ -3,7 +3,8 @@
      oring_tetra_world.xml under gravity, with inertia, and friction on the
      cylinder; the grasps open at t = 1.2 s and the ring is left 0.8 s to settle.
        flexgraph plan scenes/paper/oring_tetra_plan.xml --output out/tetra/plan.json
-       flexgraph run scenes/paper/oring_tetra_replay.xml --steps 200 --trajectory out/tetra/plan.json --output out/tetra/replay
+       flexgraph run scenes/paper/oring_tetra_replay.xml --trajectory out/tetra/plan.json --output out/tetra/replay
+     (200 steps: the root's endTime, 2 s)
      summary.json reports "success" with the RingPlacementCriterion's margins
      (measured: 8.7 mm below the top face, winding number 1, 1228 Newton
      iterations; the hands' peak force is 20 N, at 0.85 s, when the plan's last
@@ -26,7 +27,7 @@
                         in about a second. rayleighStiffness 0: backward Euler
                         already damps the stiff (volumetric, k0 = 100 mu) modes,
                         for which omega dt >> 1 -->
-<Node name="root" dt="0.01" gravity="0 0 -9.81">
+<Node name="root" dt="0.01" gravity="0 0 -9.81" endTime="2">
   <DefaultAnimationLoop/>
   <EulerImplicitSolver name="solver" rayleighMass="1" rayleighStiffness="0"/>
   <CholmodSolver name="linear"/>

@@ -2,6 +2,7 @@
 /// The subcommands of the flexgraph program. Each returns the exit code:
 /// 0 on success, 1 when the scene or the run failed (the reason is printed).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ struct RunOptions {
     std::string scene;
     std::string trajectory; ///< a planned trajectory file the hands follow instead of the scene's keyframes
     SnapshotOptions snapshots;
-    long steps = 1;
+    std::optional<long> steps; ///< --steps; else the scene's endTime (framework/simulation/RunLength.h)
     std::string output = "output";
     bool quiet = false;
 };

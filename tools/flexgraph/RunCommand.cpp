@@ -9,6 +9,7 @@
 #include "framework/io/RunSummary.h"
 #include "framework/io/SceneLoader.h"
 #include "framework/render/SnapshotRecorder.h"
+#include "framework/simulation/RunLength.h"
 #include "framework/simulation/Simulation.h"
 
 #include "Commands.h"
@@ -57,6 +58,15 @@ std::unique_ptr<Simulation> loadAndInit(const std::string& scene, const std::str
     return simulation;
 }
 
+/// --steps, else the scene's endTime / dt; a run of the default one step says so.
+long stepsToRun(const Simulation& sim, std::optional<long> requested) {
+    const RunLength length = runLength(sim.root(), requested);
+    if (length.source == RunLength::Source::Default)
+        messages::emit(
+            {Severity::Warning, sim.root().location(), sim.root().path(), defaultRunLengthAdvice(sim.root())});
+    return length.steps;
+}
+
 } // namespace
 
 int run(const RunOptions& options) {
@@ -79,8 +89,9 @@ int run(const RunOptions& options) {
         const std::unique_ptr<SnapshotRecorder> snapshots = makeRecorder(*sim, options.snapshots);
         if (snapshots)
             snapshots->update(); // the initial state, frame 0
-        Progress progress(options.steps);
-        for (long k = 1; k <= options.steps; ++k) {
+        const long steps = stepsToRun(*sim, options.steps);
+        Progress progress(steps);
+        for (long k = 1; k <= steps; ++k) {
             sim->step();
             if (snapshots)
                 snapshots->update(); // each frame is written at once: a later failure keeps it
@@ -117,7 +128,13 @@ int check(const std::string& scene, bool quiet) {
         int dofs = 0;
         for (const auto& s : sim->compiled().systems)
             dofs += s->dofCount();
-        std::printf("%s: OK: %zu mechanical system(s), %d DOFs\n", scene.c_str(), sim->compiled().systems.size(), dofs);
+        const RunLength length = runLength(sim->root(), std::nullopt); // an endTime that is no whole number of steps
+        std::string lengthNote;
+        if (length.source == RunLength::Source::EndTime)
+            lengthNote =
+                ", runs to endTime in " + std::to_string(length.steps) + (length.steps == 1 ? " step" : " steps");
+        std::printf("%s: OK: %zu mechanical system(s), %d DOFs%s\n", scene.c_str(), sim->compiled().systems.size(),
+                    dofs, lengthNote.c_str());
         return 0;
     } catch (const SceneError& e) {
         printErrors(e);

@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
     cli::RunOptions runOptions;
     CLI::App* runCommand = app.add_subcommand("run", "run a scene headless and write DIR/summary.json");
     runCommand->add_option("scene", runOptions.scene, "scene file (.xml or .scn)")->required();
-    runCommand->add_option("--steps", runOptions.steps, "number of animation steps (default 1)")
+    runCommand
+        ->add_option("--steps", runOptions.steps,
+                     "number of animation steps (default: the root node's endTime / dt, else 1)")
         ->check(CLI::PositiveNumber);
     runCommand->add_option("--output", runOptions.output, "output folder (default ./output)");
     runCommand->add_flag("--quiet", runOptions.quiet, "print errors only");
