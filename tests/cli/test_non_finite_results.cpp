@@ -4,10 +4,14 @@
 // written as null, with exit 0.
 
 #include <filesystem>
+#include <limits>
 
 #include <gtest/gtest.h>
 
-#include "framework/io/RunSummary.h"
+#include "framework/io/SceneLoader.h"
+#include "framework/mechanics/Controller.h"
+#include "framework/mechanics/MechanicalState.h"
+#include "framework/simulation/Simulation.h"
 
 #include "support/TestScene.h"
 
@@ -46,10 +50,11 @@ TEST(NonFiniteResults, AnOverflowingHandStiffnessFailsTheRunNamingTheComponent) 
     const std::string out = test::temporaryFolder("non-finite-hand");
     const test::CommandResult r = runScene(handScene("1e308"), out);
     EXPECT_EQ(r.exitCode, 1) << r.output;
-    // Where the overflow shows first depends on the solve; each place names what holds the value.
-    const bool named = r.output.find(": error: /root/forces: the result /hand/peakForce is inf") != std::string::npos ||
-                       r.output.find(": error: /root/body/dofs: step ") != std::string::npos;
-    EXPECT_TRUE(named) << r.output;
+    // The point follows its reference to round-off, so the state stays finite; K times that residual does not.
+    EXPECT_NE(r.output.find("scene.xml:2: error: /root/forces: the result /hands/hand/peakForce is inf, not a finite "
+                            "number: the run failed"),
+              std::string::npos)
+        << r.output;
     EXPECT_EQ(r.output.find("null"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out + "/run/summary.json"));
     fs::remove_all(out);
@@ -63,25 +68,48 @@ TEST(NonFiniteResults, TheSameSceneWithAFiniteStiffnessRuns) {
     fs::remove_all(out);
 }
 
+/// Stands for a faulty component: after the solve, it sets one coordinate of
+/// a state to infinity (solvers refuse such states before they solve, so a
+/// scene alone cannot reach the check after the step).
+class Poisoner final : public Controller {
+public:
+    explicit Poisoner(MechanicalState& state)
+        : state_(state) {}
+    void onEndStep(const StepInfo&) override {
+        std::vector<double> q(static_cast<std::size_t>(state_.coordCount()));
+        state_.writePositions(q.data());
+        q.back() = std::numeric_limits<double>::infinity();
+        state_.readPositions(q.data());
+    }
+
+private:
+    MechanicalState& state_;
+};
+
 TEST(NonFiniteResults, ANonFiniteStateStopsTheStepNamingTheState) {
-    // A constant force of 1e308 N on 1e-300 kg: the velocity overflows in the first step.
-    auto sim = test::makeSimulation(R"(<Node name="root" dt="0.01" gravity="0 0 0">
+    Diagnostics notices;
+    auto root = loadSceneFromText(R"(<Node name="root" dt="0.01" gravity="0 0 0">
+  <DefaultAnimationLoop/>
   <EulerImplicitSolver name="solver"/>
   <SparseLDLSolver name="linear"/>
-  <MechanicalObject name="dofs" position="0 0 0"/>
-  <UniformMass name="mass" vertexMass="1e-300"/>
-  <ConstantForceField name="push" indices="0" force="1e308 0 0"/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0"/>
+  <UniformMass name="mass" vertexMass="1"/>
 </Node>)",
-                                    "push.xml");
+                                  "poisoned.xml", notices);
+    auto* state = dynamic_cast<MechanicalState*>(root->component("dofs"));
+    ASSERT_NE(state, nullptr);
+    auto poisoner = std::make_unique<Poisoner>(*state);
+    poisoner->setName("poisoner");
+    root->addComponent(std::move(poisoner));
+    Simulation sim(std::move(root));
+    sim.init();
     try {
-        sim->step();
-        sim->step();
+        sim.step();
         FAIL() << "a non-finite state was accepted";
     } catch (const SceneError& e) {
-        const std::string what = e.what();
-        EXPECT_TRUE(what.find("push.xml:4: error: /root/dofs: step 1 at t = 0.01 s left a non-finite") == 0 ||
-                    what.find("push.xml:2: error: /root/solver: step 1") == 0)
-            << what;
+        EXPECT_STREQ(e.what(), "poisoned.xml:5: error: /root/dofs: step 1 at t = 0.01 s left a non-finite position "
+                               "(inf) at point 1: the run is stopped; look for an overflowing parameter (a "
+                               "stiffness, a mass, a load) in the components acting on this state");
     }
 }
 

@@ -65,7 +65,8 @@ TEST(RenderStateFile, StepsMustBeAWholeNumber) {
                   "expected a whole number of steps from 0 to 1000000000, found the number 2.5");
     expectRefused("{\"steps\": 1e30, " + states + "}", "steps", "expected a whole number of steps");
     expectRefused("{\"steps\": -1, " + states + "}", "steps", "expected a whole number of steps");
-    expectRefused("{\"steps\": \"12\", " + states + "}", "steps", "found string");
+    expectRefused("{\"steps\": \"12\", " + states + "}", "steps",
+                  "expected a whole number of steps from 0 to 1000000000, found string");
 }
 
 } // namespace

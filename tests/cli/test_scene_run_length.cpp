@@ -29,15 +29,15 @@ std::string fallingPoint(const std::string& rootAttributes) {
 )";
 }
 
-struct Run {
+struct RunResult {
     test::CommandResult result;
     nlohmann::json summary;
 };
 
-Run run(const std::string& xml, const std::string& arguments = "") {
+RunResult run(const std::string& xml, const std::string& arguments = "") {
     const std::string dir = test::temporaryFolder("run-length");
     test::writeFile(dir + "/scene.xml", xml);
-    Run r{test::runFlexgraph("run '" + dir + "/scene.xml' --output '" + dir + "/out' " + arguments), {}};
+    RunResult r{test::runFlexgraph("run '" + dir + "/scene.xml' --output '" + dir + "/out' " + arguments), {}};
     if (fs::exists(dir + "/out/summary.json"))
         r.summary = nlohmann::json::parse(test::readFile(dir + "/out/summary.json"));
     fs::remove_all(dir);
@@ -45,7 +45,7 @@ Run run(const std::string& xml, const std::string& arguments = "") {
 }
 
 TEST(SceneRunLength, EndTimeSetsTheStepsWhenNoneAreGiven) {
-    const Run r = run(fallingPoint("endTime=\"0.05\""));
+    const RunResult r = run(fallingPoint("endTime=\"0.05\""));
     EXPECT_EQ(r.result.exitCode, 0) << r.result.output;
     EXPECT_EQ(r.summary.value("steps", -1), 5);
     EXPECT_EQ(r.summary.value("simulatedTime", -1.0), 0.05);
@@ -53,13 +53,13 @@ TEST(SceneRunLength, EndTimeSetsTheStepsWhenNoneAreGiven) {
 }
 
 TEST(SceneRunLength, StepsOnTheCommandLineWin) {
-    const Run r = run(fallingPoint("endTime=\"0.05\""), "--steps 2");
+    const RunResult r = run(fallingPoint("endTime=\"0.05\""), "--steps 2");
     EXPECT_EQ(r.result.exitCode, 0) << r.result.output;
     EXPECT_EQ(r.summary.value("steps", -1), 2);
 }
 
 TEST(SceneRunLength, WithoutEitherOneStepIsRunAndTheMessageSaysHowToSetIt) {
-    const Run r = run(fallingPoint(""), "--quiet");
+    const RunResult r = run(fallingPoint(""), "--quiet");
     EXPECT_EQ(r.result.exitCode, 0) << r.result.output;
     EXPECT_EQ(r.summary.value("steps", -1), 1);
     EXPECT_NE(r.result.output.find("warning: /root: running 1 step (to t = 0.01 s): the root node sets no endTime and "
@@ -69,7 +69,7 @@ TEST(SceneRunLength, WithoutEitherOneStepIsRunAndTheMessageSaysHowToSetIt) {
 }
 
 TEST(SceneRunLength, AnEndTimeThatIsNoWholeNumberOfStepsIsRefusedBeforeTheRun) {
-    const Run r = run(fallingPoint("endTime=\"0.015\""));
+    const RunResult r = run(fallingPoint("endTime=\"0.015\""));
     EXPECT_EQ(r.result.exitCode, 1) << r.result.output;
     EXPECT_NE(r.result.output.find("scene.xml:1: error: /root: endTime 0.015 s with dt 0.01 s is 1.5 steps"),
               std::string::npos)
