@@ -5,6 +5,7 @@
 /// neither, one step is run and the caller says so.
 
 #include <optional>
+#include <string>
 
 #include "framework/core/Node.h"
 
