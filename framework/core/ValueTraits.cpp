@@ -17,8 +17,8 @@ double parseNumber(std::string_view token) {
 std::int64_t parseIntegerToken(std::string_view token, std::int64_t lo, std::int64_t hi) {
     if (const auto v = text::parseInteger(token, lo, hi))
         return *v;
-    throw ParseError("bad integer " + quoteToken(token) + " (expected " + std::to_string(lo) +
-                     " to " + std::to_string(hi) + ")");
+    throw ParseError("bad integer " + quoteToken(token) + " (expected " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ")");
 }
 
 void Tuple<Vec3>::print(const Vec3& t, std::string& out) {
@@ -78,16 +78,15 @@ int ValueTraits<int>::parse(std::string_view s) {
     const auto toks = text::tokens(s);
     if (toks.size() != 1)
         throw ParseError("expected one integer, got " + std::to_string(toks.size()) + " values");
-    return static_cast<int>(detail::parseIntegerToken(toks[0], std::numeric_limits<int>::min(),
-                                                      std::numeric_limits<int>::max()));
+    return static_cast<int>(
+        detail::parseIntegerToken(toks[0], std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
 }
 
 unsigned ValueTraits<unsigned>::parse(std::string_view s) {
     const auto toks = text::tokens(s);
     if (toks.size() != 1)
         throw ParseError("expected one integer, got " + std::to_string(toks.size()) + " values");
-    return static_cast<unsigned>(
-        detail::parseIntegerToken(toks[0], 0, std::numeric_limits<unsigned>::max()));
+    return static_cast<unsigned>(detail::parseIntegerToken(toks[0], 0, std::numeric_limits<unsigned>::max()));
 }
 
 bool ValueTraits<bool>::parse(std::string_view s) {
@@ -143,8 +142,7 @@ RigidMass ValueTraits<RigidMass>::parse(std::string_view s) {
     return m;
 }
 
-void ValueTraits<std::vector<std::string>>::print(const std::vector<std::string>& v,
-                                                  std::string& out) {
+void ValueTraits<std::vector<std::string>>::print(const std::vector<std::string>& v, std::string& out) {
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (i)
             out += ' ';
@@ -209,15 +207,18 @@ IndexRangeBudget::IndexRangeBudget(std::size_t total)
     currentBudget = this;
 }
 
-IndexRangeBudget::~IndexRangeBudget() { currentBudget = previous_; }
+IndexRangeBudget::~IndexRangeBudget() {
+    currentBudget = previous_;
+}
 
 void IndexRangeBudget::spend(std::size_t n, std::string_view range) {
     IndexRangeBudget* b = currentBudget;
     if (b == nullptr)
         return;
     if (n > b->left_)
-        throw ParseError("index range " + detail::quoteToken(range) + ": the ranges of this scene expand to more than " +
-                         std::to_string(b->total_) + " indices in all");
+        throw ParseError("index range " + detail::quoteToken(range) +
+                         ": the ranges of this scene expand to more than " + std::to_string(b->total_) +
+                         " indices in all");
     b->left_ -= n;
 }
 
