@@ -45,7 +45,7 @@ Base* walk(const Node* node, const std::vector<std::string_view>& segments, std:
     for (std::size_t i = first; i < segments.size(); ++i) {
         const std::string_view s = segments[i];
         if (node == nullptr) {
-            why = "'" + std::string(segments[i - 1]) + "' is a component, not a node";
+            why = text::quoted(segments[i - 1]) + " is a component, not a node";
             return nullptr;
         }
         if (s == ".")
@@ -62,7 +62,7 @@ Base* walk(const Node* node, const std::vector<std::string_view>& segments, std:
         Base* next = childObject(*node, s);
         if (next == nullptr) {
             const auto names = namesIn(*node);
-            why = "node " + node->path() + " has no child or component named '" + std::string(s) + "'" +
+            why = "node " + node->path() + " has no child or component named " + text::quoted(s) +
                   text::suggestion(s, names);
             return nullptr;
         }
@@ -92,7 +92,7 @@ Base* findObject(const Node& from, std::string_view path, std::string& why) {
         for (const Node* n = &from; n != nullptr; n = n->parent())
             if (Base* b = childObject(*n, segments[0]))
                 return b;
-        why = "no component or node named '" + std::string(segments[0]) + "' in " + from.path() + " or its ancestors" +
+        why = "no component or node named " + text::quoted(segments[0]) + " in " + from.path() + " or its ancestors" +
               text::suggestion(segments[0], namesIn(from));
         return nullptr;
     }
@@ -117,7 +117,7 @@ BaseData* findField(const Node& from, std::string_view path, std::string& why) {
         std::vector<std::string> names;
         for (const BaseData* f : owner->fields())
             names.push_back(f->name());
-        why = owner->path() + " has no field '" + std::string(fieldName) + "'" + text::suggestion(fieldName, names);
+        why = owner->path() + " has no field " + text::quoted(fieldName) + text::suggestion(fieldName, names);
     }
     return field;
 }
