@@ -1,8 +1,9 @@
 /// EulerImplicitSolver: backward Euler, solved to convergence by Newton on
 /// the incremental potential (Objectives.h) rather than SOFA's single
 /// linearisation, with Rayleigh damping. A step whose Newton solve fails is
-/// split in two, recursively, up to maxSubSteps pieces.
+/// split in two, and each half again, up to maxSubSteps pieces.
 
+#include <array>
 #include <cmath>
 
 #include "framework/core/ObjectFactory.h"
@@ -12,6 +13,11 @@
 namespace flexgraph {
 
 namespace {
+
+/// The most pieces a step may be split into: 2^20 (20 halvings), which keeps
+/// the piece bookkeeping in a fixed array and a split step's cost finite.
+constexpr unsigned maxSubStepsBound = 1u << 20;
+constexpr int maxSplitDepth = 20;
 
 Rule<bool> unsupported(const char* what) {
     return {"must be 0", [what](const bool& v) {
@@ -30,8 +36,8 @@ public:
                             rules::nonNegative<double>()};
     Data<unsigned> d_maxSubSteps{this, "maxSubSteps", 64,
                                  "a step whose Newton solve fails is halved until it converges, up to this "
-                                 "many pieces (flexgraph)",
-                                 rules::positive<unsigned>()};
+                                 "many pieces, at most 2^20 (flexgraph)",
+                                 rules::inRange(1u, maxSubStepsBound)};
     Data<bool> d_firstOrder{this, "firstOrder", false, "SOFA's first-order scheme (not supported)",
                             unsupported("firstOrder")};
     Data<bool> d_trapezoidal{this, "trapezoidalScheme", false, "SOFA's trapezoidal variant (not supported)",
@@ -48,26 +54,50 @@ public:
         system_->gather(q_, v_);
         StepReport report;
         report.subSteps = 0;
-        report.converged = advance(t, dt, 0, report);
+        report.converged = advance(t, dt, report);
         system_->publish(q_, v_);
         return report;
     }
 
 private:
-    /// Advances q_, v_ from time t by h; on failure tries two halves (depth-limited).
-    bool advance(double t, double h, int depth, StepReport& report) {
-        qStart_.q = q_.q;
-        vStart_ = v_;
-        system_->setTime(t + h);
-        if (step(h, report)) {
-            ++report.subSteps;
-            return true;
+    /// One piece of a split step: it starts at `start` and lasts h; `second`
+    /// when it is the later half of its parent.
+    struct Piece {
+        double start = 0, h = 0;
+        bool second = false;
+    };
+
+    /// Advances q_, v_ from time t by h. A piece whose Newton solve fails is
+    /// replaced by its two halves (while the pieces stay within maxSubSteps),
+    /// depth first: the pieces are those of a recursive halving, in the same
+    /// order, with the same start times (a later half starts at its parent's
+    /// start + 0.5 h), and no allocation.
+    bool advance(double t, double h, StepReport& report) {
+        std::array<Piece, maxSplitDepth + 1> pieces; // pieces[d]: the piece being solved at depth d
+        pieces[0] = {t, h, false};
+        int depth = 0;
+        while (true) {
+            const Piece& piece = pieces[depth];
+            qStart_.q = q_.q;
+            vStart_ = v_;
+            system_->setTime(piece.start + piece.h);
+            if (step(piece.h, report)) {
+                ++report.subSteps;
+                while (depth > 0 && pieces[depth].second) // the parent is done: climb
+                    --depth;
+                if (depth == 0)
+                    return true;
+                const Piece& parent = pieces[depth - 1];
+                pieces[depth] = {parent.start + 0.5 * parent.h, 0.5 * parent.h, true};
+                continue;
+            }
+            if ((2u << depth) > d_maxSubSteps.value())
+                return false;
+            q_.q = qStart_.q;
+            v_ = vStart_;
+            pieces[depth + 1] = {piece.start, 0.5 * piece.h, false};
+            ++depth;
         }
-        if ((2u << depth) > d_maxSubSteps.value())
-            return false;
-        q_.q = qStart_.q;
-        v_ = vStart_;
-        return advance(t, 0.5 * h, depth + 1, report) && advance(t + 0.5 * h, 0.5 * h, depth + 1, report);
     }
 
     bool step(double h, StepReport& report) {
