@@ -5,6 +5,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/SystemBuilder.h"
 
@@ -60,7 +61,7 @@ void BeamFEMForceField::init(InitContext& ctx) {
     for (std::size_t k = 0; k < lines.size(); ++k) {
         const auto [a, b] = lines[k];
         for (Index i : {a, b})
-            if (static_cast<int>(i) >= state_->size())
+            if (!indexBelow(i, pointCountOf(*state_)))
                 throw ComponentError("line " + std::to_string(k) + " of " + topology.path() + " uses frame " +
                                      std::to_string(i) + " but " + state_->path() + " has " +
                                      std::to_string(state_->size()) + " frames");

@@ -7,6 +7,7 @@
 #include "framework/core/Messages.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
 #include "framework/mechanics/StateComponent.h"
@@ -28,10 +29,7 @@ public:
         state_ = &resolveState<Types>(ctx, *this, l_state);
         if (!d_indices.isSet() && !d_fixAll.value())
             ctx.diagnostics().notice(location(), path(), "no indices given: fixing point 0, as SOFA does");
-        for (Index i : d_indices.value())
-            if (static_cast<int>(i) >= state_->size())
-                throw ComponentError("index " + std::to_string(i) + " is out of range: " + state_->path() + " has " +
-                                     std::to_string(state_->size()) + " points");
+        requireIndicesIn(d_indices.value(), *state_);
     }
 
     void declareDofs(DofMap& map) override {

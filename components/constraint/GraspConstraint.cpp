@@ -25,6 +25,7 @@
 #include "framework/core/Text.h"
 #include "framework/io/ResultReporter.h"
 #include "framework/math/Rotation.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
 #include "framework/mechanics/StateComponent.h"
@@ -83,15 +84,10 @@ public:
         hand_ = hand;
         if (hand_ == object_)
             throw ComponentError("the hand and the grasped object are the same state " + hand_->path());
-        if (static_cast<int>(d_handIndex.value()) >= hand_->size())
-            throw ComponentError("handIndex " + std::to_string(d_handIndex.value()) + " is out of range: " +
-                                 hand_->path() + " has " + std::to_string(hand_->size()) + " points");
+        requireIndexIn(d_handIndex.value(), *hand_, "handIndex");
         if (d_indices.value().empty())
             throw ComponentError("no indices: list the object points the hand holds");
-        for (Index i : d_indices.value())
-            if (static_cast<int>(i) >= object_->size())
-                throw ComponentError("index " + std::to_string(i) + " is out of range: " + object_->path() + " has " +
-                                     std::to_string(object_->size()) + " points");
+        requireIndicesIn(d_indices.value(), *object_);
         if (d_releaseTime.isSet() && !(d_releaseTime.value() > d_graspTime.value()))
             throw ComponentError("releaseTime " + text::formatDouble(d_releaseTime.value()) +
                                  " s must be after graspTime " + text::formatDouble(d_graspTime.value()) + " s");

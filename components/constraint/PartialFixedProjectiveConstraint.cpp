@@ -11,6 +11,7 @@
 #include "framework/core/Messages.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
 #include "framework/mechanics/StateComponent.h"
@@ -46,10 +47,7 @@ public:
         state_ = &resolveState<Types>(ctx, *this, l_state);
         if (!d_indices.isSet() && !d_fixAll.value())
             ctx.diagnostics().notice(location(), path(), "no indices given: constraining point 0, as SOFA does");
-        for (Index i : d_indices.value())
-            if (static_cast<int>(i) >= state_->size())
-                throw ComponentError("index " + std::to_string(i) + " is out of range: " + state_->path() + " has " +
-                                     std::to_string(state_->size()) + " points");
+        requireIndicesIn(d_indices.value(), *state_);
         const std::vector<Index>& directions = d_fixedDirections.value();
         if (static_cast<int>(directions.size()) != Types::dofSize)
             throw ComponentError("fixedDirections has " + std::to_string(directions.size()) + " flags; a " +

@@ -12,6 +12,7 @@
 #include "components/contact/BulletShape.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/topology/Topology.h"
 
 namespace flexgraph {
@@ -41,7 +42,7 @@ public:
             throw ComponentError("no triangles: set triangles (and position) or link a topology with triangles");
         for (const Triangle& t : triangles)
             for (Index i : t)
-                if (i >= vertices.size())
+                if (!indexBelow(i, vertices.size()))
                     throw ComponentError("triangle vertex index " + std::to_string(i) + " is out of range (" +
                                          std::to_string(vertices.size()) + " vertices)");
         bullet_.build(vertices, triangles);

@@ -7,6 +7,7 @@
 #include "components/contact/ContactFriction.h"
 #include "framework/core/MultiLink.h"
 #include "framework/core/Node.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/StepDependent.h"
@@ -233,7 +234,7 @@ private:
             throw ComponentError("samplesPerEdge > 0 but the topology " + topology.path() + " has no edges");
         for (const Edge& e : topology.edges()) {
             for (Index i : e)
-                if (static_cast<int>(i) >= state_->size())
+                if (!indexBelow(i, pointCountOf(*state_)))
                     throw ComponentError("edge point " + std::to_string(i) + " of " + topology.path() +
                                          " is out of range: " + state_->path() + " has " +
                                          std::to_string(state_->size()) + " points");

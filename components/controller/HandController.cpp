@@ -4,6 +4,7 @@
 #include "components/controller/RotationalSpring.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/SystemBuilder.h"
@@ -126,9 +127,7 @@ public:
 
 private:
     void checkIndex() {
-        if (static_cast<int>(d_index.value()) >= state_->size())
-            throw ComponentError("index " + std::to_string(d_index.value()) + " is out of range: " + state_->path() +
-                                 " has " + std::to_string(state_->size()) + " points");
+        requireIndexIn(d_index.value(), *state_);
         if (state_->size() > 1 && !d_index.isSet())
             throw ComponentError(state_->path() + " has " + std::to_string(state_->size()) +
                                  " points; set index to the hand's point");

@@ -6,6 +6,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/Topology.h"
 
@@ -96,7 +97,7 @@ private:
     bool elementInside(const Element& e) const {
         Vec3 centre = Vec3::Zero();
         for (Index i : e) {
-            if (i >= points_.size())
+            if (!indexBelow(i, points_.size()))
                 throw ComponentError("an element uses point " + std::to_string(i) + " but only " +
                                      std::to_string(points_.size()) + " points are tested");
             if (d_strict.value() && !inside(points_[i]))

@@ -10,6 +10,7 @@
 #include "framework/core/Error.h"
 #include "framework/core/Text.h"
 #include "framework/math/Types.h"
+#include "framework/mechanics/IndexCheck.h"
 
 namespace flexgraph::fem {
 
@@ -19,7 +20,7 @@ namespace flexgraph::fem {
 inline Mat3 restEdges(const Tetrahedron& t, std::size_t index, const std::vector<Vec3>& rest,
                       const std::string& stateName) {
     for (Index v : t)
-        if (v >= rest.size())
+        if (!indexBelow(v, rest.size()))
             throw ComponentError("tetrahedron " + std::to_string(index) + " uses point " + std::to_string(v) +
                                  ", but " + stateName + " has " + std::to_string(rest.size()));
     Mat3 dm;

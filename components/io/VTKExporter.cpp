@@ -24,6 +24,7 @@
 #include "framework/core/Text.h"
 #include "framework/io/AtomicFile.h"
 #include "framework/mechanics/Controller.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/Topology.h"
 
@@ -136,7 +137,7 @@ void addCells(Cells& cells, const std::vector<Element>& elements, std::uint8_t t
               std::size_t points) {
     for (std::size_t k = 0; k < elements.size(); ++k) {
         for (Index i : elements[k]) {
-            if (i >= points)
+            if (!indexBelow(i, points))
                 throw ComponentError(std::string(what) + ": element " + std::to_string(k) + " uses point " +
                                      std::to_string(i) + " but only " + std::to_string(points) + " points are written");
             cells.connectivity.push_back(i);

@@ -16,6 +16,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/topology/Topology.h"
@@ -101,7 +102,7 @@ private:
         };
         const auto checked = [&](const auto& element, std::size_t index, const char* what) {
             for (Index v : element)
-                if (v >= n)
+                if (!indexBelow(v, n))
                     throw ComponentError(std::string(what) + " " + std::to_string(index) + " uses point " +
                                          std::to_string(v) + ", but " + state_->path() + " has " + std::to_string(n));
         };

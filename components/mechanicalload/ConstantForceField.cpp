@@ -2,6 +2,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/StateComponent.h"
 
 namespace flexgraph {
@@ -15,9 +16,7 @@ void ConstantForceField<Types>::init(InitContext& ctx) {
         for (int i = 0; i < n; ++i)
             points_.push_back(static_cast<Index>(i));
     for (Index& i : points_) {
-        if (static_cast<int>(i) >= n)
-            throw ComponentError("index " + std::to_string(i) + " is out of range: " + state_->path() + " has " +
-                                 std::to_string(n) + " points");
+        requireIndexIn(i, *state_);
         if (d_indexFromEnd.value())
             i = static_cast<Index>(n - 1 - static_cast<int>(i));
     }

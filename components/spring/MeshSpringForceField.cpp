@@ -11,6 +11,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/Topology.h"
 
@@ -60,7 +61,12 @@ public:
         const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
         if (state_->kind() != StateKind::Vec3)
             throw ComponentError("springs join Vec3d states; " + state_->path() + " is " + state_->templateName());
-        if (topology.pointCount() > state_->size())
+        requireElementsIn(topology.edges(), "edge", topology.path(), *state_);
+        requireElementsIn(topology.triangles(), "triangle", topology.path(), *state_);
+        requireElementsIn(topology.quads(), "quad", topology.path(), *state_);
+        requireElementsIn(topology.tetrahedra(), "tetrahedron", topology.path(), *state_);
+        requireElementsIn(topology.hexahedra(), "hexahedron", topology.path(), *state_);
+        if (topology.pointCount() > pointCountOf(*state_)) // its points outnumber the state's
             throw ComponentError("the topology " + topology.path() + " uses " + std::to_string(topology.pointCount()) +
                                  " points but " + state_->path() + " has " + std::to_string(state_->size()));
         rest_ = state_->restCenters();

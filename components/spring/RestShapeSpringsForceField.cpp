@@ -8,6 +8,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
 
@@ -46,10 +47,7 @@ public:
         if (points_.empty())
             for (int i = 0; i < state_->size(); ++i)
                 points_.push_back(static_cast<Index>(i));
-        for (Index i : points_)
-            if (static_cast<int>(i) >= state_->size())
-                throw ComponentError("point " + std::to_string(i) + " is out of range: " + state_->path() + " has " +
-                                     std::to_string(state_->size()));
+        requireIndicesIn(points_, *state_, "point");
         stiffness_ = perPoint(d_stiffness.value(), "stiffness");
         angular_ = d_angularStiffness.isSet() ? perPoint(d_angularStiffness.value(), "angularStiffness") : stiffness_;
         anchorsFromExternal(ctx);
@@ -120,8 +118,7 @@ private:
             from.writeRestPositions(coords.data());
         anchors_.clear();
         for (Index i : sourcePoints) {
-            if (static_cast<int>(i) >= from.size())
-                throw ComponentError("anchor index " + std::to_string(i) + " is out of range in " + from.path());
+            requireIndexIn(i, from, "anchor index");
             anchors_.push_back(Types::read(coords.data() + Types::coordSize * i));
         }
     }

@@ -7,6 +7,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 
 namespace flexgraph {
@@ -101,11 +102,7 @@ private:
         return out;
     }
 
-    static void checkIndex(const MechanicalState& s, Index i) {
-        if (static_cast<int>(i) >= s.size())
-            throw ComponentError("spring index " + std::to_string(i) + " is out of range: " + s.path() + " has " +
-                                 std::to_string(s.size()) + " points");
-    }
+    static void checkIndex(const MechanicalState& s, Index i) { requireIndexIn(i, s, "spring index"); }
 
     MechanicalState* first_ = nullptr;
     MechanicalState* second_ = nullptr;

@@ -13,6 +13,7 @@
 #include "components/topology/RegularGridTopology.h"
 #include "components/topology/TopologicalMapping.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 
 namespace flexgraph {
 
@@ -44,13 +45,13 @@ public:
             throw ComponentError("swapping needs the cell coordinates of a RegularGridTopology input; " + input.path() +
                                  " is a <" + input.tag() + ">");
         const std::vector<Vec3>& x = input.points();
-        const std::size_t pointCount = static_cast<std::size_t>(input.pointCount());
+        const std::size_t pointCount = input.pointCount();
         TopologyContainer::Mapped mapped;
         mapped.points = x;
         mapped.tetrahedra.reserve(6 * hexahedra.size());
         for (std::size_t h = 0; h < hexahedra.size(); ++h) {
             for (Index v : hexahedra[h])
-                if (v >= pointCount)
+                if (!indexBelow(v, pointCount))
                     throw ComponentError("hexahedron " + std::to_string(h) + " uses point " + std::to_string(v) +
                                          " but the input has " + std::to_string(pointCount) + " points");
             std::array<bool, 3> mirrors{false, false, false};

@@ -6,6 +6,7 @@
 #include "components/topology/TopologicalMapping.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 
 namespace flexgraph {
 
@@ -37,7 +38,7 @@ template <class Elements>
 void checkIndices(const Elements& elements, std::size_t pointCount, const char* what) {
     for (std::size_t k = 0; k < elements.size(); ++k)
         for (Index i : elements[k])
-            if (i >= pointCount)
+            if (!indexBelow(i, pointCount))
                 throw ComponentError(std::string(what) + " " + std::to_string(k) + " uses point " + std::to_string(i) +
                                      " but there are " + std::to_string(pointCount) + " points");
 }

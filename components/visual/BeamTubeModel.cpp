@@ -16,6 +16,7 @@
 #include "components/visual/VisualColor.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/render/Primitives.h"
 #include "framework/render/VisualModel.h"
@@ -94,10 +95,7 @@ public:
         if (topology.edges().empty())
             throw ComponentError("the topology '" + topology.path() + "' has no edges");
         for (const Edge& e : topology.edges())
-            for (Index i : e)
-                if (i >= static_cast<Index>(state_->size()))
-                    throw ComponentError("edge node " + std::to_string(i) + " is out of range: the state has " +
-                                         std::to_string(state_->size()) + " frames");
+            requireIndicesIn(e, *state_, "edge node", "frames");
         chains_ = chainsOf(topology.edges());
         q_.resize(static_cast<std::size_t>(state_->coordCount()));
         initColoring(topology);

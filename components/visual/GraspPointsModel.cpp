@@ -6,6 +6,7 @@
 #include "components/visual/VisualColor.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/render/VisualModel.h"
 
@@ -26,10 +27,7 @@ public:
         state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
         if (d_indices.value().empty())
             throw ComponentError("no indices: link them to the grasp, indices=\"@grasp.indices\"");
-        for (Index i : d_indices.value())
-            if (i >= static_cast<Index>(state_->size()))
-                throw ComponentError("index " + std::to_string(i) + " is out of range: the state '" + state_->path() +
-                                     "' has " + std::to_string(state_->size()) + " points");
+        requireIndicesIn(d_indices.value(), *state_);
     }
 
     void draw(RenderScene& scene) const override {

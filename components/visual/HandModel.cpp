@@ -7,6 +7,7 @@
 #include "components/visual/VisualColor.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/render/Primitives.h"
 #include "framework/render/VisualModel.h"
@@ -36,9 +37,7 @@ public:
 
     void init(InitContext& ctx) override {
         state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
-        if (d_index.value() >= static_cast<Index>(state_->size()))
-            throw ComponentError("handIndex " + std::to_string(d_index.value()) + " is out of range: the state '" +
-                                 state_->path() + "' has " + std::to_string(state_->size()) + " entries");
+        requireIndexIn(d_index.value(), *state_, "handIndex", "entries");
         q_.resize(static_cast<std::size_t>(state_->coordCount()));
     }
 

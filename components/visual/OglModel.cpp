@@ -15,6 +15,7 @@
 #include "components/visual/VisualColor.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/render/VisualModel.h"
 #include "framework/topology/BoundarySurface.h"
@@ -44,12 +45,8 @@ public:
                                                    : extractBoundarySurface(topology.tetrahedra()).triangles;
         if (triangles_.empty())
             throw ComponentError("the topology '" + topology.path() + "' has no triangles or tetrahedra to draw");
-        const auto points = static_cast<Index>(state_->size());
         for (const Triangle& t : triangles_)
-            for (Index i : t)
-                if (i >= points)
-                    throw ComponentError("triangle vertex " + std::to_string(i) + " is out of range: the state '" +
-                                         state_->path() + "' has " + std::to_string(points) + " points");
+            requireIndicesIn(t, *state_, "triangle vertex");
         initColoring(topology);
     }
 
@@ -78,9 +75,7 @@ private:
         const std::vector<Vec3> rest = state_->restCenters();
         for (const Tetrahedron& t : topology.tetrahedra()) {
             for (Index i : t)
-                if (i >= rest.size())
-                    throw ComponentError("tetrahedron vertex " + std::to_string(i) + " is out of range: the state '" +
-                                         state_->path() + "' has " + std::to_string(rest.size()) + " points");
+                requireIndexBelow(i, rest.size(), state_->path(), "tetrahedron vertex");
             corners.insert(corners.end(), t.begin(), t.end());
             const Vec3& a = rest[t[0]];
             volumes.push_back(std::abs((rest[t[1]] - a).dot((rest[t[2]] - a).cross(rest[t[3]] - a))) / 6);

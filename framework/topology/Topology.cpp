@@ -7,25 +7,25 @@ namespace flexgraph {
 namespace {
 
 template <class Elements>
-Index largestIndex(const Elements& elements, Index current) {
+std::size_t pointsUsed(const Elements& elements, std::size_t current) {
     for (const auto& e : elements)
         for (Index i : e)
-            current = std::max(current, i + 1);
+            current = std::max(current, static_cast<std::size_t>(i) + 1);
     return current;
 }
 
 } // namespace
 
-int Topology::pointCount() const {
+std::size_t Topology::pointCount() const {
     if (!points().empty())
-        return static_cast<int>(points().size());
-    Index n = 0;
-    n = largestIndex(edges(), n);
-    n = largestIndex(triangles(), n);
-    n = largestIndex(quads(), n);
-    n = largestIndex(tetrahedra(), n);
-    n = largestIndex(hexahedra(), n);
-    return static_cast<int>(n);
+        return points().size();
+    std::size_t n = 0;
+    n = pointsUsed(edges(), n);
+    n = pointsUsed(triangles(), n);
+    n = pointsUsed(quads(), n);
+    n = pointsUsed(tetrahedra(), n);
+    n = pointsUsed(hexahedra(), n);
+    return n;
 }
 
 } // namespace flexgraph

@@ -3,6 +3,7 @@
 /// BaseMeshTopology). Components find theirs in their node or an ancestor,
 /// or through an explicit `topology` link.
 
+#include <cstddef>
 #include <vector>
 
 #include "framework/core/Component.h"
@@ -21,7 +22,7 @@ public:
     virtual const std::vector<Hexahedron>& hexahedra() const = 0;
 
     /// Number of points: the coordinates' count, else one past the largest index used.
-    int pointCount() const;
+    std::size_t pointCount() const;
 };
 
 } // namespace flexgraph

@@ -1,0 +1,242 @@
+#pragma once
+/// Minimal valid scenes, one (or more) per component field that holds
+/// indices, for tests/cli/test_index_fields.cpp. @VALUE@ marks the index
+/// the test replaces: with `validValue` the scene loads and runs; with
+/// `firstInvalid` (the size of what the index names) and beyond it must be
+/// refused with a located error.
+
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace flexgraph::test {
+
+struct IndexFieldFixture {
+    std::string tag, templateName, field;
+    std::string variant; ///< which scene, when a field has several (e.g. the topology's consumer)
+    std::string scene;
+    std::string validValue;   ///< empty when no value is valid (the field is refused whatever it holds)
+    std::string noValidValue; ///< why, then
+    std::uint64_t firstInvalid = 0;
+
+    /// A GoogleTest name: Tag_Template_field_variant, letters and digits only.
+    std::string name() const {
+        std::string n = tag + "_" + (templateName.empty() ? "any" : templateName) + "_" + field +
+                        (variant.empty() ? "" : "_" + variant);
+        for (char& c : n)
+            if (!std::isalnum(static_cast<unsigned char>(c)))
+                c = '_';
+        return n;
+    }
+};
+
+/// How GoogleTest prints a fixture: by its name, not its bytes.
+inline void PrintTo(const IndexFieldFixture& f, std::ostream* os) {
+    *os << f.name();
+}
+
+namespace fixtures {
+
+inline std::string root(const std::string& body) {
+    return "<Node name=\"root\" dt=\"0.01\">\n  <EulerImplicitSolver/> <SparseLDLSolver/>\n" + body + "</Node>\n";
+}
+
+/// Three points (or frames) with a mass: the state every index below names.
+inline std::string state(const std::string& templateName, const std::string& name = "dofs") {
+    if (templateName == "Rigid3d")
+        return "  <MechanicalObject name=\"" + name +
+               "\" template=\"Rigid3d\" position=\"0 0 0 0 0 0 1  1 0 0 0 0 0 1  2 0 0 0 0 0 1\"/>\n"
+               "  <UniformMass vertexMass=\"1\"/>\n";
+    return "  <MechanicalObject name=\"" + name +
+           "\" position=\"0 0 0  1 0 0  0 1 0\"/>\n"
+           "  <UniformMass vertexMass=\"1\"/>\n";
+}
+
+inline IndexFieldFixture onState(const std::string& tag, const std::string& templateName, const std::string& field,
+                                 const std::string& component) {
+    return {tag, templateName, field, "", root(state(templateName) + "  " + component + "\n"), "1", "", 3};
+}
+
+/// The state-indexed fields of the components registered for Vec3d and Rigid3d.
+inline void addStateFields(std::vector<IndexFieldFixture>& out) {
+    for (const std::string t : {"Vec3d", "Rigid3d"}) {
+        const std::string tt = " template=\"" + t + "\"";
+        const std::string flags = t == "Rigid3d" ? "1 1 1 1 1 @VALUE@" : "1 1 @VALUE@";
+        out.push_back(onState("FixedProjectiveConstraint", t, "indices",
+                              "<FixedProjectiveConstraint" + tt + " indices=\"0 @VALUE@\"/>"));
+        out.push_back(onState("PartialFixedProjectiveConstraint", t, "indices",
+                              "<PartialFixedProjectiveConstraint" + tt + " indices=\"0 @VALUE@\"/>"));
+        IndexFieldFixture directions =
+            onState("PartialFixedProjectiveConstraint", t, "fixedDirections",
+                    "<PartialFixedProjectiveConstraint" + tt + " fixedDirections=\"" + flags + "\"/>");
+        directions.validValue = "0";
+        directions.firstInvalid = 2; // flags are 0 or 1
+        out.push_back(directions);
+        out.push_back(onState("ConstantForceField", t, "indices",
+                              "<ConstantForceField" + tt + " indices=\"@VALUE@\" totalForce=\"" +
+                                  (t == "Rigid3d" ? "0 0 1 0 0 0" : "0 0 1") + "\"/>"));
+        out.push_back(onState("RestShapeSpringsForceField", t, "points",
+                              "<RestShapeSpringsForceField" + tt + " points=\"0 @VALUE@\" stiffness=\"10\"/>"));
+        IndexFieldFixture external = onState(
+            "RestShapeSpringsForceField", t, "external_points",
+            "<RestShapeSpringsForceField" + tt +
+                " points=\"0 1\" external_rest_shape=\"@anchors\" external_points=\"0 @VALUE@\" stiffness=\"10\"/>");
+        external.scene = root(state(t) + "  <Node name=\"anchor\">\n" + state(t, "anchors") + "  </Node>\n  " +
+                              "<RestShapeSpringsForceField" + tt +
+                              " points=\"0 1\" external_rest_shape=\"@anchor/anchors\" external_points=\"0 @VALUE@\" "
+                              "stiffness=\"10\"/>\n");
+        out.push_back(external);
+        const std::string trajectory =
+            t == "Rigid3d" ? "<Trajectory name=\"path\" template=\"Rigid3d\" times=\"0 1\" positions=\"0 0 0 0 0 0 1  "
+                             "0 0 1 0 0 0 1\"/>\n  "
+                           : "<Trajectory name=\"path\" times=\"0 1\" positions=\"0 0 0  0 0 1\"/>\n  ";
+        out.push_back(onState("HandController", t, "index",
+                              trajectory + "<HandController" + tt +
+                                  " trajectory=\"@path\" index=\"@VALUE@\" stiffness=\"100\"" +
+                                  (t == "Rigid3d" ? " angularStiffness=\"1\"/>" : "/>")));
+    }
+}
+
+/// Fields naming the points of two states: springs, grasps.
+inline void addPairFields(std::vector<IndexFieldFixture>& out) {
+    out.push_back(onState("SpringForceField", "Vec3d", "spring", "<SpringForceField spring=\"0 @VALUE@ 100 0.1 1\"/>"));
+    out.push_back(onState("SpringForceField", "Vec3d", "springsIndices1",
+                          "<SpringForceField springsIndices1=\"@VALUE@\" springsIndices2=\"0\" lengths=\"1\"/>"));
+    out.push_back(onState("SpringForceField", "Vec3d", "springsIndices2",
+                          "<SpringForceField springsIndices1=\"0\" springsIndices2=\"@VALUE@\" lengths=\"1\"/>"));
+    const std::string hand = "  <Node name=\"hand\">\n    <MechanicalObject name=\"dofs\" position=\"0 0 0  0 0 1\"/>\n"
+                             "    <FixedProjectiveConstraint indices=\"0 1\"/>\n  </Node>\n";
+    for (const std::string t : {"Vec3d", "Rigid3d"}) { // the grasped object's template
+        const std::string grasp = "  <GraspConstraint template=\"" + t + "\" hand=\"@hand/dofs\" ";
+        out.push_back({"GraspConstraint", t, "indices", "", root(hand + state(t) + grasp + "indices=\"0 @VALUE@\"/>\n"),
+                       "1", "", 3});
+        out.push_back({"GraspConstraint", t, "handIndex", "",
+                       root(hand + state(t) + grasp + "indices=\"0\" handIndex=\"@VALUE@\"/>\n"), "1", "", 2});
+    }
+}
+
+/// Visual models, beams and obstacles.
+inline void addModelFields(std::vector<IndexFieldFixture>& out) {
+    out.push_back(onState("GraspPointsModel", "", "indices", "<GraspPointsModel indices=\"0 @VALUE@\"/>"));
+    out.push_back(onState("HandModel", "", "handIndex", "<HandModel handIndex=\"@VALUE@\"/>"));
+    out.push_back({"BeamFEMForceField", "Rigid3d", "listSegment", "",
+                   root(state("Rigid3d") + "  <MeshTopology name=\"topology\" lines=\"0 1  1 2\"/>\n"
+                                           "  <BeamFEMForceField youngModulus=\"4.1e6\" radius=\"0.01\" "
+                                           "listSegment=\"0 @VALUE@\"/>\n"),
+                   "1", "", 2});
+    out.push_back({"MeshObstacle", "", "triangles", "",
+                   root("  <MeshObstacle name=\"mesh\" position=\"0 0 0  1 0 0  0 1 0\" triangles=\"0 1 @VALUE@\"/>\n"),
+                   "2", "", 3});
+    out.push_back({"RegularGridTopology", "", "n", "",
+                   root("  <RegularGridTopology n=\"@VALUE@ 2 2\" min=\"0 0 0\" max=\"1 1 1\"/>\n"), "2", "",
+                   2'500'001}); // past the 10-million-node guard with 2 x 2 nodes across
+}
+
+/// An element list with @VALUE@ as its last index, and the points it needs.
+struct ElementField {
+    const char* field;
+    const char* elements;
+    int level; ///< TopologyContainer's Level that may hold it
+};
+inline const std::array<ElementField, 5> elementFields = {{{"edges", "0 @VALUE@", 1},
+                                                           {"triangles", "0 1 @VALUE@", 2},
+                                                           {"quads", "0 1 2 @VALUE@", 3},
+                                                           {"tetrahedra", "0 1 2 @VALUE@", 4},
+                                                           {"hexahedra", "0 1 2 3 4 5 6 @VALUE@", 5}}};
+
+/// Eight points, the corners of a unit cube.
+inline const char* cube = "0 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1";
+
+/// Topologies with their points: the topology checks the indices itself.
+inline void addTopologyFields(std::vector<IndexFieldFixture>& out) {
+    const std::array<const char*, 6> containers = {"PointSetTopologyContainer",       "EdgeSetTopologyContainer",
+                                                   "TriangleSetTopologyContainer",    "QuadSetTopologyContainer",
+                                                   "TetrahedronSetTopologyContainer", "HexahedronSetTopologyContainer"};
+    for (const ElementField& e : elementFields) {
+        const std::string attributes = std::string(" position=\"") + cube + "\" " + e.field + "=\"" + e.elements + "\"";
+        out.push_back({"MeshTopology", "", e.field, "", root("  <MeshTopology" + attributes + "/>\n"), "7", "", 8});
+        for (int level = 0; level < static_cast<int>(containers.size()); ++level) {
+            IndexFieldFixture f{containers[level],
+                                "",
+                                e.field,
+                                "",
+                                root("  <" + std::string(containers[level]) + attributes + "/>\n"),
+                                "7",
+                                "",
+                                8};
+            if (level < e.level) {
+                f.validValue.clear();
+                f.noValidValue = std::string("a ") + containers[level] + " cannot hold " + e.field;
+            }
+            out.push_back(f);
+        }
+    }
+}
+
+/// Topologies without points: the component that uses the elements checks them against its state.
+inline void addTopologyConsumers(std::vector<IndexFieldFixture>& out) {
+    const std::string points = std::string("  <MechanicalObject name=\"dofs\" position=\"") + cube + "\"/>\n";
+    const std::string mass = "  <UniformMass vertexMass=\"1\"/>\n";
+    const auto add = [&](const char* field, const char* variant, const std::string& body, const char* valid) {
+        out.push_back({"MeshTopology", "", field, variant, root(body), valid, "", 8});
+    };
+    add("edges", "springs", points + mass + "  <MeshTopology edges=\"0 @VALUE@\"/>\n  <MeshSpringForceField linesStiffness=\"10\"/>\n", "7");
+    add("edges", "contact",
+        points + mass +
+            "  <CylinderObstacle name=\"cylinder\" radius=\"0.025\" height=\"0.1\" center=\"5 5 5\"/>\n"
+            "  <MeshTopology edges=\"0 @VALUE@\"/>\n"
+            "  <ObstacleContactForceField obstacles=\"@cylinder\" contactRadius=\"1e-3\" stiffness=\"1e4\" "
+            "samplesPerEdge=\"2\"/>\n",
+        "7");
+    add("edges", "diagonalMass",
+        points + "  <MeshTopology edges=\"0 @VALUE@\"/>\n  <DiagonalMass massDensity=\"1\"/>\n", "7");
+    add("triangles", "diagonalMass",
+        points + "  <MeshTopology triangles=\"0 1 @VALUE@\"/>\n  <DiagonalMass massDensity=\"1\"/>\n", "7");
+    add("triangles", "oglModel", points + mass + "  <MeshTopology triangles=\"0 1 @VALUE@\"/>\n  <OglModel/>\n", "7");
+    add("tetrahedra", "fem",
+        points + mass +
+            "  <MeshTopology tetrahedra=\"0 1 3 @VALUE@\"/>\n"
+            "  <TetrahedronHyperelasticityFEMForceField materialName=\"NeoHookean\" ParameterSet=\"1000 10000\"/>\n",
+        "4");
+    add("tetrahedra", "meshMatrixMass",
+        points + "  <MeshTopology tetrahedra=\"0 1 3 @VALUE@\"/>\n  <MeshMatrixMass massDensity=\"1\"/>\n", "4");
+    add("tetrahedra", "diagonalMass",
+        points + "  <MeshTopology tetrahedra=\"0 1 3 @VALUE@\"/>\n  <DiagonalMass massDensity=\"1\"/>\n", "4");
+    add("hexahedra", "boxRoi",
+        points + mass +
+            "  <MeshTopology hexahedra=\"0 1 2 3 4 5 6 @VALUE@\"/>\n"
+            "  <BoxROI box=\"-1 -1 -1 2 2 2\"/>\n",
+        "7");
+    add("edges", "beam",
+        "  <MechanicalObject name=\"frames\" template=\"Rigid3d\" position=\"0 0 0 0 0 0 1  1 0 0 0 0 0 1  2 0 0 0 0 0 "
+        "1\"/>\n  <UniformMass vertexMass=\"1\"/>\n  <MeshTopology lines=\"0 @VALUE@\"/>\n"
+        "  <BeamFEMForceField youngModulus=\"4.1e6\" radius=\"0.01\"/>\n",
+        "1");
+    out.back().firstInvalid = 3;
+    add("edges", "beamTube",
+        "  <MechanicalObject name=\"frames\" template=\"Rigid3d\" position=\"0 0 0 0 0 0 1  1 0 0 0 0 0 1  2 0 0 0 0 0 "
+        "1\"/>\n  <UniformMass vertexMass=\"1\"/>\n  <MeshTopology lines=\"0 @VALUE@\"/>\n"
+        "  <BeamTubeModel radius=\"0.01\"/>\n",
+        "1");
+    out.back().firstInvalid = 3;
+}
+
+} // namespace fixtures
+
+inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
+    static const std::vector<IndexFieldFixture> all = [] {
+        std::vector<IndexFieldFixture> out;
+        fixtures::addStateFields(out);
+        fixtures::addPairFields(out);
+        fixtures::addModelFields(out);
+        fixtures::addTopologyFields(out);
+        fixtures::addTopologyConsumers(out);
+        return out;
+    }();
+    return all;
+}
+
+} // namespace flexgraph::test
