@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include "components/planner/TrajectoryOptimizer.h"
 #include "framework/core/Text.h"
+#include "framework/core/Threads.h"
 
 namespace flexgraph {
 
@@ -30,22 +30,18 @@ constexpr double largestShift = 1e8;
 template <class F>
 void TrajectoryOptimizer::forEachSample(F&& f) const {
     const std::size_t n = samples_.size();
-    const std::size_t threads = std::min<std::size_t>(d_threads.value(), n);
-    if (threads <= 1) {
-        for (std::size_t k = 0; k < n; ++k)
-            f(k);
-        return;
+    const std::size_t threads = std::max<std::size_t>(1, std::min<std::size_t>(d_threads.value(), n));
+    try {
+        runOnThreads(
+            threads,
+            [&](std::size_t j) {
+                for (std::size_t k = j; k < n; k += threads)
+                    f(k);
+            },
+            "the samples");
+    } catch (const ComponentError& e) { // a thread that could not start: name this planner
+        throw SceneError(location(), path(), e.what());
     }
-    std::vector<std::thread> workers;
-    for (std::size_t j = 1; j < threads; ++j)
-        workers.emplace_back([&, j] {
-            for (std::size_t k = j; k < n; k += threads)
-                f(k);
-        });
-    for (std::size_t k = 0; k < n; k += threads)
-        f(k);
-    for (std::thread& w : workers)
-        w.join();
 }
 
 void TrajectoryOptimizer::assembleAll() {

@@ -1,11 +1,11 @@
 #include "framework/simulation/Simulation.h"
 
 #include <map>
-#include <thread>
 
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/PathResolver.h"
+#include "framework/core/Threads.h"
 #include "framework/simulation/AnimationLoop.h"
 
 namespace flexgraph {
@@ -158,12 +158,11 @@ public:
             reports[i] = systems[i]->solver->solve(sim.time(), dt);
         };
         if (d_parallelODESolving.value() && systems.size() > 1) {
-            std::vector<std::thread> threads;
-            for (std::size_t i = 1; i < systems.size(); ++i)
-                threads.emplace_back(solveOne, i);
-            solveOne(0);
-            for (std::thread& t : threads)
-                t.join();
+            try {
+                runOnThreads(systems.size(), solveOne, "the parallel ODE solvers");
+            } catch (const ComponentError& e) { // a thread that could not start: name this loop
+                throw SceneError(location(), path(), e.what());
+            }
         } else {
             for (std::size_t i = 0; i < systems.size(); ++i)
                 solveOne(i);
