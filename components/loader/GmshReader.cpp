@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "framework/core/Text.h"
+#include "framework/io/InputFile.h"
 
 namespace flexgraph {
 
@@ -14,7 +15,7 @@ namespace {
 class Scanner {
 public:
     explicit Scanner(std::string file)
-        : file_(std::move(file))
+        : file_(regularFile(std::move(file)))
         , in_(file_) {
         if (!in_)
             throw std::runtime_error(file_ + ": cannot open the mesh file");
@@ -66,6 +67,12 @@ public:
     }
 
 private:
+    /// Checked before in_ opens it: opening a FIFO blocks.
+    static std::string regularFile(std::string file) {
+        requireRegularFile(file, "mesh file");
+        return file;
+    }
+
     std::string file_;
     std::ifstream in_;
     std::string line_;
@@ -164,10 +171,11 @@ private:
             in_.need(4, "'entityDim entityTag parametric numNodesInBlock'");
             if (in_.integer(f[2], 0, 1) != 0)
                 in_.fail("parametric nodes are not supported");
+            // The tags grow as they are read: a count in the header is allocated for nothing.
             const long n = in_.integer(f[3]);
-            std::vector<long> blockTags(static_cast<std::size_t>(n));
-            for (long& tag : blockTags)
-                tag = in_.integer(in_.fields("$Nodes")[0], 1);
+            std::vector<long> blockTags;
+            for (long i = 0; i < n; ++i)
+                blockTags.push_back(in_.integer(in_.fields("$Nodes")[0], 1));
             for (long tag : blockTags) {
                 const auto& xyz = in_.fields("$Nodes");
                 in_.need(3, "'x y z'");

@@ -1,7 +1,9 @@
 #include "components/loader/MeshLoader.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
+#include <new>
 #include <stdexcept>
 
 #include "framework/core/Text.h"
@@ -17,6 +19,10 @@ void MeshLoader::init(InitContext&) {
         mesh = read(file);
     } catch (const std::runtime_error& e) {
         throw ComponentError(e.what());
+    } catch (const std::bad_alloc&) { // the lists grow with the data read, so this is a huge file
+        std::error_code ec;
+        throw ComponentError(file + ": out of memory reading the mesh (" +
+                             std::to_string(std::filesystem::file_size(file, ec)) + " bytes)");
     }
     const Vec3 scale = d_scale3d.value(), shift = d_translation.value();
     for (Vec3& p : mesh.points)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "framework/core/Text.h"
+#include "framework/io/InputFile.h"
 
 namespace flexgraph {
 
@@ -13,7 +14,7 @@ namespace {
 class Tokens {
 public:
     explicit Tokens(std::string file)
-        : file_(std::move(file))
+        : file_(regularFile(std::move(file)))
         , in_(file_) {
         if (!in_)
             throw std::runtime_error(file_ + ": cannot open the mesh file");
@@ -66,6 +67,12 @@ public:
     }
 
 private:
+    /// Checked before in_ opens it: opening a FIFO blocks.
+    static std::string regularFile(std::string file) {
+        requireRegularFile(file, "mesh file");
+        return file;
+    }
+
     std::string file_;
     std::ifstream in_;
     std::string text_;
@@ -92,10 +99,13 @@ void readPoints(Tokens& in, LoadedMesh& mesh) {
         in.fail("expected POINTS");
     const long n = in.integer(0, maxCount);
     in.expect("the point data type");
-    mesh.points.resize(static_cast<std::size_t>(n));
-    for (Vec3& p : mesh.points)
+    // Points (and cells below) grow as they are read: the header's count is not allocated up front.
+    for (long i = 0; i < n; ++i) {
+        Vec3 p;
         for (int k = 0; k < 3; ++k) // one at a time: argument order is unspecified
             p[k] = in.number();
+        mesh.points.push_back(p);
+    }
 }
 
 /// The vertex count of a supported cell type; 0 for vertices (skipped).
@@ -125,12 +135,12 @@ void readCells(Tokens& in, LoadedMesh& mesh) {
     const long n = in.integer(0, maxCount);
     in.integer(0, 10 * maxCount); // the total size, implied by the cells
     const long points = static_cast<long>(mesh.points.size());
-    std::vector<std::vector<Index>> cells(static_cast<std::size_t>(n));
-    std::vector<int> lines(cells.size());
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-        cells[c].resize(static_cast<std::size_t>(in.integer(1, 64)));
-        lines[c] = in.lineNumber();
-        for (Index& v : cells[c])
+    std::vector<std::vector<Index>> cells;
+    std::vector<int> lines;
+    for (long c = 0; c < n; ++c) {
+        cells.emplace_back(static_cast<std::size_t>(in.integer(1, 64)));
+        lines.push_back(in.lineNumber());
+        for (Index& v : cells.back())
             v = static_cast<Index>(in.integer(0, points - 1));
     }
     if (in.expect("CELL_TYPES") != "CELL_TYPES" || in.integer(0, maxCount) != n)

@@ -1,7 +1,9 @@
 #include "components/topology/RegularGridTopology.h"
 
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <new>
 
 #include "framework/core/ObjectFactory.h"
 
@@ -154,6 +156,23 @@ void RegularGridTopology::init(InitContext&) {
     d_min.setValue(lo_); // as SOFA does, so that @grid.min and @grid.max show the box used
     d_max.setValue(hi_);
     d_n.setValue({n_[0], n_[1], n_[2]});
+    try {
+        build();
+    } catch (const std::bad_alloc&) { // under the node guard, but more than this machine gives
+        const std::uint64_t nodes = std::uint64_t{n_[0]} * n_[1] * n_[2]; // at most 10^7 (checkResolution)
+        const auto megabytes = static_cast<std::uint64_t>(std::ceil(listBytes(double(nodes)) / 1e6));
+        throw ComponentError("out of memory building the grid n = " + printValue(n_) + ": " + std::to_string(nodes) +
+                             " nodes and their elements need about " + std::to_string(megabytes) + " MB");
+    }
+}
+
+/// The bytes of the lists a grid of `nodes` nodes holds, all lists computed:
+/// per node 1 point, about 1 hexahedron, 3 quads, 6 triangles and 9 edges.
+double RegularGridTopology::listBytes(double nodes) {
+    return nodes * (sizeof(Vec3) + sizeof(Hexahedron) + 3 * sizeof(Quad) + 6 * sizeof(Triangle) + 9 * sizeof(Edge));
+}
+
+void RegularGridTopology::build() {
     if (d_computePointList.value())
         d_position.setValue(nodePositions());
     std::vector<Hexahedron> cells;

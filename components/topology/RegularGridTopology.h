@@ -82,6 +82,9 @@ public:
 private:
     void readOlderForm();
     void checkResolution();
+    /// Fills the output lists.
+    void build();
+    static double listBytes(double nodes);
     std::vector<Vec3> nodePositions() const;
     std::vector<Quad> allQuads() const;
     std::vector<Edge> gridLines() const;

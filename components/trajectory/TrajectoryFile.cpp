@@ -13,6 +13,7 @@
 
 #include "framework/core/Text.h"
 #include "framework/io/AtomicFile.h"
+#include "framework/io/InputFile.h"
 
 namespace flexgraph {
 
@@ -299,10 +300,14 @@ std::vector<Keyframes> readTrajectoryFile(const std::string& path) {
     const std::string ext = extensionOf(path);
     if (ext != ".json" && ext != ".csv")
         throw TrajectoryFileError(path + ": unknown trajectory file type '" + ext + "'; use .json or .csv");
+    try {
+        requireRegularFile(path, "trajectory file");
+    } catch (const std::runtime_error& e) {
+        throw TrajectoryFileError(e.what());
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        throw TrajectoryFileError(path + ": cannot open the trajectory file (" +
-                                  (std::filesystem::exists(path) ? "not readable" : "no such file") + ")");
+        throw TrajectoryFileError(path + ": cannot open the trajectory file (not readable)");
     std::ostringstream buffer;
     buffer << in.rdbuf();
     return ext == ".json" ? parseTrajectoryJson(buffer.str(), path) : parseTrajectoryCsv(buffer.str(), path);

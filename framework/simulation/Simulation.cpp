@@ -1,6 +1,7 @@
 #include "framework/simulation/Simulation.h"
 
 #include <map>
+#include <new>
 
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
@@ -75,6 +76,8 @@ private:
         } catch (const SceneError& e) {
             diagnostics_.append(e);
             states_[&c] = State::Failed;
+        } catch (const std::bad_alloc&) { // a component that knows what it wanted says so itself
+            fail(c, "out of memory while initialising");
         }
     }
 

@@ -1,0 +1,5 @@
+<!-- expect: huge_cell_count.vtk:8: unexpected end of file: expected an integer -->
+<Node name="root">
+  <MeshVTKLoader name="loader" filename="mesh/huge_cell_count.vtk"/>
+  <MeshTopology name="mesh" src="@loader"/>
+</Node>
