@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds the release preset and runs its tests.
 #   tools/run-tests.sh          release build + ctest
-#   tools/run-tests.sh --full   also the asan preset (build + ctest) and 60 s of fuzzing with it
+#   tools/run-tests.sh --full   also the asan preset (build + ctest) and 60 s of fuzzing with it (4 targets)
 # Exits non-zero on any failure.
 set -euo pipefail
 
@@ -36,7 +36,7 @@ build_and_test release
 if [ "$full" -eq 1 ]; then
   # The asan build also holds the fuzz targets (see CMakePresets.json): no third build.
   build_and_test asan
-  phase "asan: 60 s of fuzzing"
+  phase "asan: 60 s of fuzzing, split among the targets (scenes, trajectories, Gmsh and VTK meshes)"
   bash tools/fuzz/run-fuzzer.sh build/asan 60
 fi
 phase "all passed"

@@ -5,23 +5,21 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "FLEXGRAPH_BUILD_FUZZERS needs clang and libFuzzer: configure with --preset fuzz (or asan)")
 endif()
 
-add_executable(fuzz_scene_loader fuzz_scene_loader.cpp)
-target_link_libraries(fuzz_scene_loader PRIVATE flexgraph_components)
-target_compile_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer)
-target_link_options(fuzz_scene_loader PRIVATE -fsanitize=fuzzer)
+# fuzz_TARGET from fuzz_TARGET.cpp, and a regression test that runs it once
+# over its corpus folders (no fuzzing): `ctest --preset fuzz` and `--preset asan` run it.
+function(flexgraph_fuzz_target target)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE flexgraph_components)
+  target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.${target}.corpus COMMAND fuzz_${target} -runs=0 ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
 
-# Regression test: every scene of the repository, good and bad, runs through
-# the target once (no fuzzing). `ctest --preset fuzz` and `--preset asan` run it.
-add_test(NAME fuzz.scene_loader.corpus
-         COMMAND fuzz_scene_loader -runs=0 ${FLEXGRAPH_ROOT}/scenes ${FLEXGRAPH_ROOT}/tests/data
-         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-
+# Every scene of the repository, good and bad.
+flexgraph_fuzz_target(scene_loader ${FLEXGRAPH_ROOT}/scenes ${FLEXGRAPH_ROOT}/tests/data)
 # Trajectory files (JSON and CSV): read, and when read, written back and read again.
-add_executable(fuzz_trajectory_file fuzz_trajectory_file.cpp)
-target_link_libraries(fuzz_trajectory_file PRIVATE flexgraph_components)
-target_compile_options(fuzz_trajectory_file PRIVATE -fsanitize=fuzzer)
-target_link_options(fuzz_trajectory_file PRIVATE -fsanitize=fuzzer)
-add_test(NAME fuzz.trajectory_file.corpus
-         COMMAND fuzz_trajectory_file -runs=0 ${FLEXGRAPH_ROOT}/tests/data/bad/trajectory
-                 ${FLEXGRAPH_ROOT}/scenes/examples/data
-         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+flexgraph_fuzz_target(trajectory_file ${FLEXGRAPH_ROOT}/tests/data/bad/trajectory ${FLEXGRAPH_ROOT}/scenes/examples/data)
+# The mesh readers (MeshGmshLoader, MeshVTKLoader): the good meshes and the bad ones.
+flexgraph_fuzz_target(mesh_gmsh ${FLEXGRAPH_ROOT}/tests/data/meshes ${FLEXGRAPH_ROOT}/tests/data/bad/mesh)
+flexgraph_fuzz_target(mesh_vtk ${FLEXGRAPH_ROOT}/tests/data/meshes ${FLEXGRAPH_ROOT}/tests/data/bad/mesh)

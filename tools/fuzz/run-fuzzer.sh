@@ -1,40 +1,65 @@
 #!/usr/bin/env bash
-# Fuzzes the scene loader for SECONDS, starting from every scene in the
-# repository (scenes/ and tests/data/, .xml and .scn).
-#   tools/fuzz/run-fuzzer.sh BUILD_DIR SECONDS
-# BUILD_DIR is configured with the "fuzz" or "asan" preset (e.g. build/fuzz). New inputs
-# go to BUILD_DIR/fuzz/corpus, crashes to BUILD_DIR/fuzz/artifacts. Fails on a
-# crash, sanitizer report, time-out or out-of-memory.
+# Fuzzes each target for its share of SECONDS, starting from the repository's files.
+#   tools/fuzz/run-fuzzer.sh BUILD_DIR SECONDS [TARGET...]
+# TARGET is scene_loader, trajectory_file, mesh_gmsh or mesh_vtk (default: all of them,
+# SECONDS split evenly). BUILD_DIR is configured with the "fuzz" or "asan" preset (e.g.
+# build/fuzz). New inputs go to BUILD_DIR/fuzz/TARGET/corpus, crashes to
+# BUILD_DIR/fuzz/TARGET/artifacts. Fails on a crash, sanitizer report, time-out or
+# out-of-memory.
+#   scene_loader     every scene (scenes/, tests/data/: .xml, .scn), with a dictionary of their words
+#   trajectory_file  the trajectory files (.json, .csv) of tests/data and scenes/
+#   mesh_gmsh        the .msh files of tests/data and scenes/
+#   mesh_vtk         the .vtk files of tests/data and scenes/
 set -euo pipefail
 
-if [ $# -ne 2 ] || ! [[ "$2" =~ ^[0-9]+$ ]]; then
-  sed -n '4s/^# \{0,1\}//p' "$0" >&2
+usage() {
+  sed -n '3s/^# \{0,1\}//p' "$0" >&2
   exit 2
-fi
+}
+[ $# -ge 2 ] && [[ "$2" =~ ^[0-9]+$ ]] || usage
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=$(cd "$1" && pwd)
 seconds=$2
+shift 2
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(scene_loader trajectory_file mesh_gmsh mesh_vtk)
+share=$((seconds / ${#targets[@]}))
+[ "$share" -ge 1 ] || share=1
 
-cmake --build "$build" --target fuzz_scene_loader
-fuzzer="$build/tests/fuzz/fuzz_scene_loader"
-work="$build/fuzz"
-rm -rf "$work/seeds" "$work/run"
-mkdir -p "$work/seeds" "$work/corpus" "$work/artifacts" "$work/run"
+# seeds TARGET DIR: copies the target's seed files into DIR, one file per source file.
+seeds() {
+  local pattern
+  case "$1" in
+    scene_loader) pattern='.*\.\(xml\|scn\)' ;;
+    trajectory_file) pattern='.*\.\(json\|csv\)' ;;
+    mesh_gmsh) pattern='.*\.msh' ;;
+    mesh_vtk) pattern='.*\.vtk' ;;
+    *) echo "run-fuzzer: unknown target '$1'" >&2; usage ;;
+  esac
+  find "$root/scenes" "$root/tests/data" -type f -regex "$pattern" -print0 |
+    while IFS= read -r -d '' file; do
+      cp "$file" "$2/$(printf '%s' "${file#"$root"/}" | tr '/' '_')"
+    done
+}
 
-# The seeds, one file per scene, and a dictionary of the tags and attribute names they use.
-find "$root/scenes" "$root/tests/data" -type f \( -name '*.xml' -o -name '*.scn' \) -print0 |
-  while IFS= read -r -d '' scene; do
-    cp "$scene" "$work/seeds/$(printf '%s' "${scene#"$root"/}" | tr '/' '_')"
-  done
-{
-  printf '"%s"\n' '/>' '</Node>' '<include href=\"' '@' '../' '.indices' 'template=\"' 'name=\"'
-  grep -ohE '<[A-Za-z][A-Za-z0-9]*|[A-Za-z_][A-Za-z0-9_.]*="' "$work/seeds"/* | sort -u | sed 's/"/\\"/g; s/.*/"&"/'
-} > "$work/scene.dict"
-echo "run-fuzzer: $(ls "$work/seeds" | wc -l) seed scenes, $(wc -l < "$work/scene.dict") dictionary entries"
-
-# Includes written by the fuzzer resolve against the run folder, not the repository.
-cd "$work/run"
-"$fuzzer" "$work/corpus" "$work/seeds" \
-  -dict="$work/scene.dict" -max_total_time="$seconds" -max_len=16384 \
-  -timeout=20 -rss_limit_mb=2560 -artifact_prefix="$work/artifacts/" \
-  -print_final_stats=1
+for target in "${targets[@]}"; do
+  work="$build/fuzz/$target"
+  rm -rf "$work/seeds" "$work/run"
+  mkdir -p "$work/seeds" "$work/corpus" "$work/artifacts" "$work/run"
+  seeds "$target" "$work/seeds"
+  options=()
+  if [ "$target" = scene_loader ]; then
+    # A dictionary of the tags and attribute names the scenes use.
+    {
+      printf '"%s"\n' '/>' '</Node>' '<include href=\"' '@' '../' '.indices' 'template=\"' 'name=\"'
+      grep -ohE '<[A-Za-z][A-Za-z0-9]*|[A-Za-z_][A-Za-z0-9_.]*="' "$work/seeds"/* | sort -u | sed 's/"/\\"/g; s/.*/"&"/'
+    } > "$work/dict"
+    options+=(-dict="$work/dict")
+  fi
+  cmake --build "$build" --target "fuzz_$target"
+  echo "run-fuzzer: $target for $share s from $(ls "$work/seeds" | wc -l) seed files"
+  # Files the target writes or includes resolve against the run folder, not the repository.
+  (cd "$work/run" && "$build/tests/fuzz/fuzz_$target" "$work/corpus" "$work/seeds" "${options[@]}" \
+    -max_total_time="$share" -max_len=16384 -timeout=20 -rss_limit_mb=2560 \
+    -artifact_prefix="$work/artifacts/" -print_final_stats=1)
+done
