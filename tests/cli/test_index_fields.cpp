@@ -176,10 +176,18 @@ protected:
     std::string folder_;
 };
 
-TEST_P(IndexFieldTest, AValidValueLoadsAndRuns) {
+// In range, the scene loads and runs: the fixture tests the index, nothing
+// else. A field that no value makes valid is refused, for its own reason.
+TEST_P(IndexFieldTest, AnInRangeValueLoadsAndRuns) {
     const IndexFieldFixture& f = GetParam();
-    if (f.validValue.empty())
-        GTEST_SKIP() << f.name() << ": " << f.noValidValue;
+    if (f.validValue.empty()) {
+        const std::string scene = writeScene("1");
+        const test::CommandResult check = test::runFlexgraph("check '" + scene + "'");
+        const int lines = static_cast<int>(std::count(f.scene.begin(), f.scene.end(), '\n')) + 1;
+        EXPECT_EQ(check.exitCode, 1) << check.output;
+        EXPECT_TRUE(hasLocatedError(check.output, scene, lines, f.noValidValue)) << check.output;
+        return;
+    }
     const std::string scene = writeScene(f.validValue);
     const test::CommandResult check = test::runFlexgraph("check '" + scene + "'");
     EXPECT_EQ(check.exitCode, 0) << check.output;

@@ -19,7 +19,7 @@ struct IndexFieldFixture {
     std::string variant; ///< which scene, when a field has several (e.g. the topology's consumer)
     std::string scene;
     std::string validValue;   ///< empty when no value is valid (the field is refused whatever it holds)
-    std::string noValidValue; ///< why, then
+    std::string noValidValue; ///< then: the fragment of the error that refuses any value
     std::uint64_t firstInvalid = 0;
 
     /// A GoogleTest name: Tag_Template_field_variant, letters and digits only.
@@ -169,7 +169,7 @@ inline void addTopologyFields(std::vector<IndexFieldFixture>& out) {
                                 8};
             if (level < e.level) {
                 f.validValue.clear();
-                f.noValidValue = std::string("a ") + containers[level] + " cannot hold " + e.field;
+                f.noValidValue = std::string("cannot hold ") + e.field;
             }
             out.push_back(f);
         }
@@ -183,7 +183,9 @@ inline void addTopologyConsumers(std::vector<IndexFieldFixture>& out) {
     const auto add = [&](const char* field, const char* variant, const std::string& body, const char* valid) {
         out.push_back({"MeshTopology", "", field, variant, root(body), valid, "", 8});
     };
-    add("edges", "springs", points + mass + "  <MeshTopology edges=\"0 @VALUE@\"/>\n  <MeshSpringForceField linesStiffness=\"10\"/>\n", "7");
+    add("edges", "springs",
+        points + mass + "  <MeshTopology edges=\"0 @VALUE@\"/>\n  <MeshSpringForceField linesStiffness=\"10\"/>\n",
+        "7");
     add("edges", "contact",
         points + mass +
             "  <CylinderObstacle name=\"cylinder\" radius=\"0.025\" height=\"0.1\" center=\"5 5 5\"/>\n"
