@@ -6,12 +6,13 @@
 // gave on a scene that splits its steps to several depths, unevenly (a hand
 // pulled along a trajectory, so the pieces' times matter): the sub-step
 // count, the Newton iterations and the final positions and velocities, bit
-// for bit (as C99 hex floats). They are exact for this build (g++); other
-// compilers (the ASan build is clang) may differ in the last bits.
+// for bit (as C99 hex floats). They are g++'s numbers: another compiler (the
+// ASan build is clang) rounds differently, and a different last bit may move
+// a Newton solve across its tolerance and so change which pieces split; the
+// comparison runs with g++ only.
 //
 // FLEXGRAPH_RECORD_EULER_SUBSTEPS=FILE writes the file instead of comparing.
 
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -80,15 +81,14 @@ void expectSame(const nlohmann::json& got, const nlohmann::json& gold, const cha
     ASSERT_EQ(got[what].size(), gold[what].size()) << what;
     for (std::size_t i = 0; i < gold[what].size(); ++i) {
         const double a = fromHex(got[what][i].get<std::string>()), b = fromHex(gold[what][i].get<std::string>());
-#if defined(__GNUC__) && !defined(__clang__)
         EXPECT_EQ(hex(a), hex(b)) << what << "[" << i << "]";
-#else
-        EXPECT_NEAR(a, b, 1e-9 * (1 + std::abs(b))) << what << "[" << i << "]";
-#endif
     }
 }
 
 TEST(EulerSubSteps, SplitStepsMatchTheRecursiveHalving) {
+#if defined(__clang__) || !defined(__GNUC__)
+    GTEST_SKIP() << "the regression file holds g++'s numbers";
+#endif
     const nlohmann::json got = runScene();
     if (const char* record = std::getenv("FLEXGRAPH_RECORD_EULER_SUBSTEPS")) {
         test::writeFile(record, got.dump(2) + "\n");
