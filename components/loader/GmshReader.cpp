@@ -27,6 +27,12 @@ public:
             fail("unexpected end of file in " + where);
         return fields_;
     }
+    /// The first field of the next line, which must not be blank.
+    std::string_view firstField(const std::string& where) {
+        fields(where);
+        need(1, "a value in " + where + ", not a blank line");
+        return fields_[0];
+    }
     /// The next line, or false at the end of the file.
     bool read() {
         if (!std::getline(in_, line_))
@@ -153,7 +159,7 @@ private:
     }
 
     void nodes2() {
-        const long count = in_.integer(in_.fields("$Nodes")[0]);
+        const long count = in_.integer(in_.firstField("$Nodes"));
         for (long i = 0; i < count; ++i) {
             const auto& f = in_.fields("$Nodes");
             in_.need(4, "'tag x y z'");
@@ -175,7 +181,7 @@ private:
             const long n = in_.integer(f[3]);
             std::vector<long> blockTags;
             for (long i = 0; i < n; ++i)
-                blockTags.push_back(in_.integer(in_.fields("$Nodes")[0], 1));
+                blockTags.push_back(in_.integer(in_.firstField("$Nodes"), 1));
             for (long tag : blockTags) {
                 const auto& xyz = in_.fields("$Nodes");
                 in_.need(3, "'x y z'");
@@ -222,7 +228,7 @@ private:
     }
 
     void elements2() {
-        const long count = in_.integer(in_.fields("$Elements")[0]);
+        const long count = in_.integer(in_.firstField("$Elements"));
         for (long i = 0; i < count; ++i) {
             const auto& f = in_.fields("$Elements");
             in_.need(3, "'tag type numTags ...'");
