@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "framework/core/Text.h"
+#include "framework/io/InputFile.h"
 
 namespace flexgraph {
 
@@ -14,7 +15,7 @@ namespace {
 class Scanner {
 public:
     explicit Scanner(std::string file)
-        : file_(std::move(file))
+        : file_(regularFile(std::move(file)))
         , in_(file_) {
         if (!in_)
             throw std::runtime_error(file_ + ": cannot open the mesh file");
@@ -25,6 +26,12 @@ public:
         if (!read())
             fail("unexpected end of file in " + where);
         return fields_;
+    }
+    /// The first field of the next line, which must not be blank.
+    std::string_view firstField(const std::string& where) {
+        fields(where);
+        need(1, "a value in " + where + ", not a blank line");
+        return fields_[0];
     }
     /// The next line, or false at the end of the file.
     bool read() {
@@ -66,6 +73,12 @@ public:
     }
 
 private:
+    /// Checked before in_ opens it: opening a FIFO blocks.
+    static std::string regularFile(std::string file) {
+        requireRegularFile(file, "mesh file");
+        return file;
+    }
+
     std::string file_;
     std::ifstream in_;
     std::string line_;
@@ -146,7 +159,7 @@ private:
     }
 
     void nodes2() {
-        const long count = in_.integer(in_.fields("$Nodes")[0]);
+        const long count = in_.integer(in_.firstField("$Nodes"));
         for (long i = 0; i < count; ++i) {
             const auto& f = in_.fields("$Nodes");
             in_.need(4, "'tag x y z'");
@@ -164,10 +177,11 @@ private:
             in_.need(4, "'entityDim entityTag parametric numNodesInBlock'");
             if (in_.integer(f[2], 0, 1) != 0)
                 in_.fail("parametric nodes are not supported");
+            // The tags grow as they are read: a count in the header is allocated for nothing.
             const long n = in_.integer(f[3]);
-            std::vector<long> blockTags(static_cast<std::size_t>(n));
-            for (long& tag : blockTags)
-                tag = in_.integer(in_.fields("$Nodes")[0], 1);
+            std::vector<long> blockTags;
+            for (long i = 0; i < n; ++i)
+                blockTags.push_back(in_.integer(in_.firstField("$Nodes"), 1));
             for (long tag : blockTags) {
                 const auto& xyz = in_.fields("$Nodes");
                 in_.need(3, "'x y z'");
@@ -214,7 +228,7 @@ private:
     }
 
     void elements2() {
-        const long count = in_.integer(in_.fields("$Elements")[0]);
+        const long count = in_.integer(in_.firstField("$Elements"));
         for (long i = 0; i < count; ++i) {
             const auto& f = in_.fields("$Elements");
             in_.need(3, "'tag type numTags ...'");

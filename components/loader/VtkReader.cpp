@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "framework/core/Text.h"
+#include "framework/io/InputFile.h"
 
 namespace flexgraph {
 
@@ -14,7 +15,7 @@ namespace {
 class Tokens {
 public:
     explicit Tokens(std::string file)
-        : file_(std::move(file))
+        : file_(regularFile(std::move(file)))
         , in_(file_) {
         if (!in_)
             throw std::runtime_error(file_ + ": cannot open the mesh file");
@@ -67,6 +68,12 @@ public:
     }
 
 private:
+    /// Checked before in_ opens it: opening a FIFO blocks.
+    static std::string regularFile(std::string file) {
+        requireRegularFile(file, "mesh file");
+        return file;
+    }
+
     std::string file_;
     std::ifstream in_;
     std::string text_;
@@ -93,10 +100,13 @@ void readPoints(Tokens& in, LoadedMesh& mesh) {
         in.fail("expected POINTS");
     const long n = in.integer(0, maxCount);
     in.expect("the point data type");
-    mesh.points.resize(static_cast<std::size_t>(n));
-    for (Vec3& p : mesh.points)
+    // Points (and cells below) grow as they are read: the header's count is not allocated up front.
+    for (long i = 0; i < n; ++i) {
+        Vec3 p;
         for (int k = 0; k < 3; ++k) // one at a time: argument order is unspecified
             p[k] = in.number();
+        mesh.points.push_back(p);
+    }
 }
 
 /// The vertex count of a supported cell type; 0 for vertices (skipped).
@@ -154,12 +164,12 @@ void readCells(Tokens& in, LoadedMesh& mesh) {
     const long n = in.integer(0, maxCount);
     in.integer(0, 10 * maxCount); // the total size, implied by the cells
     const long points = static_cast<long>(mesh.points.size());
-    std::vector<std::vector<Index>> cells(static_cast<std::size_t>(n));
-    std::vector<int> lines(cells.size());
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-        cells[c].resize(cellSize(in, c));
-        lines[c] = in.lineNumber();
-        for (Index& v : cells[c])
+    std::vector<std::vector<Index>> cells;
+    std::vector<int> lines;
+    for (std::size_t c = 0; c < static_cast<std::size_t>(n); ++c) {
+        cells.emplace_back(cellSize(in, c));
+        lines.push_back(in.lineNumber());
+        for (Index& v : cells.back())
             v = pointIndex(in, c, points);
     }
     if (in.expect("CELL_TYPES") != "CELL_TYPES" || in.integer(0, maxCount) != n)

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <thread>
+#include <new>
 
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/PathResolver.h"
 #include "framework/core/Text.h"
+#include "framework/core/Threads.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/simulation/AnimationLoop.h"
 
@@ -79,6 +80,8 @@ private:
         } catch (const SceneError& e) {
             diagnostics_.append(e);
             states_[&c] = State::Failed;
+        } catch (const std::bad_alloc&) { // a component that knows what it wanted says so itself
+            fail(c, "out of memory while initialising");
         }
     }
 
@@ -164,12 +167,11 @@ public:
             reports[i] = systems[i]->solver->solve(sim.time(), dt);
         };
         if (d_parallelODESolving.value() && systems.size() > 1) {
-            std::vector<std::thread> threads;
-            for (std::size_t i = 1; i < systems.size(); ++i)
-                threads.emplace_back(solveOne, i);
-            solveOne(0);
-            for (std::thread& t : threads)
-                t.join();
+            try {
+                runOnThreads(systems.size(), solveOne, "the parallel ODE solvers");
+            } catch (const ComponentError& e) { // a thread that could not start: name this loop
+                throw SceneError(location(), path(), e.what());
+            }
         } else {
             for (std::size_t i = 0; i < systems.size(); ++i)
                 solveOne(i);
