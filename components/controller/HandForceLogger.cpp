@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/core/NameRule.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/io/AtomicFile.h"
@@ -21,6 +22,9 @@ void HandForceLogger::init(InitContext&) {
 }
 
 void HandForceLogger::attach(const HandController& controller) {
+    if (firstInvalidUtf8(controller.label()))
+        throw ComponentError("the label '" + printableName(controller.label()) +
+                             "' is not valid UTF-8: it heads the force log's columns and keys the run's summary");
     if (controller.label().find_first_of(",\"\n\r") != std::string::npos)
         throw ComponentError("the label '" + controller.label() +
                              "' would break the force log's CSV columns: no commas, quotes or line breaks");

@@ -192,7 +192,9 @@ void OutputTransaction::fail(nlohmann::ordered_json failure) {
         fs::remove_all(folder_ / failedRunName, ec);
         fs::rename(staging_, folder_ / failedRunName);
         failure["outputs"] = std::string(failedRunName) + "/";
-        writeFileAtomically((folder_ / failureName).string(), failure.dump(2) + "\n");
+        // A message may quote bytes of the scene that are not UTF-8: they are replaced here, not refused.
+        writeFileAtomically((folder_ / failureName).string(),
+                            failure.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n");
     } catch (const std::exception& e) {
         std::fprintf(stderr, "flexgraph: warning: cannot record the failure in %s: %s\n", folder_.c_str(), e.what());
     }
