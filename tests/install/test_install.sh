@@ -87,14 +87,14 @@ PY
 step "the installed flexgraph runs the scene; RequiredPlugin finds the plugin in the install's plugin folder"
 env -u FLEXGRAPH_PLUGIN_PATH "$prefix/bin/flexgraph" run "$scene" --steps 200 --output "$work/run-installed" 2>&1 |
   tee "$work/run-installed.log"
-grep -q "plugin 'FlexgraphExample' 1.0.0 loaded from $prefix/lib/flexgraph/plugins/libFlexgraphExample.so" \
+grep -q "plugin 'FlexgraphExample' 1.0.0 loaded: native code from $prefix/lib/flexgraph/plugins/libFlexgraphExample.so" \
   "$work/run-installed.log"
 check_result "$work/run-installed/summary.json"
 
 step "found on FLEXGRAPH_PLUGIN_PATH, and listed by flexgraph doc"
 FLEXGRAPH_PLUGIN_PATH="$work/example" "$prefix/bin/flexgraph" run "$scene" --steps 200 \
   --output "$work/run-path" 2>&1 | tee "$work/run-path.log"
-grep -q "loaded from $work/example/libFlexgraphExample.so" "$work/run-path.log"
+grep -q "loaded: native code from $work/example/libFlexgraphExample.so" "$work/run-path.log"
 check_result "$work/run-path/summary.json"
 "$prefix/bin/flexgraph" doc --plugin "$work/example/libFlexgraphExample.so" >"$work/doc.txt"
 grep -q "^plugin FlexgraphExample 1.0.0" "$work/doc.txt"
@@ -120,5 +120,16 @@ if env -u FLEXGRAPH_PLUGIN_PATH "$build/tools/flexgraph/flexgraph" check "$work/
   echo "FAIL: the scene loaded without its plugin"; exit 1
 fi
 grep -q "plugin 'FlexgraphExample' not found; searched:" "$work/alone.log"
-grep -q "$work/alone/libFlexgraphExample.so" "$work/alone.log"
+grep -q "flexgraph/plugins/libFlexgraphExample.so" "$work/alone.log"
+
+step "a library beside the scene loads only with --allow-scene-plugins"
+cp "$work/example/libFlexgraphExample.so" "$work/alone/"
+if env -u FLEXGRAPH_PLUGIN_PATH "$build/tools/flexgraph/flexgraph" check "$work/alone/points_on_plane.xml" \
+  >"$work/alone.log" 2>&1; then
+  echo "FAIL: the scene loaded native code from its own folder"; exit 1
+fi
+grep -q "$work/alone/libFlexgraphExample.so is beside the scene but not searched" "$work/alone.log"
+env -u FLEXGRAPH_PLUGIN_PATH "$build/tools/flexgraph/flexgraph" check --allow-scene-plugins \
+  "$work/alone/points_on_plane.xml" >"$work/alone.log" 2>&1
+grep -q "native libraries loaded: 1" "$work/alone.log"
 echo "PASS in ${SECONDS} s"

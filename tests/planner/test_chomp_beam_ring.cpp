@@ -220,7 +220,7 @@ TEST(ChompBeamRing, WithoutKeepCriteriaTheDescentLeavesTheSeatingBasin) {
     const fg::test::CommandResult run =
         fg::test::runFlexgraph("plan '" + folder + "/chomp.xml' --output '" + folder + "/plan.json'");
     EXPECT_EQ(run.exitCode, 1) << run.output;
-    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.json"));
+    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.failed.json"));
     EXPECT_FALSE(report["converged"].get<bool>());
     EXPECT_NE(report["failure"].get<std::string>().find("does not meet the criteria"), std::string::npos);
     EXPECT_FALSE(report["final"]["outcome"]["/root/ring/seated"]["seated"].get<bool>());
@@ -246,7 +246,7 @@ TEST(ChompBeamRing, KeepCriteriaRefusesAStartThatDoesNotMeetThem) {
     const fg::test::CommandResult run =
         fg::test::runFlexgraph("plan '" + folder + "/chomp.xml' --output '" + folder + "/plan.json'");
     EXPECT_EQ(run.exitCode, 1) << run.output;
-    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.json"));
+    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.failed.json"));
     EXPECT_EQ(report["iterations"].get<int>(), 0);
     EXPECT_NE(report["failure"].get<std::string>().find("keepCriteria: the initial path"), std::string::npos)
         << report["failure"];

@@ -136,7 +136,7 @@ TEST(ChompPlanner, UnconvergedPlanWritesNoTrajectoryAndFails) {
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_NE(run.output.find("did not converge"), std::string::npos) << run.output;
     EXPECT_FALSE(std::filesystem::exists(folder + "/plan.json"));
-    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.json"));
+    const nlohmann::json report = nlohmann::json::parse(fg::test::readFile(folder + "/plan.report.failed.json"));
     EXPECT_FALSE(report["converged"].get<bool>());
     EXPECT_TRUE(report.contains("bestIterate"));
 }

@@ -165,12 +165,12 @@ TEST(BoundarySurface, TheSurfaceFeedsAnExporterAndAnObstacle) {
     <Node name="surface">
       <TriangleSetTopologyContainer name="Container"/>
       <Tetra2TriangleTopologicalMapping input="@../Container" output="@Container"/>
-      <VTKExporter filename=")" + dir +
-                                    R"(/surface" edges="false" triangles="true" exportAtBegin="true"/>
+      <VTKExporter filename="surface" edges="false" triangles="true" exportAtBegin="true"/>
     </Node>
   </Node>
   <MeshObstacle name="obstacle" topology="@tetras/surface/Container"/>
 </Node>)");
+    sim->setOutputDirectory(dir);
     sim->step();
     sim->finish();
     // 2 x 2 x 2 cells: 6 faces of 4 boundary quads, 2 triangles each = 48 cells in the file.

@@ -1,4 +1,4 @@
-<!-- expect: huge_cell_count.vtk:8: unexpected end of file: expected an integer -->
+<!-- expect: huge_cell_count.vtk:8: unexpected end of file: expected the point count of cell 1 -->
 <Node name="root">
   <MeshVTKLoader name="loader" filename="mesh/huge_cell_count.vtk"/>
   <MeshTopology name="mesh" src="@loader"/>
