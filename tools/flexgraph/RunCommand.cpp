@@ -119,7 +119,7 @@ double simulate(const RunOptions& options, const std::string& outputFolder, cons
     sim->finish();
     progress.done();
     if (snapshots)
-        finishSnapshots(*snapshots, frames, options.quiet);
+        finishSnapshots(*snapshots, frames, options.snapshots.directory, options.quiet);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     writeFileAtomically((std::filesystem::path(outputFolder) / "summary.json").string(),
                         runSummaryJson(*sim, {options.scene, wall}));

@@ -89,14 +89,15 @@ std::unique_ptr<SnapshotRecorder> makeRecorder(const Simulation& sim, const Snap
     return std::make_unique<SnapshotRecorder>(sim, options.directory, schedule, options.supersample);
 }
 
-void finishSnapshots(const SnapshotRecorder& recorder, const SnapshotOptions& options, bool quiet) {
+void finishSnapshots(const SnapshotRecorder& recorder, const SnapshotOptions& options, const std::string& shownFolder,
+                     bool quiet) {
     for (double t : recorder.missedTimes())
         std::fprintf(stderr, "flexgraph: warning: no snapshot at t = %g s: the run ended before it\n", t);
     if (!options.video.empty() && !recorder.written().empty())
         writeVideo(recorder, options, 25.0);
     if (!quiet)
         std::fprintf(stderr, "wrote %zu snapshot frame(s) to %s (%.2f s rendering)\n", recorder.written().size(),
-                     options.directory.c_str(), recorder.renderSeconds());
+                     shownFolder.c_str(), recorder.renderSeconds());
 }
 
 } // namespace flexgraph::cli

@@ -23,6 +23,9 @@ void checkSnapshotOptions(const SnapshotOptions& options);
 std::unique_ptr<SnapshotRecorder> makeRecorder(const Simulation& sim, const SnapshotOptions& options);
 
 /// After the run: warns about times never reached, makes the video, prints a line.
-void finishSnapshots(const SnapshotRecorder& recorder, const SnapshotOptions& options, bool quiet);
+/// `shownFolder` is the folder named in the message: the frames' final place,
+/// while `options.directory` is where they are staged.
+void finishSnapshots(const SnapshotRecorder& recorder, const SnapshotOptions& options, const std::string& shownFolder,
+                     bool quiet);
 
 } // namespace flexgraph::cli
