@@ -80,6 +80,15 @@ TEST(Cli, DocOfOneComponentShowsItsFieldsWithHelp) {
     EXPECT_TRUE(contains(r.output, totalMass->help())) << r.output;
 }
 
+// The scene's own fields (dt, gravity, endTime) are documented like a component's.
+TEST(Cli, DocOfNodeListsTheRootsFields) {
+    const test::CommandResult r = test::runFlexgraph("doc Node");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    for (const char* field : {"dt (double) = 0.01", "gravity (Vec3)", "endTime (double)"})
+        EXPECT_TRUE(contains(r.output, field)) << field << "\n" << r.output;
+    EXPECT_TRUE(contains(r.output, "flexgraph run without --steps runs endTime / dt steps")) << r.output;
+}
+
 TEST(Cli, DocOfAMisspelledTagSuggestsTheRightOne) {
     const test::CommandResult r = test::runFlexgraph("doc UniformMas");
     EXPECT_NE(r.exitCode, 0) << r.output;

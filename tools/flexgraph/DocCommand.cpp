@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "framework/core/Link.h"
+#include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/plugin/PluginLoader.h"
@@ -37,6 +38,22 @@ void listComponents() {
     }
 }
 
+/// Each field of `base`: name, type, default, accepted values and help; then the aliases.
+void describeFields(const Base& base) {
+    for (const BaseData* f : base.fields()) {
+        const bool output = f->kind() == BaseData::Kind::Output;
+        std::string line = "  " + f->name() + " (" + f->typeName() + (output ? ", output" : "") + ")";
+        const std::string def = f->defaultText();
+        if (!output && !def.empty())
+            line += " = " + (def.size() > 40 ? def.substr(0, 40) + "..." : def);
+        if (!f->ruleText().empty())
+            line += "  [" + f->ruleText() + "]";
+        std::printf("%s\n      %s\n", line.c_str(), f->help().c_str());
+    }
+    for (const auto& [alias, field] : base.aliases())
+        std::printf("  %s: another name for %s\n", alias.c_str(), field->name().c_str());
+}
+
 void describeVariant(const ObjectFactory::Entry& entry) {
     const auto component = ObjectFactory::instance().create(entry);
     std::printf("%s%s — %s\n", entry.info.tag.c_str(),
@@ -49,18 +66,14 @@ void describeVariant(const ObjectFactory::Entry& entry) {
         std::printf("  also written: %s\n", a.c_str());
     }
     std::printf("  from: %s\n", entry.info.origin.c_str());
-    for (const BaseData* f : component->fields()) {
-        const bool output = f->kind() == BaseData::Kind::Output;
-        std::string line = "  " + f->name() + " (" + f->typeName() + (output ? ", output" : "") + ")";
-        const std::string def = f->defaultText();
-        if (!output && !def.empty())
-            line += " = " + (def.size() > 40 ? def.substr(0, 40) + "..." : def);
-        if (!f->ruleText().empty())
-            line += "  [" + f->ruleText() + "]";
-        std::printf("%s\n      %s\n", line.c_str(), f->help().c_str());
-    }
-    for (const auto& [alias, field] : component->aliases())
-        std::printf("  %s: another name for %s\n", alias.c_str(), field->name().c_str());
+    describeFields(*component);
+}
+
+/// The fields of a node: the scene's <Node> (dt, gravity, endTime, ...).
+void describeNode() {
+    const Node node("root");
+    std::printf("Node — a node of the scene graph; the root's fields set the whole scene (dt, gravity, endTime)\n");
+    describeFields(node);
 }
 
 } // namespace
@@ -68,6 +81,10 @@ void describeVariant(const ObjectFactory::Entry& entry) {
 int doc(const std::string& tag) {
     if (tag.empty()) {
         listComponents();
+        return 0;
+    }
+    if (tag == "Node") {
+        describeNode();
         return 0;
     }
     const auto variants = ObjectFactory::instance().variants(tag);
