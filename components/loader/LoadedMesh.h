@@ -10,6 +10,8 @@ namespace flexgraph {
 
 struct LoadedMesh {
     std::vector<Vec3> points;
+    std::vector<Vec3> normals;   ///< per point, or empty
+    std::vector<Vec2> texcoords; ///< per point, or empty
     std::vector<Edge> edges;
     std::vector<Triangle> triangles;
     std::vector<Quad> quads;

@@ -29,6 +29,8 @@ void MeshLoader::init(InitContext&) {
         p = p.cwiseProduct(scale) + shift;
     checkTetrahedra(mesh, file);
     d_position.setValue(std::move(mesh.points));
+    d_normals.setValue(std::move(mesh.normals));
+    d_texcoords.setValue(std::move(mesh.texcoords));
     d_edges.setValue(std::move(mesh.edges));
     d_triangles.setValue(std::move(mesh.triangles));
     d_quads.setValue(std::move(mesh.quads));

@@ -21,6 +21,11 @@ public:
     Data<Vec3> d_translation{this, "translation", Vec3::Zero(), "translation added to the points after scaling (m)"};
 
     Data<std::vector<Vec3>> d_position{this, "position", {}, "the points (m)", {}, BaseData::Kind::Output};
+    Data<std::vector<Vec3>> d_normals{
+        this, "normals", {}, "per-point normals, when the file gives them", {}, BaseData::Kind::Output};
+    Data<std::vector<Vec2>> d_texcoords{this, "texcoords",
+                                        {},   "per-point texture coordinates (u, v), when the file gives them",
+                                        {},   BaseData::Kind::Output};
     Data<std::vector<Edge>> d_edges{this, "edges", {}, "the line elements", {}, BaseData::Kind::Output};
     Data<std::vector<Triangle>> d_triangles{this, "triangles", {}, "the triangles", {}, BaseData::Kind::Output};
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "the quads", {}, BaseData::Kind::Output};

@@ -21,6 +21,12 @@ std::int64_t parseIntegerToken(std::string_view token, std::int64_t lo, std::int
                      std::to_string(hi) + ")");
 }
 
+void Tuple<Vec2>::print(const Vec2& t, std::string& out) {
+    text::appendDouble(out, t[0]);
+    out += ' ';
+    text::appendDouble(out, t[1]);
+}
+
 void Tuple<Vec3>::print(const Vec3& t, std::string& out) {
     for (int i = 0; i < 3; ++i) {
         if (i)

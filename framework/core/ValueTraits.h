@@ -71,6 +71,15 @@ struct Tuple<double> {
 };
 
 template <>
+struct Tuple<Vec2> {
+    static constexpr int size = 2;
+    static constexpr const char* name = "Vec2";
+    static void set(Vec2& t, int i, std::string_view tok) { t[i] = parseNumber(tok); }
+    static void print(const Vec2& t, std::string& out);
+    static void finish(Vec2&) {}
+};
+
+template <>
 struct Tuple<Vec3> {
     static constexpr int size = 3;
     static constexpr const char* name = "Vec3";

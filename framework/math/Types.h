@@ -9,6 +9,7 @@
 
 namespace flexgraph {
 
+using Vec2 = Eigen::Vector2d; ///< texture coordinates (u, v)
 using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat3 = Eigen::Matrix3d;
