@@ -4,6 +4,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/Mapping.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/StateTypes.h"
 
@@ -71,12 +72,29 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
         }
         if (positions.empty() && sizeField > 0)
             positions.assign(static_cast<std::size_t>(sizeField), identityCoord<Coord>());
+        if (positions.empty() && !d_size.isSet())
+            positions = positionsFromMapping(ctx);
     }
     if (d_size.isSet() && static_cast<int>(positions.size()) != sizeField)
         throw ComponentError("size=" + std::to_string(sizeField) + " but " + std::to_string(positions.size()) +
                              " positions are given");
     applyPlacement(positions);
     d_position.setValue(std::move(positions));
+}
+
+/// An empty mapped state takes its points from its mapping (SOFA's
+/// IdentityMapping resizes its output): the mapped input's rest positions.
+template <class Types>
+std::vector<typename Types::Coord> MechanicalObject<Types>::positionsFromMapping(InitContext& ctx) const {
+    std::vector<Coord> positions;
+    Mapping* mapping = mappingInto(*node(), *this);
+    std::vector<double> coords;
+    if (mapping == nullptr || !mapping->initialOutput(ctx, Types::kind, coords))
+        return positions;
+    positions.resize(coords.size() / Types::coordSize);
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        positions[i] = Types::read(coords.data() + Types::coordSize * i);
+    return positions;
 }
 
 template <class Types>
@@ -160,7 +178,9 @@ template class MechanicalObject<Rigid3Types>;
 
 namespace {
 const bool registered = registerForStateTypes<MechanicalObject>(
-    {.tag = "MechanicalObject", .description = "Positions and velocities of points (Vec3d) or rigid frames (Rigid3d)"});
+    {.tag = "MechanicalObject",
+     .description = "Positions and velocities of points (Vec3d, the default) or rigid frames (Rigid3d)",
+     .templateFromContext = false});
 } // namespace
 
 } // namespace flexgraph

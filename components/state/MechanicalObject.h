@@ -52,6 +52,7 @@ public:
 
 private:
     void initialPositions(InitContext& ctx);
+    std::vector<Coord> positionsFromMapping(InitContext& ctx) const;
     void applyPlacement(std::vector<Coord>& coords) const;
 };
 

@@ -24,6 +24,11 @@ struct ComponentInfo {
     std::vector<std::string> aliases{};
     /// Other template spellings accepted for this variant.
     std::vector<std::string> templateAliases{};
+    /// When a scene writes no template: whether the loader picks the variant
+    /// matching the nearest state in context (SOFA's deduction for masses,
+    /// force fields, constraints), or else the first variant (states: SOFA's
+    /// MechanicalObject is Vec3d unless told, also under a Rigid3d parent).
+    bool templateFromContext = true;
     /// Who registered it: "flexgraph" or a plugin name.
     std::string origin = "flexgraph";
 };

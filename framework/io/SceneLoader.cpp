@@ -315,7 +315,7 @@ private:
                                    ">; available: " + known);
             return nullptr;
         }
-        if (variants.size() > 1)
+        if (variants.size() > 1 && variants.front()->info.templateFromContext)
             if (const MechanicalState* state = nearestState(node))
                 for (const auto* v : variants)
                     if (v->acceptsTemplate(state->templateName()))

@@ -1,16 +1,19 @@
 #pragma once
 /// The positions and velocities of a set of points or rigid frames: the base of
 /// MechanicalObject. The state's Data fields hold the authored values and, after
-/// every step, the current ones; solvers work on the system's flat vectors.
+/// every step, the current ones; solvers work on the system's flat vectors. A
+/// state in a child node may be the output of a mapping (Mapping.h): its
+/// values then follow its parent's, and it is not an unknown of the system.
 
 #include <vector>
 
 #include "framework/core/Component.h"
+#include "framework/mechanics/MappingOutput.h"
 #include "framework/mechanics/StateTypes.h"
 
 namespace flexgraph {
 
-class MechanicalState : public Component {
+class MechanicalState : public Component, public MappingOutput {
 public:
     virtual StateKind kind() const = 0;
     /// Number of points (Vec3) or frames (Rigid3).
@@ -35,6 +38,14 @@ public:
     virtual std::vector<Vec3> restCenters() const = 0;
 
     void compileInto(SystemBuilder& builder) override;
+
+    // As a mapping's output.
+    StateKind mappedKind() const final { return kind(); }
+    int mappedSize() const final { return size(); }
+    void writeMappedRest(double* coords) const final { writeRestPositions(coords); }
+    void readMapped(const double* coords) final { readPositions(coords); }
+    void readMappedVelocities(const double* v) final { readVelocities(v); }
+    const Component& mappedComponent() const final { return *this; }
 
 private:
     StateLayout layout_;

@@ -4,10 +4,12 @@
 #include <stdexcept>
 
 #include "framework/core/Error.h"
+#include "framework/mechanics/MappedForceField.h"
 
 namespace flexgraph {
 
 void MechanicalSystem::finalize() {
+    separateMappedStates();
     coordCount_ = 0;
     dofCount_ = 0;
     for (MechanicalState* s : states) {
@@ -15,7 +17,42 @@ void MechanicalSystem::finalize() {
         coordCount_ += s->coordCount();
         dofCount_ += s->dofCount();
     }
+    mappedSpace_.compile(mappings, states, coordCount_, dofCount_);
+    mapComponents();
     rebuildDofMap();
+}
+
+void MechanicalSystem::separateMappedStates() {
+    std::vector<MechanicalState*> independent;
+    for (MechanicalState* s : states)
+        if (std::none_of(mappings.begin(), mappings.end(), [&](const Mapping* m) { return m->outputState() == s; }))
+            independent.push_back(s);
+    states = std::move(independent);
+}
+
+/// Force fields and masses on mapped states are listed through adapters;
+/// projective constraints act on independent DOFs only.
+void MechanicalSystem::mapComponents() {
+    if (mappedSpace_.empty())
+        return;
+    for (const ForceField*& f : forceFields) {
+        std::unique_ptr<ForceField> adapter = mapForceField(*f, mappedSpace_);
+        if (adapter == nullptr)
+            continue;
+        for (const Mass*& m : masses)
+            if (m == f)
+                m = static_cast<const Mass*>(adapter.get());
+        f = adapter.get();
+        adapters_.push_back(std::move(adapter));
+    }
+    for (const ProjectiveConstraint* c : constraints)
+        for (const MechanicalState* s : c->states())
+            if (mappedSpace_.isMapped(*s))
+                throw SceneError(c->location(), c->path(),
+                                 "acts on " + s->path() +
+                                     ", a mapped state: a projective constraint removes independent DOFs, so put "
+                                     "it on the state the mapping reads (" +
+                                     mappedSpace_.independentRoots(*s).front()->path() + ")");
 }
 
 namespace {
@@ -61,6 +98,7 @@ void MechanicalSystem::publish(const Configuration& q, const DofVector& v) const
         s->readPositions(q.q.data() + s->layout().coordOffset);
         s->readVelocities(v.data() + s->layout().dofOffset);
     }
+    mappedSpace_.publish(q, v);
     for (PublishListener* l : publishListeners)
         l->published(q);
 }

@@ -6,14 +6,22 @@
 ///
 /// The system is the model (what acts on what); the configuration and DOF
 /// vectors are the data. Operations below take the data explicitly.
+///
+/// The unknowns are the independent states' DOFs. States that are outputs of
+/// mappings (Mapping.h) are not unknowns: finalize moves them from `states`
+/// to the mapped space, and lists each force field and mass acting on them
+/// through an adapter (MappedForceField.h) that evaluates it at phi(q) and
+/// pulls its results back, so that every list below acts on independent DOFs.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/mechanics/Configuration.h"
 #include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/MappedSpace.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/ProjectiveConstraint.h"
 #include "framework/mechanics/PublishListener.h"
@@ -27,7 +35,8 @@ class OdeSolver;
 class MechanicalSystem {
 public:
     OdeSolver* solver = nullptr;
-    std::vector<MechanicalState*> states;
+    std::vector<MechanicalState*> states;       ///< independent states (after finalize)
+    std::vector<Mapping*> mappings;             ///< every mapping whose input this system animates
     std::vector<const ForceField*> forceFields; ///< every energy term, masses included
     std::vector<const Mass*> masses;
     std::vector<ProjectiveConstraint*> constraints;
@@ -41,8 +50,14 @@ public:
     /// Tells every step-dependent part that a step from q0 over h (s) begins.
     void beginStep(const Configuration& q0, double h) const;
 
-    /// Assigns each state its offsets and builds the DOF map.
+    /// Separates the mapped states, assigns each state its offsets, compiles
+    /// the mapped space, lists mapped force fields through adapters and
+    /// builds the DOF map. Throws SceneError on a mapping or constraint the
+    /// system cannot take.
     void finalize();
+    const MappedSpace& mappedSpace() const { return mappedSpace_; }
+    /// The mapped states and visual models from (q, v) (publish does it too).
+    void publishMapped(const Configuration& q, const DofVector& v) const { mappedSpace_.publish(q, v); }
 
     int coordCount() const { return coordCount_; }
     int dofCount() const { return dofCount_; }
@@ -115,6 +130,11 @@ private:
     int coordCount_ = 0;
     int dofCount_ = 0;
     void rebuildDofMap();
+    void separateMappedStates();
+    void mapComponents();
+
+    MappedSpace mappedSpace_;
+    std::vector<std::unique_ptr<ForceField>> adapters_; ///< force fields and masses on mapped states, as seen from q
 
     /// Roles and masters are the model; the coefficients are a linearisation
     /// at the last configuration given, refreshed before every use.

@@ -54,6 +54,8 @@ CompiledScene SystemBuilder::compile(Node& root) {
             checkStates(*s, *c, c->states());
         s->finalize();
     }
+    if (scene_.unsolved != nullptr)
+        scene_.unsolved->finalize();
     return std::move(scene_);
 }
 
@@ -102,6 +104,20 @@ void SystemBuilder::addState(MechanicalState& state) {
     }
     diagnostics_.notice(state.location(), state.path(),
                         "no ODE solver in this node or its ancestors: the state will not move");
+    unsolved().states.push_back(&state);
+}
+
+void SystemBuilder::addMapping(Mapping& mapping) {
+    if (MechanicalSystem* s = systemFor(mapping))
+        s->mappings.push_back(&mapping);
+    else
+        unsolved().mappings.push_back(&mapping);
+}
+
+MechanicalSystem& SystemBuilder::unsolved() {
+    if (scene_.unsolved == nullptr)
+        scene_.unsolved = std::make_unique<MechanicalSystem>();
+    return *scene_.unsolved;
 }
 
 void SystemBuilder::addForceField(const ForceField& f) {

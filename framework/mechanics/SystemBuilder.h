@@ -28,6 +28,10 @@ struct CompiledScene {
     AnimationLoop* animationLoop = nullptr;
     std::vector<const VisualModel*> visualModels; ///< what off-screen snapshots draw, in graph order
     std::vector<const RenderCamera*> cameras;     ///< the scene's snapshot cameras, in graph order
+    /// The states no ODE solver animates and the mappings reading them: their
+    /// mapped outputs (a visual model of a fixed object) are written once, at
+    /// init. Never solved.
+    std::unique_ptr<MechanicalSystem> unsolved;
 };
 
 class SystemBuilder {
@@ -42,6 +46,7 @@ public:
     void addForceField(const ForceField& forceField);
     void addMass(const Mass& mass);
     void addProjectiveConstraint(ProjectiveConstraint& constraint);
+    void addMapping(Mapping& mapping);
     void addController(Controller& controller);
     /// Files a time-dependent part under the system of the current component.
     void addTimeDependent(TimeDependent& part);
@@ -57,6 +62,7 @@ public:
 private:
     void visit(Node& node);
     MechanicalSystem* systemFor(const Component& c);
+    MechanicalSystem& unsolved();
     static void checkStates(const MechanicalSystem& own, const Component& c,
                             const std::vector<const MechanicalState*>& states);
 

@@ -306,8 +306,13 @@ void Simulation::refreshOutputs() {
     DofVector v;
     for (const auto& system : compiled_.systems) {
         system->gather(q, v);
+        system->publishMapped(q, v);
         for (PublishListener* l : system->publishListeners)
             l->published(q);
+    }
+    if (compiled_.unsolved != nullptr) {
+        compiled_.unsolved->gather(q, v);
+        compiled_.unsolved->publishMapped(q, v);
     }
 }
 

@@ -43,6 +43,9 @@ void NewtonMinimizer::prepare(Configuration& q, const NewtonSettings& settings) 
     gradient_.resize(system_.dofCount());
     system_.enforceConstraints(q);
     residualHistory_.clear();
+    // Room for every iteration at once: a later solve that takes more
+    // iterations than the earlier ones must not grow it inside a step.
+    residualHistory_.reserve(static_cast<std::size_t>(settings.maxIterations) + 1);
     if (settings.restoreOnFailure)
         start_.q = q.q;
     sawInvalidTrial_ = false;

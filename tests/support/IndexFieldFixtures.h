@@ -226,6 +226,19 @@ inline void addTopologyConsumers(std::vector<IndexFieldFixture>& out) {
     out.back().firstInvalid = 3;
 }
 
+/// The mappings' selections, in a child node of the three-point state.
+inline void addMappingFields(std::vector<IndexFieldFixture>& out) {
+    out.push_back({"SubsetMapping", "Vec3d,Vec3d", "indices", "",
+                   root(state("Vec3d") + "  <Node name=\"mapped\">\n    <MechanicalObject/>\n"
+                                         "    <SubsetMapping indices=\"0 @VALUE@\"/>\n  </Node>\n"),
+                   "1", "", 3});
+    out.push_back({"RigidMapping", "Rigid3d,Vec3d", "rigidIndexPerPoint", "",
+                   root(state("Rigid3d") + "  <Node name=\"mapped\">\n"
+                                           "    <MechanicalObject position=\"0 1 0  1 1 0\"/>\n"
+                                           "    <RigidMapping rigidIndexPerPoint=\"0 @VALUE@\"/>\n  </Node>\n"),
+                   "1", "", 3});
+}
+
 } // namespace fixtures
 
 inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
@@ -236,6 +249,7 @@ inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
         fixtures::addModelFields(out);
         fixtures::addTopologyFields(out);
         fixtures::addTopologyConsumers(out);
+        fixtures::addMappingFields(out);
         return out;
     }();
     return all;

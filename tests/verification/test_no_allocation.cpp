@@ -58,3 +58,34 @@ TEST(NoAllocation, ContactWithFriction) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// Mapped states: phi, J^T f, J^T K J, the geometric stiffness and the
+// published outputs use the compiled space and a per-thread workspace, sized
+// on the first step: later steps allocate nothing.
+TEST(NoAllocation, MappedStates) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81">
+  <EulerImplicitSolver rayleighMass="0.1"/> <CholmodSolver/>
+  <Node name="body">
+    <MechanicalObject template="Rigid3d" position="0 0 0 0 0 0 1"/>
+    <UniformMass vertexMass="1 1 [0.1 0 0,0 0.1 0,0 0 0.1]"/>
+    <Node name="corners">
+      <MechanicalObject position="0 0 0  0.1 0 0  0 0.1 0  0 0 0.1"/>
+      <RigidMapping/>
+      <RestShapeSpringsForceField stiffness="50"/>
+      <MeshTopology tetrahedra="0 1 2 3"/>
+      <Node name="inner">
+        <MechanicalObject position="0.02 0.02 0.02  0.01 0.05 0.01"/>
+        <BarycentricMapping/>
+        <UniformMass vertexMass="0.2"/>
+      </Node>
+    </Node>
+  </Node>
+</Node>)");
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
+}
+
+} // namespace
+} // namespace flexgraph

@@ -33,3 +33,8 @@ target_compile_definitions(bench_render PRIVATE FLEXGRAPH_SOURCE_DIR="${FLEXGRAP
 # energy, force, stiffness per evaluation.
 add_executable(bench_beam bench_beam.cpp)
 target_link_libraries(bench_beam PRIVATE flexgraph_components benchmark::benchmark)
+
+# Mappings: a BarycentricMapping's apply and J^T (10,000 points in 3,000
+# tetrahedra), and the overhead of springs on a mapped state.
+add_executable(bench_mappings bench_mappings.cpp)
+target_link_libraries(bench_mappings PRIVATE flexgraph_components benchmark::benchmark)

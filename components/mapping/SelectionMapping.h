@@ -1,0 +1,37 @@
+#pragma once
+/// The mappings that copy input points: output point k is input point
+/// selection[k] (IdentityMapping: all of them in order; SubsetMapping: the
+/// listed ones). Vec3 to Vec3 and Rigid3 to Rigid3; J is a selection, with
+/// no geometric stiffness.
+
+#include <vector>
+
+#include "framework/mechanics/Mapping.h"
+
+namespace flexgraph {
+
+class SelectionMapping : public Mapping {
+public:
+    void apply(Configuration& q) const override;
+    void jacobianPattern(std::vector<int>& rowBegin, std::vector<int>& inputDof) const override;
+    void jacobianValues(const Configuration& q, double* values) const override;
+    bool pointwiseLinear() const override { return kind_ == StateKind::Vec3; }
+
+    bool supports(StateKind in, StateKind out) const override { return in == out; }
+    std::string supportedTemplates() const override { return "Vec3d,Vec3d or Rigid3d,Rigid3d"; }
+
+    /// Sizes an empty output: the selected input points at rest.
+    bool initialOutput(InitContext& ctx, StateKind kind, std::vector<double>& coords) override;
+
+protected:
+    /// The selection, from the input (and the output's rest coordinates when
+    /// it has some, for SubsetMapping's matching). Throw ComponentError on bad input.
+    virtual std::vector<Index> select(const MechanicalState& input, const std::vector<double>* outputRest) const = 0;
+    void initMapping(InitContext& ctx) override;
+
+private:
+    std::vector<Index> selection_;
+    StateKind kind_ = StateKind::Vec3;
+};
+
+} // namespace flexgraph
