@@ -46,8 +46,11 @@ public:
     /// Declares the component's roles to the system being compiled.
     virtual void compileInto(SystemBuilder& builder) { (void)builder; }
 
-    /// A file path from the scene, resolved against the folder of the scene file
-    /// that declared this component.
+    /// A file path from the scene, resolved along the data search path
+    /// (DataSearchPath.h: beside the scene file that declared this component,
+    /// then FLEXGRAPH_DATA_PATH, then share/ and examples/ of its folder and
+    /// ancestors). Throws ComponentError listing the folders tried when no
+    /// candidate exists.
     std::string resolveFile(const FilePath& file) const;
 
     Data<bool> d_printLog{this, "printLog", false, "print this component's progress messages"};

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "framework/core/DataSearchPath.h"
 #include "framework/core/NameRule.h"
 
 namespace flexgraph {
@@ -106,11 +107,9 @@ std::string Component::path() const {
 }
 
 std::string Component::resolveFile(const FilePath& file) const {
-    namespace fs = std::filesystem;
-    const fs::path p(file.text);
-    if (p.is_absolute() || !location().known())
-        return p.lexically_normal().string();
-    return (fs::path(location().file).parent_path() / p).lexically_normal().string();
+    if (!location().known())
+        return std::filesystem::path(file.text).lexically_normal().string();
+    return datapath::resolve(file.text, location().file);
 }
 
 } // namespace flexgraph

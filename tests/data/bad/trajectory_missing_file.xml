@@ -1,4 +1,4 @@
-<!-- expect: does_not_exist.json: cannot open the trajectory file (no such file) -->
+<!-- expect: cannot find 'trajectory/does_not_exist.json': no such file in -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
