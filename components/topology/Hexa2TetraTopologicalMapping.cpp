@@ -32,10 +32,11 @@ public:
 
     void init(InitContext& ctx) override {
         const Topology& input = resolveInput(ctx);
-        TopologyContainer& output = resolveOutput();
-        if (output.level() < TopologyContainer::Level::Tetrahedron)
-            throw ComponentError("output " + output.path() + " is a <" + output.tag() +
-                                 ">, which cannot hold tetrahedra; use a TetrahedronSetTopologyContainer");
+        MappableTopology& output = resolveOutput();
+        if (output.level() < MappableTopology::Level::Tetrahedron)
+            throw ComponentError(
+                "output " + output.path() + " is a <" + output.tag() +
+                ">, which cannot hold tetrahedra; use a TetrahedronSetTopologyContainer or a MeshTopology");
         const std::vector<Hexahedron>& hexahedra = input.hexahedra();
         if (hexahedra.empty())
             throw ComponentError("input " + input.path() +
@@ -46,7 +47,7 @@ public:
                                  " is a <" + input.tag() + ">");
         const std::vector<Vec3>& x = input.points();
         const std::size_t pointCount = input.pointCount();
-        TopologyContainer::Mapped mapped;
+        MappableTopology::Mapped mapped;
         mapped.points = x;
         mapped.tetrahedra.reserve(6 * hexahedra.size());
         for (std::size_t h = 0; h < hexahedra.size(); ++h) {

@@ -24,7 +24,8 @@ void checkIndices(const Elements& elements, std::size_t pointCount, const char* 
 
 } // namespace
 
-void MeshTopology::init(InitContext&) {
+void MeshTopology::init(InitContext& ctx) {
+    requireMappingsInNode(ctx);
     const std::size_t n = d_position.value().size();
     if (n == 0)
         return; // the state holds the points; elements are checked by their users

@@ -1,13 +1,15 @@
 #pragma once
 /// MeshTopology: points and elements written in the scene or copied from a
-/// loader with src="@loader" (SOFA's tag and fields).
+/// loader with src="@loader" (SOFA's tag and fields), or filled by a
+/// topological mapping in its node (output="@mesh"), as SOFA's mappings
+/// write into any mesh container.
 
+#include "components/topology/MappableTopology.h"
 #include "framework/core/Data.h"
-#include "framework/topology/Topology.h"
 
 namespace flexgraph {
 
-class MeshTopology final : public Topology {
+class MeshTopology final : public MappableTopology {
 public:
     Data<std::vector<Vec3>> d_position{this, "position", {}, "point coordinates (m)"};
     Data<std::vector<Edge>> d_edges{this, "edges", {}, "edges (line elements), pairs of point indices"};
@@ -27,6 +29,18 @@ public:
     const std::vector<Quad>& quads() const override { return d_quads.value(); }
     const std::vector<Tetrahedron>& tetrahedra() const override { return d_tetrahedra.value(); }
     const std::vector<Hexahedron>& hexahedra() const override { return d_hexahedra.value(); }
+
+    Level level() const override { return Level::Hexahedron; }
+
+protected:
+    std::vector<const BaseData*> elementFields() const override {
+        return {&d_position, &d_edges, &d_triangles, &d_quads, &d_tetrahedra, &d_hexahedra};
+    }
+    void store(Mapped mapped) override {
+        d_position.setValue(std::move(mapped.points));
+        d_triangles.setValue(std::move(mapped.triangles));
+        d_tetrahedra.setValue(std::move(mapped.tetrahedra));
+    }
 };
 
 } // namespace flexgraph

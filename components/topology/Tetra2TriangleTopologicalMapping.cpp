@@ -23,17 +23,18 @@ public:
 
     void init(InitContext& ctx) override {
         const Topology& input = resolveInput(ctx);
-        TopologyContainer& output = resolveOutput();
-        if (output.level() < TopologyContainer::Level::Triangle)
-            throw ComponentError("output " + output.path() + " is a <" + output.tag() +
-                                 ">, which cannot hold triangles; use a TriangleSetTopologyContainer");
+        MappableTopology& output = resolveOutput();
+        if (output.level() < MappableTopology::Level::Triangle)
+            throw ComponentError(
+                "output " + output.path() + " is a <" + output.tag() +
+                ">, which cannot hold triangles; use a TriangleSetTopologyContainer or a MeshTopology");
         if (input.tetrahedra().empty())
             throw ComponentError("input " + input.path() + " (<" + input.tag() + ">) has no tetrahedra");
         BoundarySurface surface = extractBoundarySurface(input.tetrahedra());
         if (d_flipNormals.value())
             for (Triangle& t : surface.triangles)
                 std::swap(t[1], t[2]);
-        TopologyContainer::Mapped mapped;
+        MappableTopology::Mapped mapped;
         mapped.points = input.points();
         mapped.triangles = std::move(surface.triangles);
         output.receive(*this, std::move(mapped));

@@ -5,7 +5,7 @@
 
 namespace flexgraph {
 
-bool TopologicalMapping::writesInto(const TopologyContainer& container) const {
+bool TopologicalMapping::writesInto(const MappableTopology& container) const {
     if (l_output.empty())
         return false;
     std::string why;
@@ -39,8 +39,8 @@ const Topology& TopologicalMapping::resolveInput(InitContext& ctx) const {
     return *input;
 }
 
-TopologyContainer& TopologicalMapping::resolveOutput() const {
-    TopologyContainer* out = l_output.get();
+MappableTopology& TopologicalMapping::resolveOutput() const {
+    MappableTopology* out = l_output.get();
     if (out == nullptr)
         throw ComponentError("set output, the topology container to fill (e.g. output=\"@Container\")");
     if (out->node() != node())

@@ -44,7 +44,7 @@ bool registerPair(const std::string& element) {
            registerComponent<TopologyCompanion<L>>({.tag = element + "SetGeometryAlgorithms",
                                                     .description = "SOFA's geometry queries" + what,
                                                     .templateName = "Vec3d",
-                                                    .templateAliases = {"Vec3f"}});
+                                                    .templateAliases = {"Vec3f", "Rigid3d"}});
 }
 
 using L = TopologyContainer::Level;

@@ -17,16 +17,7 @@ TopologyContainer::TopologyContainer() {
     addAlias(d_hexahedra, "hexas");
 }
 
-void TopologyContainer::receive(const Component& from, Mapped mapped) {
-    if (!filledBy_.empty())
-        throw ComponentError(path() + " is already the output of " + filledBy_);
-    for (const BaseData* f : {static_cast<const BaseData*>(&d_position), static_cast<const BaseData*>(&d_edges),
-                              static_cast<const BaseData*>(&d_triangles), static_cast<const BaseData*>(&d_quads),
-                              static_cast<const BaseData*>(&d_tetrahedra), static_cast<const BaseData*>(&d_hexahedra)})
-        if (f->isSet())
-            throw ComponentError(path() + " sets '" + f->name() +
-                                 "', but as the mapping's output its elements come from the mapping");
-    filledBy_ = from.path();
+void TopologyContainer::store(Mapped mapped) {
     d_position.setValue(std::move(mapped.points));
     d_triangles.setValue(std::move(mapped.triangles));
     d_tetrahedra.setValue(std::move(mapped.tetrahedra));
@@ -61,14 +52,6 @@ constexpr std::array<std::array<int, 2>, 3> triangleEdgePairs = {{{0, 1}, {1, 2}
 constexpr std::array<std::array<int, 2>, 6> tetraEdgePairs = {{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}}};
 
 } // namespace
-
-void TopologyContainer::requireMappingsInNode(InitContext& ctx) {
-    // A mapping writing into this container sits in its node (TopologicalMapping
-    // checks that): initialising them first fills this container before any user reads it.
-    for (const auto& c : node()->components())
-        if (auto* mapping = dynamic_cast<TopologicalMapping*>(c.get()); mapping && mapping->writesInto(*this))
-            ctx.require(*mapping);
-}
 
 void TopologyContainer::checkLevel() const {
     const Level l = level();

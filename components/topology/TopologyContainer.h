@@ -10,16 +10,13 @@
 
 #include <string>
 
+#include "components/topology/MappableTopology.h"
 #include "framework/core/Data.h"
-#include "framework/topology/Topology.h"
 
 namespace flexgraph {
 
-class TopologyContainer : public Topology {
+class TopologyContainer : public MappableTopology {
 public:
-    /// The highest element a container of this tag may hold.
-    enum class Level { Point, Edge, Triangle, Quad, Tetrahedron, Hexahedron };
-
     Data<std::vector<Vec3>> d_position{this,
                                        "position",
                                        {},
@@ -33,6 +30,16 @@ public:
     Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "hexahedra, eight point indices each"};
     Link<Base> l_src{this, "src", "copy same-named fields (position, triangles, ...) from this object, e.g. a loader",
                      "object", BaseLink::Role::Source};
+    /// SOFA's fragments (examples/Objects/*SetTopology.xml) write fileTopology="".
+    Data<std::string> d_fileTopology{
+        this, "fileTopology", "",
+        "SOFA's mesh file read by the container itself; flexgraph reads meshes with a loader (src=\"@loader\"), "
+        "so only an empty value is accepted",
+        Rule<std::string>{"empty", [](const std::string& f) {
+                              return f.empty() ? std::string()
+                                               : "must be empty: read '" + f +
+                                                     "' with a mesh loader and write src=\"@loader\"";
+                          }}};
 
     TopologyContainer();
     void init(InitContext& ctx) override;
@@ -44,25 +51,15 @@ public:
     const std::vector<Tetrahedron>& tetrahedra() const override { return d_tetrahedra.value(); }
     const std::vector<Hexahedron>& hexahedra() const override { return d_hexahedra.value(); }
 
-    virtual Level level() const = 0;
-
-    /// What a topological mapping produces into this container.
-    struct Mapped {
-        std::vector<Vec3> points;
-        std::vector<Triangle> triangles;
-        std::vector<Tetrahedron> tetrahedra;
-    };
-    /// Called by the mapping `from` (in this container's node) during its
-    /// init. Throws ComponentError if the scene already wrote elements here
-    /// or another mapping filled it.
-    void receive(const Component& from, Mapped mapped);
+protected:
+    std::vector<const BaseData*> elementFields() const override {
+        return {&d_position, &d_edges, &d_triangles, &d_quads, &d_tetrahedra, &d_hexahedra};
+    }
+    void store(Mapped mapped) override;
 
 private:
-    void requireMappingsInNode(InitContext& ctx);
     void checkLevel() const;
     void deriveLowerElements();
-
-    std::string filledBy_; ///< path of the mapping that filled this container, if any
 };
 
 } // namespace flexgraph
