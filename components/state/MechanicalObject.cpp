@@ -38,11 +38,40 @@ Deriv zeroDeriv() {
 } // namespace
 
 template <class Types>
+typename MechanicalObject<Types>::Placement MechanicalObject<Types>::placement() const {
+    // Either the fields or SOFA's old names of their parts, never both.
+    const auto pick = [](const Data<Vec3>& field, std::initializer_list<const Data<double>*> parts,
+                         double unset) -> Vec3 {
+        bool old = false;
+        for (const Data<double>* p : parts)
+            old = old || p->isSet();
+        if (!old)
+            return field.value();
+        if (field.isSet())
+            throw ComponentError("write either '" + field.name() + "' or SOFA's old names of its parts (" +
+                                 (*parts.begin())->name() + (parts.size() > 1 ? "..." : "") + "), not both");
+        Vec3 v = Vec3::Constant(unset);
+        int i = 0;
+        for (const Data<double>* p : parts) {
+            if (parts.size() == 1)
+                v = Vec3::Constant(p->value());
+            else if (p->isSet())
+                v[i] = p->value();
+            ++i;
+        }
+        return v;
+    };
+    return {pick(d_translation, {&d_dx, &d_dy, &d_dz}, 0.0), pick(d_rotation, {&d_rx, &d_ry, &d_rz}, 0.0),
+            pick(d_scale, {&d_uniformScale}, 1.0)};
+}
+
+template <class Types>
 void MechanicalObject<Types>::applyPlacement(std::vector<Coord>& coords) const {
-    const Vec3 s = d_scale.value(), t = d_translation.value();
-    if (s == Vec3::Ones() && t == Vec3::Zero() && d_rotation.value() == Vec3::Zero())
+    const Placement p = placement();
+    const Vec3 s = p.scale, t = p.translation;
+    if (s == Vec3::Ones() && t == Vec3::Zero() && p.rotation == Vec3::Zero())
         return;
-    const Quat r = eulerDegrees(d_rotation.value());
+    const Quat r = eulerDegrees(p.rotation);
     for (Coord& c : coords) {
         if constexpr (Types::kind == StateKind::Vec3) {
             c = place(c, s, r, t);
@@ -80,8 +109,37 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
 }
 
 template <class Types>
+void MechanicalObject<Types>::checkSofaStepVectors(InitContext& ctx) const {
+    const std::size_t n = d_position.value().size();
+    std::string ignored;
+    const auto check = [&](const BaseData& field, std::size_t size) {
+        if (!field.isSet())
+            return;
+        if (size != 0 && size != n)
+            throw ComponentError(field.name() + " has " + std::to_string(size) + " values but position has " +
+                                 std::to_string(n));
+        ignored += (ignored.empty() ? "'" : ", '") + field.name() + "'";
+    };
+    check(d_force, d_force.value().size());
+    check(d_derivX, d_derivX.value().size());
+    check(d_freePosition, d_freePosition.value().size());
+    check(d_freeVelocity, d_freeVelocity.value().size());
+    check(d_externalForce, d_externalForce.value().size());
+    for (std::size_t i = 0; i < d_externalForce.value().size(); ++i)
+        if (d_externalForce.value()[i] != zeroDeriv<Deriv>())
+            throw ComponentError("externalForce " + std::to_string(i) +
+                                 " is not zero: flexgraph's states take no external force (SOFA adds it to the "
+                                 "forces at every step); apply it with a force field, e.g. ConstantForceField");
+    if (!ignored.empty())
+        ctx.diagnostics().notice(location(), path(),
+                                 ignored + ": SOFA's per-step vectors (recomputed at every step); the values "
+                                           "written are ignored");
+}
+
+template <class Types>
 void MechanicalObject<Types>::init(InitContext& ctx) {
     initialPositions(ctx);
+    checkSofaStepVectors(ctx);
     const std::size_t n = d_position.value().size();
     if (!d_restPosition.isSet()) {
         d_restPosition.setValue(d_position.value());

@@ -30,6 +30,52 @@ public:
                           "rotation applied to the initial positions: Euler angles in degrees, "
                           "about x, then y, then z (fixed axes), as in SOFA"};
     Data<Vec3> d_scale{this, "scale3d", Vec3::Ones(), "scale applied to the initial positions (first)"};
+    // SOFA's old names of the placement, which SOFA's MechanicalObject still
+    // parses: either these or translation / rotation / scale3d.
+    Data<double> d_dx{this, "dx", 0.0, "SOFA's old name of translation's x part (m); unset parts are 0"};
+    Data<double> d_dy{this, "dy", 0.0, "SOFA's old name of translation's y part (m)"};
+    Data<double> d_dz{this, "dz", 0.0, "SOFA's old name of translation's z part (m)"};
+    Data<double> d_rx{this, "rx", 0.0, "SOFA's old name of rotation's x angle (degrees); unset angles are 0"};
+    Data<double> d_ry{this, "ry", 0.0, "SOFA's old name of rotation's y angle (degrees)"};
+    Data<double> d_rz{this, "rz", 0.0, "SOFA's old name of rotation's z angle (degrees)"};
+    Data<double> d_uniformScale{this, "scale", 1.0, "SOFA's old uniform scale3d"};
+    // SOFA's exporter writes every vector of a state. Those SOFA recomputes at
+    // each step are accepted (sizes checked, with a notice); those that would
+    // change the motion are accepted only at their neutral value.
+    Data<std::vector<Deriv>> d_force{this,
+                                     "force",
+                                     {},
+                                     "SOFA's force accumulator, recomputed from the force fields at every step: "
+                                     "the values written are ignored (0 or one per point; a notice says so)"};
+    Data<std::vector<Deriv>> d_externalForce{
+        this,
+        "externalForce",
+        {},
+        "SOFA's external forces, added to the force fields' at every step; flexgraph has no such term, so only "
+        "zeros are accepted (apply loads with a force field, e.g. ConstantForceField)"};
+    Data<std::vector<Deriv>> d_derivX{this,
+                                      "derivX",
+                                      {},
+                                      "SOFA's solver increment (dx), recomputed at every step: the values written "
+                                      "are ignored (0 or one per point; a notice says so)"};
+    Data<std::vector<Coord>> d_freePosition{this,
+                                            "free_position",
+                                            {},
+                                            "SOFA's free-motion positions (FreeMotionAnimationLoop), recomputed at "
+                                            "every step: ignored (0 or one per point; a notice says so)"};
+    Data<std::vector<Deriv>> d_freeVelocity{this,
+                                            "free_velocity",
+                                            {},
+                                            "SOFA's free-motion velocities, recomputed at every step: ignored (0 "
+                                            "or one per point; a notice says so)"};
+    Data<double> d_restScale{this, "restScale", 1.0,
+                             "SOFA's scaling of the rest positions (pre-tension); flexgraph does not scale them, "
+                             "so only 1 is accepted",
+                             Rule<double>{"= 1", [](const double& s) {
+                                              return s == 1 ? std::string()
+                                                            : std::string("must be 1: flexgraph does not scale rest "
+                                                                          "positions (write rest_position instead)");
+                                          }}};
     Link<Base> l_src{this, "src", "copy same-named fields (position, ...) from this object, e.g. a loader", "object",
                      BaseLink::Role::Source};
     Link<Topology> l_topology{this, "topology",
@@ -52,7 +98,13 @@ public:
 
 private:
     void initialPositions(InitContext& ctx);
+    void checkSofaStepVectors(InitContext& ctx) const;
     void applyPlacement(std::vector<Coord>& coords) const;
+    /// translation, rotation (degrees) and scale, from the fields or their old names.
+    struct Placement {
+        Vec3 translation, rotation, scale;
+    };
+    Placement placement() const;
 };
 
 using MechanicalObject3 = MechanicalObject<Vec3Types>;
