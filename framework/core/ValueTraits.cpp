@@ -2,6 +2,34 @@
 
 namespace flexgraph {
 
+namespace parsenotes {
+
+namespace {
+struct QuaternionNotes {
+    int count = 0;
+    double farthest = 1.0;
+};
+thread_local QuaternionNotes quaternions;
+} // namespace
+
+void quaternionNormalised(double norm) {
+    if (quaternions.count++ == 0 || std::abs(norm - 1.0) > std::abs(quaternions.farthest - 1.0))
+        quaternions.farthest = norm;
+}
+
+std::vector<std::string> take() {
+    std::vector<std::string> notes;
+    if (quaternions.count > 0)
+        notes.push_back((quaternions.count == 1 ? std::string("a quaternion of norm ")
+                                                : std::to_string(quaternions.count) + " quaternions, norm up to ") +
+                        text::formatDouble(quaternions.farthest) +
+                        ", normalised to unit norm (flexgraph accepts orientations within 1e-2 of unit norm)");
+    quaternions = {};
+    return notes;
+}
+
+} // namespace parsenotes
+
 namespace detail {
 
 std::string quoteToken(std::string_view token) {
@@ -65,9 +93,12 @@ void Tuple<Rigid3>::print(const Rigid3& t, std::string& out) {
 
 void Tuple<Rigid3>::finish(Rigid3& t) {
     const double n = t.orientation.norm();
-    if (std::abs(n - 1.0) > 1e-3)
+    if (!(std::abs(n - 1.0) <= maxQuaternionNormError))
         throw ParseError("quaternion (qx qy qz qw) has norm " + text::formatDouble(n) +
-                         "; a Rigid3 orientation must be a unit quaternion");
+                         "; a Rigid3 orientation must be a unit quaternion (within 1e-2: those are normalised)");
+    // Printed scenes round a unit quaternion to ~1e-16; anything more is worth a notice.
+    if (std::abs(n - 1.0) > 1e-12)
+        parsenotes::quaternionNormalised(n);
     t.orientation.normalize();
 }
 

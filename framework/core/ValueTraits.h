@@ -24,6 +24,18 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
+/// What parsing accepted by repairing it, for the loader's notices: Rigid3
+/// orientations within 1e-2 of unit norm are normalised (SOFA normalises any
+/// silently; farther ones are errors). Per thread; the loader takes the notes
+/// after each field it parses.
+namespace parsenotes {
+/// Records that a quaternion of norm `norm` was normalised.
+void quaternionNormalised(double norm);
+/// The notes since the last call, as messages (e.g. "2 quaternions normalised
+/// (norm 0.995 the farthest from 1)"), and forgets them.
+std::vector<std::string> take();
+} // namespace parsenotes
+
 /// A path to a file, as written; components resolve it against the scene file's folder.
 struct FilePath {
     std::string text;
@@ -103,6 +115,9 @@ struct Tuple<Rigid3> {
     static constexpr const char* name = "Rigid3";
     static void set(Rigid3& t, int i, std::string_view tok);
     static void print(const Rigid3& t, std::string& out);
+    /// How far from 1 a quaternion's norm may be: closer ones are normalised
+    /// (with a note, parsenotes), farther ones are refused.
+    static constexpr double maxQuaternionNormError = 1e-2;
     /// Normalises a quaternion written to a few digits; rejects one that is far from unit.
     static void finish(Rigid3& t);
 };
