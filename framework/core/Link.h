@@ -41,6 +41,8 @@ public:
     /// Binds the link to the object its path names; throws ComponentError if it
     /// is not of the expected type.
     virtual void bind(Base* target) = 0;
+    /// Whether `target` is of the type this link takes.
+    virtual bool accepts(const Base* target) const = 0;
     Base* boundObject() const { return bound_; }
 
 protected:
@@ -61,6 +63,8 @@ public:
 
     /// The linked object; nullptr when the link was not written.
     T* get() const { return target_; }
+
+    bool accepts(const Base* target) const override { return dynamic_cast<const T*>(target) != nullptr; }
 
     void bind(Base* target) override {
         auto* typed = dynamic_cast<T*>(target);

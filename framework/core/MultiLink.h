@@ -48,6 +48,8 @@ public:
         targets_.clear();
     }
 
+    bool accepts(const Base* target) const override { return dynamic_cast<const T*>(target) != nullptr; }
+
     /// Called once per path, in order.
     void bind(Base* target) override {
         auto* typed = dynamic_cast<T*>(target);

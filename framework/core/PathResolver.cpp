@@ -72,13 +72,51 @@ Base* walk(const Node* node, const std::vector<std::string_view>& segments, std:
     return current;
 }
 
+/// SOFA's "[-k]": the k-th object before `owner` in its node's declaration order.
+Base* indexedObject(const Node& from, std::string_view path, std::string& why, const Base* owner) {
+    if (path.size() < 3 || path.back() != ']') {
+        why = "an index path is written '[-1]' (the object before this one in its node)";
+        return nullptr;
+    }
+    const auto offset = text::parseInteger(path.substr(1, path.size() - 2), -1'000'000'000, 1'000'000'000);
+    if (!offset) {
+        why = "bad index in " + text::quoted(path) + ": write '[-1]', '[-2]', ...";
+        return nullptr;
+    }
+    if (*offset >= 0) {
+        why = "SOFA's index paths count back from the link's owner: '[-1]' is the object just before it, so " +
+              text::quoted(path) + " names " + (*offset == 0 ? "the owner itself" : "nothing");
+        return nullptr;
+    }
+    const auto& components = from.components();
+    std::size_t at = components.size();
+    for (std::size_t i = 0; i < components.size(); ++i)
+        if (components[i].get() == owner)
+            at = i;
+    if (at == components.size()) {
+        why = "an index path (" + std::string(path) +
+              ") names an object by its place before the link's owner, "
+              "so only a component's link can use one";
+        return nullptr;
+    }
+    const auto back = static_cast<std::size_t>(-*offset);
+    if (back > at) {
+        why = text::quoted(path) + " goes before the first object of node " + from.path() + " (" + std::to_string(at) +
+              " object" + (at == 1 ? "" : "s") + " precede this one)";
+        return nullptr;
+    }
+    return components[at - back].get();
+}
+
 } // namespace
 
-Base* findObject(const Node& from, std::string_view path, std::string& why) {
+Base* findObject(const Node& from, std::string_view path, std::string& why, const Base* owner) {
     if (path.empty()) {
         why = "empty link path";
         return nullptr;
     }
+    if (path.front() == '[')
+        return indexedObject(from, path, why, owner);
     const auto segments = splitSegments(path);
     if (path.front() == '/') {
         const Node& root = from.root();
@@ -99,7 +137,7 @@ Base* findObject(const Node& from, std::string_view path, std::string& why) {
     return walk(&from, segments, 0, why);
 }
 
-BaseData* findField(const Node& from, std::string_view path, std::string& why) {
+BaseData* findField(const Node& from, std::string_view path, std::string& why, const Base* owner) {
     const std::size_t slash = path.rfind('/');
     const std::size_t dot = path.rfind('.');
     const bool hasField = dot != std::string_view::npos && (slash == std::string_view::npos || dot > slash) &&
@@ -108,16 +146,16 @@ BaseData* findField(const Node& from, std::string_view path, std::string& why) {
         why = "a link to a value is written '@object.field' (e.g. '@box.indices')";
         return nullptr;
     }
-    Base* owner = findObject(from, path.substr(0, dot), why);
-    if (owner == nullptr)
+    Base* target = findObject(from, path.substr(0, dot), why, owner);
+    if (target == nullptr)
         return nullptr;
     const std::string_view fieldName = path.substr(dot + 1);
-    BaseData* field = owner->findField(fieldName);
+    BaseData* field = target->findField(fieldName);
     if (field == nullptr) {
         std::vector<std::string> names;
-        for (const BaseData* f : owner->fields())
+        for (const BaseData* f : target->fields())
             names.push_back(f->name());
-        why = owner->path() + " has no field " + text::quoted(fieldName) + text::suggestion(fieldName, names);
+        why = target->path() + " has no field " + text::quoted(fieldName) + text::suggestion(fieldName, names);
     }
     return field;
 }

@@ -106,10 +106,12 @@ private:
         Base* target = nullptr;
         for (const std::string& path : link.targetPaths()) { // one path, or several for a MultiLink
             std::string why;
-            target = paths::findObject(from, path, why);
+            target = paths::findObject(from, path, why, &owner);
             if (target == nullptr)
                 throw ComponentError("unresolved link " + link.name() + "=\"@" + text::abbreviated(path) +
                                      "\": " + why);
+            if (const auto* node = dynamic_cast<const Node*>(target); node && !link.accepts(target))
+                target = &componentOfNode(link, *node, path);
             link.bind(target);
         }
         if (link.role() != BaseLink::Role::Source)
@@ -128,10 +130,30 @@ private:
         }
     }
 
+    /// SOFA's link to a node where a component is expected (object1="@FirstObject"):
+    /// the node's one component of the link's type.
+    static Component& componentOfNode(const BaseLink& link, const Node& node, const std::string& path) {
+        Component* found = nullptr;
+        std::string names;
+        int count = 0;
+        for (const auto& c : node.components())
+            if (link.accepts(c.get())) {
+                found = c.get();
+                names += (count++ ? ", " : "") + c->name();
+            }
+        const std::string what = "link " + link.name() + "=\"@" + text::abbreviated(path) + "\" names node " +
+                                 node.path() + ", which holds ";
+        if (count == 0)
+            throw ComponentError(what + "no " + link.typeName().substr(8));
+        if (count > 1)
+            throw ComponentError(what + "several " + link.typeName().substr(8) + " (" + names + "); name one");
+        return *found;
+    }
+
     void bindValueLink(Base& owner, BaseData& field, const Node& from) {
         std::string path = field.linkText().substr(1);
         std::string why;
-        BaseData* source = paths::findField(from, path, why);
+        BaseData* source = paths::findField(from, path, why, &owner);
         if (source == nullptr)
             throw ComponentError("unresolved link " + field.name() + "=\"" + text::abbreviated(field.linkText()) +
                                  "\": " + why);
