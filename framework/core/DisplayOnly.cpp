@@ -26,7 +26,8 @@ bool isDisplayAttribute(std::string_view a) {
 }
 
 bool isDisplayTag(std::string_view t) {
-    static constexpr std::array<std::string_view, 18> tags = {"VisualStyle",       "DefaultVisualManagerLoop",
+    // LineAxis is SOFA's current name of OglLineAxis.
+    static constexpr std::array<std::string_view, 19> tags = {"VisualStyle",       "DefaultVisualManagerLoop",
                                                               "LightManager",      "DirectionalLight",
                                                               "SpotLight",         "PositionalLight",
                                                               "InteractiveCamera", "OglSceneFrame",
@@ -34,7 +35,8 @@ bool isDisplayTag(std::string_view t) {
                                                               "BackgroundSetting", "ClipPlane",
                                                               "OglLineAxis",       "VisualGrid",
                                                               "OglColorMap",       "OglViewport",
-                                                              "ViewerSetting",     "VisualManagerPass"};
+                                                              "ViewerSetting",     "VisualManagerPass",
+                                                              "LineAxis"};
     return contains(tags, t);
 }
 

@@ -59,6 +59,30 @@ public:
     Data<bool> d_animate{this, "animate", false, "SOFA's start-animating flag; runs are driven by 'flexgraph run'"};
     Data<bool> d_activated{this, "activated", true,
                            "when false, this node and its subtree take no part in the simulation"};
+    // SOFA's node attributes that change nothing in a flexgraph run; the loader
+    // gives a notice when one would have meant something in SOFA.
+    Data<double> d_time{this, "time", 0.0,
+                        "SOFA's simulation time at the start (s); flexgraph runs start at t = 0, so only 0 is "
+                        "accepted",
+                        Rule<double>{"= 0", [](const double& t) {
+                                         return t == 0 ? std::string()
+                                                       : std::string("must be 0: flexgraph runs start at t = 0");
+                                     }}};
+    Data<std::vector<std::string>> d_tags{this,
+                                          "tags",
+                                          {},
+                                          "SOFA's labels selecting the node for tag-filtered visitors; flexgraph "
+                                          "has none: ignored, with a notice"};
+    Data<std::vector<std::string>> d_depend{this,
+                                            "depend",
+                                            {},
+                                            "SOFA's initialisation-order hint (components to initialise first); "
+                                            "flexgraph initialises each component's dependencies first: ignored, "
+                                            "with a notice"};
+    Data<bool> d_multiThreadSimulation{this, "multiThreadSimulation", false,
+                                       "SOFA's threaded scheduler; ignored, with a notice when true "
+                                       "(DefaultAnimationLoop's parallelODESolving runs independent systems in "
+                                       "parallel)"};
 
 private:
     /// Lets the name tables be searched with a string_view, without a copy.

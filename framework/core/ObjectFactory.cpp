@@ -2,14 +2,64 @@
 
 #include <algorithm>
 
+#include "framework/core/Text.h"
+
 namespace flexgraph {
 
-std::string canonicalTemplate(std::string_view t) {
-    if (t == "Vec3" || t == "Vec3d")
+namespace {
+
+std::string canonicalStateTemplate(std::string_view t) {
+    t = text::trim(t);
+    if (t == "Vec3" || t == "Vec3d" || t == "Vec3Types" || t == "Vec3dTypes")
         return "Vec3d";
-    if (t == "Rigid" || t == "Rigid3" || t == "Rigid3d")
+    if (t == "Rigid" || t == "Rigid3" || t == "Rigid3d" || t == "Rigid3Types" || t == "Rigid3dTypes")
         return "Rigid3d";
     return std::string(t);
+}
+
+/// SOFA's state kinds that flexgraph has no state for, by their spellings.
+const char* missingStateKind(std::string_view t) {
+    t = text::trim(t);
+    if (t == "Vec1" || t == "Vec1d" || t == "Vec1f")
+        return "1-D points";
+    if (t == "Vec2" || t == "Vec2d" || t == "Vec2f")
+        return "2-D points";
+    if (t == "Vec6" || t == "Vec6d" || t == "Vec6f")
+        return "6-D vectors";
+    if (t == "Rigid2" || t == "Rigid2d" || t == "Rigid2f")
+        return "2-D rigid frames";
+    return nullptr;
+}
+
+} // namespace
+
+std::string canonicalTemplate(std::string_view t) {
+    // Two-sided components (mappings) write "In,Out": each side canonical.
+    if (const std::size_t comma = t.find(','); comma != std::string_view::npos)
+        return canonicalStateTemplate(t.substr(0, comma)) + "," + canonicalTemplate(t.substr(comma + 1));
+    return canonicalStateTemplate(t);
+}
+
+bool isStateTemplate(std::string_view t) {
+    if (const std::size_t comma = t.find(','); comma != std::string_view::npos)
+        return isStateTemplate(t.substr(0, comma)) && isStateTemplate(t.substr(comma + 1));
+    const std::string c = canonicalStateTemplate(t);
+    return c == "Vec3d" || c == "Rigid3d";
+}
+
+std::optional<std::string> missingStateKindProblem(std::string_view t) {
+    std::string_view rest = t;
+    while (true) {
+        const std::size_t comma = rest.find(',');
+        const std::string_view part = text::trim(rest.substr(0, comma));
+        if (const char* kind = missingStateKind(part))
+            return "template " + text::quoted(t) + " names SOFA's " + std::string(kind) + " (" + std::string(part) +
+                   "), a state kind flexgraph does not have: flexgraph's states are Vec3d (3-D points) and "
+                   "Rigid3d (3-D rigid frames)";
+        if (comma == std::string_view::npos)
+            return std::nullopt;
+        rest.remove_prefix(comma + 1);
+    }
 }
 
 bool ObjectFactory::Entry::acceptsTemplate(std::string_view t) const {

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -78,7 +79,16 @@ bool registerComponent(ComponentInfo info) {
 }
 
 /// SOFA writes state templates several ways; this gives the canonical name
-/// ("Vec3" -> "Vec3d", "Rigid" -> "Rigid3d"), or the input unchanged.
+/// ("Vec3" -> "Vec3d", "Rigid" -> "Rigid3d"; "Vec3,Vec3" -> "Vec3d,Vec3d" for
+/// two-sided components), or the input unchanged.
 std::string canonicalTemplate(std::string_view templateName);
+
+/// Whether every side of `templateName` is one of flexgraph's states (Vec3d, Rigid3d).
+bool isStateTemplate(std::string_view templateName);
+
+/// When a side of `templateName` is a SOFA state kind flexgraph does not
+/// have (Vec1d, Vec2d, Vec6d, Rigid2d, in SOFA's spellings), the message
+/// saying so; else nothing.
+std::optional<std::string> missingStateKindProblem(std::string_view templateName);
 
 } // namespace flexgraph
