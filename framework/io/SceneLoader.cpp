@@ -3,17 +3,21 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include <tinyxml2.h>
 
+#include "framework/core/DataSearchPath.h"
 #include "framework/core/DisplayOnly.h"
 #include "framework/core/NameRule.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/core/SofaComponents.h"
 #include "framework/core/Text.h"
-#include "framework/io/XmlTagScan.h"
-#include "framework/mechanics/MechanicalState.h"
+#include "framework/io/IncludeOverrides.h"
+#include "framework/io/SceneXml.h"
+#include "framework/io/VariantChoice.h"
 
 namespace flexgraph {
 
@@ -47,7 +51,7 @@ public:
     std::unique_ptr<Node> loadText(std::string_view xml, const std::string& file) {
         includeStack_.push_back({canonical(file), {}});
         tinyxml2::XMLDocument doc;
-        if (!parse(doc, xml, file))
+        if (!xml::parseScene(doc, xml, file, diagnostics_))
             return nullptr;
         const tinyxml2::XMLElement* rootElement = doc.RootElement();
         if (rootElement == nullptr) {
@@ -62,14 +66,14 @@ public:
         }
         auto root = std::make_unique<Node>("root");
         root->setLocation({file, rootElement->GetLineNum()});
-        setAttributes(*root, *rootElement, file, {"name"});
-        if (const char* n = rootElement->Attribute("name")) {
+        if (const char* n = rootElement->Attribute("name"); n != nullptr && *n != '\0') {
             if (const auto problem = nameProblem(n)) {
                 diagnostics_.error(root->location(), "", "the name '" + printableName(n) + "' " + *problem);
                 return nullptr;
             }
             root->setName(n);
         }
+        setNodeAttributes(*root, *rootElement, file);
         readChildren(*root, *rootElement, file);
         return root;
     }
@@ -104,87 +108,6 @@ private:
         return true;
     }
 
-    /// Parses `xml` into `doc`, which must hold exactly one top-level element.
-    bool parse(tinyxml2::XMLDocument& doc, std::string_view xml, const std::string& file) {
-        if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos) {
-            // tinyxml2 would silently stop reading there.
-            const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + nul, '\n'));
-            diagnostics_.error({file, line}, "", "malformed XML: the file contains a NUL byte");
-            return false;
-        }
-        if (xml.empty()) // a document without elements, reported by the caller like a comment-only one
-            return true;
-        if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) {
-            if (doc.ErrorID() == tinyxml2::XML_ERROR_MISMATCHED_ELEMENT)
-                if (const auto bad = xml::findMismatchedClose(xml)) {
-                    reportMismatchedClose(*bad, file);
-                    return false;
-                }
-            diagnostics_.error({file, std::max(1, doc.ErrorLineNum())}, "", "malformed XML: " + describeError(doc));
-            return false;
-        }
-        // tinyxml2 ignores a closing tag after the root element ("</Node>" once too often).
-        if (const auto stray = xml::findMismatchedClose(xml); stray && stray->open.empty()) {
-            reportMismatchedClose(*stray, file);
-            return false;
-        }
-        const tinyxml2::XMLElement* root = doc.RootElement();
-        if (root != nullptr && root->NextSiblingElement() != nullptr) {
-            const tinyxml2::XMLElement* second = root->NextSiblingElement();
-            diagnostics_.error({file, second->GetLineNum()}, "",
-                               "malformed XML: a second top-level element <" + text::abbreviated(second->Name()) +
-                                   ">; a scene file has one root <Node>");
-            return false;
-        }
-        return true;
-    }
-
-    /// At the bad closing tag, naming the element it should close (tinyxml2
-    /// reports the line where that element opened).
-    void reportMismatchedClose(const xml::MismatchedClose& bad, const std::string& file) {
-        const std::string closing = "</" + text::abbreviated(bad.closing) + ">";
-        if (bad.open.empty()) {
-            diagnostics_.error({file, bad.line}, "", "malformed XML: closing tag " + closing + " with no element open");
-            return;
-        }
-        diagnostics_.error({file, bad.line}, "",
-                           "malformed XML: closing tag " + closing + " does not match <" + text::abbreviated(bad.open) +
-                               ">, opened on line " + std::to_string(bad.openLine) + "; close it with </" +
-                               text::abbreviated(bad.open) + ">");
-    }
-
-    /// tinyxml2's error in the scene author's words, e.g. "bad attribute in <MechanicalObject>".
-    static std::string describeError(const tinyxml2::XMLDocument& doc) {
-        std::string what;
-        switch (doc.ErrorID()) {
-        case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
-            what = "bad attribute (write name=\"value\", with quotes)";
-            break;
-        case tinyxml2::XML_ERROR_PARSING_ELEMENT:
-            what = "bad element tag";
-            break;
-        case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
-            what = "closing tag does not match the open element";
-            break;
-        case tinyxml2::XML_ERROR_PARSING_COMMENT:
-            what = "unterminated comment";
-            break;
-        case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
-            what = "the file is empty";
-            break;
-        case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
-            what = "elements nested too deep";
-            break;
-        default:
-            what = "not well-formed (stray text, or an element that is never closed)";
-        }
-        // tinyxml2's detail, if any, ends with "XMLElement name=TAG": say which element.
-        const std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
-        if (const auto name = detail.rfind("name="); name != std::string::npos)
-            what += " in <" + text::abbreviated(std::string_view(detail).substr(name + 5)) + ">";
-        return what;
-    }
-
     void readChildren(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
         for (const tinyxml2::XMLElement* child = element.FirstChildElement(); child != nullptr && !overBudget_;
              child = child->NextSiblingElement()) {
@@ -196,7 +119,7 @@ private:
             }
             const std::string_view tag = child->Name();
             if (tag == "Node")
-                readNode(node, *child, file);
+                readNode(node, *child, file, nullptr);
             else if (tag == "include")
                 readInclude(node, *child, file);
             else
@@ -204,24 +127,59 @@ private:
         }
     }
 
-    void readNode(Node& parent, const tinyxml2::XMLElement& element, const std::string& file) {
-        const char* name = element.Attribute("name");
-        auto node = std::make_unique<Node>(name ? name : "");
-        node->setLocation({file, element.GetLineNum()});
-        if (node->name().empty()) {
-            diagnostics_.error(node->location(), parent.path() + "/?", "a <Node> needs a name");
+    /// SOFA's name for a node written without one ("unnamed", the default of
+    /// its name field), numbered when a sibling already has it.
+    static std::string defaultNodeName(const Node& parent) {
+        std::string candidate = "unnamed";
+        for (int k = 2; parent.child(candidate) != nullptr || parent.component(candidate) != nullptr; ++k)
+            candidate = "unnamed" + std::to_string(k);
+        return candidate;
+    }
+
+    /// Reads a <Node> element (or an included file's root) into a new child
+    /// of `parent`, named `nameOverride` when given (an include's name).
+    void readNode(Node& parent, const tinyxml2::XMLElement& element, const std::string& file,
+                  const char* nameOverride) {
+        const SourceLocation here{file, element.GetLineNum()};
+        const char* written = nameOverride != nullptr ? nameOverride : element.Attribute("name");
+        std::string name = written != nullptr ? written : "";
+        if (name.empty()) {
+            name = defaultNodeName(parent);
+            diagnostics_.notice(here, parent.path() + "/" + name,
+                                "a <Node> without a name is named '" + name + "', as SOFA names it");
+        }
+        auto node = std::make_unique<Node>(name);
+        node->setLocation(here);
+        Node* added = nullptr;
+        try {
+            added = &parent.addChild(std::move(node));
+        } catch (const ComponentError& e) {
+            diagnostics_.error(here, parent.path(), e.what());
             return;
         }
-        setAttributes(*node, element, file, {"name"});
-        if (node->d_endTime.isSet())
-            diagnostics_.error(node->location(), parent.path() + "/" + node->name(),
+        // Attributes are set once the node is in the tree, so that messages name its whole path.
+        setNodeAttributes(*added, element, file);
+        if (added->d_endTime.isSet())
+            diagnostics_.error(here, added->path(),
                                "endTime is the length of the whole run: set it on the root node only");
-        try {
-            Node& added = parent.addChild(std::move(node));
-            readChildren(added, element, file);
-        } catch (const ComponentError& e) {
-            diagnostics_.error({file, element.GetLineNum()}, parent.path(), e.what());
-        }
+        readChildren(*added, element, file);
+    }
+
+    void setNodeAttributes(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
+        setAttributes(node, element, file, {"name"}, nullptr);
+        const SourceLocation here{file, element.GetLineNum()};
+        if (!node.d_tags.value().empty())
+            diagnostics_.notice(here, node.path(),
+                                "'tags' on a <Node> select it for SOFA's tag-filtered visitors; flexgraph has "
+                                "none; ignored");
+        if (node.d_depend.isSet())
+            diagnostics_.notice(here, node.path(),
+                                "'depend' (SOFA's initialisation-order hint) is not needed: flexgraph initialises "
+                                "each component's dependencies first; ignored");
+        if (node.d_multiThreadSimulation.value())
+            diagnostics_.notice(here, node.path(),
+                                "'multiThreadSimulation' (SOFA's threaded scheduler) is ignored; "
+                                "DefaultAnimationLoop's parallelODESolving runs independent systems in parallel");
     }
 
     void readInclude(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
@@ -231,15 +189,32 @@ private:
             diagnostics_.error(here, node.path(), "<include> needs an href attribute");
             return;
         }
-        for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a; a = a->Next())
-            if (std::string_view(a->Name()) != "href")
-                diagnostics_.error(here, node.path(), "unknown attribute " + text::quoted(a->Name()) + " of <include>");
-        const fs::path target = fs::path(href).is_absolute() ? fs::path(href) : fs::path(file).parent_path() / href;
-        const std::string targetFile = target.lexically_normal().string();
+        const auto target = datapath::find(href, file);
+        if (!target) {
+            diagnostics_.error(here, node.path(),
+                               "cannot open included file: " + datapath::notFoundMessage(href, file));
+            return;
+        }
+        includeFile(node, {*target, href}, here, element.Attribute("name"),
+                    IncludeOverrides::read(element, {"href", "name"}), "<include href=" + text::quoted(href) + ">");
+    }
+
+    /// Reads `targetFile` into `node`, as SOFA does: a root named "Group" (or
+    /// "_Group_") has its children inserted into `node`; any other root becomes
+    /// a child node, named `name` when the include gives one. `overrides`
+    /// apply to the components read meanwhile (IncludeOverrides.h).
+    struct IncludedFile {
+        std::string path;    ///< where it was found
+        std::string written; ///< as the scene names it (href, or the macro's file)
+    };
+
+    void includeFile(Node& node, const IncludedFile& included, const SourceLocation& here, const char* name,
+                     std::vector<IncludeOverride> overrides, const std::string& what) {
+        const std::string& targetFile = included.path;
         const std::string key = canonical(targetFile);
         for (const IncludeLevel& open : includeStack_)
             if (open.file == key) {
-                diagnostics_.error(here, node.path(), "cyclic include of " + text::quoted(href));
+                diagnostics_.error(here, node.path(), "cyclic include of " + text::quoted(included.written));
                 return;
             }
         if (includeStack_.size() >= maxIncludeDepth) {
@@ -260,7 +235,7 @@ private:
             return;
         }
         tinyxml2::XMLDocument doc;
-        if (!parse(doc, text, targetFile))
+        if (!xml::parseScene(doc, text, targetFile, diagnostics_))
             return;
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (root == nullptr || std::string_view(root->Name()) != "Node") {
@@ -268,15 +243,35 @@ private:
                                "an included file's root element must be <Node>");
             return;
         }
-        for (const tinyxml2::XMLAttribute* a = root->FirstAttribute(); a; a = a->Next())
-            if (std::string_view(a->Name()) != "name")
-                diagnostics_.error({targetFile, root->GetLineNum()}, node.path(),
-                                   "the root <Node> of an included file takes no attributes but 'name' "
-                                   "(its children are inserted into " +
-                                       node.path() + ")");
         includeStack_.push_back({key, here});
-        readChildren(node, *root, targetFile);
+        overrides_.push(std::move(overrides), here, what);
+        insertIncludedRoot(node, *root, targetFile, name);
+        overrides_.pop(diagnostics_, node.path());
         includeStack_.pop_back();
+    }
+
+    void insertIncludedRoot(Node& node, const tinyxml2::XMLElement& root, const std::string& file, const char* name) {
+        const char* rootName = name != nullptr ? name : root.Attribute("name");
+        const std::string_view kind = rootName != nullptr ? rootName : "";
+        if (kind == "_Merge_") {
+            diagnostics_.error({file, root.GetLineNum()}, node.path(),
+                               "SOFA's '_Merge_' include (merging a tree into this node) is not supported: name the "
+                               "included root 'Group' to insert its children here, or anything else to add it as "
+                               "a child node");
+            return;
+        }
+        if (kind != "Group" && kind != "_Group_") {
+            readNode(node, root, file, name);
+            return;
+        }
+        for (const tinyxml2::XMLAttribute* a = root.FirstAttribute(); a; a = a->Next())
+            if (std::string_view(a->Name()) != "name")
+                diagnostics_.error({file, root.GetLineNum()}, node.path(),
+                                   "the root <Node name=\"" + std::string(kind) +
+                                       "\"> of an included file takes no attributes but 'name' (its children are "
+                                       "inserted into " +
+                                       node.path() + ")");
+        readChildren(node, root, file);
     }
 
     /// Reports a scene budget exceeded, once, with the chain of includes that
@@ -292,43 +287,15 @@ private:
         overBudget_ = true;
     }
 
-    /// The variant to create: the template written, else the one matching
-    /// the nearest state in context (as SOFA deduces it), else the first.
-    const ObjectFactory::Entry* chooseVariant(const std::string& tag, const char* templ, const Node& node,
-                                              const SourceLocation& where, const std::string& path) {
-        const auto variants = ObjectFactory::instance().variants(tag);
-        if (variants.empty()) {
-            diagnostics_.error(where, path,
-                               "unknown component <" + text::abbreviated(tag) + ">" +
-                                   text::suggestion(tag, ObjectFactory::instance().tagsAndAliases()));
-            return nullptr;
-        }
-        if (templ != nullptr) {
-            for (const auto* v : variants)
-                if (v->acceptsTemplate(templ))
-                    return v;
-            std::string known;
-            for (const auto* v : variants)
-                known += (known.empty() ? "" : ", ") + (v->info.templateName.empty() ? "(none)" : v->info.templateName);
-            diagnostics_.error(where, path,
-                               "template " + text::quoted(templ) + " is not available for <" + tag +
-                                   ">; available: " + known);
-            return nullptr;
-        }
-        if (variants.size() > 1)
-            if (const MechanicalState* state = nearestState(node))
-                for (const auto* v : variants)
-                    if (v->acceptsTemplate(state->templateName()))
-                        return v;
-        return variants.front();
-    }
-
-    static const MechanicalState* nearestState(const Node& node) {
-        for (const Node* n = &node; n != nullptr; n = n->parent())
-            for (const auto& c : n->components())
-                if (const auto* s = dynamic_cast<const MechanicalState*>(c.get()))
-                    return s;
-        return nullptr;
+    /// The value a component element gives `attribute`: an include's override, else as written.
+    std::optional<std::string> componentAttribute(const tinyxml2::XMLElement& element, std::string_view attribute) {
+        const char* written = element.Attribute(std::string(attribute).c_str());
+        if (written == nullptr)
+            return std::nullopt;
+        const char* name = element.Attribute("name");
+        if (auto value = overrides_.valueFor(name != nullptr ? name : "", attribute))
+            return value;
+        return std::string(written);
     }
 
     void readComponent(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
@@ -351,7 +318,19 @@ private:
             diagnostics_.notice(where, path, "<" + tag + "> is display-only in SOFA; ignored");
             return;
         }
-        const ObjectFactory::Entry* entry = chooseVariant(tag, element.Attribute("template"), node, where, path);
+        if (ObjectFactory::instance().variants(tag).empty()) {
+            // SOFA's XML macros: an unknown tag names a fragment Objects/<tag>.xml, included with the tag's attributes.
+            if (const auto macro = datapath::find("Objects/" + tag + ".xml", file)) {
+                includeFile(node, {*macro, *macro}, where, nameAttr, IncludeOverrides::read(element, {"name", "type"}),
+                            "<" + text::abbreviated(tag) + "> (SOFA's XML macro " + *macro + ")");
+                return;
+            }
+            reportUnknownComponent(tag, where, path, diagnostics_);
+            return;
+        }
+        const auto templ = componentAttribute(element, "template");
+        const ObjectFactory::Entry* entry =
+            chooseVariant(tag, templ ? templ->c_str() : nullptr, node, where, path, diagnostics_);
         if (entry == nullptr)
             return;
         std::unique_ptr<Component> component = ObjectFactory::instance().create(*entry);
@@ -366,7 +345,7 @@ private:
             return;
         }
         const int errorsBefore = diagnostics_.errorCount();
-        setAttributes(*added, element, file, {"name", "template", "type"});
+        setAttributes(*added, element, file, {"name", "template", "type"}, nameAttr != nullptr ? nameAttr : "");
         if (diagnostics_.errorCount() == errorsBefore)
             added->parsed(diagnostics_);
     }
@@ -391,13 +370,19 @@ private:
         return true;
     }
 
+    /// Sets the fields written on `element`. `componentName` is the component's
+    /// name for include overrides (nullptr: a node, which overrides do not reach).
     void setAttributes(Base& object, const tinyxml2::XMLElement& element, const std::string& file,
-                       std::initializer_list<std::string_view> consumed) {
+                       std::initializer_list<std::string_view> consumed, const char* componentName) {
         const SourceLocation where{file, element.GetLineNum()};
         for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
             const std::string_view name = a->Name();
             if (std::find(consumed.begin(), consumed.end(), name) != consumed.end())
                 continue;
+            std::string value = a->Value();
+            if (componentName != nullptr)
+                if (auto overridden = overrides_.valueFor(componentName, name))
+                    value = std::move(*overridden);
             BaseData* field = object.findField(name);
             if (field == nullptr) {
                 reportUnknownAttribute(object, element, where, name);
@@ -409,7 +394,7 @@ private:
                                        " and cannot be set");
                 continue;
             }
-            setField(object, *field, a->Value(), where);
+            setField(object, *field, value, where);
         }
     }
 
@@ -425,18 +410,32 @@ private:
                                 "'" + std::string(name) + "' has no effect in flexgraph; ignored");
             return;
         }
+        std::string hint = text::suggestion(name, object.fieldNames());
+        if (const auto legacy = sofa::legacyTransformField(name); legacy && object.findField(legacy->field))
+            hint =
+                "; SOFA's old name for " + std::string(legacy->what) + ": write '" + std::string(legacy->field) + "'";
         diagnostics_.error(where, object.path(),
                            "unknown attribute " + text::quoted(name) + " of <" + text::abbreviated(element.Name()) +
-                               ">" + text::suggestion(name, object.fieldNames()));
+                               ">" + hint);
     }
 
     void setField(Base& object, BaseData& field, std::string_view value, const SourceLocation& where) {
         const std::string_view trimmed = text::trim(value);
+        if (const BaseLink* link = field.asLink(); link && link->role() == BaseLink::Role::Source && trimmed == "@") {
+            diagnostics_.notice(where, object.path(),
+                                "'" + field.name() +
+                                    "=\"@\"' names no object (in SOFA's fragments, a placeholder that an <include> "
+                                    "override replaces); ignored, as SOFA does");
+            return;
+        }
         try {
+            parsenotes::take(); // start afresh: the notes below are this value's
             if (field.asLink() == nullptr && !trimmed.empty() && trimmed.front() == '@')
                 field.setLinkText(std::string(trimmed));
             else
                 field.parse(value);
+            for (const std::string& note : parsenotes::take())
+                diagnostics_.notice(where, object.path(), "'" + field.name() + "': " + note);
         } catch (const ParseError& e) {
             diagnostics_.error(where, object.path(),
                                "bad value for '" + field.name() + "' (" + field.typeName() + "): " + e.what());
@@ -452,6 +451,7 @@ private:
 
     Diagnostics& diagnostics_;
     std::vector<IncludeLevel> includeStack_;
+    IncludeOverrides overrides_;
     std::size_t elementsRead_ = 0;
     std::size_t includesExpanded_ = 0;
     std::uintmax_t bytesIncluded_ = 0;

@@ -30,7 +30,7 @@
                             the ring on the top face
        rayleighMass 1 /s    the ring is hardly damped otherwise; this lets its
                             swing settle in about a second -->
-<Node name="world">
+<Node name="Group"> <!-- "Group": its children are inserted into the including node (SOFA's rule) -->
   <EulerImplicitSolver name="solver" rayleighMass="1" rayleighStiffness="0"/>
   <SparseLDLSolver name="linear"/>
   <!-- Newton iterations whose last one shrank the Newton decrement tenfold

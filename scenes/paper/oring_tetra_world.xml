@@ -50,7 +50,7 @@
        grasps           close at t = 0, open at t = 1.2 s, 0.2 s after the plan's
                         end (t = 1 s), so that the replay checks that the ring
                         stays seated on its own -->
-<Node name="world">
+<Node name="Group"> <!-- "Group": its children are inserted into the including node (SOFA's rule) -->
   <CylinderObstacle name="cylinder" center="0 0 -0.03" axis="0 0 1" radius="0.025" height="0.06"/>
   <ObstacleModel name="cylinderView" obstacle="@cylinder"/>
   <!-- Snapshots (flexgraph run --snapshots DIR): from the front, to the right and above, as for the beam. -->

@@ -47,7 +47,9 @@ TEST(SceneBudgets, IncludeFanOutStopsAtTheElementBudgetNamingTheChain) {
         const std::string body = i + 1 < files
                                      ? "  <include href=\"" + next + "\"/>\n  <include href=\"" + next + "\"/>\n"
                                      : "  <MechanicalObject position=\"0 0 0\"/>\n";
-        test::writeFile(dir + "/f" + std::to_string(i) + ".xml", "<Node name=\"n\">\n" + body + "</Node>\n");
+        // Included roots named "Group" insert their children (SOFA's rule), so the copies pile up in /n.
+        const std::string root = i == 0 ? "n" : "Group";
+        test::writeFile(dir + "/f" + std::to_string(i) + ".xml", "<Node name=\"" + root + "\">\n" + body + "</Node>\n");
     }
     const auto start = std::chrono::steady_clock::now();
     std::string error;

@@ -74,9 +74,9 @@ TEST(SceneLoader, TemplateIsDeducedFromTheStateInContext) {
     EXPECT_EQ(test::componentAt<Component>(*sim, "mass").templateName(), "Rigid3d");
 }
 
-TEST(SceneLoader, IncludeInsertsAFilesChildren) {
+TEST(SceneLoader, IncludeOfAGroupInsertsItsChildren) {
     const std::string dir = test::temporaryFolder("include");
-    test::writeFile(dir + "/part.xml", R"(<Node name="part">
+    test::writeFile(dir + "/part.xml", R"(<Node name="Group">
   <MechanicalObject name="dofs" position="1 2 3"/>
 </Node>)");
     test::writeFile(dir + "/main.xml", R"(<Node name="root"><Node name="n"><include href="part.xml"/></Node></Node>)");

@@ -1,6 +1,6 @@
-<!-- expect: a <Node> needs a name -->
+<!-- expect: /root/unnamed/MechanicalObjct: unknown component <MechanicalObjct>; did you mean 'MechanicalObject'? -->
 <Node name="root">
   <Node>
-    <MechanicalObject position="0 0 0"/>
+    <MechanicalObjct position="0 0 0"/>
   </Node>
 </Node>

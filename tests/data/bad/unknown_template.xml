@@ -1,4 +1,4 @@
-<!-- expect: template 'Vec2d' is not available for <MechanicalObject>; available: Vec3d, Rigid3d -->
+<!-- expect: template 'Vec2d' names SOFA's 2-D points (Vec2d), a state kind flexgraph does not have: flexgraph's states are Vec3d (3-D points) and Rigid3d (3-D rigid frames) -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
