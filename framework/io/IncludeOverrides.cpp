@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <tinyxml2.h>
+
 #include "framework/core/DisplayOnly.h"
 #include "framework/core/Text.h"
 

@@ -14,9 +14,12 @@
 #include <string_view>
 #include <vector>
 
-#include <tinyxml2.h>
-
 #include "framework/core/Error.h"
+
+// tinyxml2 stays a private dependency of the framework: declared, not included.
+namespace tinyxml2 {
+class XMLElement;
+} // namespace tinyxml2
 
 namespace flexgraph {
 

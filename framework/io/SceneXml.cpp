@@ -1,6 +1,9 @@
 #include "framework/io/SceneXml.h"
 
 #include <algorithm>
+#include <optional>
+
+#include <tinyxml2.h>
 
 #include "framework/core/Text.h"
 #include "framework/io/XmlTagScan.h"
@@ -55,6 +58,54 @@ std::string describeError(const tinyxml2::XMLDocument& doc) {
     return what;
 }
 
+/// The value of SOFA's <Attribute type="NAME"><Data value="VALUE"/></Attribute>;
+/// nothing after reporting a malformed one.
+std::optional<std::string> attributeElementValue(const tinyxml2::XMLElement& attribute, const std::string& file,
+                                                 Diagnostics& diagnostics) {
+    const tinyxml2::XMLElement* data = attribute.FirstChildElement();
+    const bool oneData = data != nullptr && std::string_view(data->Name()) == "Data" &&
+                         data->NextSiblingElement() == nullptr && data->Attribute("value") != nullptr &&
+                         data->FirstChildElement() == nullptr;
+    if (!oneData) {
+        diagnostics.error({file, attribute.GetLineNum()}, "",
+                          "SOFA's <Attribute type=\"NAME\"> holds exactly one <Data value=\"VALUE\"/>");
+        return std::nullopt;
+    }
+    return std::string(data->Attribute("value"));
+}
+
+/// Writes SOFA's <Attribute> elements (the old long form of an attribute) on
+/// the element that holds them, so that the loader sees plain attributes.
+bool foldAttributeElements(tinyxml2::XMLElement& element, const std::string& file, Diagnostics& diagnostics) {
+    bool ok = true;
+    for (tinyxml2::XMLElement* child = element.FirstChildElement(); child != nullptr;) {
+        tinyxml2::XMLElement* next = child->NextSiblingElement();
+        if (std::string_view(child->Name()) != "Attribute") {
+            ok = foldAttributeElements(*child, file, diagnostics) && ok;
+            child = next;
+            continue;
+        }
+        const char* name = child->Attribute("type");
+        if (name == nullptr || *name == '\0') {
+            diagnostics.error({file, child->GetLineNum()}, "",
+                              "SOFA's <Attribute> needs type=\"NAME\", the attribute it sets");
+            ok = false;
+        } else if (element.Attribute(name) != nullptr) {
+            diagnostics.error({file, child->GetLineNum()}, "",
+                              "attribute " + text::quoted(name) + " of <" + text::abbreviated(element.Name()) +
+                                  "> is written twice: as an attribute and in an <Attribute> element");
+            ok = false;
+        } else if (const auto value = attributeElementValue(*child, file, diagnostics)) {
+            element.SetAttribute(name, value->c_str());
+        } else {
+            ok = false;
+        }
+        element.DeleteChild(child);
+        child = next;
+    }
+    return ok;
+}
+
 } // namespace
 
 bool parseScene(tinyxml2::XMLDocument& doc, std::string_view xml, const std::string& file, Diagnostics& diagnostics) {
@@ -88,7 +139,7 @@ bool parseScene(tinyxml2::XMLDocument& doc, std::string_view xml, const std::str
                               ">; a scene file has one root <Node>");
         return false;
     }
-    return true;
+    return doc.RootElement() == nullptr || foldAttributeElements(*doc.RootElement(), file, diagnostics);
 }
 
 } // namespace flexgraph::xml

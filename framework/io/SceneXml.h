@@ -1,14 +1,19 @@
 #pragma once
 /// Parsing one scene file's XML text with tinyxml2, with errors in the scene
 /// author's words: the line of a bad closing tag and the element it should
-/// close (XmlTagScan.h), a NUL byte, a second top-level element.
+/// close (XmlTagScan.h), a NUL byte, a second top-level element. SOFA's old
+/// long form of an attribute, <Attribute type="NAME"><Data value="VALUE"/>
+/// </Attribute> inside an element, is folded into that element's attributes.
 
 #include <string>
 #include <string_view>
 
-#include <tinyxml2.h>
-
 #include "framework/core/Error.h"
+
+// tinyxml2 stays a private dependency of the framework: declared, not included.
+namespace tinyxml2 {
+class XMLDocument;
+} // namespace tinyxml2
 
 namespace flexgraph::xml {
 
