@@ -303,6 +303,11 @@ private:
         const SourceLocation where{file, element.GetLineNum()};
         const char* nameAttr = element.Attribute("name");
         const std::string path = node.path() + "/" + (nameAttr ? printableName(nameAttr) : text::abbreviated(tag));
+        // An include's override counts as used when an element of the included
+        // file writes its attribute (SOFA's rule), even if that element is refused
+        // below: one error for an unknown tag, not a second one for its override.
+        for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next())
+            overrides_.valueFor(nameAttr != nullptr ? nameAttr : "", a->Name());
         if (tag == "Object") {
             // SOFA's old syntax: <Object type="MechanicalObject" .../>.
             const char* type = element.Attribute("type");
@@ -328,6 +333,14 @@ private:
             reportUnknownComponent(tag, where, path, diagnostics_);
             return;
         }
+        createComponent(node, element, file, tag, path);
+    }
+
+    /// Creates the component of a known tag and sets its fields.
+    void createComponent(Node& node, const tinyxml2::XMLElement& element, const std::string& file,
+                         const std::string& tag, const std::string& path) {
+        const SourceLocation where{file, element.GetLineNum()};
+        const char* nameAttr = element.Attribute("name");
         const auto templ = componentAttribute(element, "template");
         const ObjectFactory::Entry* entry =
             chooseVariant(tag, templ ? templ->c_str() : nullptr, node, where, path, diagnostics_);
