@@ -66,20 +66,25 @@ typename MechanicalObject<Types>::Placement MechanicalObject<Types>::placement()
 }
 
 template <class Types>
-void MechanicalObject<Types>::applyPlacement(std::vector<Coord>& coords) const {
-    const Placement p = placement();
-    const Vec3 s = p.scale, t = p.translation;
-    if (s == Vec3::Ones() && t == Vec3::Zero() && p.rotation == Vec3::Zero())
+void MechanicalObject<Types>::transform(std::vector<Coord>& coords, const Vec3& scale, const Vec3& rotationDegrees,
+                                        const Vec3& translation) {
+    if (scale == Vec3::Ones() && translation == Vec3::Zero() && rotationDegrees == Vec3::Zero())
         return;
-    const Quat r = eulerDegrees(p.rotation);
+    const Quat r = eulerDegrees(rotationDegrees);
     for (Coord& c : coords) {
         if constexpr (Types::kind == StateKind::Vec3) {
-            c = place(c, s, r, t);
+            c = place(c, scale, r, translation);
         } else {
-            c.center = place(c.center, s, r, t);
+            c.center = place(c.center, scale, r, translation);
             c.orientation = (r * c.orientation).normalized();
         }
     }
+}
+
+template <class Types>
+void MechanicalObject<Types>::applyPlacement(std::vector<Coord>& coords) const {
+    const Placement p = placement();
+    transform(coords, p.scale, p.rotation, p.translation);
 }
 
 template <class Types>
@@ -146,6 +151,12 @@ void MechanicalObject<Types>::init(InitContext& ctx) {
     } else if (d_restPosition.value().size() != n) {
         throw ComponentError("rest_position has " + std::to_string(d_restPosition.value().size()) +
                              " values but position has " + std::to_string(n));
+    }
+    // SOFA's second placement moves the current positions only: the body starts away from its rest shape.
+    if (d_rotation2.value() != Vec3::Zero() || d_translation2.value() != Vec3::Zero()) {
+        std::vector<Coord> moved = d_position.value();
+        transform(moved, Vec3::Ones(), d_rotation2.value(), d_translation2.value());
+        d_position.setValue(std::move(moved));
     }
     std::vector<Deriv> velocity = d_velocity.value();
     if (velocity.empty())

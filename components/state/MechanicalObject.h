@@ -39,6 +39,12 @@ public:
     Data<double> d_ry{this, "ry", 0.0, "SOFA's old name of rotation's y angle (degrees)"};
     Data<double> d_rz{this, "rz", 0.0, "SOFA's old name of rotation's z angle (degrees)"};
     Data<double> d_uniformScale{this, "scale", 1.0, "SOFA's old uniform scale3d"};
+    Data<Vec3> d_translation2{this, "translation2", Vec3::Zero(),
+                              "translation of the positions after the rest positions are taken from them (m), "
+                              "as SOFA's: the body starts moved away from its rest shape"};
+    Data<Vec3> d_rotation2{this, "rotation2", Vec3::Zero(),
+                           "rotation (Euler angles in degrees, as 'rotation') of the positions after the rest "
+                           "positions are taken from them, applied before translation2"};
     // SOFA's exporter writes every vector of a state. Those SOFA recomputes at
     // each step are accepted (sizes checked, with a notice); those that would
     // change the motion are accepted only at their neutral value.
@@ -99,6 +105,8 @@ public:
 private:
     void initialPositions(InitContext& ctx);
     void checkSofaStepVectors(InitContext& ctx) const;
+    static void transform(std::vector<Coord>& coords, const Vec3& scale, const Vec3& rotationDegrees,
+                          const Vec3& translation);
     void applyPlacement(std::vector<Coord>& coords) const;
     /// translation, rotation (degrees) and scale, from the fields or their old names.
     struct Placement {

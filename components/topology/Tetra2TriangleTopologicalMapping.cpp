@@ -20,8 +20,22 @@ class Tetra2TriangleTopologicalMapping final : public TopologicalMapping {
 public:
     Data<bool> d_flipNormals{this, "flipNormals", false,
                              "orient the triangles inward (reversed vertex order) instead of outward"};
+    // SOFA's options for topology changes during a run; flexgraph topologies are static.
+    Data<bool> d_noNewTriangles{this, "noNewTriangles", false,
+                                "SOFA: add no triangles when tetrahedra are removed during a run; flexgraph "
+                                "topologies do not change, so this changes nothing (a notice says so)"};
+    Data<bool> d_noInitialTriangles{this, "noInitialTriangles", false,
+                                    "SOFA: start with no triangles and list only those that topology changes "
+                                    "uncover; flexgraph topologies do not change, so only false is accepted"};
 
     void init(InitContext& ctx) override {
+        if (d_noInitialTriangles.value())
+            throw ComponentError("noInitialTriangles=true would leave the output empty: flexgraph topologies do "
+                                 "not change during a run, so no triangle would ever be added");
+        if (d_noNewTriangles.value())
+            ctx.diagnostics().notice(location(), path(),
+                                     "noNewTriangles changes nothing: flexgraph topologies do not change during a "
+                                     "run");
         const Topology& input = resolveInput(ctx);
         MappableTopology& output = resolveOutput();
         if (output.level() < MappableTopology::Level::Triangle)
