@@ -203,6 +203,27 @@ TEST(SofaSyntax, NearUnitQuaternionsAreNormalisedWithANotice) {
               std::string::npos);
 }
 
+TEST(SofaSyntax, AttributeElementsAreSofasLongFormOfAttributes) {
+    auto sim = test::makeSimulation(R"(<Node name="root">
+  <MechanicalObject>
+    <Attribute type="name"><Data value="dofs"/></Attribute>
+    <Attribute type="position">
+      <Data value="1 2 3" />
+    </Attribute>
+  </MechanicalObject>
+</Node>)");
+    EXPECT_EQ(test::componentAt<MechanicalObject3>(*sim, "dofs").d_position.value()[0], Vec3(1, 2, 3));
+    EXPECT_NE(errorOf("<Node name=\"root\">\n<MechanicalObject position=\"0 0 0\">\n<Attribute type=\"position\">"
+                      "<Data value=\"1 1 1\"/></Attribute>\n</MechanicalObject>\n</Node>")
+                  .find("scene.xml:3: error: attribute 'position' of <MechanicalObject> is written twice"),
+              std::string::npos);
+    EXPECT_NE(
+        errorOf("<Node name=\"root\">\n<MechanicalObject>\n<Attribute type=\"position\"/>\n"
+                "</MechanicalObject>\n</Node>")
+            .find("scene.xml:3: error: SOFA's <Attribute type=\"NAME\"> holds exactly one <Data value=\"VALUE\"/>"),
+        std::string::npos);
+}
+
 TEST(SofaSyntax, LineAxisIsDisplayOnly) {
     EXPECT_NE(noticesOf("<Node name=\"root\"><LineAxis size=\"10\"/></Node>")
                   .find("/root/LineAxis: <LineAxis> is display-only in SOFA; ignored"),
@@ -236,6 +257,13 @@ TEST(SofaSyntax, MechanicalObjectTakesSofasOldPlacementNames) {
     const Vec3 old = test::componentAt<MechanicalObject3>(*sim, "old").d_position.value()[0];
     EXPECT_EQ(old, test::componentAt<MechanicalObject3>(*sim, "new").d_position.value()[0]);
     EXPECT_NEAR((old - Vec3(1, 2, 0)).norm(), 0, 1e-15);
+    // translation2 and rotation2 move the positions after the rest positions are taken.
+    auto moved = test::makeSimulation(R"(<Node name="root">
+  <MechanicalObject name="dofs" position="1 0 0" rotation2="0 0 90" translation2="0 0 5"/>
+</Node>)");
+    const auto& dofs = test::componentAt<MechanicalObject3>(*moved, "dofs");
+    EXPECT_EQ(dofs.d_restPosition.value()[0], Vec3(1, 0, 0));
+    EXPECT_NEAR((dofs.d_position.value()[0] - Vec3(0, 1, 5)).norm(), 0, 1e-15);
     EXPECT_NE(errorOf("<Node name=\"root\"><MechanicalObject position=\"0 0 0\" translation=\"1 0 0\" dz=\"1\"/>"
                       "</Node>")
                   .find("write either 'translation' or SOFA's old names of its parts (dx...), not both"),
@@ -253,6 +281,20 @@ TEST(SofaSyntax, TopologicalMappingsWriteIntoAMeshTopology) {
     const auto& mesh = test::componentAt<MeshTopology>(*sim, "tetra/Container");
     EXPECT_EQ(mesh.tetrahedra().size(), 12u);
     EXPECT_EQ(mesh.points().size(), 12u);
+    // The boundary of one tetrahedron into a MeshTopology; SOFA's noNewTriangles changes nothing here.
+    auto surface = test::makeSimulation(R"(<Node name="root">
+  <MechanicalObject position="0 0 0  1 0 0  0 1 0  0 0 1"/>
+  <TetrahedronSetTopologyContainer name="tetras" tetrahedra="0 1 2 3"/>
+  <Node name="surface">
+    <MeshTopology name="mesh"/>
+    <Tetra2TriangleTopologicalMapping input="@../tetras" output="@mesh" noNewTriangles="1"/>
+  </Node>
+</Node>)");
+    EXPECT_EQ(test::componentAt<MeshTopology>(*surface, "surface/mesh").triangles().size(), 4u);
+    std::string notices;
+    for (const Diagnostic& d : surface->notices())
+        notices += d.format() + "\n";
+    EXPECT_NE(notices.find("noNewTriangles changes nothing"), std::string::npos) << notices;
     EXPECT_NE(errorOf(R"(<Node name="root">
   <RegularGridTopology name="grid" n="2 2 2"/>
   <Node name="tetra">
