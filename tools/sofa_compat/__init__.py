@@ -1,0 +1,1 @@
+"""tools/sofa-compatibility.py's parts: scenes, running, messages, families, counts, report."""
