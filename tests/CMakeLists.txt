@@ -37,6 +37,13 @@ add_test(NAME render.Video.FramesBecomeAnMp4 COMMAND sh ${CMAKE_CURRENT_SOURCE_D
          $<TARGET_FILE:flexgraph> ${FLEXGRAPH_ROOT} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.Video.FramesBecomeAnMp4 PROPERTIES SKIP_RETURN_CODE 77)
 
+# tools/sofa-compatibility.py on scenes written for it (tests/data/sofa-compat*), Debian's python3.
+foreach(case Classification Families Fragments EndToEnd Faults)
+  add_test(NAME tools.SofaCompatibility.${case}
+           COMMAND ${CMAKE_COMMAND} -E env FLEXGRAPH_BINARY=$<TARGET_FILE:flexgraph>
+                   /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sofa_compatibility.py ${case})
+endforeach()
+
 # The C++ sources are formatted as .clang-format says (clang-format-14, as tools/install-deps.sh installs).
 add_test(NAME format.ClangFormat COMMAND bash ${FLEXGRAPH_ROOT}/tools/check-format.sh ${FLEXGRAPH_ROOT})
 

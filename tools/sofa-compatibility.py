@@ -81,15 +81,31 @@ def flexgraph_version(program):
         sys.exit(f"sofa-compatibility: cannot run {program}: {e}")
 
 
-def command_line(argv):
-    """The command as run, paths inside the repository written relative to it."""
-
-    def shown(word):
-        if os.path.isabs(word) and os.path.abspath(word).startswith(REPOSITORY + os.sep):
-            return os.path.relpath(word, REPOSITORY)
+def shown_path(word):
+    """An absolute path beside or inside the repository, written relative to it
+    (../shared/sofa-scenes/examples); anything else as it is."""
+    if not os.path.isabs(word):
         return word
+    if os.path.commonpath([os.path.abspath(word), os.path.dirname(REPOSITORY)]) == os.path.dirname(REPOSITORY):
+        return os.path.relpath(word, REPOSITORY)
+    return word
 
-    return " ".join(shlex.quote(shown(w)) for w in ["/usr/bin/python3", "tools/sofa-compatibility.py"] + argv)
+
+def command_line(argv):
+    """The command as run, paths near the repository written relative to it."""
+    words = ["/usr/bin/python3", "tools/sofa-compatibility.py"] + [shown_path(w) for w in argv]
+    return " ".join(shlex.quote(w) for w in words)
+
+
+def checkout_commit(program):
+    """The commit of the git checkout holding `program`, or "" (the binary may
+    have been built from another one)."""
+    folder = os.path.dirname(os.path.abspath(program)) if os.sep in program else REPOSITORY
+    try:
+        done = subprocess.run(["git", "-C", folder, "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+        return done.stdout.strip() if done.returncode == 0 else ""
+    except OSError:
+        return ""
 
 
 INTRODUCTION = """\
@@ -122,7 +138,9 @@ def markdown(args, argv, heading, all_sections, results, skipped):
     intro = INTRODUCTION.format(steps=args.steps, timeout=args.timeout, memory=args.memory_limit)
     lines = ["# SOFA compatibility", "", intro]
     lines += ["```", command_line(argv), "```", ""]
-    lines += [f"Measured {when} with {flexgraph_version(args.flexgraph)}. {heading}", ""]
+    commit = checkout_commit(args.flexgraph)
+    built = f" (`{shown_path(args.flexgraph)}`, in a checkout at commit {commit})" if commit else ""
+    lines += [f"Measured {when} with {flexgraph_version(args.flexgraph)}{built}. {heading}", ""]
     lines += [report.as_markdown(all_sections)]
     appendix = report.scene_table(results)
     lines += ["## Every scene", "", "<details><summary>{} scenes</summary>".format(len(results)), ""]
@@ -150,7 +168,8 @@ def main(argv):
     memory = int(args.memory_limit * (1 << 30))
     settings = runner.Settings(flexgraph, root, args.steps, args.timeout, memory)
     results = measure(files, settings, args.jobs)
-    heading = f"{args.folder}: {len(files)} scenes ({len(skipped)} fragments left out)."
+    fragments = f"{len(skipped)} fragment{'' if len(skipped) == 1 else 's'} left out"
+    heading = f"{shown_path(args.folder)}: {len(files)} scenes ({fragments})."
     all_sections = report.sections(results)
     print(report.as_text(heading, all_sections, args.top), end="")
     if args.json:
