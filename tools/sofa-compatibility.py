@@ -29,6 +29,10 @@ from sofa_compat import report, runner, scenes  # noqa: E402
 
 REPOSITORY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MAX_JOBS = 2  # the machine is shared: at most two scenes at a time
+# Below about 384 MiB of address space, OpenBLAS's thread server (linked by
+# flexgraph) cannot allocate its buffers and spins, and flexgraph never exits:
+# every scene would be reported as a hang.
+MIN_MEMORY_GIB = 0.5
 
 
 def default_flexgraph():
@@ -52,8 +56,10 @@ def parse_arguments(argv):
     args = p.parse_args(argv)
     if not os.path.isdir(args.folder):
         p.error(f"{args.folder}: not a folder")
-    if args.steps < 1 or args.timeout <= 0 or args.memory_limit <= 0 or args.top < 1:
-        p.error("--steps, --timeout, --memory-limit and --top must be positive")
+    if args.steps < 1 or args.timeout <= 0 or args.top < 1:
+        p.error("--steps, --timeout and --top must be positive")
+    if args.memory_limit < MIN_MEMORY_GIB:
+        p.error(f"--memory-limit must be at least {MIN_MEMORY_GIB} GiB: with less, OpenBLAS spins at exit")
     return args
 
 
