@@ -123,7 +123,7 @@ For every `.scn` and `.xml` scene of the folder, recursively, the script runs
 `flexgraph check --quiet SCENE`, then, if the scene loads, `flexgraph run --quiet
 SCENE --steps {steps} --output TMP`. Each command has {timeout:g} s and {memory:g} GiB of
 address space (RLIMIT_AS); a scene that exceeds them is reported as a hang or a
-memory blow-up, one killed by a signal as a crash. Two scenes run at a time.
+memory blow-up, one killed by a signal as a crash. {jobs} scene(s) at a time.
 
 - Fragments are not scenes: a `.xml` file that another file of the folder
   includes (`<include href=...>`, found beside the includer or on SOFA's data
@@ -141,7 +141,7 @@ memory blow-up, one killed by a signal as a crash. Two scenes run at a time.
 
 def markdown(args, argv, heading, all_sections, results, skipped):
     when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
-    intro = INTRODUCTION.format(steps=args.steps, timeout=args.timeout, memory=args.memory_limit)
+    intro = INTRODUCTION.format(steps=args.steps, timeout=args.timeout, memory=args.memory_limit, jobs=args.jobs)
     lines = ["# SOFA compatibility", "", intro]
     lines += ["```", command_line(argv), "```", ""]
     commit = checkout_commit(args.flexgraph)

@@ -83,6 +83,10 @@ class Classification(unittest.TestCase):
                 messages.FILE,
                 "m.msh (no such file)",
             ),
+            "a.scn:8: error: /root/v: OglModel: texturename: t/x.png: cannot open the texture (no such file)": (
+                messages.FILE,
+                "t/x.png (no such file)",
+            ),
             "a.scn:8: error: /root/l: MeshOBJLoader: cannot find 'mesh/x.obj': no such file in /a, /b": (
                 messages.FILE,
                 "mesh/x.obj (not on the data search path)",
@@ -112,6 +116,9 @@ class Classification(unittest.TestCase):
             blocker = self.classify(line)
         self.assertEqual(blocker.category, messages.FILE)
         self.assertIn("unreadable: unexpected end of file in $Nodes", blocker.detail)
+        with tempfile.NamedTemporaryFile(suffix=".stl") as mesh:
+            blocker = self.classify(f"a.scn:3: error: /root/l: MeshSTLLoader: {mesh.name}: byte 84: truncated")
+        self.assertEqual(blocker, Blocker(messages.FILE, f"{mesh.name} (unreadable: byte 84: truncated)"))
 
     def test_notices_warnings_and_continuation_lines_are_not_errors(self):
         output = "a.scn:2: notice: /root/v: <VisualStyle> is display-only\na.scn:3: warning: /root: x\n    /path\n"
