@@ -67,6 +67,10 @@ def _execute(argv, settings, cwd):
         os.killpg(process.pid, signal.SIGKILL)
         output, _ = process.communicate()
         timed_out = True
+    except BaseException:  # Ctrl-C: the command has its own session, so it did not get the signal
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+        raise
     return _Finished(process.returncode, output.decode("utf-8", errors="replace"), timed_out)
 
 
