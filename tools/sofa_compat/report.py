@@ -18,7 +18,7 @@ class Section:
     note: str
     headers: list
     rows: list
-    ranked: bool = False  # cut to --top rows on the terminal
+    ranked: bool = False  # long: cut to --top rows on the terminal
     lines: list = field(default_factory=list)  # free text instead of a table
 
 
@@ -71,6 +71,12 @@ def sections(results):
             out.append(_ranking_section(results, category, title, what))
     for category, title in ((m.CRASH, "Crashes"), (m.HANG, "Hangs"), (m.MEMORY, "Memory blow-ups")):
         out.append(_failure_section(results, category, title))
+    current = families.MAPPINGS_AND_LOADERS
+    rows = tally.blocked_by_family(results, current)
+    note = f"{len(rows)} scenes miss a component of {current.title} (none should, once it is done)."
+    table = [[scene, ", ".join(tags)] for scene, tags in rows]
+    title = f"Blocked by issue {current.key}'s components"
+    out.append(Section(title, note, ["scene", "missing components"], table, ranked=True))
     for title, rows in tally.next_issue_groups(results):
         note = f"{len(rows)} scenes: the next issues' work."
         out.append(Section(title, note, ["scene", "missing components"], [[s, ", ".join(t)] for s, t in rows]))
@@ -102,7 +108,7 @@ def as_text(heading, all_sections, top):
     out = [heading, ""]
     for s in all_sections:
         rows = s.rows[:top] if s.ranked else s.rows
-        cut = f" (top {top} of {len(s.rows)})" if s.ranked and len(s.rows) > top else ""
+        cut = f" (first {top} of {len(s.rows)})" if s.ranked and len(s.rows) > top else ""
         out.append(f"{s.title}{cut}")
         if not s.rows:
             out.append("  none")

@@ -81,6 +81,16 @@ def blocked_only_by(results, allowed):
     return sorted(found)
 
 
+def blocked_by_family(results, family):
+    """[(scene, tags)]: the scenes that miss at least one component of `family`, with those."""
+    found = []
+    for r in results:
+        tags = sorted(b.detail for b in r.blockers if b.category == m.UNKNOWN_COMPONENT and family.contains(b.detail))
+        if tags:
+            found.append((r.scene, tags))
+    return sorted(found)
+
+
 def next_issue_groups(results):
     """[(title, [(scene, tags)])]: the scenes blocked only by issue 15's
     components, only by issue 16's, and only by both together."""
