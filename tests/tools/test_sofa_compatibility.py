@@ -20,7 +20,7 @@ DATA = os.path.join(SOURCE, "tests", "data", "sofa-compat")
 FAULTS = os.path.join(SOURCE, "tests", "data", "sofa-compat-faults")
 sys.path.insert(0, os.path.join(SOURCE, "tools"))
 
-from sofa_compat import messages, runner, scenes, tally  # noqa: E402
+from sofa_compat import families, messages, runner, scenes, tally  # noqa: E402
 from sofa_compat.messages import Blocker  # noqa: E402
 
 
@@ -145,6 +145,7 @@ class Families(unittest.TestCase):
         self.assertEqual(groups[0], [("s1.scn", ["TetrahedronFEMForceField"])])
         self.assertEqual(groups[1], [("s0.scn", ["CollisionPipeline", "TriangleCollisionModel"])])
         self.assertEqual(groups[2], [("s2.scn", ["BVHNarrowPhase", "HexahedronFEMForceField"])])
+        self.assertEqual(tally.blocked_by_family(results, families.MAPPINGS_AND_LOADERS), [("s3.scn", ["MeshOBJLoader"])])
 
     def test_ranking_counts_each_scene_once_and_the_scenes_blocked_only_by_it(self):
         c = messages.UNKNOWN_COMPONENT
