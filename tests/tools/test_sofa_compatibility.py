@@ -74,6 +74,10 @@ class Classification(unittest.TestCase):
                 messages.TEMPLATE,
                 "MechanicalObject template Vec1",
             ),
+            "a.scn:5: error: /root/m: template '' is not available for <RigidMapping>; available: Rigid3d,Vec3d": (
+                messages.TEMPLATE,
+                "RigidMapping template (empty)",
+            ),
             "a.scn:6: error: /root/p: plugin 'SofaMatrix' not found; searched:": (messages.PLUGIN, "SofaMatrix"),
             "a.scn:7: error: /root: cannot open scene file 'Objects/T.xml': no such file": (
                 messages.FILE,

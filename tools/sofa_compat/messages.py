@@ -105,7 +105,7 @@ def classify(error, base_folder, shorten):
     if m := _UNKNOWN_ATTRIBUTE.search(text):
         return Blocker(UNKNOWN_ATTRIBUTE, f"{m.group('tag')}.{m.group('attribute')}")
     if m := _TEMPLATE.search(text):
-        return Blocker(TEMPLATE, f"{m.group('tag')} template {m.group('template')}")
+        return Blocker(TEMPLATE, f"{m.group('tag')} template {m.group('template') or '(empty)'}")
     if m := _PLUGIN.search(text):
         return Blocker(PLUGIN, m.group("plugin"))
     if _MEMORY.search(text):
