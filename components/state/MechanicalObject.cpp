@@ -108,6 +108,12 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
             positions.assign(static_cast<std::size_t>(sizeField), identityCoord<Coord>());
         if (positions.empty() && !d_size.isSet())
             positions = positionsFromMapping(ctx);
+        if (positions.empty() && !d_size.isSet() && mappingInto(*node(), *this) == nullptr) {
+            // SOFA's MechanicalObject holds one point (frame) until told otherwise.
+            positions.assign(1, identityCoord<Coord>());
+            ctx.diagnostics().notice(location(), path(),
+                                     "no positions, size or topology given: one point at the origin, SOFA's default");
+        }
     }
     if (d_size.isSet() && static_cast<int>(positions.size()) != sizeField)
         throw ComponentError("size=" + std::to_string(sizeField) + " but " + std::to_string(positions.size()) +
