@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build
   libeigen3-dev libsuitesparse-dev libmetis-dev libopenblas-dev libtinyxml2-dev libfmt-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+  zlib1g-dev                           # compressed VTK XML meshes (MeshVTKLoader)
   clang-14 libclang-rt-14-dev          # the asan, fuzz and tsan presets: clang, its sanitizers and libFuzzer
   clang-format-14                      # tools/check-format.sh (ctest format.ClangFormat)
   libbullet-dev                        # contact obstacles (pkg-config bullet-float64)

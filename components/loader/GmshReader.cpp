@@ -119,6 +119,12 @@ public:
                 continue;
             if (f[0] == "$MeshFormat")
                 format();
+            else if (f[0] == "$NOD" && version_ == 0) {
+                version_ = 1; // the legacy format has no $MeshFormat: it starts with its nodes
+                sawNodes = true;
+                nodes1();
+            } else if (f[0] == "$ELM" && version_ == 1)
+                elements1();
             else if (f[0] == "$Nodes") {
                 sawNodes = true;
                 version_ >= 4 ? nodes4() : nodes2();
@@ -130,7 +136,7 @@ public:
                 in_.fail("unexpected text outside a section");
         }
         if (version_ == 0)
-            in_.fail("no $MeshFormat section: not a Gmsh mesh");
+            in_.fail("no $MeshFormat (or legacy $NOD) section: not a Gmsh mesh");
         if (!sawNodes)
             in_.fail("no $Nodes section");
         return std::move(mesh_);
@@ -158,15 +164,18 @@ private:
         mesh_.points.emplace_back(in_.number(f[first]), in_.number(f[first + 1]), in_.number(f[first + 2]));
     }
 
-    void nodes2() {
-        const long count = in_.integer(in_.firstField("$Nodes"));
+    /// Versions 1 and 2 list "tag x y z" lines; tags may start at 0 (SOFA reads such files).
+    void nodeLines(const std::string& section, const std::string& end) {
+        const long count = in_.integer(in_.firstField(section));
         for (long i = 0; i < count; ++i) {
-            const auto& f = in_.fields("$Nodes");
+            const auto& f = in_.fields(section);
             in_.need(4, "'tag x y z'");
-            addNode(in_.integer(f[0], 1), f, 1);
+            addNode(in_.integer(f[0]), f, 1);
         }
-        in_.expectLine("$EndNodes");
+        in_.expectLine(end);
     }
+    void nodes1() { nodeLines("$NOD", "$ENDNOD"); }
+    void nodes2() { nodeLines("$Nodes", "$EndNodes"); }
 
     void nodes4() {
         const auto& header = in_.fields("$Nodes");
@@ -199,7 +208,7 @@ private:
         in_.need(first + static_cast<std::size_t>(n), std::to_string(n) + " vertices");
         Index v[8];
         for (int k = 0; k < n; ++k) {
-            const long tag = in_.integer(f[first + static_cast<std::size_t>(k)], 1);
+            const long tag = in_.integer(f[first + static_cast<std::size_t>(k)]);
             const auto it = tags_.find(tag);
             if (it == tags_.end())
                 in_.fail("element refers to node " + std::to_string(tag) + ", which $Nodes does not define");
@@ -236,6 +245,22 @@ private:
             addElement(in_.integer(f[1]), f, 3 + static_cast<std::size_t>(tags));
         }
         in_.expectLine("$EndElements");
+    }
+
+    /// Version 1: "number type physical-region elementary-region node-count node...".
+    void elements1() {
+        const long count = in_.integer(in_.firstField("$ELM"));
+        for (long i = 0; i < count; ++i) {
+            const auto& f = in_.fields("$ELM");
+            in_.need(5, "'number type physical elementary node-count nodes...'");
+            const long type = in_.integer(f[1]);
+            const long nodes = in_.integer(f[4], 0, 1000);
+            if (const int n = verticesOf(type); n != 0 && nodes != n)
+                in_.fail("element of type " + std::to_string(type) + " lists " + std::to_string(nodes) +
+                         " nodes; this type has " + std::to_string(n));
+            addElement(type, f, 5);
+        }
+        in_.expectLine("$ENDELM");
     }
 
     void elements4() {

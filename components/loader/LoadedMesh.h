@@ -1,9 +1,12 @@
 #pragma once
 /// The points and linear elements a mesh file holds, as the mesh readers
-/// (GmshReader.h, VtkReader.h) return them. Point indices are 0-based.
+/// (GmshReader.h, VtkReader.h, ObjReader.h, StlReader.h) return them. Point
+/// indices are 0-based.
 
+#include <string>
 #include <vector>
 
+#include "components/loader/PrimitiveGroup.h"
 #include "framework/math/Types.h"
 
 namespace flexgraph {
@@ -18,6 +21,8 @@ struct LoadedMesh {
     std::vector<Tetrahedron> tetrahedra;
     std::vector<Hexahedron> hexahedra;
     std::vector<int> tetrahedronLines; ///< the file line of each tetrahedron, for messages
+    std::vector<PrimitiveGroup> edgeGroups, triangleGroups, quadGroups; ///< OBJ groups, or empty
+    std::vector<std::string> warnings; ///< what the reader dropped or assumed, for the scene author
 };
 
 } // namespace flexgraph

@@ -1,5 +1,6 @@
-/// MeshGmshLoader (SOFA's tag and fields): a Gmsh .msh mesh, ASCII 2.2 or
-/// 4.1 (GmshReader.h), as a MeshLoader's outputs.
+/// MeshGmshLoader (SOFA's tag and fields): a Gmsh .msh mesh, ASCII 1, 2.2 or
+/// 4.1 (GmshReader.h), as a MeshLoader's outputs. As SOFA's, it creates the
+/// boundary elements (createSubelements) unless told not to.
 
 #include "components/loader/GmshReader.h"
 #include "components/loader/MeshLoader.h"
@@ -10,13 +11,17 @@ namespace flexgraph {
 namespace {
 
 class MeshGmshLoader final : public MeshLoader {
+public:
+    MeshGmshLoader()
+        : MeshLoader(true) {}
+
 protected:
     LoadedMesh read(const std::string& file) const override { return readGmsh(file); }
 };
 
 const bool registered = registerComponent<MeshGmshLoader>(
     {.tag = "MeshGmshLoader",
-     .description = "Reads a Gmsh .msh mesh (ASCII 2.2 or 4.1): points, lines, triangles, quads, tetrahedra, "
+     .description = "Reads a Gmsh .msh mesh (ASCII 1, 2.2 or 4.1): points, lines, triangles, quads, tetrahedra, "
                     "hexahedra"});
 
 } // namespace

@@ -1,16 +1,35 @@
 #include "components/loader/MeshLoader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <new>
+#include <numbers>
 #include <stdexcept>
 
+#include "components/loader/MeshElements.h"
 #include "framework/core/Text.h"
 
 namespace flexgraph {
 
-void MeshLoader::init(InitContext&) {
+MeshLoader::MeshLoader(bool subelementsByDefault)
+    : d_createSubelements{this, "createSubelements", subelementsByDefault,
+                          "add the missing boundary elements: the quads of the hexahedra, the triangles of the "
+                          "tetrahedra, the edges of the quads and triangles (SOFA's)"} {
+}
+
+Rule<std::vector<double>> MeshLoader::uniformScaleRule() {
+    return {"one number (or three equal numbers)", [](const std::vector<double>& v) {
+                if (v.size() == 1 || (v.size() == 3 && v[0] == v[1] && v[1] == v[2]))
+                    return std::string();
+                if (v.size() == 3)
+                    return std::string("three different factors: SOFA would use only the first; give them as scale3d");
+                return "must be one number, got " + std::to_string(v.size());
+            }};
+}
+
+void MeshLoader::init(InitContext& ctx) {
     if (!d_filename.isSet())
         throw ComponentError("no filename: give the mesh file");
     const std::string file = resolveFile(d_filename.value());
@@ -24,9 +43,15 @@ void MeshLoader::init(InitContext&) {
         throw ComponentError(file + ": out of memory reading the mesh (" +
                              std::to_string(std::filesystem::file_size(file, ec)) + " bytes)");
     }
-    const Vec3 scale = d_scale3d.value(), shift = d_translation.value();
-    for (Vec3& p : mesh.points)
-        p = p.cwiseProduct(scale) + shift;
+    for (const std::string& warning : mesh.warnings)
+        ctx.diagnostics().warning(location(), path(), file + ": " + warning);
+    if (d_triangulate.value())
+        triangulateQuads(mesh);
+    if (d_createSubelements.value())
+        createSubelements(mesh);
+    if (d_flipNormals.value())
+        flipElements(mesh);
+    transform(mesh);
     checkTetrahedra(mesh, file);
     d_position.setValue(std::move(mesh.points));
     d_normals.setValue(std::move(mesh.normals));
@@ -36,6 +61,33 @@ void MeshLoader::init(InitContext&) {
     d_quads.setValue(std::move(mesh.quads));
     d_tetrahedra.setValue(std::move(mesh.tetrahedra));
     d_hexahedra.setValue(std::move(mesh.hexahedra));
+    d_edgesGroups.setValue(std::move(mesh.edgeGroups));
+    d_trianglesGroups.setValue(std::move(mesh.triangleGroups));
+    d_quadsGroups.setValue(std::move(mesh.quadGroups));
+}
+
+void MeshLoader::transform(LoadedMesh& mesh) const {
+    Vec3 scale = d_scale3d.value();
+    if (d_scale.isSet())
+        scale *= d_scale.value()[0];
+    const Vec3 angles = d_rotation.value() * (std::numbers::pi / 180);
+    // SOFA's Euler convention: about x first, then y, then z, all fixed axes.
+    const Mat3 rotation = (Eigen::AngleAxisd(angles.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(angles.y(), Vec3::UnitY()) *
+                           Eigen::AngleAxisd(angles.x(), Vec3::UnitX()))
+                              .toRotationMatrix();
+    const bool rotates = d_rotation.value() != Vec3::Zero();
+    const Vec3 shift = d_translation.value();
+    for (Vec3& p : mesh.points)
+        p = (rotates ? Vec3(rotation * p.cwiseProduct(scale)) : Vec3(p.cwiseProduct(scale))) + shift;
+    if (scale == Vec3(1, 1, 1) && !rotates)
+        return;
+    // Normals transform with the cofactor of the scaling (finite when a factor is 0), then are renormalised.
+    const Vec3 cofactor(scale.y() * scale.z(), scale.x() * scale.z(), scale.x() * scale.y());
+    for (Vec3& n : mesh.normals) {
+        n = rotation * n.cwiseProduct(cofactor);
+        if (const double length = n.norm(); length > 0)
+            n /= length;
+    }
 }
 
 void MeshLoader::checkTetrahedra(const LoadedMesh& mesh, const std::string& file) const {

@@ -1,14 +1,19 @@
 #pragma once
-/// The part SOFA's mesh loaders share (MeshGmshLoader, MeshVTKLoader): a file
-/// read at init, SOFA's scale3d and translation applied to its points (scale
-/// first), and the points and elements as outputs for a topology to copy
-/// with src="@loader". Tetrahedra must be positively oriented and distinct:
-/// an inverted, flat or repeated tetrahedron is an error naming it and its
-/// line in the file.
+/// The part SOFA's mesh loaders share (MeshGmshLoader, MeshVTKLoader,
+/// MeshOBJLoader, MeshSTLLoader): a file read at init, SOFA's element options
+/// (triangulate, createSubelements, flipNormals) and SOFA's transform applied
+/// to its points in SOFA's order: scale (scale3d times scale), then rotate
+/// (rotation, Euler angles in degrees about the fixed x, then y, then z axes),
+/// then translate. The points and elements are outputs for a topology or a
+/// visual model to copy with src="@loader"; normals and texcoords are per
+/// point, index-aligned with position (normals rotated with the points).
+/// Tetrahedra must be positively oriented and distinct: an inverted, flat or
+/// repeated tetrahedron is an error naming it and its line in the file.
 
 #include <string>
 
 #include "components/loader/LoadedMesh.h"
+#include "components/loader/PrimitiveGroup.h"
 #include "framework/core/Component.h"
 #include "framework/core/Data.h"
 
@@ -16,9 +21,26 @@ namespace flexgraph {
 
 class MeshLoader : public Component {
 public:
+    /// `subelementsByDefault`: createSubelements' default (SOFA's Gmsh loader creates them unless told not to).
+    explicit MeshLoader(bool subelementsByDefault = false);
+
     Data<FilePath> d_filename{this, "filename", FilePath(), "the mesh file, relative to the scene"};
     Data<Vec3> d_scale3d{this, "scale3d", Vec3(1, 1, 1), "scale factors applied to the points, per axis"};
-    Data<Vec3> d_translation{this, "translation", Vec3::Zero(), "translation added to the points after scaling (m)"};
+    Data<std::vector<double>> d_scale{this,
+                                      "scale",
+                                      {},
+                                      "a uniform scale factor, multiplying scale3d (SOFA's legacy "
+                                      "attribute; three equal numbers are accepted, as SOFA "
+                                      "reads the first)",
+                                      uniformScaleRule()};
+    Data<Vec3> d_rotation{this, "rotation", Vec3::Zero(),
+                          "rotation applied after scaling: Euler angles (degrees) about the fixed x, then y, then z "
+                          "axes, as SOFA's"};
+    Data<Vec3> d_translation{this, "translation", Vec3::Zero(), "translation added to the points after rotating (m)"};
+    Data<bool> d_flipNormals{this, "flipNormals", false, "reverse the vertex order of every triangle and quad"};
+    Data<bool> d_triangulate{this, "triangulate", false,
+                             "split every quad (q0 q1 q2 q3) into the triangles (q0 q1 q2) and (q0 q2 q3)"};
+    Data<bool> d_createSubelements;
 
     Data<std::vector<Vec3>> d_position{this, "position", {}, "the points (m)", {}, BaseData::Kind::Output};
     Data<std::vector<Vec3>> d_normals{
@@ -31,6 +53,12 @@ public:
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "the quads", {}, BaseData::Kind::Output};
     Data<std::vector<Tetrahedron>> d_tetrahedra{this, "tetrahedra", {}, "the tetrahedra", {}, BaseData::Kind::Output};
     Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "the hexahedra", {}, BaseData::Kind::Output};
+    Data<std::vector<PrimitiveGroup>> d_edgesGroups{this, "edgesGroups",         {}, "named runs of edges (OBJ groups)",
+                                                    {},   BaseData::Kind::Output};
+    Data<std::vector<PrimitiveGroup>> d_trianglesGroups{
+        this, "trianglesGroups", {}, "named runs of triangles (OBJ groups and materials)", {}, BaseData::Kind::Output};
+    Data<std::vector<PrimitiveGroup>> d_quadsGroups{
+        this, "quadsGroups", {}, "named runs of quads (OBJ groups and materials)", {}, BaseData::Kind::Output};
 
     void init(InitContext& ctx) override;
 
@@ -39,6 +67,8 @@ protected:
     virtual LoadedMesh read(const std::string& file) const = 0;
 
 private:
+    static Rule<std::vector<double>> uniformScaleRule();
+    void transform(LoadedMesh& mesh) const;
     void checkTetrahedra(const LoadedMesh& mesh, const std::string& file) const;
 };
 

@@ -1,5 +1,5 @@
-/// MeshVTKLoader (SOFA's tag and fields): a legacy VTK unstructured grid,
-/// ASCII (VtkReader.h), as a MeshLoader's outputs.
+/// MeshVTKLoader (SOFA's tag and fields): a VTK mesh, legacy or XML
+/// (VtkReader.h), as a MeshLoader's outputs.
 
 #include "components/loader/MeshLoader.h"
 #include "components/loader/VtkReader.h"
@@ -11,12 +11,13 @@ namespace {
 
 class MeshVTKLoader final : public MeshLoader {
 protected:
-    LoadedMesh read(const std::string& file) const override { return readLegacyVtk(file); }
+    LoadedMesh read(const std::string& file) const override { return readVtk(file); }
 };
 
 const bool registered = registerComponent<MeshVTKLoader>(
     {.tag = "MeshVTKLoader",
-     .description = "Reads a legacy VTK unstructured grid (ASCII .vtk): points, lines, triangles, quads, "
+     .description = "Reads a VTK mesh: legacy .vtk (ASCII or binary; unstructured grid or polydata), XML .vtu and .vtp "
+                    "(ASCII, base64, appended raw, zlib-compressed): points, normals, lines, triangles, quads, "
                     "tetrahedra, hexahedra"});
 
 } // namespace

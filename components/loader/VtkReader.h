@@ -1,10 +1,17 @@
 #pragma once
-/// Reads legacy VTK files (.vtk, ASCII, DATASET UNSTRUCTURED_GRID): the
-/// POINTS, and the CELLS of linear types (3 line, 5 triangle, 9 quad,
-/// 10 tetrahedron, 12 hexahedron; 1 vertex is skipped). Other cell types,
-/// other datasets and binary files are errors; POINT_DATA, CELL_DATA and
-/// FIELD sections after the cells are ignored. Errors are std::runtime_error
-/// with the text "FILE:LINE: what".
+/// Reads VTK meshes, legacy or XML, told apart by their first bytes (SOFA's
+/// scenes name XML files .vtk too).
+///
+/// Legacy files (.vtk, "# vtk DataFile"), ASCII or BINARY (big-endian), of
+/// DATASET UNSTRUCTURED_GRID (POINTS, CELLS, CELL_TYPES) or POLYDATA
+/// (POINTS, VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS); POINT_DATA,
+/// CELL_DATA and FIELD sections after them are not read.
+///
+/// XML files (VtkXmlReader.h): UnstructuredGrid (.vtu) and PolyData (.vtp).
+///
+/// Cells of the linear types of VtkCells.h become elements. Errors are
+/// std::runtime_error with the text "FILE:LINE: what", or "FILE: byte N: what"
+/// inside binary data.
 
 #include <string>
 
@@ -12,6 +19,10 @@
 
 namespace flexgraph {
 
+/// A legacy or an XML VTK file, by its content.
+LoadedMesh readVtk(const std::string& file);
+
+/// A legacy VTK file.
 LoadedMesh readLegacyVtk(const std::string& file);
 
 } // namespace flexgraph
