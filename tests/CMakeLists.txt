@@ -64,3 +64,7 @@ endif()
 if(FLEXGRAPH_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+# The VTK format test writes zlib-compressed arrays.
+find_package(ZLIB REQUIRED)
+target_link_libraries(unit_test_mesh_vtk_formats PRIVATE ZLIB::ZLIB)

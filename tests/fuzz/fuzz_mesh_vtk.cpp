@@ -1,5 +1,5 @@
-// libFuzzer target: the input bytes are a legacy ASCII VTK file
-// (UNSTRUCTURED_GRID), read by the reader MeshVTKLoader uses. See
+// libFuzzer target: the input bytes are a VTK file (legacy ASCII or binary,
+// or XML), read by the reader MeshVTKLoader uses. See
 // MeshFuzzing.h for what is checked.
 
 #include "components/loader/VtkReader.h"
@@ -7,5 +7,5 @@
 #include "MeshFuzzing.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    return flexgraph::fuzz::readAndCheck(data, size, ".vtk", flexgraph::readLegacyVtk);
+    return flexgraph::fuzz::readAndCheck(data, size, ".vtk", flexgraph::readVtk);
 }

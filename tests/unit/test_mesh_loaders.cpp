@@ -25,7 +25,7 @@ std::unique_ptr<Simulation> load(const std::string& mesh, const std::string& ext
 TEST(MeshLoaders, EveryFormatGivesTheSameMesh) {
     for (const std::string file : {"two_tets_v2.msh", "two_tets_v4.msh", "two_tets.vtk"}) {
         SCOPED_TRACE(file);
-        auto sim = load(file);
+        auto sim = load(file, R"(createSubelements="false")"); // Gmsh's default is true, as SOFA's
         const auto& mesh = test::componentAt<MeshTopology>(*sim, "/mesh");
         const std::vector<Vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
         EXPECT_EQ(mesh.points(), points);

@@ -1,4 +1,4 @@
-<!-- expect: only ASCII legacy VTK files are supported, this one is 'BINARY' -->
+<!-- expect: binary.vtk: byte 251: expected CELLS -->
 <Node name="root">
   <MeshVTKLoader name="loader" filename="mesh/binary.vtk"/>
   <MeshTopology name="mesh" src="@loader"/>
