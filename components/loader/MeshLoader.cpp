@@ -1,14 +1,13 @@
 #include "components/loader/MeshLoader.h"
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <map>
 #include <new>
-#include <numbers>
 #include <stdexcept>
 
 #include "components/loader/MeshElements.h"
+#include "components/loader/PointTransform.h"
 #include "framework/core/Text.h"
 
 namespace flexgraph {
@@ -70,24 +69,7 @@ void MeshLoader::transform(LoadedMesh& mesh) const {
     Vec3 scale = d_scale3d.value();
     if (d_scale.isSet())
         scale *= d_scale.value()[0];
-    const Vec3 angles = d_rotation.value() * (std::numbers::pi / 180);
-    // SOFA's Euler convention: about x first, then y, then z, all fixed axes.
-    const Mat3 rotation = (Eigen::AngleAxisd(angles.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(angles.y(), Vec3::UnitY()) *
-                           Eigen::AngleAxisd(angles.x(), Vec3::UnitX()))
-                              .toRotationMatrix();
-    const bool rotates = d_rotation.value() != Vec3::Zero();
-    const Vec3 shift = d_translation.value();
-    for (Vec3& p : mesh.points)
-        p = (rotates ? Vec3(rotation * p.cwiseProduct(scale)) : Vec3(p.cwiseProduct(scale))) + shift;
-    if (scale == Vec3(1, 1, 1) && !rotates)
-        return;
-    // Normals transform with the cofactor of the scaling (finite when a factor is 0), then are renormalised.
-    const Vec3 cofactor(scale.y() * scale.z(), scale.x() * scale.z(), scale.x() * scale.y());
-    for (Vec3& n : mesh.normals) {
-        n = rotation * n.cwiseProduct(cofactor);
-        if (const double length = n.norm(); length > 0)
-            n /= length;
-    }
+    transformPoints(mesh.points, mesh.normals, scale, d_rotation.value(), d_translation.value());
 }
 
 void MeshLoader::checkTetrahedra(const LoadedMesh& mesh, const std::string& file) const {
