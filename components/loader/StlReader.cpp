@@ -2,6 +2,7 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -68,6 +69,17 @@ Vec3 numbers3(TextLines& in, std::size_t first, const std::string& form) {
     return {in.number(w[first]), in.number(w[first + 1]), in.number(w[first + 2])};
 }
 
+/// After an endsolid: true when another "solid" follows, false at the end of the file; anything else is an error.
+bool nextSolid(TextLines& in) {
+    while (in.next())
+        if (!in.words().empty()) {
+            if (in.words()[0] == "solid")
+                return true;
+            in.fail("expected another 'solid' or the end of the file after 'endsolid', got " + text::quoted(in.line()));
+        }
+    return false;
+}
+
 LoadedMesh readAscii(const std::string& file) {
     TextLines in(file);
     LoadedMesh mesh;
@@ -79,8 +91,11 @@ LoadedMesh readAscii(const std::string& file) {
         const auto& w = in.words();
         if (w.empty())
             in.fail("unexpected end of file: expected 'facet normal' or 'endsolid'");
-        if (w[0] == "endsolid" || w[0] == "end") // SOFA's reader ends at "end" too ("end solid")
-            break;
+        if (w[0] == "endsolid" || w[0] == "end") { // SOFA's reader ends at "end" too ("end solid")
+            if (!nextSolid(in))
+                break;
+            continue;
+        }
         if (w.size() < 2 || w[0] != "facet" || w[1] != "normal")
             in.fail("expected 'facet normal nx ny nz' or 'endsolid', got " + text::quoted(in.line()));
         numbers3(in, 2, "facet normal nx ny nz");

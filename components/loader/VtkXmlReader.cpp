@@ -136,8 +136,13 @@ public:
                              std::to_string(data.size()) + " bytes)");
     }
 
+    /// At most this many bytes are left (base64: 3 per 4 characters, white space included).
+    std::uint64_t bytesLeft() const {
+        return (data_.size() - position_) / (base64_ ? 4 : 1) * (base64_ ? 3 : 1) + buffer_.size();
+    }
+
     std::string take(std::uint64_t n, const std::string& what) {
-        const std::uint64_t left = (data_.size() - position_) / (base64_ ? 4 : 1) * (base64_ ? 3 : 1) + buffer_.size();
+        const std::uint64_t left = bytesLeft();
         if (n > left) // checked before anything is allocated
             file_.fail(element_, what + ": " + std::to_string(n) + " bytes declared, but only " + std::to_string(left) +
                                      " are left in the data");
@@ -178,6 +183,9 @@ std::uint64_t unsignedAt(const std::string& bytes, std::size_t at, std::size_t w
 std::string arrayBytes(const VtkXmlFile& file, const XMLElement& e, ByteSource& source) {
     const std::size_t w = file.headerWidth();
     const auto header = [&](std::uint64_t count) {
+        if (count > source.bytesLeft() / w) // before count * w can overflow
+            file.fail(e, "the array's header declares " + std::to_string(count) + " compressed blocks, more than the " +
+                             std::to_string(source.bytesLeft()) + " bytes left in the data");
         const std::string h = source.take(count * w, "the array's header");
         std::vector<std::uint64_t> values(count);
         for (std::size_t i = 0; i < count; ++i)
@@ -246,6 +254,17 @@ double binaryValue(const std::string& bytes, std::size_t at, const ValueType& ty
     return bits & sign ? -static_cast<double>((~bits & (sign - 1)) + 1) : static_cast<double>(bits);
 }
 
+/// NumberOfComponents, 1 when absent; anything but a whole number from 1 to 16 is an error.
+std::size_t componentCount(const VtkXmlFile& file, const XMLElement& e) {
+    const char* text = e.Attribute("NumberOfComponents");
+    if (text == nullptr)
+        return 1;
+    const auto n = text::parseInteger(text, 1, 16);
+    if (!n)
+        file.fail(e, "NumberOfComponents " + text::quoted(text) + " is not a whole number from 1 to 16");
+    return static_cast<std::size_t>(*n);
+}
+
 /// Reads VtkXmlFile arrays as numbers (integers exactly when below 2^53, which indices are).
 class ArrayReader {
 public:
@@ -255,7 +274,7 @@ public:
     std::vector<double> read(const XMLElement& e, const std::string& what, std::size_t components) const {
         const ValueType type = valueType(file_, e);
         const std::string format = VtkXmlFile::attribute(e, "format", "ascii");
-        const std::size_t declared = static_cast<std::size_t>(e.UnsignedAttribute("NumberOfComponents", 1));
+        const std::size_t declared = componentCount(file_, e);
         if (declared != components)
             file_.fail(e, what + " has " + std::to_string(declared) + " components per value, not " +
                               std::to_string(components));
@@ -416,6 +435,9 @@ private:
         if (type == 0) {
             const XMLElement& typesArray = requiredArray(cells, "types");
             types = arrays_.read(typesArray, "types", 1);
+            for (double t : types)
+                if (t != std::floor(t))
+                    file_.fail(typesArray, "cell type " + text::formatDouble(t) + " is not a whole number");
             if (types.size() != declared)
                 file_.fail(typesArray, "types lists " + std::to_string(types.size()) + " cells, but the piece has " +
                                            std::to_string(declared));
@@ -426,7 +448,8 @@ private:
         const std::size_t points = mesh_.points.size() - base_;
         std::vector<Index> v;
         for (std::size_t c = 0, start = 0; c < declared; ++c) {
-            if (offsets[c] < static_cast<double>(start) || offsets[c] > static_cast<double>(connectivity.size()))
+            if (offsets[c] != std::floor(offsets[c]) || offsets[c] < static_cast<double>(start) ||
+                offsets[c] > static_cast<double>(connectivity.size()))
                 file_.fail(offsetsArray, "offset " + text::formatDouble(offsets[c]) + " of cell " + std::to_string(c) +
                                              " is not between the previous one (" + std::to_string(start) +
                                              ") and the connectivity's size (" + std::to_string(connectivity.size()) +
@@ -434,7 +457,8 @@ private:
             const auto end = static_cast<std::size_t>(offsets[c]);
             v.clear();
             for (std::size_t k = start; k < end; ++k) {
-                if (connectivity[k] < 0 || connectivity[k] >= static_cast<double>(points))
+                if (connectivity[k] != std::floor(connectivity[k]) || connectivity[k] < 0 ||
+                    connectivity[k] >= static_cast<double>(points))
                     file_.fail(connectivityArray, "cell " + std::to_string(c) + " refers to point " +
                                                       text::formatDouble(connectivity[k]) + " but the piece has " +
                                                       std::to_string(points) + " points");
@@ -470,8 +494,7 @@ private:
             normalsSeen_ = true;
         }
         if (const XMLElement* tcoords = find("TCoords")) {
-            const std::size_t components =
-                static_cast<std::size_t>(tcoords->UnsignedAttribute("NumberOfComponents", 1));
+            const std::size_t components = componentCount(file_, *tcoords);
             if (components != 2 && components != 3)
                 file_.fail(*tcoords, "TCoords must have 2 or 3 components, not " + std::to_string(components));
             const std::vector<double> t = arrays_.read(*tcoords, "TCoords", components);

@@ -45,6 +45,16 @@ protected:
         return {};
     }
 
+    /// What `flexgraph check` prints for the scene of `load` (notices and warnings included).
+    std::string checkOutput(const std::string& tag, const std::string& file, const std::string& attributes = "") const {
+        const std::string scene =
+            write("scene.xml", "<Node name=\"root\">\n  <" + tag + " name=\"loader\" filename=\"" + file + "\" " +
+                                   attributes + "/>\n</Node>\n");
+        const CommandResult r = runFlexgraph("check '" + scene + "'");
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return r.output;
+    }
+
     std::string folder_;
 };
 

@@ -1,5 +1,6 @@
 // MeshGmshLoader and MeshVTKLoader on the same two-tetrahedron mesh written
-// in Gmsh's ASCII formats 2.2 and 4.1 and as a legacy VTK file
+// in Gmsh's ASCII formats 1, 2.2 and 4.1, as legacy VTK files (ASCII and
+// binary) and as VTK XML (ascii, zlib-compressed base64, appended raw)
 // (tests/data/meshes): the same points (Gmsh's tags 10..50 renumbered in file
 // order), the same elements, SOFA's scale3d and translation, and a topology
 // copying everything with src="@loader". The errors are in
@@ -16,14 +17,16 @@ namespace {
 
 /// The mesh loaded by the loader for its extension, and copied by a topology.
 std::unique_ptr<Simulation> load(const std::string& mesh, const std::string& extra = "") {
-    const std::string loader = mesh.ends_with(".vtk") ? "MeshVTKLoader" : "MeshGmshLoader";
+    const std::string loader = mesh.ends_with(".msh") ? "MeshGmshLoader" : "MeshVTKLoader";
     const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/tests/data/meshes/" + mesh;
     return test::makeSimulation("<Node name=\"root\">\n  <" + loader + " name=\"loader\" filename=\"" + file + "\" " +
                                 extra + "/>\n  <MeshTopology name=\"mesh\" src=\"@loader\"/>\n</Node>");
 }
 
 TEST(MeshLoaders, EveryFormatGivesTheSameMesh) {
-    for (const std::string file : {"two_tets_v2.msh", "two_tets_v4.msh", "two_tets.vtk"}) {
+    for (const std::string file :
+         {"two_tets_v1.msh", "two_tets_v2.msh", "two_tets_v4.msh", "two_tets.vtk", "two_tets_binary.vtk",
+          "two_tets.vtu", "two_tets_zlib.vtu", "two_tets_appended.vtu"}) {
         SCOPED_TRACE(file);
         auto sim = load(file, R"(createSubelements="false")"); // Gmsh's default is true, as SOFA's
         const auto& mesh = test::componentAt<MeshTopology>(*sim, "/mesh");

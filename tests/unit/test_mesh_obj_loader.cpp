@@ -86,8 +86,11 @@ TEST_F(MeshOBJLoader, TriangulatesQuadsAndSplitsPolygonsInAFan) {
 
 TEST_F(MeshOBJLoader, ScalarPositionsGetZerosAsInSofa) {
     // SOFA's scenes store a scalar field as 'v t' lines; SOFA reads them as (t, 0, 0).
-    auto sim = load("MeshOBJLoader", write("field.obj", "v 0.5\nv 1 2\n"));
+    const std::string file = write("field.obj", "v 0.5\nv 1 2\n");
+    auto sim = load("MeshOBJLoader", file);
     EXPECT_EQ(loader(*sim).d_position.value(), (std::vector<Vec3>{{0.5, 0, 0}, {1, 2, 0}}));
+    const std::string out = checkOutput("MeshOBJLoader", file);
+    EXPECT_NE(out.find("2 'v' lines give fewer than 3 coordinates: the missing ones are 0"), std::string::npos) << out;
 }
 
 TEST_F(MeshOBJLoader, BadFilesGiveLocatedErrors) {

@@ -75,8 +75,13 @@ TEST_F(MeshSTLLoader, AsciiAndBinaryGiveTheSameMergedMesh) {
 TEST_F(MeshSTLLoader, DropsFacetsWhoseCornersMerge) {
     auto facets = squareFacets;
     facets.push_back({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0)});
-    auto sim = load("MeshSTLLoader", write("degenerate.stl", binaryStl(facets)));
+    const std::string file = write("degenerate.stl", binaryStl(facets));
+    auto sim = load("MeshSTLLoader", file);
     EXPECT_EQ(loader(*sim).d_triangles.value().size(), 2u);
+    const std::string out = checkOutput("MeshSTLLoader", file);
+    EXPECT_NE(out.find("warning: /root/loader: " + file + ": 1 facets have two identical corners and were dropped"),
+              std::string::npos)
+        << out;
 }
 
 TEST_F(MeshSTLLoader, BadFilesGiveLocatedErrors) {
