@@ -1,5 +1,8 @@
 #include "components/topology/MeshTopology.h"
 
+#include <stdexcept>
+
+#include "components/loader/MeshFile.h"
 #include "framework/core/ObjectFactory.h"
 
 namespace flexgraph {
@@ -24,7 +27,32 @@ void checkIndices(const Elements& elements, std::size_t pointCount, const char* 
 
 } // namespace
 
+void MeshTopology::readFile() {
+    if (!l_src.empty())
+        throw ComponentError("give filename or src, not both");
+    for (const BaseData* field :
+         {static_cast<const BaseData*>(&d_position), static_cast<const BaseData*>(&d_edges),
+          static_cast<const BaseData*>(&d_triangles), static_cast<const BaseData*>(&d_quads),
+          static_cast<const BaseData*>(&d_tetrahedra), static_cast<const BaseData*>(&d_hexahedra)})
+        if (field->isSet())
+            throw ComponentError("'" + field->name() + "' is given and filename too: the file gives the mesh");
+    LoadedMesh mesh;
+    try {
+        mesh = readMeshFile(resolveFile(d_filename.value()));
+    } catch (const std::runtime_error& e) {
+        throw ComponentError(e.what());
+    }
+    d_position.setValue(std::move(mesh.points));
+    d_edges.setValue(std::move(mesh.edges));
+    d_triangles.setValue(std::move(mesh.triangles));
+    d_quads.setValue(std::move(mesh.quads));
+    d_tetrahedra.setValue(std::move(mesh.tetrahedra));
+    d_hexahedra.setValue(std::move(mesh.hexahedra));
+}
+
 void MeshTopology::init(InitContext&) {
+    if (d_filename.isSet())
+        readFile();
     const std::size_t n = d_position.value().size();
     if (n == 0)
         return; // the state holds the points; elements are checked by their users

@@ -1,6 +1,8 @@
 #pragma once
-/// MeshTopology: points and elements written in the scene or copied from a
-/// loader with src="@loader" (SOFA's tag and fields).
+/// MeshTopology: points and elements written in the scene, copied from a
+/// loader with src="@loader", or read from a mesh file with filename (as
+/// SOFA's MeshTopology reads one; components/loader/MeshFile.h) (SOFA's tag
+/// and fields).
 
 #include "framework/core/Data.h"
 #include "framework/topology/Topology.h"
@@ -15,6 +17,9 @@ public:
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "quads, four point indices each"};
     Data<std::vector<Tetrahedron>> d_tetrahedra{this, "tetrahedra", {}, "tetrahedra, four point indices each"};
     Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "hexahedra, eight point indices each"};
+    Data<FilePath> d_filename{this, "filename", FilePath(),
+                              "a mesh file (.obj, .stl, .msh, .vtk, .vtu, .vtp) to read the points and elements from, "
+                              "instead of writing them or giving src"};
     Link<Base> l_src{this, "src", "copy same-named fields (position, edges, ...) from this object, e.g. a loader",
                      "object", BaseLink::Role::Source};
 
@@ -27,6 +32,9 @@ public:
     const std::vector<Quad>& quads() const override { return d_quads.value(); }
     const std::vector<Tetrahedron>& tetrahedra() const override { return d_tetrahedra.value(); }
     const std::vector<Hexahedron>& hexahedra() const override { return d_hexahedra.value(); }
+
+private:
+    void readFile();
 };
 
 } // namespace flexgraph

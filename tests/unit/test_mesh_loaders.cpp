@@ -45,5 +45,27 @@ TEST(MeshLoaders, ScalesThenTranslates) {
     EXPECT_EQ(points[0], Vec3(1, 0, -1));
 }
 
+TEST(MeshLoaders, MeshTopologyReadsAFileItself) {
+    // SOFA's MeshTopology filename="mesh/cube.obj": the OBJ reader's points and elements, quads kept.
+    const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/tests/data/meshes/square.obj";
+    auto sim = test::makeSimulation("<Node name=\"root\">\n  <MeshTopology name=\"mesh\" filename=\"" + file +
+                                    "\"/>\n</Node>");
+    const auto& mesh = test::componentAt<MeshTopology>(*sim, "/mesh");
+    EXPECT_EQ(mesh.points().size(), 5u);
+    EXPECT_EQ(mesh.quads(), (std::vector<Quad>{{0, 1, 2, 3}}));
+    EXPECT_EQ(mesh.triangles(), (std::vector<Triangle>{{1, 4, 2}}));
+    EXPECT_EQ(mesh.edges(), (std::vector<Edge>{{0, 2}, {2, 4}}));
+    for (const std::string& extra : {std::string(R"(triangles="0 1 2")"), std::string(R"(src="@loader")")}) {
+        try {
+            test::makeSimulation("<Node name=\"root\">\n  <MeshOBJLoader name=\"loader\" filename=\"" + file +
+                                 "\"/>\n  <MeshTopology name=\"mesh\" filename=\"" + file + "\" " + extra +
+                                 "/>\n</Node>");
+            ADD_FAILURE() << extra << " was accepted with filename";
+        } catch (const std::exception& e) {
+            EXPECT_NE(std::string(e.what()).find("/root/mesh"), std::string::npos) << e.what();
+        }
+    }
+}
+
 } // namespace
 } // namespace flexgraph
