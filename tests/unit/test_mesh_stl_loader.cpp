@@ -72,6 +72,17 @@ TEST_F(MeshSTLLoader, AsciiAndBinaryGiveTheSameMergedMesh) {
     }
 }
 
+TEST_F(MeshSTLLoader, ReadsEverySolidOfAnAsciiFile) {
+    // Two solids, the second ending with SOFA's "end solid" spelling; their corners merge across solids.
+    std::string two = std::string(asciiSquare) + asciiSquare;
+    two.replace(two.rfind("endsolid square"), 15, "end solid");
+    auto sim = load("MeshSTLLoader", write("two.stl", two));
+    EXPECT_EQ(loader(*sim).d_position.value().size(), 4u);
+    EXPECT_EQ(loader(*sim).d_triangles.value().size(), 4u);
+    EXPECT_LOCATED(error("MeshSTLLoader", write("junk.stl", std::string(asciiSquare) + "junk\n")),
+                   "junk.stl:17:", "expected another 'solid' or the end of the file after 'endsolid'");
+}
+
 TEST_F(MeshSTLLoader, DropsFacetsWhoseCornersMerge) {
     auto facets = squareFacets;
     facets.push_back({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0)});

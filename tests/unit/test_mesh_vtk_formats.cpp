@@ -24,6 +24,8 @@ const std::vector<std::int64_t> types = {10, 10, 5};
 struct Encoding {
     std::string format = "ascii"; ///< ascii, binary or appended
     bool header64 = false, bigEndian = false, compressed = false;
+    std::size_t blockSize = 0;   ///< compressed blocks' size; 0: one block
+    bool appendedBase64 = false; ///< AppendedData encoding="base64" (else raw)
 };
 
 std::string bytesOf(std::uint64_t v, std::size_t width, bool bigEndian) {
@@ -52,13 +54,22 @@ std::string withHeader(const std::string& data, const Encoding& e) {
     const std::size_t w = e.header64 ? 8 : 4;
     if (!e.compressed)
         return bytesOf(data.size(), w, e.bigEndian) + data;
-    uLongf packedSize = compressBound(data.size());
-    std::string packed(packedSize, '\0');
-    compress(reinterpret_cast<Bytef*>(packed.data()), &packedSize, reinterpret_cast<const Bytef*>(data.data()),
-             data.size());
-    packed.resize(packedSize);
-    return bytesOf(1, w, e.bigEndian) + bytesOf(data.size(), w, e.bigEndian) + bytesOf(data.size(), w, e.bigEndian) +
-           bytesOf(packed.size(), w, e.bigEndian) + packed;
+    const std::size_t block = e.blockSize != 0 ? e.blockSize : data.size();
+    std::string sizes, blocks;
+    std::size_t count = 0;
+    for (std::size_t at = 0; at < data.size(); at += block, ++count) {
+        const std::size_t n = std::min(block, data.size() - at);
+        uLongf packedSize = compressBound(n);
+        std::string packed(packedSize, '\0');
+        compress(reinterpret_cast<Bytef*>(packed.data()), &packedSize, reinterpret_cast<const Bytef*>(data.data() + at),
+                 n);
+        packed.resize(packedSize);
+        sizes += bytesOf(packed.size(), w, e.bigEndian);
+        blocks += packed;
+    }
+    const std::size_t last = data.size() - (count - 1) * block;
+    return bytesOf(count, w, e.bigEndian) + bytesOf(block, w, e.bigEndian) + bytesOf(last, w, e.bigEndian) + sizes +
+           blocks;
 }
 
 /// Writes DataArrays in one encoding, collecting the appended bytes.
@@ -95,7 +106,7 @@ private:
         if (e_.format == "binary")
             return open + ">\n" + base64(withHeader(bytes, e_)) + "\n</DataArray>\n";
         open += " offset=\"" + std::to_string(appended_.size()) + "\"/>\n";
-        appended_ += withHeader(bytes, e_);
+        appended_ += e_.appendedBase64 ? base64(withHeader(bytes, e_)) : withHeader(bytes, e_);
         return open;
     }
     Encoding e_;
@@ -122,7 +133,8 @@ std::string unstructuredGrid(const Encoding& e) {
                        (e.compressed ? " compressor=\"vtkZLibDataCompressor\"" : "") + ">\n";
     std::string file = "<?xml version=\"1.0\"?>\n" + root + "<UnstructuredGrid>\n" + body + "</UnstructuredGrid>\n";
     if (e.format == "appended")
-        file += "<AppendedData encoding=\"raw\">\n_" + w.appended() + "\n</AppendedData>\n";
+        file += std::string("<AppendedData encoding=\"") + (e.appendedBase64 ? "base64" : "raw") + "\">\n_" +
+                w.appended() + "\n</AppendedData>\n";
     return file + "</VTKFile>\n";
 }
 
@@ -142,10 +154,15 @@ TEST_F(MeshVTKFormats, EveryXmlEncodingGivesTheSameMesh) {
         {"appended"},
         {"appended", true, false, true},
         {"appended", false, true, false},
+        {"binary", false, false, true, 16},         // several zlib blocks, the last one partial
+        {"appended", true, true, true, 24},         // the same, appended, big-endian, UInt64 headers
+        {"appended", false, false, false, 0, true}, // appended base64
+        {"appended", false, false, true, 16, true},
     };
     for (const Encoding& e : encodings) {
         SCOPED_TRACE(e.format + (e.header64 ? " UInt64" : " UInt32") + (e.bigEndian ? " big-endian" : "") +
-                     (e.compressed ? " zlib" : ""));
+                     (e.compressed ? " zlib blocks of " + std::to_string(e.blockSize) : "") +
+                     (e.appendedBase64 ? " base64" : ""));
         auto sim = load("MeshVTKLoader", write("grid.vtu", unstructuredGrid(e)));
         expectTwoTetsAndATriangle(loader(*sim));
         EXPECT_EQ(loader(*sim).d_normals.value(), std::vector<Vec3>(5, Vec3(0, 0, 1)));
