@@ -13,6 +13,9 @@
 #include <gtest/gtest.h>
 
 #include "components/loader/GmshReader.h"
+#include "components/loader/ObjReader.h"
+#include "components/loader/SphereReader.h"
+#include "components/loader/StlReader.h"
 #include "components/loader/VtkReader.h"
 #include "components/trajectory/TrajectoryFile.h"
 #include "framework/io/InputFile.h"
@@ -73,6 +76,25 @@ TEST_F(InputFiles, MeshReadersRefuseADeviceAndAFolder) {
                refuses<std::runtime_error>(readLegacyVtk, folder_ + "/none.vtk", "(no such file)");
     });
     EXPECT_FALSE(r.timedOut) << "a reader read the device";
+    EXPECT_EQ(r.exitCode, 0);
+}
+
+TEST_F(InputFiles, TheOtherMeshReadersRefuseAFifoAndADevice) {
+    const std::string obj = fifo("mesh.obj"), stl = fifo("mesh.stl"), vtu = fifo("mesh.vtu"), sph = fifo("mesh.sph");
+    const auto readObj = [](const std::string& f) {
+        return flexgraph::readObj(f, {});
+    };
+    const test::ChildResult r = test::runInChild([&] {
+        return refuses<std::runtime_error>(readObj, obj, obj + ": " + notRegular) &&
+               refuses<std::runtime_error>(readStl, stl, stl + ": " + notRegular) &&
+               refuses<std::runtime_error>(readVtk, vtu, vtu + ": " + notRegular) &&
+               refuses<std::runtime_error>(readSpheres, sph, sph + ": " + notRegular) &&
+               refuses<std::runtime_error>(readObj, "/dev/zero", "/dev/zero: " + notRegular) &&
+               refuses<std::runtime_error>(readStl, "/dev/zero", "/dev/zero: " + notRegular) &&
+               refuses<std::runtime_error>(readVtk, "/dev/zero", "/dev/zero: " + notRegular) &&
+               refuses<std::runtime_error>(readSpheres, "/dev/zero", "/dev/zero: " + notRegular);
+    });
+    EXPECT_FALSE(r.timedOut) << "a reader blocked on the FIFO or read the device";
     EXPECT_EQ(r.exitCode, 0);
 }
 

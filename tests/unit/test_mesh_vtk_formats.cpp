@@ -256,5 +256,33 @@ TEST_F(MeshVTKFormats, BadFilesGiveLocatedErrors) {
     }
 }
 
+TEST_F(MeshVTKFormats, HugeDeclaredSizesAreRefusedBeforeAllocating) {
+    const auto file = [](const std::string& header, const std::string& compressor) {
+        return "<VTKFile type=\"UnstructuredGrid\" byte_order=\"LittleEndian\"" + compressor +
+               ">\n<UnstructuredGrid><Piece NumberOfPoints=\"1\" NumberOfCells=\"0\">\n<Points>\n"
+               "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">" +
+               base64(header + std::string(24, '\0')) +
+               "</DataArray>\n</Points></Piece></UnstructuredGrid></VTKFile>\n";
+    };
+    const struct {
+        std::string name, content, what;
+    } cases[] = {
+        {"bytes.vtu", file(bytesOf(0xfffffff0u, 4, false), ""), "4294967280 bytes declared, but only"},
+        {"blocks.vtu",
+         file(bytesOf(0xfffffff0u, 4, false) + bytesOf(16, 4, false) + bytesOf(16, 4, false),
+              " compressor=\"vtkZLibDataCompressor\""),
+         "declares 4294967280 compressed blocks"},
+        {"bomb.vtu",
+         file(bytesOf(1, 4, false) + bytesOf(0xfffffff0u, 4, false) + bytesOf(0xfffffff0u, 4, false) +
+                  bytesOf(8, 4, false),
+              " compressor=\"vtkZLibDataCompressor\""),
+         "more than zlib can compress"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        EXPECT_LOCATED(error("MeshVTKLoader", write(c.name, c.content)), c.name + ":", c.what);
+    }
+}
+
 } // namespace
 } // namespace flexgraph
