@@ -16,7 +16,7 @@ public:
         : MeshLoader(true) {}
 
 protected:
-    LoadedMesh read(const std::string& file) const override { return readGmsh(file); }
+    LoadedMesh read(const std::string& file) override { return readGmsh(file); }
 };
 
 const bool registered = registerComponent<MeshGmshLoader>(

@@ -63,8 +63,9 @@ public:
     void init(InitContext& ctx) override;
 
 protected:
-    /// Reads `file`; throws std::runtime_error("FILE:LINE: what") on bad input.
-    virtual LoadedMesh read(const std::string& file) const = 0;
+    /// Reads `file`; throws std::runtime_error("FILE:LINE: what") on bad input. A loader may set outputs of its
+    /// own here (MeshTrianLoader's border lists).
+    virtual LoadedMesh read(const std::string& file) = 0;
 
 private:
     static Rule<std::vector<double>> uniformScaleRule();

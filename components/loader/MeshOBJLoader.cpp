@@ -16,7 +16,7 @@ public:
                              "so that UV and normal seams are kept; else one point per position of the file"};
 
 protected:
-    LoadedMesh read(const std::string& file) const override {
+    LoadedMesh read(const std::string& file) override {
         return readObj(file, {.triangulate = d_triangulate.value(), .handleSeams = d_handleSeams.value()});
     }
 };

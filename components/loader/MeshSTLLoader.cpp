@@ -11,7 +11,7 @@ namespace {
 
 class MeshSTLLoader final : public MeshLoader {
 protected:
-    LoadedMesh read(const std::string& file) const override { return readStl(file); }
+    LoadedMesh read(const std::string& file) override { return readStl(file); }
 };
 
 const bool registered = registerComponent<MeshSTLLoader>(

@@ -11,7 +11,7 @@ namespace {
 
 class MeshVTKLoader final : public MeshLoader {
 protected:
-    LoadedMesh read(const std::string& file) const override { return readVtk(file); }
+    LoadedMesh read(const std::string& file) override { return readVtk(file); }
 };
 
 const bool registered = registerComponent<MeshVTKLoader>(
