@@ -17,9 +17,10 @@ public:
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "quads, four point indices each"};
     Data<std::vector<Tetrahedron>> d_tetrahedra{this, "tetrahedra", {}, "tetrahedra, four point indices each"};
     Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "hexahedra, eight point indices each"};
-    Data<FilePath> d_filename{this, "filename", FilePath(),
-                              "a mesh file (.obj, .stl, .msh, .vtk, .vtu, .vtp) to read the points and elements from, "
-                              "instead of writing them or giving src"};
+    Data<FilePath> d_filename{
+        this, "filename", FilePath(),
+        "a mesh file (.obj, .off, .stl, .msh, .vtk, .vtu, .vtp) to read the points and elements from, "
+        "instead of writing them or giving src"};
     Link<Base> l_src{this, "src", "copy same-named fields (position, edges, ...) from this object, e.g. a loader",
                      "object", BaseLink::Role::Source};
 
