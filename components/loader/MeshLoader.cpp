@@ -28,6 +28,18 @@ Rule<std::vector<double>> MeshLoader::uniformScaleRule() {
             }};
 }
 
+std::array<double, 16> MeshLoader::identity4() {
+    return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}
+
+Rule<std::array<double, 16>> MeshLoader::affineRule() {
+    return {"affine: last row 0 0 0 1", [](const std::array<double, 16>& m) {
+                return m[12] == 0 && m[13] == 0 && m[14] == 0 && m[15] == 1
+                           ? std::string()
+                           : std::string("the last row must be 0 0 0 1 (an affine transformation)");
+            }};
+}
+
 void MeshLoader::init(InitContext& ctx) {
     if (!d_filename.isSet())
         throw ComponentError("no filename: give the mesh file");
@@ -66,6 +78,19 @@ void MeshLoader::init(InitContext& ctx) {
 }
 
 void MeshLoader::transform(LoadedMesh& mesh) const {
+    if (d_transformation.isSet()) {
+        for (const BaseData* f :
+             {static_cast<const BaseData*>(&d_scale3d), static_cast<const BaseData*>(&d_scale),
+              static_cast<const BaseData*>(&d_rotation), static_cast<const BaseData*>(&d_translation)})
+            if (f->isSet())
+                throw ComponentError("give transformation or " + f->name() + ", not both (SOFA would ignore " +
+                                     f->name() + ")");
+        const std::array<double, 16>& m = d_transformation.value();
+        Mat3 linear;
+        linear << m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10];
+        transformPoints(mesh.points, mesh.normals, linear, Vec3(m[3], m[7], m[11]));
+        return;
+    }
     Vec3 scale = d_scale3d.value();
     if (d_scale.isSet())
         scale *= d_scale.value()[0];

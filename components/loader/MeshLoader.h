@@ -10,6 +10,7 @@
 /// Tetrahedra must be positively oriented and distinct: an inverted, flat or
 /// repeated tetrahedron is an error naming it and its line in the file.
 
+#include <array>
 #include <string>
 
 #include "components/loader/LoadedMesh.h"
@@ -37,6 +38,11 @@ public:
                           "rotation applied after scaling: Euler angles (degrees) about the fixed x, then y, then z "
                           "axes, as SOFA's"};
     Data<Vec3> d_translation{this, "translation", Vec3::Zero(), "translation added to the points after rotating (m)"};
+    Data<std::array<double, 16>> d_transformation{
+        this, "transformation", identity4(),
+        "a 4x4 affine matrix, row by row (last row 0 0 0 1), applied to the points instead of scale, rotation "
+        "and translation (SOFA's; giving both is an error)",
+        affineRule()};
     Data<bool> d_flipNormals{this, "flipNormals", false, "reverse the vertex order of every triangle and quad"};
     Data<bool> d_triangulate{this, "triangulate", false,
                              "split every quad (q0 q1 q2 q3) into the triangles (q0 q1 q2) and (q0 q2 q3)"};
@@ -69,6 +75,8 @@ protected:
 
 private:
     static Rule<std::vector<double>> uniformScaleRule();
+    static std::array<double, 16> identity4();
+    static Rule<std::array<double, 16>> affineRule();
     void transform(LoadedMesh& mesh) const;
     void checkTetrahedra(const LoadedMesh& mesh, const std::string& file) const;
 };

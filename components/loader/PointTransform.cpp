@@ -29,4 +29,18 @@ void transformPoints(std::vector<Vec3>& points, std::vector<Vec3>& normals, cons
     }
 }
 
+void transformPoints(std::vector<Vec3>& points, std::vector<Vec3>& normals, const Mat3& linear,
+                     const Vec3& translation) {
+    for (Vec3& p : points)
+        p = linear * p + translation;
+    Mat3 cofactor;
+    for (int i = 0; i < 3; ++i)
+        cofactor.row(i) = linear.row((i + 1) % 3).cross(linear.row((i + 2) % 3));
+    for (Vec3& n : normals) {
+        n = cofactor * n;
+        if (const double length = n.norm(); length > 0)
+            n /= length;
+    }
+}
+
 } // namespace flexgraph

@@ -16,4 +16,8 @@ Mat3 sofaEulerRotation(const Vec3& degrees);
 void transformPoints(std::vector<Vec3>& points, std::vector<Vec3>& normals, const Vec3& scale,
                      const Vec3& rotationDegrees, const Vec3& translation);
 
+/// p -> A p + t; normals turn with the cofactor matrix of A (finite when A is singular) and are renormalised.
+void transformPoints(std::vector<Vec3>& points, std::vector<Vec3>& normals, const Mat3& linear,
+                     const Vec3& translation);
+
 } // namespace flexgraph

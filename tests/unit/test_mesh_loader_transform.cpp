@@ -45,6 +45,32 @@ TEST_F(MeshLoaderTransform, RotationAboutYAloneAndUniformScale) {
     EXPECT_NE(why.find("SOFA would use only the first"), std::string::npos) << why;
 }
 
+TEST_F(MeshLoaderTransform, AMatrixReplacesScaleRotationAndTranslation) {
+    // A quarter turn about z, then a shift of 1 along x.
+    auto sim = load("MeshOBJLoader", quad(), R"(transformation="0 -1 0 1  1 0 0 0  0 0 1 0  0 0 0 1")");
+    expectNear(loader(*sim).d_position.value()[0], Vec3(1, 1, 0));
+    expectNear(loader(*sim).d_position.value()[1], Vec3(0, 0, 0));
+    expectNear(loader(*sim).d_normals.value()[0], Vec3(0, 1, 0));
+    const std::string both =
+        error("MeshOBJLoader", quad(), R"(transformation="1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1" translation="1 0 0")");
+    EXPECT_NE(both.find("give transformation or translation, not both"), std::string::npos) << both;
+    const std::string projective =
+        error("MeshOBJLoader", quad(), R"(transformation="1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1")");
+    EXPECT_NE(projective.find("the last row must be 0 0 0 1"), std::string::npos) << projective;
+}
+
+TEST_F(MeshLoaderTransform, SubelementsOfAHexahedron) {
+    const std::string cube = write("cube.vtk", "# vtk DataFile Version 3.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                                               "POINTS 8 double\n0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1\n"
+                                               "CELLS 1 9\n8 0 1 2 3 4 5 6 7\nCELL_TYPES 1\n12\n");
+    auto sim = load("MeshVTKLoader", cube, R"(createSubelements="true")");
+    const auto& quads = loader(*sim).d_quads.value();
+    EXPECT_EQ(quads,
+              (std::vector<Quad>{{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
+    EXPECT_EQ(loader(*sim).d_edges.value().size(), 12u);
+    EXPECT_TRUE(loader(*sim).d_triangles.value().empty());
+}
+
 TEST_F(MeshLoaderTransform, FlipsAndTriangulates) {
     auto flipped = load("MeshOBJLoader", quad(), R"(flipNormals="true")");
     EXPECT_EQ(loader(*flipped).d_quads.value(), (std::vector<Quad>{{3, 2, 1, 0}}));
