@@ -180,20 +180,21 @@ std::uint64_t unsignedAt(const std::string& bytes, std::size_t at, std::size_t w
 }
 
 /// One array's bytes: VTK's header (the byte count, or the compression blocks' sizes), then the data.
-std::string arrayBytes(const VtkXmlFile& file, const XMLElement& e, ByteSource& source) {
+std::string arrayBytes(const VtkXmlFile& file, const XMLElement& e, ByteSource& source, const std::string& what) {
     const std::size_t w = file.headerWidth();
     const auto header = [&](std::uint64_t count) {
         if (count > source.bytesLeft() / w) // before count * w can overflow
-            file.fail(e, "the array's header declares " + std::to_string(count) + " compressed blocks, more than the " +
-                             std::to_string(source.bytesLeft()) + " bytes left in the data");
-        const std::string h = source.take(count * w, "the array's header");
+            file.fail(e, "the header of " + what + " declares " + std::to_string(count) +
+                             " compressed blocks, more than the " + std::to_string(source.bytesLeft()) +
+                             " bytes left in the data");
+        const std::string h = source.take(count * w, "the header of " + what);
         std::vector<std::uint64_t> values(count);
         for (std::size_t i = 0; i < count; ++i)
             values[i] = unsignedAt(h, i * w, w, file.bigEndian());
         return values;
     };
     if (!file.compressed())
-        return source.take(header(1)[0], "the array's data");
+        return source.take(header(1)[0], "the data of " + what);
     const auto [blocks, blockSize, lastSize] = [&] {
         const auto v = header(3);
         return std::tuple{v[0], v[1], v[2]};
@@ -202,9 +203,9 @@ std::string arrayBytes(const VtkXmlFile& file, const XMLElement& e, ByteSource& 
     std::string out;
     for (std::uint64_t b = 0; b < blocks; ++b) {
         const std::uint64_t expected = b + 1 == blocks && lastSize != 0 ? lastSize : blockSize;
-        const std::string packed = source.take(sizes[b], "compressed block " + std::to_string(b));
+        const std::string packed = source.take(sizes[b], what + ", compressed block " + std::to_string(b));
         if (expected > 1032 * sizes[b] + 64)
-            file.fail(e, "compressed block " + std::to_string(b) + " claims " + std::to_string(expected) +
+            file.fail(e, what + ", compressed block " + std::to_string(b) + " claims " + std::to_string(expected) +
                              " bytes from " + std::to_string(sizes[b]) + ": more than zlib can compress");
         const std::size_t at = out.size();
         out.resize(at + expected);
@@ -212,7 +213,7 @@ std::string arrayBytes(const VtkXmlFile& file, const XMLElement& e, ByteSource& 
         const int status = uncompress(reinterpret_cast<Bytef*>(out.data() + at), &length,
                                       reinterpret_cast<const Bytef*>(packed.data()), static_cast<uLong>(packed.size()));
         if (status != Z_OK || length != expected)
-            file.fail(e, "compressed block " + std::to_string(b) + " is not a valid zlib stream of " +
+            file.fail(e, what + ", compressed block " + std::to_string(b) + " is not a valid zlib stream of " +
                              std::to_string(expected) + " bytes (" +
                              (status == Z_OK ? "its length differs" : zError(status)) + ")");
     }
@@ -334,10 +335,10 @@ private:
             if (!offset)
                 file_.fail(e, what + ": offset " + text::quoted(e.Attribute("offset")) + " is not a whole number");
             ByteSource source(file_, e, file_.appended(), static_cast<std::size_t>(*offset), file_.appendedBase64());
-            bytes = arrayBytes(file_, e, source);
+            bytes = arrayBytes(file_, e, source, what);
         } else {
             ByteSource source(file_, e, e.GetText() ? e.GetText() : "", 0, true);
-            bytes = arrayBytes(file_, e, source);
+            bytes = arrayBytes(file_, e, source, what);
         }
         if (bytes.size() % type.width != 0)
             file_.fail(e, what + ": " + std::to_string(bytes.size()) + " bytes is not a whole number of values of " +
