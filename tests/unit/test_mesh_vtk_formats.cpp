@@ -215,6 +215,17 @@ TEST_F(MeshVTKFormats, BinaryLegacyFiles) {
     EXPECT_EQ(loader(*surface).d_triangles.value(), (std::vector<Triangle>{{0, 1, 2}}));
 }
 
+TEST_F(MeshVTKFormats, AsciiLegacyPolyDataStripsPolygonsAndPolylines) {
+    const std::string file = "# vtk DataFile Version 3.0\nsurface\nASCII\nDATASET POLYDATA\nPOINTS 6 float\n"
+                             "0 0 0 1 0 0 0 1 0 1 1 0 0 2 0 1 2 0\nVERTICES 1 2\n1 5\nLINES 1 4\n3 0 1 3\n"
+                             "POLYGONS 1 6\n5 0 1 3 5 4\nTRIANGLE_STRIPS 1 5\n4 0 1 2 3\nPOINT_DATA 6\n";
+    auto sim = load("MeshVTKLoader", write("surface.vtk", file));
+    const MeshLoader& l = loader(*sim);
+    EXPECT_EQ(l.d_edges.value(), (std::vector<Edge>{{0, 1}, {1, 3}}));
+    // The pentagon's fan, then the strip's two triangles, the second one reversed to face the same way.
+    EXPECT_EQ(l.d_triangles.value(), (std::vector<Triangle>{{0, 1, 3}, {0, 3, 5}, {0, 5, 4}, {0, 1, 2}, {2, 1, 3}}));
+}
+
 TEST_F(MeshVTKFormats, BadFilesGiveLocatedErrors) {
     const auto replaced = [](std::string s, const std::string& from, const std::string& to) {
         return s.replace(s.find(from), from.size(), to);
