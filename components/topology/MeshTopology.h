@@ -1,8 +1,9 @@
 #pragma once
-/// MeshTopology: points and elements written in the scene or copied from a
-/// loader with src="@loader" (SOFA's tag and fields), or filled by a
+/// MeshTopology: points and elements written in the scene, copied from a
+/// loader with src="@loader", read from a mesh file with filename (as SOFA's
+/// MeshTopology reads one; components/loader/MeshFile.h), or filled by a
 /// topological mapping in its node (output="@mesh"), as SOFA's mappings
-/// write into any mesh container.
+/// write into any mesh container (SOFA's tag and fields).
 
 #include "components/topology/MappableTopology.h"
 #include "framework/core/Data.h"
@@ -17,6 +18,10 @@ public:
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "quads, four point indices each"};
     Data<std::vector<Tetrahedron>> d_tetrahedra{this, "tetrahedra", {}, "tetrahedra, four point indices each"};
     Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "hexahedra, eight point indices each"};
+    Data<FilePath> d_filename{
+        this, "filename", FilePath(),
+        "a mesh file (.obj, .off, .stl, .msh, .vtk, .vtu, .vtp) to read the points and elements from, "
+        "instead of writing them or giving src"};
     Link<Base> l_src{this, "src", "copy same-named fields (position, edges, ...) from this object, e.g. a loader",
                      "object", BaseLink::Role::Source};
 
@@ -41,6 +46,9 @@ protected:
         d_triangles.setValue(std::move(mapped.triangles));
         d_tetrahedra.setValue(std::move(mapped.tetrahedra));
     }
+
+private:
+    void readFile();
 };
 
 } // namespace flexgraph
