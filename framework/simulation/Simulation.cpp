@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <new>
 
 #include "framework/core/Messages.h"
@@ -116,13 +117,18 @@ private:
         }
         if (link.role() != BaseLink::Role::Source)
             return;
-        // src="@loader": every unset field with a name the target also has follows it.
+        // src="@loader": every unset field with a name the target also has
+        // follows it, except the source's placement: a loader's translation,
+        // rotation and scale are already applied to its outputs, so following
+        // them would place the copy twice (SOFA marks them setAutoLink(false)).
         if (auto* component = dynamic_cast<Component*>(target))
             require(*component);
+        static const std::set<std::string, std::less<>> notFollowed = {
+            "filename", "printLog", "tags", "translation", "rotation", "scale3d", "scale", "transformation"};
         for (BaseData* f : owner.fields()) {
             if (f == &link || f == &owner.d_name || f->isSet() || f->asLink() != nullptr)
                 continue;
-            if (f->name() == "filename" || f->name() == "printLog" || f->name() == "tags")
+            if (notFollowed.count(f->name()) != 0)
                 continue;
             if (const BaseData* source = target->findField(f->name()))
                 if (source->asLink() == nullptr)
