@@ -7,6 +7,8 @@
 /// alike.
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,20 @@ struct RenderColor {
     float r = 0.8f, g = 0.8f, b = 0.8f;
 };
 
+struct Image;
+
+/// A surface's own shading (SOFA's material, drawn as OpenGL's fixed pipeline
+/// did): the ambient light (1.4, so that SOFA's usual ambient 0.2 c gives the
+/// default shading's 0.28 c) times `ambient`, plus `emissive`, plus for each
+/// light its diffuse term times the vertex colour and its Blinn-Phong
+/// highlight (exponent `shininess`) times `specular`. Linear RGB.
+struct SurfaceMaterial {
+    RenderColor ambient{0.2f, 0.2f, 0.2f};
+    RenderColor specular{0, 0, 0};
+    RenderColor emissive{0, 0, 0};
+    float shininess = 45; ///< in [1, 128]
+};
+
 struct SurfaceMesh {
     std::vector<Eigen::Vector3f> positions; ///< m
     std::vector<Eigen::Vector3f> normals;   ///< unit, per vertex
@@ -28,12 +44,22 @@ struct SurfaceMesh {
     std::vector<std::uint32_t> indices; ///< three per triangle, counter-clockwise seen from outside
     /// false: drawn in its vertex colours without shading (a colour map read exactly off the frame).
     bool lit = true;
+    /// Empty: the renderer's default shading (Renderer.h).
+    std::optional<SurfaceMaterial> material;
+    /// An 8-bit RGB image (sRGB bytes, rows from the top) sampled at `texcoords`
+    /// (one per vertex; u to the right, v up, SOFA's and OpenGL's convention),
+    /// multiplying the vertex colour; null: none. Shared, so a renderer uploads
+    /// it once.
+    std::shared_ptr<const Image> texture;
+    std::vector<Eigen::Vector2f> texcoords;
 
     std::uint32_t addVertex(const Vec3& p, const Vec3& n, RenderColor c);
     void addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
     /// Sets every vertex normal to the area-weighted mean of its triangles' normals.
     void computeNormals();
     std::size_t triangleCount() const { return indices.size() / 3; }
+    /// Drawn by the styled pipeline (a material or a texture) rather than the default one.
+    bool styled() const { return material.has_value() || texture != nullptr; }
 };
 
 /// A colour bar drawn over the frame (framework/render/ColorBar.h): the map's

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 // osmesa.h (with gl.h) first, then the core functions' prototypes from glext.h.
@@ -33,9 +34,9 @@ GLuint compileShader(GLenum type, const char* source) {
     return shader;
 }
 
-GLuint linkProgram() {
-    const GLuint vs = compileShader(GL_VERTEX_SHADER, shaders::vertex);
-    const GLuint fs = compileShader(GL_FRAGMENT_SHADER, shaders::fragment);
+GLuint linkProgram(const char* vertexSource, const char* fragmentSource) {
+    const GLuint vs = compileShader(GL_VERTEX_SHADER, vertexSource);
+    const GLuint fs = compileShader(GL_FRAGMENT_SHADER, fragmentSource);
     const GLuint program = glCreateProgram();
     glAttachShader(program, vs);
     glAttachShader(program, fs);
@@ -82,6 +83,119 @@ Ground makeGround(const Eigen::AlignedBox3d& box, const Vec3& upIn) {
     return g;
 }
 
+/// The meshes with a material or a texture (SurfaceMesh::styled): one draw
+/// call each, with its uniforms and texture, through the styled shaders. Kept
+/// apart from the default pass so that scenes without them draw exactly as
+/// before. Textures are uploaded once per image (keyed by the shared image,
+/// held here so its address cannot be reused).
+class StyledPass {
+public:
+    StyledPass()
+        : program_(linkProgram(shaders::styledVertex, shaders::styledFragment)) {
+        glGenVertexArrays(1, &vao_);
+        glBindVertexArray(vao_);
+        glGenBuffers(1, &vertexBuffer_);
+        glGenBuffers(1, &indexBuffer_);
+        glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+        const auto stride = static_cast<GLsizei>(floatsPerVertex * sizeof(float));
+        for (GLuint k = 0; k < 4; ++k) {
+            glEnableVertexAttribArray(k);
+            glVertexAttribPointer(k, k == 3 ? 2 : 3, GL_FLOAT, GL_FALSE, stride,
+                                  reinterpret_cast<const void*>(3 * k * sizeof(float)));
+        }
+    }
+    ~StyledPass() {
+        for (const auto& [image, entry] : textures_)
+            glDeleteTextures(1, &entry.second);
+        glDeleteBuffers(1, &vertexBuffer_);
+        glDeleteBuffers(1, &indexBuffer_);
+        glDeleteVertexArrays(1, &vao_);
+        glDeleteProgram(program_);
+    }
+    StyledPass(const StyledPass&) = delete;
+    StyledPass& operator=(const StyledPass&) = delete;
+
+    void draw(const std::vector<SurfaceMesh>& meshes, const Eigen::Matrix4d& view, const Eigen::Matrix4d& projection) {
+        glUseProgram(program_);
+        glBindVertexArray(vao_);
+        setMatrix("view", view);
+        setMatrix("projection", projection);
+        glUniform1i(location("image"), 0);
+        for (const SurfaceMesh& mesh : meshes)
+            if (mesh.styled() && !mesh.indices.empty())
+                drawMesh(mesh);
+    }
+
+private:
+    static constexpr int floatsPerVertex = 11; ///< position, normal, colour, texture coordinates
+
+    GLint location(const char* name) const { return glGetUniformLocation(program_, name); }
+    void setMatrix(const char* name, const Eigen::Matrix4d& m) {
+        const Eigen::Matrix4f f = m.cast<float>();
+        glUniformMatrix4fv(location(name), 1, GL_FALSE, f.data());
+    }
+    void setColor(const char* name, const RenderColor& c) { glUniform3f(location(name), c.r, c.g, c.b); }
+
+    void drawMesh(const SurfaceMesh& mesh) {
+        const bool textured = mesh.texture != nullptr && mesh.texcoords.size() == mesh.positions.size();
+        vertices_.clear();
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+            const Eigen::Vector3f &p = mesh.positions[i], &n = mesh.normals[i];
+            const RenderColor& c = mesh.colors[i];
+            const Eigen::Vector2f uv = textured ? mesh.texcoords[i] : Eigen::Vector2f::Zero();
+            vertices_.insert(vertices_.end(),
+                             {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), c.r, c.g, c.b, uv.x(), uv.y()});
+        }
+        glUniform1i(location("lit"), mesh.lit ? 1 : 0);
+        glUniform1i(location("textured"), textured ? 1 : 0);
+        glUniform1i(location("material"), mesh.material ? 1 : 0);
+        const SurfaceMaterial m = mesh.material.value_or(SurfaceMaterial{});
+        setColor("ambientColor", m.ambient);
+        setColor("specularColor", m.specular);
+        setColor("emissiveColor", m.emissive);
+        glUniform1f(location("shininess"), m.shininess);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, textured ? textureOf(mesh.texture) : 0);
+        glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(float)), vertices_.data(),
+                     GL_STREAM_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                     mesh.indices.data(), GL_STREAM_DRAW);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, nullptr);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+
+    /// The GL texture of an image, uploaded at its first use: rows flipped so
+    /// that v = 0 is the image's bottom row, mipmapped, repeated outside [0, 1].
+    GLuint textureOf(const std::shared_ptr<const Image>& image) {
+        if (const auto it = textures_.find(image.get()); it != textures_.end())
+            return it->second.second;
+        std::vector<std::uint8_t> flipped(image->rgb.size());
+        const std::size_t row = 3 * static_cast<std::size_t>(image->width);
+        for (int y = 0; y < image->height; ++y)
+            std::copy_n(&image->rgb[row * (image->height - 1 - y)], row, &flipped[row * y]);
+        GLuint id = 0;
+        glGenTextures(1, &id);
+        glBindTexture(GL_TEXTURE_2D, id);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image->width, image->height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                     flipped.data());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        textures_.emplace(image.get(), std::make_pair(image, id));
+        return id;
+    }
+
+    GLuint program_ = 0, vao_ = 0, vertexBuffer_ = 0, indexBuffer_ = 0;
+    std::vector<float> vertices_;
+    std::map<const Image*, std::pair<std::shared_ptr<const Image>, GLuint>> textures_;
+};
+
 } // namespace
 
 struct Renderer::Impl {
@@ -94,6 +208,7 @@ struct Renderer::Impl {
     std::vector<float> vertices;
     std::vector<std::uint32_t> indices;
     std::unique_ptr<ColorBarPainter> overlay; ///< made at the first colour bar (loads the font)
+    std::unique_ptr<StyledPass> styled;       ///< made at the first mesh with a material or a texture
 
     /// Draws the meshes that are `lit` (or not) in one call: one upload of all
     /// their vertices and indices (offset per mesh).
@@ -101,7 +216,7 @@ struct Renderer::Impl {
         vertices.clear();
         indices.clear();
         for (const SurfaceMesh& mesh : meshes) {
-            if (mesh.lit != lit)
+            if (mesh.lit != lit || mesh.styled())
                 continue;
             const auto offset = static_cast<std::uint32_t>(vertices.size() / 9);
             for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
@@ -205,7 +320,7 @@ Renderer::Renderer(int supersample, int samples)
     GLint maxSamples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     impl_->samples = std::min(samples, static_cast<int>(maxSamples));
-    impl_->program = linkProgram();
+    impl_->program = linkProgram(shaders::vertex, shaders::fragment);
     glGenVertexArrays(1, &impl_->vao);
     glBindVertexArray(impl_->vao);
     glGenBuffers(1, &impl_->vertexBuffer);
@@ -269,6 +384,13 @@ Image Renderer::render(const RenderScene& scene, const CameraView& view) {
     glUniform1i(glGetUniformLocation(r.program, "ground"), 0);
     r.draw(scene.meshes);
     r.draw(scene.meshes, false);
+    if (std::any_of(scene.meshes.begin(), scene.meshes.end(), [](const SurfaceMesh& m) { return m.styled(); })) {
+        if (!r.styled)
+            r.styled = std::make_unique<StyledPass>();
+        r.styled->draw(scene.meshes, viewMatrix(view), projectionMatrix(view, near, far));
+        glUseProgram(r.program);
+        glBindVertexArray(r.vao);
+    }
     if (scene.ground) {
         glUniform1i(glGetUniformLocation(r.program, "ground"), 1);
         r.setVector("groundOrigin", ground.origin);
