@@ -1,69 +1,232 @@
-/// OglModel: the surface of a deformable object for snapshots, following its
-/// mechanical state (SOFA's tag; here it reads the state in its node or an
-/// ancestor directly, as SOFA's OglModel under an IdentityMapping would).
-/// A topology with tetrahedra is drawn by their boundary surface
-/// (framework/topology/BoundarySurface.h; a container's triangle list would
-/// also hold the inner faces), so the paper's tetrahedral ring is drawn by its
-/// outer faces; otherwise the topology's triangles are drawn. Normals are per vertex,
-/// area-weighted over the current triangles, recomputed for every frame.
-/// With colorField (ScalarColoring.h) the surface shows a scalar through a
-/// colour map, e.g. the FEM's elementEnergyDensity, each tetrahedron's value
-/// averaged to its corners by rest volume; `lighting="false"` draws the map's
-/// colours unshaded, exactly as the map gives them.
+/// OglModel: SOFA's visual model, a surface drawn in snapshots. Two ways:
+///
+/// * its own vertices (SOFA's usual scene): `position` (or `src="@loader"`,
+///   which also gives `triangles`, `quads`, `normals` and `texcoords`), placed
+///   once by the legacy transforms (VisualPlacement.h). It is a MappingOutput:
+///   a mapping (`<BarycentricMapping input="@.." output="@Visual"/>`) reads its
+///   rest vertices (the placed ones) at init and gives it the current ones
+///   after every step; without a mapping it stays where it was loaded;
+/// * no vertices of its own (the paper's scenes): it draws the mechanical
+///   state in context, as SOFA's OglModel under an IdentityMapping would, with
+///   the triangles of the topology in context, or the boundary surface of its
+///   tetrahedra (framework/topology/BoundarySurface.h; a container's triangle
+///   list also holds the inner faces).
+///
+/// Quads are drawn as two triangles (0 1 2, 0 2 3). Normals are per vertex,
+/// area-weighted over the current triangles, recomputed for every frame
+/// (SOFA's updateNormals; `updateNormals="false"` draws the given `normal`s).
+/// Colour: `color` (VisualColor.h), or SOFA's `material` (VisualMaterial.h),
+/// or a colour map of `colorField` (ScalarColoring.h); `texturename`, a PNG,
+/// is sampled at `texcoords` and multiplies the colour (white when neither
+/// color nor material is written). `lighting="false"` draws the colours
+/// unshaded, exactly as given.
 
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "components/visual/OglModelFaces.h"
+#include "components/visual/OpenGLStateFields.h"
 #include "components/visual/ScalarColoring.h"
 #include "components/visual/VisualColor.h"
+#include "components/visual/VisualMaterial.h"
+#include "components/visual/VisualPlacement.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
 #include "framework/mechanics/IndexCheck.h"
+#include "framework/mechanics/MappingOutput.h"
 #include "framework/mechanics/MechanicalState.h"
+#include "framework/render/Image.h"
+#include "framework/render/TextureFile.h"
 #include "framework/render/VisualModel.h"
-#include "framework/topology/BoundarySurface.h"
 #include "framework/topology/Topology.h"
 
 namespace flexgraph {
 
 namespace {
 
-class OglModel final : public VisualModel {
+/// True when the scene wrote the field, linked it, or src="@..." made it follow a same-named field.
+bool given(const BaseData& field) {
+    return field.isSet() || field.source() != nullptr;
+}
+
+class OglModel final : public VisualModel, public MappingOutput {
 public:
-    Data<std::string> d_color{this, "color", "0.2 0.45 0.85", "surface colour: a name or 'r g b [a]' in [0, 1]",
-                              colorRule()};
-    Link<MechanicalState> l_state{this, "mstate", "state giving the vertices; default: the one in context",
+    Data<std::string> d_color{this, "color", "0.2 0.45 0.85",
+                              "surface colour: a name, 'r g b [a]' in [0, 1] or '#rrggbb'", colorRule()};
+    Data<std::string> d_material{
+        this, "material", "",
+        "SOFA's material, e.g. 'Default Diffuse 1 1 0 0 1 Ambient 1 0.2 0 0 1 Specular 0 1 0 0 "
+        "1 Emissive 0 1 0 0 1 Shininess 0 45'; empty: the default shading of color",
+        materialRule()};
+    Data<FilePath> d_texture{this, "texturename", FilePath(),
+                             "PNG image sampled at texcoords, relative to the scene; empty: none"};
+    Link<Base> l_src{this, "src",
+                     "object whose same-named fields (position, triangles, quads, texcoords) and normals "
+                     "this model takes, e.g. a mesh loader",
+                     "object", BaseLink::Role::Source};
+    Data<std::vector<Vec3>> d_position{this, "position", {}, "the model's own vertices (m); empty: the state's points"};
+    Data<std::vector<Vec3>> d_vertices{
+        this, "vertices", {}, "SOFA's split vertices; accepted when equal to position (or alone)"};
+    Data<std::vector<Triangle>> d_triangles{
+        this, "triangles", {}, "triangles of the vertices; empty: the topology's in context"};
+    Data<std::vector<Quad>> d_quads{this, "quads", {}, "quads of the vertices, drawn as two triangles"};
+    Data<std::vector<Vec3>> d_normal{this, "normal", {}, "one normal per vertex; empty: src's normals, if any"};
+    Data<bool> d_useNormals{this, "useNormals", true, "take src's normals (SOFA's useNormals; alias 'normals')"};
+    Data<bool> d_updateNormals{this, "updateNormals", true,
+                               "recompute the normals from the current vertices every frame; false: draw 'normal'"};
+    Data<std::vector<Vec2>> d_texcoords{this, "texcoords", {}, "texture coordinates (u, v), one per vertex"};
+    Data<Vec2> d_scaleTex{this, "scaleTex", Vec2(1, 1), "scale of the texture coordinates (before translationTex)"};
+    Data<Vec2> d_translationTex{this, "translationTex", Vec2(0, 0), "translation of the texture coordinates"};
+    VisualPlacement placement_{this};
+    Link<MechanicalState> l_state{this, "mstate", "state giving the vertices when the model has none of its own",
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology",
-                              "topology giving the triangles (or tetrahedra); default: the one in context", "Topology"};
+                              "topology giving the triangles (or tetrahedra) when none are written; default: the one "
+                              "in context",
+                              "Topology"};
     ScalarColoring coloring_{this, "tetrahedron", "tetrahedra"};
     Data<bool> d_lighting{this, "lighting", true,
                           "shade the surface; false: flat vertex colours (a colour map's values read exactly)"};
+    Data<FilePath> d_filename{this, "filename", FilePath(),
+                              "SOFA's mesh file read by the visual model itself: refused, use a loader"};
+    OpenGLStateFields glState_{this};
+
+    OglModel() { addAlias(d_useNormals, "normals"); }
 
     void init(InitContext& ctx) override {
-        state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
-        Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
-        // A volume's container also lists its inner faces (as SOFA's do): draw only the boundary.
-        triangles_ = topology.tetrahedra().empty() ? topology.triangles()
-                                                   : extractBoundarySurface(topology.tetrahedra()).triangles;
-        if (triangles_.empty())
-            throw ComponentError("the topology '" + topology.path() + "' has no triangles or tetrahedra to draw");
-        for (const Triangle& t : triangles_)
-            requireIndicesIn(t, *state_, "triangle vertex");
-        initColoring(topology);
+        if (d_filename.isSet())
+            throw ComponentError(
+                "filename: flexgraph's OglModel reads no mesh file itself (SOFA deprecates it too): "
+                "use <MeshOBJLoader name=\"loader\" filename=\"...\"/> and <OglModel src=\"@loader\"/>");
+        placement_.init();
+        own_ = given(d_position) || given(d_vertices);
+        if (own_)
+            initOwnVertices(ctx);
+        else
+            initStateVertices(ctx);
+        initTexture();
+        initShading(ctx);
+        glState_.report(ctx, *this);
     }
 
     void draw(RenderScene& scene) const override {
-        const std::vector<Vec3> points = state_->centers();
-        const RenderColor color = colorOf(d_color);
+        const std::vector<Vec3> points = own_ ? current_ : state_->centers();
+        if (points.size() != vertexCount_)
+            throw ComponentError("the state '" + state_->path() + "' has " + std::to_string(points.size()) +
+                                 " points; the model was made for " + std::to_string(vertexCount_));
         const auto [values, range] = coloring_.prepare(scene);
         SurfaceMesh& mesh = scene.addMesh();
         mesh.lit = d_lighting.value();
+        mesh.material = material_;
+        mesh.texture = texture_;
+        mesh.texcoords = texcoords_;
         for (std::size_t i = 0; i < points.size(); ++i)
-            mesh.addVertex(points[i], Vec3::UnitZ(), values.empty() ? color : coloring_.color(values[i], range));
+            mesh.addVertex(points[i], Vec3::UnitZ(), values.empty() ? color_ : coloring_.color(values[i], range));
         for (const Triangle& t : triangles_)
             mesh.addTriangle(t[0], t[1], t[2]);
-        mesh.computeNormals();
+        if (!d_updateNormals.value() && !normals_.empty()) {
+            for (std::size_t i = 0; i < normals_.size(); ++i)
+                mesh.normals[i] = normals_[i].cast<float>();
+        } else {
+            mesh.computeNormals();
+        }
     }
 
+    // MappingOutput: the model's own vertices.
+    StateKind mappedKind() const override { return StateKind::Vec3; }
+    int mappedSize() const override {
+        requireOwnVertices();
+        return static_cast<int>(rest_.size());
+    }
+    void writeMappedRest(double* coords) const override {
+        requireOwnVertices();
+        for (std::size_t i = 0; i < rest_.size(); ++i)
+            Vec3Types::write(rest_[i], coords + 3 * i);
+    }
+    void readMapped(const double* coords) override {
+        requireOwnVertices();
+        for (std::size_t i = 0; i < current_.size(); ++i)
+            current_[i] = Vec3Types::read(coords + 3 * i);
+    }
+    const Component& mappedComponent() const override { return *this; }
+
 private:
+    void requireOwnVertices() const {
+        if (!own_)
+            throw ComponentError("the OglModel '" + path() +
+                                 "' has no vertices of its own (it draws the state in context): give it "
+                                 "src=\"@loader\" or position to be a mapping's output");
+    }
+
+    void initOwnVertices(InitContext& ctx) {
+        std::vector<Vec3> points = given(d_position) ? d_position.value() : d_vertices.value();
+        if (given(d_position) && given(d_vertices) && d_vertices.value() != points)
+            throw ComponentError("vertices differ from position: SOFA's split vertices (vertPosIdx) are not "
+                                 "supported; give position alone");
+        if (points.empty())
+            throw ComponentError(std::string(given(d_position) ? "position" : "vertices") +
+                                 " is empty: the model has no vertices" +
+                                 (l_src.get() != nullptr ? " (src=\"" + l_src.text() + "\" gave none)" : ""));
+        vertexCount_ = points.size();
+        const OglModelFaces faces =
+            given(d_triangles) || given(d_quads)
+                ? OglModelFaces::fromFields(d_triangles.value(), d_quads.value())
+                : OglModelFaces::fromTopology(resolveDependency(ctx, *this, l_topology, "topology"));
+        triangles_ = faces.drawnTriangles(vertexCount_, path());
+        normals_ = initialNormals();
+        rest_.clear();
+        for (const Vec3& p : points)
+            rest_.push_back(placement_.apply(p));
+        for (Vec3& n : normals_)
+            n = placement_.applyToNormal(n);
+        current_ = rest_;
+        coloring_.init(vertexCount_, {}, 3, {});
+        initTexcoords();
+    }
+
+    /// The normals given (or src's "normals"), one per vertex or none.
+    std::vector<Vec3> initialNormals() const {
+        std::vector<Vec3> normals = d_normal.value();
+        if (!given(d_normal) && d_useNormals.value() && l_src.get() != nullptr)
+            if (const auto* fromSource =
+                    dynamic_cast<const Data<std::vector<Vec3>>*>(l_src.get()->findField("normals")))
+                normals = fromSource->value();
+        if (!normals.empty() && normals.size() != vertexCount_)
+            throw ComponentError("normal has " + std::to_string(normals.size()) + " entries for " +
+                                 std::to_string(vertexCount_) + " vertices");
+        if (!d_updateNormals.value() && normals.empty())
+            throw ComponentError("updateNormals is false but no normals are given (normal, or src's normals)");
+        return normals;
+    }
+
+    void initStateVertices(InitContext& ctx) {
+        if (placement_.given())
+            throw ComponentError("translation, rotation and scale3d (and dx ... scale) place the model's own "
+                                 "vertices, and this OglModel has none (it draws the state in context): give it "
+                                 "src=\"@loader\" or position, or move the MechanicalObject instead");
+        if (given(d_normal) || !d_updateNormals.value())
+            throw ComponentError("normal and updateNormals=\"false\" need the model's own vertices (src or position)");
+        state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
+        vertexCount_ = pointCountOf(*state_);
+        if (given(d_triangles) || given(d_quads)) {
+            triangles_ =
+                OglModelFaces::fromFields(d_triangles.value(), d_quads.value()).drawnTriangles(vertexCount_, path());
+            coloring_.init(vertexCount_, {}, 4, {});
+        } else {
+            Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
+            // A volume's container also lists its inner faces (as SOFA's do): draw only the boundary.
+            triangles_ = OglModelFaces::stateSurface(topology);
+            if (triangles_.empty())
+                throw ComponentError("the topology '" + topology.path() + "' has no triangles or tetrahedra to draw");
+            for (const Triangle& t : triangles_)
+                requireIndicesIn(t, *state_, "triangle vertex");
+            initColoring(topology);
+        }
+        initTexcoords();
+    }
+
     /// Per-tetrahedron fields are averaged to the corners by rest volume.
     void initColoring(const Topology& topology) {
         std::vector<Index> corners;
@@ -83,13 +246,70 @@ private:
         coloring_.init(state_->size(), corners, 4, volumes);
     }
 
+    void initTexcoords() {
+        const std::vector<Vec2>& uv = d_texcoords.value();
+        if (!uv.empty() && uv.size() != vertexCount_)
+            throw ComponentError("texcoords has " + std::to_string(uv.size()) + " entries for " +
+                                 std::to_string(vertexCount_) + " vertices: give one (u, v) per vertex");
+        texcoords_.clear();
+        const Vec2 scale = d_scaleTex.value(), shift = d_translationTex.value();
+        for (const Vec2& t : uv)
+            texcoords_.push_back(t.cwiseProduct(scale).cast<float>() + shift.cast<float>());
+    }
+
+    void initTexture() {
+        if (d_texture.value().text.empty())
+            return;
+        if (texcoords_.empty())
+            throw ComponentError("texturename is given but there are no texcoords (give texcoords, or a loader "
+                                 "whose file has texture coordinates)");
+        try {
+            texture_ = std::make_shared<const Image>(readPngTexture(resolveFile(d_texture.value())));
+        } catch (const std::runtime_error& e) {
+            throw ComponentError(std::string("texturename: ") + e.what());
+        }
+    }
+
+    void initShading(InitContext& ctx) {
+        const bool hasMaterial = !text::trim(d_material.value()).empty();
+        if (hasMaterial && coloring_.active())
+            throw ComponentError("material and colorField both colour the surface: give one");
+        const ParsedColor color = *parseColorWithAlpha(d_color.value());
+        float alpha = color.alpha;
+        if (hasMaterial) {
+            SofaMaterial m = parseMaterial(d_material.value());
+            if (d_color.isSet())
+                m.setColor(color); // SOFA's OglModel::setColor: the colour replaces the material's
+            color_ = m.diffuseColor();
+            material_ = m.shading();
+            alpha = m.translucent() ? m.diffuse.color.alpha : 1.0f;
+        } else {
+            // A texture alone shows its own colours.
+            color_ = texture_ && !d_color.isSet() ? RenderColor{1, 1, 1} : color.rgb;
+        }
+        if (alpha < 1)
+            ctx.diagnostics().notice(location(), path(),
+                                     "alpha " + text::formatDouble(std::round(1000.0 * alpha) / 1000) +
+                                         " < 1: drawn opaque (flexgraph's renderer has no transparency)");
+    }
+
+    bool own_ = false;
+    std::size_t vertexCount_ = 0;
     const MechanicalState* state_ = nullptr;
     std::vector<Triangle> triangles_;
+    std::vector<Vec3> rest_, current_, normals_;
+    std::vector<Eigen::Vector2f> texcoords_;
+    std::shared_ptr<const Image> texture_;
+    RenderColor color_;
+    std::optional<SurfaceMaterial> material_;
 };
 
 const bool registered = registerComponent<OglModel>(
     {.tag = "OglModel",
-     .description = "Draws the triangles (or the boundary of the tetrahedra) of a topology at the current state"});
+     .description = "SOFA's visual model: its own vertices (src=\"@loader\", followed through a mapping), or the "
+                    "state in context with the triangles (or the boundary of the tetrahedra) of its topology",
+     .templateName = "Vec3d",
+     .templateAliases = {"Vec3f"}});
 
 } // namespace
 } // namespace flexgraph

@@ -1,0 +1,47 @@
+#include "components/visual/OglModelFaces.h"
+
+#include "framework/core/Error.h"
+#include "framework/mechanics/IndexCheck.h"
+#include "framework/topology/BoundarySurface.h"
+
+namespace flexgraph {
+
+OglModelFaces OglModelFaces::fromFields(const std::vector<Triangle>& triangles, const std::vector<Quad>& quads) {
+    return {triangles, quads, "triangles and quads"};
+}
+
+OglModelFaces OglModelFaces::fromTopology(const Topology& topology) {
+    const std::string origin = "the topology '" + topology.path() + "'";
+    if (!topology.tetrahedra().empty())
+        return {extractBoundarySurface(topology.tetrahedra()).triangles, {}, origin};
+    if (!topology.triangles().empty()) // a grid lists both: its triangles split its quads
+        return {topology.triangles(), {}, origin};
+    return {{}, topology.quads(), origin};
+}
+
+std::vector<Triangle> OglModelFaces::stateSurface(const Topology& topology) {
+    return topology.tetrahedra().empty() ? topology.triangles()
+                                         : extractBoundarySurface(topology.tetrahedra()).triangles;
+}
+
+std::vector<Triangle> OglModelFaces::drawnTriangles(std::size_t vertexCount, const std::string& owner) const {
+    if (triangles.empty() && quads.empty())
+        throw ComponentError(origin + " give no triangles or quads to draw");
+    std::vector<Triangle> out;
+    out.reserve(triangles.size() + 2 * quads.size());
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+        for (Index i : triangles[k])
+            requireIndexBelow(i, vertexCount, owner, "triangle " + std::to_string(k) + "'s vertex", "vertices");
+        out.push_back(triangles[k]);
+    }
+    for (std::size_t k = 0; k < quads.size(); ++k) {
+        const Quad& q = quads[k];
+        for (Index i : q)
+            requireIndexBelow(i, vertexCount, owner, "quad " + std::to_string(k) + "'s vertex", "vertices");
+        out.push_back({q[0], q[1], q[2]});
+        out.push_back({q[0], q[2], q[3]});
+    }
+    return out;
+}
+
+} // namespace flexgraph

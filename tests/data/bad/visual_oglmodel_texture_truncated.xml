@@ -1,0 +1,4 @@
+<!-- expect: truncated.png: not a readable PNG -->
+<Node name="root">
+  <OglModel name="visual" position="0 0 0  1 0 0  1 1 0  0 1 0" quads="0 1 2 3" texcoords="0 0  1 0  1 1  0 1" texturename="texture/truncated.png"/>
+</Node>
