@@ -51,6 +51,20 @@ bool given(const BaseData& field) {
     return field.isSet() || field.source() != nullptr;
 }
 
+Rule<std::string> normalsAttributeRule() {
+    return {"0/1, or a list of vectors", [](const std::string& v) {
+                if (text::parseBool(text::trim(v)))
+                    return std::string();
+                try {
+                    (void)ValueTraits<std::vector<Vec3>>::parse(v);
+                    return std::string();
+                } catch (const ParseError& e) {
+                    return std::string("must be 0/1 (SOFA's useNormals) or a list of vectors (the normals): ") +
+                           e.what();
+                }
+            }};
+}
+
 class OglModel final : public VisualModel, public MappingOutput {
 public:
     Data<std::string> d_color{this, "color", "0.2 0.45 0.85",
@@ -72,8 +86,17 @@ public:
     Data<std::vector<Triangle>> d_triangles{
         this, "triangles", {}, "triangles of the vertices; empty: the topology's in context"};
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "quads of the vertices, drawn as two triangles"};
+    Data<std::vector<Edge>> d_edges{this,
+                                    "edges",
+                                    {},
+                                    "lines drawn as thin tubes (radius 0.2 % of the model's size); only when "
+                                    "written: src does not give them, as in SOFA"};
     Data<std::vector<Vec3>> d_normal{this, "normal", {}, "one normal per vertex; empty: src's normals, if any"};
-    Data<bool> d_useNormals{this, "useNormals", true, "take src's normals (SOFA's useNormals; alias 'normals')"};
+    Data<bool> d_useNormals{this, "useNormals", true, "take src's normals (SOFA's useNormals)"};
+    Data<std::string> d_normalsAttribute{this, "normalsAttribute", "",
+                                         "SOFA's attribute 'normals' (written so): 0/1 sets useNormals, as SOFA's "
+                                         "parse() reads it; a list of vectors is taken as 'normal'",
+                                         normalsAttributeRule()};
     Data<bool> d_updateNormals{this, "updateNormals", true,
                                "recompute the normals from the current vertices every frame; false: draw 'normal'"};
     Data<std::vector<Vec2>> d_texcoords{this, "texcoords", {}, "texture coordinates (u, v), one per vertex"};
@@ -93,7 +116,8 @@ public:
                               "SOFA's mesh file read by the visual model itself: refused, use a loader"};
     OpenGLStateFields glState_{this};
 
-    OglModel() { addAlias(d_useNormals, "normals"); }
+    // Not a field named "normals": src="@loader" would make it follow the loader's normals.
+    OglModel() { addAlias(d_normalsAttribute, "normals"); }
 
     void init(InitContext& ctx) override {
         if (d_filename.isSet())
@@ -101,6 +125,7 @@ public:
                 "filename: flexgraph's OglModel reads no mesh file itself (SOFA deprecates it too): "
                 "use <MeshOBJLoader name=\"loader\" filename=\"...\"/> and <OglModel src=\"@loader\"/>");
         placement_.init();
+        readNormalsAttribute();
         own_ = given(d_position) || given(d_vertices);
         if (own_)
             initOwnVertices(ctx);
@@ -117,6 +142,9 @@ public:
             throw ComponentError("the state '" + state_->path() + "' has " + std::to_string(points.size()) +
                                  " points; the model was made for " + std::to_string(vertexCount_));
         const auto [values, range] = coloring_.prepare(scene);
+        drawEdges(scene, points);
+        if (triangles_.empty())
+            return; // lines only
         SurfaceMesh& mesh = scene.addMesh();
         mesh.lit = d_lighting.value();
         mesh.material = material_;
@@ -132,6 +160,18 @@ public:
         } else {
             mesh.computeNormals();
         }
+    }
+
+    /// Lines as tubes a little thicker than a pixel at the model's scale.
+    void drawEdges(RenderScene& scene, const std::vector<Vec3>& points) const {
+        if (edges_.empty())
+            return;
+        Eigen::AlignedBox3d box;
+        for (const Vec3& p : points)
+            box.extend(p);
+        const double radius = std::max(0.002 * box.diagonal().norm(), 1e-9);
+        for (const Edge& e : edges_)
+            scene.addLine(points[e[0]], points[e[1]], radius, color_);
     }
 
     // MappingOutput: the model's own vertices.
@@ -170,11 +210,13 @@ private:
                                  " is empty: the model has no vertices" +
                                  (l_src.get() != nullptr ? " (src=\"" + l_src.text() + "\" gave none)" : ""));
         vertexCount_ = points.size();
-        const OglModelFaces faces =
-            given(d_triangles) || given(d_quads)
-                ? OglModelFaces::fromFields(d_triangles.value(), d_quads.value())
-                : OglModelFaces::fromTopology(resolveDependency(ctx, *this, l_topology, "topology"));
-        triangles_ = faces.drawnTriangles(vertexCount_, path());
+        initEdges();
+        if (given(d_triangles) || given(d_quads))
+            triangles_ = OglModelFaces::fromFields(d_triangles.value(), d_quads.value())
+                             .drawnTriangles(vertexCount_, path(), !edges_.empty());
+        else if (edges_.empty())
+            triangles_ = OglModelFaces::fromTopology(resolveDependency(ctx, *this, l_topology, "topology"))
+                             .drawnTriangles(vertexCount_, path(), false);
         normals_ = initialNormals();
         rest_.clear();
         for (const Vec3& p : points)
@@ -186,10 +228,36 @@ private:
         initTexcoords();
     }
 
+    /// Edges count only when written (SOFA sets its edges not to follow src).
+    void initEdges() {
+        edges_ = d_edges.isSet() ? d_edges.value() : std::vector<Edge>{};
+        for (std::size_t k = 0; k < edges_.size(); ++k)
+            for (Index i : edges_[k])
+                requireIndexBelow(i, vertexCount_, path(), "edge " + std::to_string(k) + "'s vertex", "vertices");
+    }
+
+    /// SOFA's `normals`: its flag useNormals, or (as some scenes write it) the normals themselves.
+    void readNormalsAttribute() {
+        useNormals_ = d_useNormals.value();
+        writtenNormals_.clear();
+        if (!d_normalsAttribute.isSet())
+            return;
+        const std::string& written = d_normalsAttribute.value();
+        if (const std::optional<bool> flag = text::parseBool(text::trim(written))) {
+            if (d_useNormals.isSet())
+                throw ComponentError("'normals' (SOFA's old flag) and 'useNormals' are both written: give one");
+            useNormals_ = *flag;
+            return;
+        }
+        if (given(d_normal))
+            throw ComponentError("'normals' (a list of normals) and 'normal' are both written: give one");
+        writtenNormals_ = ValueTraits<std::vector<Vec3>>::parse(written);
+    }
+
     /// The normals given (or src's "normals"), one per vertex or none.
     std::vector<Vec3> initialNormals() const {
-        std::vector<Vec3> normals = d_normal.value();
-        if (!given(d_normal) && d_useNormals.value() && l_src.get() != nullptr)
+        std::vector<Vec3> normals = given(d_normal) ? d_normal.value() : writtenNormals_;
+        if (!given(d_normal) && writtenNormals_.empty() && useNormals_ && l_src.get() != nullptr)
             if (const auto* fromSource =
                     dynamic_cast<const Data<std::vector<Vec3>>*>(l_src.get()->findField("normals")))
                 normals = fromSource->value();
@@ -206,13 +274,14 @@ private:
             throw ComponentError("translation, rotation and scale3d (and dx ... scale) place the model's own "
                                  "vertices, and this OglModel has none (it draws the state in context): give it "
                                  "src=\"@loader\" or position, or move the MechanicalObject instead");
-        if (given(d_normal) || !d_updateNormals.value())
+        if (given(d_normal) || !writtenNormals_.empty() || !d_updateNormals.value())
             throw ComponentError("normal and updateNormals=\"false\" need the model's own vertices (src or position)");
         state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
         vertexCount_ = pointCountOf(*state_);
-        if (given(d_triangles) || given(d_quads)) {
-            triangles_ =
-                OglModelFaces::fromFields(d_triangles.value(), d_quads.value()).drawnTriangles(vertexCount_, path());
+        initEdges();
+        if (given(d_triangles) || given(d_quads) || !edges_.empty()) {
+            triangles_ = OglModelFaces::fromFields(d_triangles.value(), d_quads.value())
+                             .drawnTriangles(vertexCount_, path(), !edges_.empty());
             coloring_.init(vertexCount_, {}, 4, {});
         } else {
             Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
@@ -294,9 +363,12 @@ private:
     }
 
     bool own_ = false;
+    bool useNormals_ = true;
+    std::vector<Vec3> writtenNormals_;
     std::size_t vertexCount_ = 0;
     const MechanicalState* state_ = nullptr;
     std::vector<Triangle> triangles_;
+    std::vector<Edge> edges_;
     std::vector<Vec3> rest_, current_, normals_;
     std::vector<Eigen::Vector2f> texcoords_;
     std::shared_ptr<const Image> texture_;

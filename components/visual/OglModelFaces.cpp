@@ -24,8 +24,9 @@ std::vector<Triangle> OglModelFaces::stateSurface(const Topology& topology) {
                                          : extractBoundarySurface(topology.tetrahedra()).triangles;
 }
 
-std::vector<Triangle> OglModelFaces::drawnTriangles(std::size_t vertexCount, const std::string& owner) const {
-    if (triangles.empty() && quads.empty())
+std::vector<Triangle> OglModelFaces::drawnTriangles(std::size_t vertexCount, const std::string& owner,
+                                                    bool mayBeEmpty) const {
+    if (triangles.empty() && quads.empty() && !mayBeEmpty)
         throw ComponentError(origin + " give no triangles or quads to draw");
     std::vector<Triangle> out;
     out.reserve(triangles.size() + 2 * quads.size());

@@ -26,8 +26,9 @@ struct OglModelFaces {
     static std::vector<Triangle> stateSurface(const Topology& topology);
 
     /// The triangles to draw, quads split; throws ComponentError when there is
-    /// none or a vertex index is not below `vertexCount` (`owner` names the model).
-    std::vector<Triangle> drawnTriangles(std::size_t vertexCount, const std::string& owner) const;
+    /// none (unless `mayBeEmpty`: the model draws lines) or a vertex index is
+    /// not below `vertexCount` (`owner` names the model).
+    std::vector<Triangle> drawnTriangles(std::size_t vertexCount, const std::string& owner, bool mayBeEmpty) const;
 };
 
 } // namespace flexgraph

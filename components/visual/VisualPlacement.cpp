@@ -19,10 +19,14 @@ VisualPlacement::VisualPlacement(Base* owner)
     , d_scale{owner,
               "scale",
               {},
-              "SOFA's old spelling of a uniform scale3d: one number",
-              {"one number",
+              "SOFA's old spelling of a uniform scale3d: one number (or that number three times: SOFA reads the "
+              "first)",
+              {"one number, or three equal ones",
                [](const std::vector<double>& v) {
-                   return v.size() <= 1 ? std::string() : std::string("must be one number (a uniform scale)");
+                   if (v.size() <= 1 || (v.size() == 3 && v[1] == v[0] && v[2] == v[0]))
+                       return std::string();
+                   return std::string("must be one number (a uniform scale); SOFA reads only the first of several: "
+                                      "write scale3d for one factor per axis");
                }}}
     , d_sx{owner, "sx", 1.0, "SOFA's old spelling of scale3d's x"}
     , d_sy{owner, "sy", 1.0, "SOFA's old spelling of scale3d's y"}

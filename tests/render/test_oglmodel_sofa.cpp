@@ -249,6 +249,44 @@ TEST(OglModelSofa, WithoutVerticesOfItsOwnItCannotBeAMappingsOutput) {
     }
 }
 
+TEST(OglModelSofa, SofasOtherSpellingsAreRead) {
+    // template="Vec3", vertices alone, normals="0" (SOFA's useNormals flag), scale written three times.
+    auto sim = test::makeSimulation(R"(<Node name="root">
+  <OglModel name="visual" template="Vec3" vertices="0 0 0  1 0 0  0 1 0" triangles="0 1 2" normals="0"
+            scale="2 2 2" alphaBlend="false" sfactor="GL_SRC_ALPHA"/>
+</Node>)");
+    sim->init();
+    expectPoints(restOf(*sim, "/root/visual"), {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}});
+    // normals="LIST" (as a SOFA scene writes it) are the normals, drawn as given with updateNormals="false".
+    auto given = test::makeSimulation(R"(<Node name="root">
+  <OglModel name="visual" position="0 0 0  1 0 0  0 1 0" triangles="0 1 2" normals="0 0 1  0 0.6 0.8  1 0 0"
+            updateNormals="false" rotation="0 0 90"/>
+</Node>)");
+    given->init();
+    const SurfaceMesh m = gather(*given).meshes.at(0);
+    // Carried by the rotation about z: (0 0.6 0.8) turns to (-0.6 0 0.8), (1 0 0) to (0 1 0).
+    EXPECT_LT((m.normals[1] - Eigen::Vector3f(-0.6f, 0, 0.8f)).norm(), 1e-6);
+    EXPECT_LT((m.normals[2] - Eigen::Vector3f(0, 1, 0)).norm(), 1e-6);
+}
+
+TEST(OglModelSofa, EdgesWrittenAreDrawnAsThinTubes) {
+    auto sim = test::makeSimulation(R"(<Node name="root">
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0  2 0 0"/>
+  <OglModel name="visual" edges="0 1  1 2" color="white"/>
+</Node>)");
+    sim->init();
+    const RenderScene frame = gather(*sim);
+    ASSERT_EQ(frame.meshes.size(), 2u); // one tube per edge, no surface
+    for (const SurfaceMesh& tube : frame.meshes) {
+        Eigen::AlignedBox3d box;
+        for (const Eigen::Vector3f& p : tube.positions)
+            box.extend(p.cast<double>());
+        EXPECT_NEAR(box.sizes().x(), 1.0, 1e-6);
+        EXPECT_NEAR(box.sizes().y(), 2 * 0.002 * 2.0, 1e-6); // radius 0.2 % of the 2 m diagonal
+        expectColor(tube.colors[0], 1, 1, 1);
+    }
+}
+
 /// A 64 x 64 texture in four 32 x 32 quadrants: red at the top left, green at the top right,
 /// blue at the bottom left, white-ish at the bottom right (rows from the top).
 Image quadrantTexture() {
