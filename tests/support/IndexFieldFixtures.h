@@ -120,6 +120,16 @@ inline void addPairFields(std::vector<IndexFieldFixture>& out) {
 
 /// Visual models, beams and obstacles.
 inline void addModelFields(std::vector<IndexFieldFixture>& out) {
+    // OglModel's faces index its own vertices (three here), or the state's when it has none.
+    const std::string own = "  <OglModel position=\"0 0 0  1 0 0  0 1 0\" ";
+    for (const char* field : {"triangles", "quads", "edges"}) {
+        const std::string value = std::string(field) == "triangles" ? "0 1 @VALUE@"
+                                  : std::string(field) == "quads"   ? "0 1 2 @VALUE@"
+                                                                    : "0 @VALUE@";
+        out.push_back({"OglModel", "Vec3d", field, "own", root(own + field + "=\"" + value + "\"/>\n"), "1", "", 3});
+        out.push_back({"OglModel", "Vec3d", field, "state",
+                       root(state("Vec3d") + "  <OglModel " + field + "=\"" + value + "\"/>\n"), "1", "", 3});
+    }
     out.push_back(onState("GraspPointsModel", "", "indices", "<GraspPointsModel indices=\"0 @VALUE@\"/>"));
     out.push_back(onState("HandModel", "", "handIndex", "<HandModel handIndex=\"@VALUE@\"/>"));
     out.push_back({"BeamFEMForceField", "Rigid3d", "listSegment", "",
