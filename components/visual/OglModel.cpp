@@ -74,8 +74,9 @@ public:
         "SOFA's material, e.g. 'Default Diffuse 1 1 0 0 1 Ambient 1 0.2 0 0 1 Specular 0 1 0 0 "
         "1 Emissive 0 1 0 0 1 Shininess 0 45'; empty: the default shading of color",
         materialRule()};
-    Data<FilePath> d_texture{this, "texturename", FilePath(),
-                             "PNG image sampled at texcoords, relative to the scene; empty: none"};
+    Data<FilePath> d_texture{
+        this, "texturename", FilePath(),
+        "image (PNG, or BMP of 24 or 32 bits) sampled at texcoords, relative to the scene; empty: none"};
     Link<Base> l_src{this, "src",
                      "object whose same-named fields (position, triangles, quads, texcoords) and normals "
                      "this model takes, e.g. a mesh loader",
@@ -333,7 +334,7 @@ private:
             throw ComponentError("texturename is given but there are no texcoords (give texcoords, or a loader "
                                  "whose file has texture coordinates)");
         try {
-            texture_ = std::make_shared<const Image>(readPngTexture(resolveFile(d_texture.value())));
+            texture_ = std::make_shared<const Image>(readTextureFile(resolveFile(d_texture.value())));
         } catch (const std::runtime_error& e) {
             throw ComponentError(std::string("texturename: ") + e.what());
         }

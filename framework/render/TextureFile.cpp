@@ -9,6 +9,8 @@
 #include <png.h>
 #include <stdexcept>
 
+#include "framework/render/BmpDecoder.h"
+
 namespace flexgraph {
 
 namespace {
@@ -75,13 +77,8 @@ void requestRgb8(png_structp png, png_infop info) {
     png_read_update_info(png, info);
 }
 
-} // namespace
-
-Image readPngTexture(const std::string& path, int maxSide) {
-    const std::string bytes = readWholeFile(path);
-    if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
-        throw std::runtime_error(path + ": not a PNG file (flexgraph reads PNG textures; convert others, "
-                                        "e.g. 'convert texture.bmp texture.png')");
+/// The PNG file's bytes as 8-bit RGB.
+Image decodePngTexture(const std::string& bytes, const std::string& path, int maxSide) {
     ReadState state{&bytes};
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &state, onError, onWarning);
     png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
@@ -116,6 +113,18 @@ Image readPngTexture(const std::string& path, int maxSide) {
     png_read_end(png, nullptr);
     png_destroy_read_struct(&png, &info, nullptr);
     return image;
+}
+
+} // namespace
+
+Image readTextureFile(const std::string& path, int maxSide) {
+    const std::string bytes = readWholeFile(path);
+    if (looksLikeBmp(bytes))
+        return decodeBmp(bytes, path, maxSide);
+    if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
+        throw std::runtime_error(path + ": neither a PNG nor a BMP file (flexgraph reads these textures; convert "
+                                        "others, e.g. 'convert texture.jpg texture.png')");
+    return decodePngTexture(bytes, path, maxSide);
 }
 
 } // namespace flexgraph

@@ -1,9 +1,11 @@
 #pragma once
-/// Reading a texture image from a PNG file (libpng), for visual models'
-/// `texturename`. Untrusted input: a regular file of at most 256 MiB, an
-/// image of at most `maxSide` pixels on each side (libpng's user limits, checked
-/// before any row is allocated), any PNG colour type and bit depth (converted to
-/// 8-bit RGB; alpha is dropped, since the renderer draws opaque surfaces).
+/// Reading a texture image, for visual models' `texturename`: a PNG (libpng;
+/// any colour type and bit depth) or an uncompressed 24- or 32-bit BMP
+/// (BmpDecoder.h: most of SOFA's example textures), told apart by their first
+/// bytes, converted to 8-bit RGB (alpha is dropped: the renderer draws opaque
+/// surfaces). Untrusted input: a regular file of at most 256 MiB, an image of
+/// at most `maxSide` pixels on each side (checked from the header, before the
+/// image is allocated).
 
 #include <string>
 
@@ -15,8 +17,8 @@ namespace flexgraph {
 inline constexpr int maxTextureSide = 8192;
 
 /// Reads `path`; throws std::runtime_error("PATH: what is wrong") when the file
-/// is missing, not a regular file, not a PNG, truncated or corrupt (libpng's
-/// message), or larger than `maxSide` on a side.
-Image readPngTexture(const std::string& path, int maxSide = maxTextureSide);
+/// is missing, not a regular file, neither a PNG nor a BMP it reads, truncated
+/// or corrupt (libpng's message), or larger than `maxSide` on a side.
+Image readTextureFile(const std::string& path, int maxSide = maxTextureSide);
 
 } // namespace flexgraph
