@@ -213,7 +213,7 @@ private:
         vertexCount_ = points.size();
         initEdges();
         if (given(d_triangles) || given(d_quads))
-            triangles_ = OglModelFaces::fromFields(d_triangles.value(), d_quads.value())
+            triangles_ = OglModelFaces::fromFields(d_triangles.value(), d_quads.value(), facesOrigin())
                              .drawnTriangles(vertexCount_, path(), !edges_.empty());
         else if (edges_.empty())
             triangles_ = OglModelFaces::fromTopology(resolveDependency(ctx, *this, l_topology, "topology"))
@@ -227,6 +227,13 @@ private:
         current_ = rest_;
         coloring_.init(vertexCount_, {}, 3, {});
         initTexcoords();
+    }
+
+    /// Where the faces come from, for messages: src's when neither field is written.
+    std::string facesOrigin() const {
+        if (d_triangles.isSet() || d_quads.isSet() || l_src.get() == nullptr)
+            return "the triangles and quads written";
+        return "src=\"" + l_src.text() + "\" (a volume mesh? its surface needs a Tetra2TriangleTopologicalMapping)";
     }
 
     /// Edges count only when written (SOFA sets its edges not to follow src).
@@ -281,7 +288,7 @@ private:
         vertexCount_ = pointCountOf(*state_);
         initEdges();
         if (given(d_triangles) || given(d_quads) || !edges_.empty()) {
-            triangles_ = OglModelFaces::fromFields(d_triangles.value(), d_quads.value())
+            triangles_ = OglModelFaces::fromFields(d_triangles.value(), d_quads.value(), facesOrigin())
                              .drawnTriangles(vertexCount_, path(), !edges_.empty());
             coloring_.init(vertexCount_, {}, 4, {});
         } else {

@@ -6,8 +6,9 @@
 
 namespace flexgraph {
 
-OglModelFaces OglModelFaces::fromFields(const std::vector<Triangle>& triangles, const std::vector<Quad>& quads) {
-    return {triangles, quads, "triangles and quads"};
+OglModelFaces OglModelFaces::fromFields(const std::vector<Triangle>& triangles, const std::vector<Quad>& quads,
+                                        std::string origin) {
+    return {triangles, quads, std::move(origin)};
 }
 
 OglModelFaces OglModelFaces::fromTopology(const Topology& topology) {
@@ -27,7 +28,7 @@ std::vector<Triangle> OglModelFaces::stateSurface(const Topology& topology) {
 std::vector<Triangle> OglModelFaces::drawnTriangles(std::size_t vertexCount, const std::string& owner,
                                                     bool mayBeEmpty) const {
     if (triangles.empty() && quads.empty() && !mayBeEmpty)
-        throw ComponentError(origin + " give no triangles or quads to draw");
+        throw ComponentError("no triangles or quads to draw in " + origin);
     std::vector<Triangle> out;
     out.reserve(triangles.size() + 2 * quads.size());
     for (std::size_t k = 0; k < triangles.size(); ++k) {

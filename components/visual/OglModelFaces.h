@@ -18,7 +18,9 @@ struct OglModelFaces {
     std::vector<Quad> quads;
     std::string origin; ///< where they come from, for messages ("triangles/quads", "topology '/root/t'")
 
-    static OglModelFaces fromFields(const std::vector<Triangle>& triangles, const std::vector<Quad>& quads);
+    /// `origin` says where they come from in messages (e.g. "src '@loader'").
+    static OglModelFaces fromFields(const std::vector<Triangle>& triangles, const std::vector<Quad>& quads,
+                                    std::string origin);
     /// The boundary of its tetrahedra if it has any, else its triangles, else its quads.
     static OglModelFaces fromTopology(const Topology& topology);
     /// What an OglModel without vertices of its own draws of its topology: the

@@ -1,0 +1,5 @@
+<!-- expect: no triangles or quads to draw in src="@volume" (a volume mesh? its surface needs a Tetra2TriangleTopologicalMapping) -->
+<Node name="root">
+  <MeshGmshLoader name="volume" filename="../render/one_tet.msh"/>
+  <OglModel name="visual" src="@volume"/>
+</Node>
