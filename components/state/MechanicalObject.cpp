@@ -4,6 +4,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/mechanics/Mapping.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/StateTypes.h"
 
@@ -38,19 +39,53 @@ Deriv zeroDeriv() {
 } // namespace
 
 template <class Types>
-void MechanicalObject<Types>::applyPlacement(std::vector<Coord>& coords) const {
-    const Vec3 s = d_scale.value(), t = d_translation.value();
-    if (s == Vec3::Ones() && t == Vec3::Zero() && d_rotation.value() == Vec3::Zero())
+typename MechanicalObject<Types>::Placement MechanicalObject<Types>::placement() const {
+    // Either the fields or SOFA's old names of their parts, never both.
+    const auto pick = [](const Data<Vec3>& field, std::initializer_list<const Data<double>*> parts,
+                         double unset) -> Vec3 {
+        bool old = false;
+        for (const Data<double>* p : parts)
+            old = old || p->isSet();
+        if (!old)
+            return field.value();
+        if (field.isSet())
+            throw ComponentError("write either '" + field.name() + "' or SOFA's old names of its parts (" +
+                                 (*parts.begin())->name() + (parts.size() > 1 ? "..." : "") + "), not both");
+        Vec3 v = Vec3::Constant(unset);
+        int i = 0;
+        for (const Data<double>* p : parts) {
+            if (parts.size() == 1)
+                v = Vec3::Constant(p->value());
+            else if (p->isSet())
+                v[i] = p->value();
+            ++i;
+        }
+        return v;
+    };
+    return {pick(d_translation, {&d_dx, &d_dy, &d_dz}, 0.0), pick(d_rotation, {&d_rx, &d_ry, &d_rz}, 0.0),
+            pick(d_scale, {&d_uniformScale}, 1.0)};
+}
+
+template <class Types>
+void MechanicalObject<Types>::transform(std::vector<Coord>& coords, const Vec3& scale, const Vec3& rotationDegrees,
+                                        const Vec3& translation) {
+    if (scale == Vec3::Ones() && translation == Vec3::Zero() && rotationDegrees == Vec3::Zero())
         return;
-    const Quat r = eulerDegrees(d_rotation.value());
+    const Quat r = eulerDegrees(rotationDegrees);
     for (Coord& c : coords) {
         if constexpr (Types::kind == StateKind::Vec3) {
-            c = place(c, s, r, t);
+            c = place(c, scale, r, translation);
         } else {
-            c.center = place(c.center, s, r, t);
+            c.center = place(c.center, scale, r, translation);
             c.orientation = (r * c.orientation).normalized();
         }
     }
+}
+
+template <class Types>
+void MechanicalObject<Types>::applyPlacement(std::vector<Coord>& coords) const {
+    const Placement p = placement();
+    transform(coords, p.scale, p.rotation, p.translation);
 }
 
 template <class Types>
@@ -71,6 +106,8 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
         }
         if (positions.empty() && sizeField > 0)
             positions.assign(static_cast<std::size_t>(sizeField), identityCoord<Coord>());
+        if (positions.empty() && !d_size.isSet())
+            positions = positionsFromMapping(ctx);
     }
     if (d_size.isSet() && static_cast<int>(positions.size()) != sizeField)
         throw ComponentError("size=" + std::to_string(sizeField) + " but " + std::to_string(positions.size()) +
@@ -79,15 +116,65 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
     d_position.setValue(std::move(positions));
 }
 
+/// An empty mapped state takes its points from its mapping (SOFA's
+/// IdentityMapping resizes its output): the mapped input's rest positions.
+template <class Types>
+std::vector<typename Types::Coord> MechanicalObject<Types>::positionsFromMapping(InitContext& ctx) const {
+    std::vector<Coord> positions;
+    Mapping* mapping = mappingInto(*node(), *this);
+    std::vector<double> coords;
+    if (mapping == nullptr || !mapping->initialOutput(ctx, Types::kind, coords))
+        return positions;
+    positions.resize(coords.size() / Types::coordSize);
+    for (std::size_t i = 0; i < positions.size(); ++i)
+        positions[i] = Types::read(coords.data() + Types::coordSize * i);
+    return positions;
+}
+
+template <class Types>
+void MechanicalObject<Types>::checkSofaStepVectors(InitContext& ctx) const {
+    const std::size_t n = d_position.value().size();
+    std::string ignored;
+    const auto check = [&](const BaseData& field, std::size_t size) {
+        if (!field.isSet())
+            return;
+        if (size != 0 && size != n)
+            throw ComponentError(field.name() + " has " + std::to_string(size) + " values but position has " +
+                                 std::to_string(n));
+        ignored += (ignored.empty() ? "'" : ", '") + field.name() + "'";
+    };
+    check(d_force, d_force.value().size());
+    check(d_derivX, d_derivX.value().size());
+    check(d_freePosition, d_freePosition.value().size());
+    check(d_freeVelocity, d_freeVelocity.value().size());
+    check(d_externalForce, d_externalForce.value().size());
+    for (std::size_t i = 0; i < d_externalForce.value().size(); ++i)
+        if (d_externalForce.value()[i] != zeroDeriv<Deriv>())
+            throw ComponentError("externalForce " + std::to_string(i) +
+                                 " is not zero: flexgraph's states take no external force (SOFA adds it to the "
+                                 "forces at every step); apply it with a force field, e.g. ConstantForceField");
+    if (!ignored.empty())
+        ctx.diagnostics().notice(location(), path(),
+                                 ignored + ": SOFA's per-step vectors (recomputed at every step); the values "
+                                           "written are ignored");
+}
+
 template <class Types>
 void MechanicalObject<Types>::init(InitContext& ctx) {
     initialPositions(ctx);
+    checkSofaStepVectors(ctx);
     const std::size_t n = d_position.value().size();
     if (!d_restPosition.isSet()) {
         d_restPosition.setValue(d_position.value());
     } else if (d_restPosition.value().size() != n) {
         throw ComponentError("rest_position has " + std::to_string(d_restPosition.value().size()) +
                              " values but position has " + std::to_string(n));
+    }
+    // SOFA's second placement moves the current positions only: the body starts away from its rest shape.
+    if (d_rotation2.value() != Vec3::Zero() || d_translation2.value() != Vec3::Zero()) {
+        std::vector<Coord> moved = d_position.value();
+        transform(moved, Vec3::Ones(), d_rotation2.value(), d_translation2.value());
+        d_position.setValue(std::move(moved));
     }
     std::vector<Deriv> velocity = d_velocity.value();
     if (velocity.empty())
@@ -160,7 +247,9 @@ template class MechanicalObject<Rigid3Types>;
 
 namespace {
 const bool registered = registerForStateTypes<MechanicalObject>(
-    {.tag = "MechanicalObject", .description = "Positions and velocities of points (Vec3d) or rigid frames (Rigid3d)"});
+    {.tag = "MechanicalObject",
+     .description = "Positions and velocities of points (Vec3d, the default) or rigid frames (Rigid3d)",
+     .templateFromContext = false});
 } // namespace
 
 } // namespace flexgraph
