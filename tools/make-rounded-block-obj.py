@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Writes the visual surface of scenes/examples/soft_block_visual.xml: a rounded
-block (a superellipsoid |x/a|^m + |y/b|^m + |z/c|^m = 1, m = 8) as an OBJ of
-quads, finer than the block's tetrahedra, slightly inside them so that a
+block (a superellipsoid |x/a|^m + |y/b|^m + |z/c|^m = 1, m = 8) as quads, in
+an OBJ file, or a Gmsh 2.2 file when the output ends in .msh (for the loaders
+every build has), finer than the block's tetrahedra, slightly inside them so that a
 BarycentricMapping finds every vertex in a tetrahedron.
 
 The surface is the boundary of an nx x ny x nz grid of the box [-1, 1]^3
@@ -10,7 +11,7 @@ the centre onto the superellipsoid. Quads are counter-clockwise seen from
 outside. Deterministic: the same arguments give the same bytes.
 
     tools/make-rounded-block-obj.py --size 0.4 0.1 0.1 --divisions 40 10 10 \
-        --inset 0.97 --output scenes/examples/data/rounded_block.obj
+        --inset 0.97 --output scenes/examples/data/rounded_block.obj   (or .msh)
 """
 import argparse
 
@@ -51,15 +52,23 @@ def main():
     args = parser.parse_args()
     n, m = args.divisions, args.exponent
     vertices, quads = surface_grid(n)
-    lines = ["# rounded block: superellipsoid exponent %g, %d vertices, %d quads (tools/make-rounded-block-obj.py)"
-             % (m, len(vertices), len(quads))]
+    points = []
     for p in vertices:
         s = [2.0 * p[k] / n[k] - 1 for k in range(3)]
         norm = sum(abs(x) ** m for x in s) ** (1 / m)
-        lines.append("v %.6f %.6f %.6f" % tuple(
+        points.append("%.6f %.6f %.6f" % tuple(
             args.origin[k] + 0.5 * args.size[k] * (1 + args.inset * s[k] / norm) for k in range(3)))
-    for q in quads:
-        lines.append("f " + " ".join(str(i + 1) for i in q))
+    if args.output.endswith(".msh"):
+        lines = ["$MeshFormat", "2.2 0 8", "$EndMeshFormat", "$Nodes", str(len(points))]
+        lines += ["%d %s" % (i + 1, p) for i, p in enumerate(points)]
+        lines += ["$EndNodes", "$Elements", str(len(quads))]
+        lines += ["%d 3 2 0 1 %s" % (k + 1, " ".join(str(i + 1) for i in q)) for k, q in enumerate(quads)]
+        lines.append("$EndElements")
+    else:
+        lines = ["# rounded block: superellipsoid exponent %g, %d vertices, %d quads (tools/make-rounded-block-obj.py)"
+                 % (m, len(vertices), len(quads))]
+        lines += ["v " + p for p in points]
+        lines += ["f " + " ".join(str(i + 1) for i in q) for q in quads]
     with open(args.output, "w") as out:
         out.write("\n".join(lines) + "\n")
 

@@ -374,5 +374,30 @@ TEST(OglModelSofa, ColourAndMaterialMultiplyTheTexture) {
     std::filesystem::remove_all(dir);
 }
 
+// The example scene: the surface a BarycentricMapping moves with the block's tetrahedra.
+TEST(OglModelSofa, TheExampleSurfaceFollowsTheBlockThroughItsMapping) {
+    const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/examples/soft_block_visual.xml";
+    auto sim = test::makeSimulation(test::readFile(file), file);
+    sim->init();
+    const std::vector<Vec3> rest = restOf(*sim, "/root/block/Visu/Visual");
+    ASSERT_EQ(rest.size(), 1802u);
+    const auto lowest = [](const SurfaceMesh& m) {
+        float y = INFINITY;
+        for (const Eigen::Vector3f& p : m.positions)
+            y = std::min(y, p.y());
+        return y;
+    };
+    const float before = lowest(gather(*sim).meshes.at(0));
+    EXPECT_NEAR(before, 0.0015, 1e-5); // 3 % of the half height inside the block's bottom, y = 0
+    for (int step = 0; step < 20; ++step)
+        sim->step();
+    const SurfaceMesh after = gather(*sim).meshes.at(0);
+    EXPECT_LT(lowest(after), before - 0.05); // the free end has sagged by centimetres
+    // The clamped end (x ~ 0) has not moved: its vertices sit where they were loaded.
+    for (std::size_t i = 0; i < rest.size(); ++i)
+        if (rest[i].x() < 1e-3)
+            EXPECT_LT((after.positions[i].cast<double>() - rest[i]).norm(), 1e-4) << "vertex " << i;
+}
+
 } // namespace
 } // namespace flexgraph
