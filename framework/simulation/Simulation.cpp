@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 #include <new>
+#include <set>
 
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
