@@ -394,9 +394,11 @@ TEST(OglModelSofa, TheExampleSurfaceFollowsTheBlockThroughItsMapping) {
     const SurfaceMesh after = gather(*sim).meshes.at(0);
     EXPECT_LT(lowest(after), before - 0.05); // the free end has sagged by centimetres
     // The clamped end (x ~ 0) has not moved: its vertices sit where they were loaded.
-    for (std::size_t i = 0; i < rest.size(); ++i)
-        if (rest[i].x() < 1e-3)
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        if (rest[i].x() < 1e-3) {
             EXPECT_LT((after.positions[i].cast<double>() - rest[i]).norm(), 1e-4) << "vertex " << i;
+        }
+    }
 }
 
 } // namespace
