@@ -8,6 +8,7 @@
 /// test in tests/verification/test_mappings.cpp).
 
 #include "components/mapping/BarycentricLocator.h"
+#include "components/mapping/SofaMappingFlags.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/IndexCheck.h"
@@ -69,6 +70,7 @@ public:
 
 protected:
     void initMapping(InitContext& ctx) override {
+        flags_.check(*this);
         Topology* topology = l_topology.get();
         if (topology == nullptr)
             topology = findInContext<Topology>(*input().node(), "topology");
@@ -113,6 +115,7 @@ private:
         return BarycentricLocator(rest, Kind::Triangle, std::move(n));
     }
 
+    SofaMappingFlags flags_{this};
     std::vector<BarycentricWeights> weights_;
 };
 

@@ -15,6 +15,7 @@
 
 #include <limits>
 
+#include "components/mapping/SofaMappingFlags.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/Mapping.h"
@@ -69,6 +70,7 @@ private:
     /// The frames' rest poses.
     static std::vector<Rigid3> restFrames(const MechanicalState& input);
 
+    SofaMappingFlags flags_{this};
     std::vector<Index> frames_; ///< input frame of each output point
     std::vector<Rigid3> local_; ///< each output point's local coordinates
     bool rigidOutput_ = false;
@@ -133,6 +135,7 @@ bool RigidMapping::initialOutput(InitContext& ctx, StateKind kind, std::vector<d
 }
 
 void RigidMapping::initMapping(InitContext&) {
+    flags_.check(*this);
     rigidOutput_ = output().mappedKind() == StateKind::Rigid3;
     const std::string& g = d_geometricStiffness.value();
     geometric_ = g != "None" && g != "0";

@@ -23,6 +23,7 @@ bool SelectionMapping::initialOutput(InitContext& ctx, StateKind kind, std::vect
 }
 
 void SelectionMapping::initMapping(InitContext&) {
+    flags_.check(*this);
     kind_ = input().kind();
     const std::vector<double> rest = outputRest();
     selection_ = select(input(), &rest);

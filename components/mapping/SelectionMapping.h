@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "components/mapping/SofaMappingFlags.h"
 #include "framework/mechanics/Mapping.h"
 
 namespace flexgraph {
@@ -30,6 +31,7 @@ protected:
     void initMapping(InitContext& ctx) override;
 
 private:
+    SofaMappingFlags flags_{this};
     std::vector<Index> selection_;
     StateKind kind_ = StateKind::Vec3;
 };
