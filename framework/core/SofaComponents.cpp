@@ -1,7 +1,8 @@
 #include "framework/core/SofaComponents.h"
 
 #include <algorithm>
-#include <array>
+#include <iterator>
+#include <string_view>
 
 namespace flexgraph::sofa {
 
@@ -9,7 +10,8 @@ namespace {
 
 #define SOFA_COMPONENT(name) #name,
 #define SOFA_MACRO(name)
-constexpr std::array components = {
+// Plain arrays: clang refuses std::array's deduction guide past 256 elements.
+constexpr std::string_view components[] = {
 #include "framework/core/SofaComponentNames.inc"
 };
 #undef SOFA_COMPONENT
@@ -17,15 +19,15 @@ constexpr std::array components = {
 
 #define SOFA_COMPONENT(name)
 #define SOFA_MACRO(name) #name,
-constexpr std::array macros = {
+constexpr std::string_view macros[] = {
 #include "framework/core/SofaComponentNames.inc"
 };
 #undef SOFA_COMPONENT
 #undef SOFA_MACRO
 
-template <class List>
-bool listed(const List& list, std::string_view name) {
-    return std::find(list.begin(), list.end(), name) != list.end();
+template <std::size_t N>
+bool listed(const std::string_view (&list)[N], std::string_view name) {
+    return std::find(std::begin(list), std::end(list), name) != std::end(list);
 }
 
 } // namespace
