@@ -96,8 +96,9 @@ void Tuple<Rigid3>::finish(Rigid3& t) {
     if (!(std::abs(n - 1.0) <= maxQuaternionNormError))
         throw ParseError("quaternion (qx qy qz qw) has norm " + text::formatDouble(n) +
                          "; a Rigid3 orientation must be a unit quaternion (within 1e-2: those are normalised)");
-    // Printed scenes round a unit quaternion to ~1e-16; anything more is worth a notice.
-    if (std::abs(n - 1.0) > 1e-12)
+    // A unit quaternion printed with 10 or more significant digits is off by
+    // at most ~1e-10 (the paper's scenes: 4e-12); anything more is worth a notice.
+    if (std::abs(n - 1.0) > 1e-9)
         parsenotes::quaternionNormalised(n);
     t.orientation.normalize();
 }

@@ -198,6 +198,11 @@ TEST(SofaSyntax, NearUnitQuaternionsAreNormalisedWithANotice) {
     EXPECT_EQ(noticesOf(R"(<Node name="root"><MechanicalObject template="Rigid3d" position="0 0 0 0 0 0 1"/></Node>)")
                   .find("quaternion"),
               std::string::npos);
+    // Printed to 12 digits (off by ~1e-12, as the paper's trajectories are): normalised without a word.
+    EXPECT_EQ(noticesOf(R"(<Node name="root"><MechanicalObject template="Rigid3d"
+        position="0 0 0 0 0 0.707106781187 0.707106781187"/></Node>)")
+                  .find("quaternion"),
+              std::string::npos);
     EXPECT_NE(errorOf(R"(<Node name="root"><MechanicalObject template="Rigid3d" position="0 0 0 0 0 0 1.02"/></Node>)")
                   .find("quaternion (qx qy qz qw) has norm 1.02; a Rigid3 orientation must be a unit quaternion"),
               std::string::npos);
