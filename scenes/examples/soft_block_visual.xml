@@ -8,10 +8,10 @@
      whose hexahedra a Hexa2TetraTopologicalMapping splits into 540 tetrahedra,
      neo-Hookean rubber (mu = 60 kPa, K = 600 kPa; E ~ 0.17 MPa; the free end sags 0.1 m), 1000 kg/m^3,
      clamped at x = 0, backward Euler with a little Rayleigh damping.
-     The surface: data/rounded_block.msh, a rounded block (superellipsoid,
-     exponent 8) of 1802 vertices and 1800 quads, 3 % inside the block, written
-     by tools/make-rounded-block-obj.py (which also writes it as an OBJ,
-     data/rounded_block.obj, for a MeshOBJLoader: the same points and quads). The picture of
+     The surface: data/rounded_block.obj (MeshOBJLoader), a rounded block
+     (superellipsoid, exponent 8) of 1802 vertices and 1800 quads, 3 % inside
+     the block, written by tools/make-rounded-block-obj.py (which also writes
+     it as data/rounded_block.msh for a MeshGmshLoader: the same points and quads). The picture of
      docs/rendering.md: frames at 0, 0.1, 0.2 and 1 s (flexgraph run with
      at-times 0,0.1,0.2,1, then tools/film-strip.py). -->
 <Node name="root" dt="0.01" gravity="0 -9.81 0" endTime="1">
@@ -32,7 +32,7 @@
     <BoxROI name="clamp" box="-0.001 -0.001 -0.001 0.001 0.101 0.101" topology="@tets"/>
     <FixedProjectiveConstraint indices="@clamp.indices"/>
     <Node name="Visu">
-      <MeshGmshLoader name="surface" filename="data/rounded_block.msh"/>
+      <MeshOBJLoader name="surface" filename="data/rounded_block.obj"/>
       <OglModel name="Visual" src="@surface"
                 material="Default Diffuse 1 0.85 0.42 0.32 1 Ambient 1 0.17 0.084 0.064 1 Specular 1 0.3 0.3 0.3 1 Emissive 0 0 0 0 1 Shininess 1 40"/>
       <BarycentricMapping input="@.." output="@Visual" topology="@../tets"/>
