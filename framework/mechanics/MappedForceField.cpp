@@ -85,17 +85,6 @@ std::vector<const MechanicalState*> MappedEvaluation::roots() const {
     return out;
 }
 
-MappedForceField::MappedForceField(const ForceField& inner, const MappedSpace& space)
-    : eval_(inner, space) {
-    setLocation(inner.location());
-}
-
-MappedMass::MappedMass(const Mass& inner, const MappedSpace& space)
-    : inner_(inner)
-    , eval_(inner, space) {
-    setLocation(inner.location());
-}
-
 void MappedMass::addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const {
     MappedSpace::Workspace& ws = eval_.extended(q);
     MappedSpace::Redirect redirect(eval_.space(), ws, M);

@@ -51,9 +51,14 @@ private:
     bool geometric_ = false; ///< whether a mapping of the chain has geometric stiffness
 };
 
-class MappedForceField final : public ForceField {
+/// The ForceField part both adapters forward to a MappedEvaluation.
+template <class Interface>
+class MappedTerm : public Interface {
 public:
-    MappedForceField(const ForceField& inner, const MappedSpace& space);
+    MappedTerm(const ForceField& inner, const MappedSpace& space)
+        : eval_(inner, space) {
+        this->setLocation(inner.location());
+    }
 
     double energy(const Configuration& q) const override { return eval_.energy(q); }
     void addForce(const Configuration& q, DofVector& f) const override { eval_.addForce(q, f); }
@@ -64,37 +69,33 @@ public:
     void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const override {
         eval_.addForceAndStiffness(q, f, K, scale);
     }
+    std::string explainInvalid(const Configuration& q) const override { return eval_.explainInvalid(q); }
+    std::vector<const MechanicalState*> states() const override { return eval_.roots(); }
+    std::string path() const override { return eval_.inner().path(); }
+
+protected:
+    MappedEvaluation eval_;
+};
+
+class MappedForceField final : public MappedTerm<ForceField> {
+public:
+    using MappedTerm::MappedTerm;
+
     void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const override {
         eval_.addDamping(q, C, scale);
     }
     bool hasDamping() const override { return eval_.inner().hasDamping(); }
     LoadKind loadKind() const override { return eval_.inner().loadKind(); }
-    std::string explainInvalid(const Configuration& q) const override { return eval_.explainInvalid(q); }
-    std::vector<const MechanicalState*> states() const override { return eval_.roots(); }
-    std::string path() const override { return eval_.inner().path(); }
 
     const ForceField& inner() const { return eval_.inner(); }
-
-private:
-    MappedEvaluation eval_;
 };
 
-class MappedMass final : public Mass {
+/// A mass keeps Mass's load kind (gravity is external); its matrix is J^T M J.
+class MappedMass final : public MappedTerm<Mass> {
 public:
-    MappedMass(const Mass& inner, const MappedSpace& space);
-
-    double energy(const Configuration& q) const override { return eval_.energy(q); }
-    void addForce(const Configuration& q, DofVector& f) const override { eval_.addForce(q, f); }
-    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
-        eval_.addStiffness(q, K, scale);
-    }
-    double energyAndForce(const Configuration& q, DofVector& f) const override { return eval_.energyAndForce(q, f); }
-    void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const override {
-        eval_.addForceAndStiffness(q, f, K, scale);
-    }
-    std::string explainInvalid(const Configuration& q) const override { return eval_.explainInvalid(q); }
-    std::vector<const MechanicalState*> states() const override { return eval_.roots(); }
-    std::string path() const override { return inner_.path(); }
+    MappedMass(const Mass& inner, const MappedSpace& space)
+        : MappedTerm(inner, space)
+        , inner_(inner) {}
 
     void addMassMatrix(const Configuration& q, MatrixAccumulator& M, double scale) const override;
     double kineticEnergy(const Configuration& q, const DofVector& v) const override;
@@ -102,7 +103,6 @@ public:
 
 private:
     const Mass& inner_;
-    MappedEvaluation eval_;
 };
 
 /// The adapter for `f` if it acts on a mapped state of `space`, else nullptr.

@@ -117,8 +117,8 @@ private:
     StateLayout outputLayout_;
 };
 
-/// The output's coordinates while an output sizes itself from its mapping
-/// (Mapping::initialOutput): the mappings of `node` writing into `out`.
+/// The mapping of `node` writing into `out`, or nullptr: how an output that
+/// has no points of its own finds the mapping to size it (Mapping::initialOutput).
 Mapping* mappingInto(const Node& node, const Base& out);
 
 } // namespace flexgraph
