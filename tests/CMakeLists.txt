@@ -38,7 +38,14 @@ add_test(NAME render.Video.FramesBecomeAnMp4 COMMAND sh ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(render.Video.FramesBecomeAnMp4 PROPERTIES SKIP_RETURN_CODE 77)
 
 # tools/sofa-compatibility.py on scenes written for it (tests/data/sofa-compat*), Debian's python3.
-foreach(case Classification Families Fragments EndToEnd Faults)
+# EndToEnd and Faults run the program under the script's address-space limit
+# (RLIMIT_AS); a sanitizer runtime cannot start under it (it reserves terabytes
+# of shadow memory), so those two run in the plain builds only.
+set(sofa_compatibility_cases Classification Families Fragments)
+if(NOT FLEXGRAPH_SANITIZE)
+  list(APPEND sofa_compatibility_cases EndToEnd Faults)
+endif()
+foreach(case ${sofa_compatibility_cases})
   add_test(NAME tools.SofaCompatibility.${case}
            COMMAND ${CMAKE_COMMAND} -E env FLEXGRAPH_BINARY=$<TARGET_FILE:flexgraph>
                    /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sofa_compatibility.py ${case})

@@ -3,7 +3,7 @@
 whole script on scenes written for it (tests/data/sofa-compat/: one that runs,
 an unknown component, an unknown attribute, a missing file, an unreadable
 file, a bad template, one that fails at run time, one built from an included
-fragment; tests/data/sofa-compat-faults/: a crash, a hang and a memory
+fragment; tests/tools/data/sofa-compat-faults/: a crash, a hang and a memory
 blow-up). Run by ctest with FLEXGRAPH_BINARY set to the program.
 """
 
@@ -17,7 +17,7 @@ import unittest
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(SOURCE, "tools", "sofa-compatibility.py")
 DATA = os.path.join(SOURCE, "tests", "data", "sofa-compat")
-FAULTS = os.path.join(SOURCE, "tests", "data", "sofa-compat-faults")
+FAULTS = os.path.join(SOURCE, "tests", "tools", "data", "sofa-compat-faults")
 sys.path.insert(0, os.path.join(SOURCE, "tools"))
 
 from sofa_compat import families, messages, runner, scenes, tally  # noqa: E402
