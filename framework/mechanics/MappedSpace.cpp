@@ -39,20 +39,24 @@ void MappedSpace::order(const std::vector<Mapping*>& mappings, const std::vector
     const auto isIndependent = [&](const MechanicalState* s) {
         return std::find(independent.begin(), independent.end(), s) != independent.end();
     };
+    const auto known = [&](const MechanicalState* s) {
+        return isIndependent(s) || producer_.count(s) != 0;
+    };
     mappings_.clear();
     producer_.clear();
     std::vector<Mapping*> pending = mappings;
     while (!pending.empty()) {
         const auto ready = std::find_if(pending.begin(), pending.end(), [&](const Mapping* m) {
-            return isIndependent(&m->input()) || producer_.count(&m->input()) != 0;
+            return std::all_of(m->inputs().begin(), m->inputs().end(), known);
         });
         if (ready == pending.end()) {
             const Mapping* m = pending.front();
+            const MechanicalState* in = *std::find_if_not(m->inputs().begin(), m->inputs().end(), known);
             throw SceneError(m->location(), m->path(),
-                             writer.count(&m->input())
-                                 ? "its input " + m->input().path() + " is mapped from its own output: a cycle"
-                                 : "its input " + m->input().path() +
-                                       " is animated by another ODE solver (or none); put both under one solver");
+                             writer.count(in) ? "its input " + in->path() + " is mapped from its own output: a cycle"
+                                              : "its input " + in->path() +
+                                                    " is animated by another ODE solver (or none); put both under "
+                                                    "one solver");
         }
         if ((*ready)->outputIsMechanical())
             producer_[(*ready)->outputState()] = static_cast<int>(mappings_.size());
@@ -107,7 +111,7 @@ void MappedSpace::compilePatterns() {
         const auto k = static_cast<std::size_t>(index);
         const Mapping& m = *mappings_[k];
         m.jacobianPattern(begin, columns);
-        const StateLayout& in = m.input().layout();
+        const std::vector<int> columnBase = inputColumnBases(m);
         const StateLayout& out = m.outputLayout();
         const int outDofs = out.size * dofSize(m.output().mappedKind());
         if (static_cast<int>(begin.size()) != outDofs + 1)
@@ -116,7 +120,7 @@ void MappedSpace::compilePatterns() {
         for (int row = 0; row < outDofs; ++row) {
             const int dof = out.dofOffset + row;
             for (int t = begin[static_cast<std::size_t>(row)]; t < begin[static_cast<std::size_t>(row) + 1]; ++t)
-                termColumn_.push_back(in.dofOffset + columns[static_cast<std::size_t>(t)]);
+                termColumn_.push_back(extendedColumn(m, columnBase, columns[static_cast<std::size_t>(t)]));
             rowBegin_[static_cast<std::size_t>(dof - dofCount_) + 1] = static_cast<int>(termColumn_.size());
             if (m.pointwiseLinear() && row % 3 == 0)
                 blockRow_[static_cast<std::size_t>(dof - dofCount_)] = 1;
@@ -128,23 +132,77 @@ void MappedSpace::compilePatterns() {
     for (std::size_t k = 0; k < mappings_.size(); ++k)
         if (mappings_[k]->constantJacobian())
             mappings_[k]->jacobianValues(rest, constantValues_.data() + mappingTerms_[k].firstTerm);
+    markSelectionRows();
+}
+
+void MappedSpace::markSelectionRows() {
+    selectionRow_.assign(blockRow_.size(), 0);
+    for (std::size_t k = 0; k < mappings_.size(); ++k) {
+        const Mapping& m = *mappings_[k];
+        if (!m.constantJacobian())
+            continue;
+        const StateLayout& out = m.outputLayout();
+        for (int d = out.dofOffset; d < out.dofOffset + out.size * dofSize(m.output().mappedKind()); ++d)
+            selectionRow_[static_cast<std::size_t>(d - dofCount_)] =
+                rowEnd(d) - rowBegin(d) == 1 && constantValues_[static_cast<std::size_t>(rowBegin(d))] == 1.0;
+    }
+}
+
+int MappedSpace::selectedDof(int dof) const {
+    while (dof >= dofCount_) {
+        if (selectionRow_[static_cast<std::size_t>(dof - dofCount_)] == 0)
+            return -1;
+        dof = termColumn_[static_cast<std::size_t>(rowBegin(dof))];
+    }
+    return dof;
+}
+
+std::vector<int> MappedSpace::inputColumnBases(const Mapping& m) {
+    std::vector<int> bases{0};
+    for (const MechanicalState* in : m.inputs())
+        bases.push_back(bases.back() + in->dofCount());
+    return bases;
+}
+
+int MappedSpace::extendedColumn(const Mapping& m, const std::vector<int>& bases, int column) {
+    const auto next = std::upper_bound(bases.begin(), bases.end(), column);
+    if (column < 0 || next == bases.end())
+        throw std::logic_error(m.path() + ": Jacobian column beyond its inputs' DOFs");
+    const auto input = static_cast<std::size_t>(next - bases.begin() - 1);
+    return m.inputs()[input]->layout().dofOffset + column - bases[input];
 }
 
 std::vector<const MechanicalState*> MappedSpace::independentRoots(const MechanicalState& s) const {
+    std::vector<const MechanicalState*> roots;
+    collectRoots(s, roots);
+    return roots;
+}
+
+void MappedSpace::collectRoots(const MechanicalState& s, std::vector<const MechanicalState*>& roots) const {
     const auto it = producer_.find(&s);
-    if (it == producer_.end())
-        return {&s};
-    return independentRoots(mappings_[static_cast<std::size_t>(it->second)]->input());
+    if (it == producer_.end()) {
+        if (std::find(roots.begin(), roots.end(), &s) == roots.end())
+            roots.push_back(&s);
+        return;
+    }
+    for (const MechanicalState* in : mappings_[static_cast<std::size_t>(it->second)]->inputs())
+        collectRoots(*in, roots);
 }
 
 std::vector<int> MappedSpace::chainOf(const std::vector<const MechanicalState*>& states) const {
     std::vector<int> chain;
-    for (const MechanicalState* s : states)
-        for (auto it = producer_.find(s); it != producer_.end();
-             it = producer_.find(&mappings_[static_cast<std::size_t>(it->second)]->input()))
-            chain.push_back(it->second);
+    std::vector<const MechanicalState*> pending(states.begin(), states.end());
+    while (!pending.empty()) {
+        const MechanicalState* s = pending.back();
+        pending.pop_back();
+        const auto it = producer_.find(s);
+        if (it == producer_.end() || std::find(chain.begin(), chain.end(), it->second) != chain.end())
+            continue;
+        chain.push_back(it->second);
+        for (const MechanicalState* in : mappings_[static_cast<std::size_t>(it->second)]->inputs())
+            pending.push_back(in);
+    }
     std::sort(chain.begin(), chain.end());
-    chain.erase(std::unique(chain.begin(), chain.end()), chain.end());
     return chain;
 }
 

@@ -41,10 +41,22 @@ public:
     /// In dependency order: a mapping's input is independent or an earlier mapping's output.
     const std::vector<Mapping*>& mappings() const { return mappings_; }
     bool isMapped(const MechanicalState& s) const { return producer_.count(&s) != 0; }
-    /// The independent states a mapped state depends on, through its chain.
+    /// The mapping whose output `s` is; nullptr for an independent state.
+    const Mapping* producerOf(const MechanicalState& s) const {
+        const auto it = producer_.find(&s);
+        return it == producer_.end() ? nullptr : mappings_[static_cast<std::size_t>(it->second)];
+    }
+    /// The independent states a mapped state depends on, through its chain
+    /// (several, through a multi-mapping), each once.
     std::vector<const MechanicalState*> independentRoots(const MechanicalState& s) const;
     /// The indices (into mappings()) needed to evaluate `states`, ascending.
     std::vector<int> chainOf(const std::vector<const MechanicalState*>& states) const;
+
+    /// The independent DOF that extended DOF `dof` copies, through selection
+    /// mappings (Identity, Subset, SubsetMulti: a row of one term, 1) and
+    /// chains of them; -1 when a mapping on the way combines DOFs or depends
+    /// on q. An independent DOF is its own.
+    int selectedDof(int dof) const;
 
     int independentDofCount() const { return dofCount_; }
     /// Independent plus mechanical mapped DOFs: the part of the extended
@@ -102,7 +114,13 @@ private:
     void order(const std::vector<Mapping*>& mappings, const std::vector<MechanicalState*>& independent);
     void layOut(int coordCount, int dofCount);
     void compilePatterns();
+    void markSelectionRows();
     void refreshJacobian(int mapping, Workspace& ws) const;
+    void collectRoots(const MechanicalState& s, std::vector<const MechanicalState*>& roots) const;
+    /// Where each input's DOFs start among a mapping's Jacobian columns (and their end).
+    static std::vector<int> inputColumnBases(const Mapping& m);
+    /// The extended DOF of a mapping's Jacobian column.
+    static int extendedColumn(const Mapping& m, const std::vector<int>& bases, int column);
     /// The first term of mapped extended DOF d's row.
     int rowBegin(int dof) const { return rowBegin_[static_cast<std::size_t>(dof - dofCount_)]; }
     int rowEnd(int dof) const { return rowBegin_[static_cast<std::size_t>(dof - dofCount_ + 1)]; }
@@ -120,7 +138,8 @@ private:
     std::vector<int> rowBegin_;
     std::vector<int> termColumn_;
     std::vector<double> constantValues_;
-    std::vector<std::uint8_t> blockRow_; ///< 1 at the x DOF of a pointwise-linear output point
+    std::vector<std::uint8_t> blockRow_;     ///< 1 at the x DOF of a pointwise-linear output point
+    std::vector<std::uint8_t> selectionRow_; ///< 1 where the row copies one DOF: one constant term, 1
     struct Range {
         int firstTerm = 0, endTerm = 0;
     };

@@ -1,5 +1,7 @@
 #include "framework/mechanics/Mapping.h"
 
+#include <algorithm>
+
 #include "framework/core/Node.h"
 #include "framework/core/PathResolver.h"
 #include "framework/mechanics/SystemBuilder.h"
@@ -42,25 +44,60 @@ T* targetOf(Base* target, std::string_view what, const std::string& linkName) {
 } // namespace
 
 MechanicalState* Mapping::inputForSizing(InitContext& ctx) const {
-    std::string why;
-    Base* target = paths::findObject(*node(), l_input.empty() ? std::string("..") : l_input.path(), why);
-    MechanicalState* in = target ? targetOf<MechanicalState>(target, "mechanical states", "input") : nullptr;
-    if (in != nullptr)
-        ctx.require(*in);
-    return in;
+    const std::vector<MechanicalState*> inputs = inputsForSizing(ctx);
+    return inputs.empty() ? nullptr : inputs.front();
 }
 
-MechanicalState& Mapping::resolveInput(InitContext& ctx) {
-    if (l_input.empty() && node()->parent() == nullptr)
-        throw ComponentError("a mapping in the root node has no parent state: set input=\"@...\"");
-    MechanicalState* in = l_input.empty() ? onlyIn<MechanicalState>(*node()->parent(), "mechanical states", "input")
-                                          : targetOf<MechanicalState>(l_input.get(), "mechanical states", "input");
+std::vector<MechanicalState*> Mapping::inputsForSizing(InitContext& ctx) const {
+    std::vector<MechanicalState*> inputs;
+    const std::vector<std::string> paths = l_input.empty() ? std::vector<std::string>{".."} : l_input.targetPaths();
+    for (const std::string& path : paths) {
+        std::string why;
+        Base* target = paths::findObject(*node(), path, why);
+        MechanicalState* in = target ? targetOf<MechanicalState>(target, "mechanical states", "input") : nullptr;
+        if (in == nullptr)
+            return {};
+        ctx.require(*in);
+        inputs.push_back(in);
+    }
+    return inputs;
+}
+
+MechanicalState& Mapping::resolveInput(InitContext& ctx, Base* target, const std::string& path) {
+    MechanicalState* in = targetOf<MechanicalState>(target, "mechanical states", "input");
     if (in == nullptr)
-        throw ComponentError(l_input.empty() ? "no mechanical state in the parent node " + node()->parent()->path() +
-                                                   " to map from; set input=\"@...\""
-                                             : "input=\"@" + l_input.path() + "\" names no mechanical state");
+        throw ComponentError("input=\"@" + path + "\" names no mechanical state");
     ctx.require(*in);
     return *in;
+}
+
+void Mapping::resolveInputs(InitContext& ctx) {
+    inputs_.clear();
+    if (l_input.empty()) {
+        if (node()->parent() == nullptr)
+            throw ComponentError("a mapping in the root node has no parent state: set input=\"@...\"");
+        MechanicalState* in = onlyIn<MechanicalState>(*node()->parent(), "mechanical states", "input");
+        if (in == nullptr)
+            throw ComponentError("no mechanical state in the parent node " + node()->parent()->path() +
+                                 " to map from; set input=\"@...\"");
+        ctx.require(*in);
+        inputs_.push_back(in);
+        return;
+    }
+    const std::vector<std::string> paths = l_input.targetPaths();
+    if (paths.size() > 1 && !takesSeveralInputs())
+        throw ComponentError("input names " + std::to_string(paths.size()) +
+                             " states; this mapping reads one (SubsetMultiMapping reads several)");
+    const std::vector<Base*>& targets = l_input.targets();
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        MechanicalState& in = resolveInput(ctx, targets[i], paths[i]);
+        if (std::find(inputs_.begin(), inputs_.end(), &in) != inputs_.end())
+            throw ComponentError("input names " + in.path() + " twice");
+        if (!inputs_.empty() && in.kind() != inputs_.front()->kind())
+            throw ComponentError("inputs " + inputs_.front()->path() + " (" + kindName(inputs_.front()->kind()) +
+                                 ") and " + in.path() + " (" + kindName(in.kind()) + ") are of different kinds");
+        inputs_.push_back(&in);
+    }
 }
 
 void Mapping::resolveOutput(InitContext& ctx) {
@@ -77,16 +114,18 @@ void Mapping::resolveOutput(InitContext& ctx) {
     auto& component = const_cast<Component&>(output_->mappedComponent());
     if (component.node() != node())
         throw ComponentError("output " + component.path() + " must be in this mapping's node " + node()->path());
-    if (&component == static_cast<Component*>(input_))
-        throw ComponentError("input and output are the same state " + component.path());
+    for (const MechanicalState* in : inputs_)
+        if (&component == static_cast<const Component*>(in))
+            throw ComponentError("input and output are the same state " + component.path());
     ctx.require(component);
 }
 
 void Mapping::init(InitContext& ctx) {
-    input_ = &resolveInput(ctx);
+    resolveInputs(ctx);
     resolveOutput(ctx);
-    if (!supports(input_->kind(), output_->mappedKind()))
-        throw ComponentError("maps " + input_->path() + " (" + kindName(input_->kind()) + ") to " +
+    const MechanicalState& in = *inputs_.front();
+    if (!supports(in.kind(), output_->mappedKind()))
+        throw ComponentError("maps " + in.path() + " (" + kindName(in.kind()) + ") to " +
                              output_->mappedComponent().path() + " (" + kindName(output_->mappedKind()) +
                              "); this mapping maps " + supportedTemplates());
     initMapping(ctx);
@@ -125,8 +164,8 @@ std::vector<double> Mapping::outputRest() const {
 }
 
 std::vector<double> Mapping::inputRest() const {
-    std::vector<double> rest(static_cast<std::size_t>(input_->coordCount()));
-    input_->writeRestPositions(rest.data());
+    std::vector<double> rest(static_cast<std::size_t>(input().coordCount()));
+    input().writeRestPositions(rest.data());
     return rest;
 }
 

@@ -15,6 +15,11 @@
 /// their coefficients at a configuration (jacobianValues). J is never formed
 /// as a matrix: the system applies it row by row.
 ///
+/// A multi-mapping (SOFA's MultiMapping, e.g. SubsetMultiMapping) reads
+/// several states of one kind, x_out = phi(x_in0, x_in1, ...): input lists
+/// them, and its Jacobian's columns number their DOFs one input after the
+/// other. Every other mapping reads one.
+///
 /// Scene defaults are SOFA's: input="@.." (the parent node's state) and
 /// output="@." (this node's mapped state, else its one visual model). The
 /// output sits in the mapping's node.
@@ -23,6 +28,7 @@
 #include <vector>
 
 #include "framework/core/Component.h"
+#include "framework/core/MultiLink.h"
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/mechanics/Configuration.h"
 #include "framework/mechanics/MappingOutput.h"
@@ -32,8 +38,10 @@ namespace flexgraph {
 
 class Mapping : public Component {
 public:
-    Link<Base> l_input{this, "input", "the parent state, or a node holding one (default @..: the parent node's state)",
-                       "state or node"};
+    MultiLink<Base> l_input{this, "input",
+                            "the parent state, or a node holding one (default @..: the parent node's state); a "
+                            "multi-mapping lists several",
+                            "state or node"};
     Link<Base> l_output{this, "output",
                         "the mapped state or visual model, or a node holding one (default @.: this node's)",
                         "state, visual model or node"};
@@ -42,7 +50,10 @@ public:
     void init(InitContext& ctx) final;
     void compileInto(SystemBuilder& builder) override;
 
-    const MechanicalState& input() const { return *input_; }
+    /// The input of a single-input mapping (the first of a multi-mapping's).
+    const MechanicalState& input() const { return *inputs_.front(); }
+    /// Every input, in the order written.
+    const std::vector<MechanicalState*>& inputs() const { return inputs_; }
     MappingOutput& output() const { return *output_; }
     /// Whether the output is a mechanical state (forces may act on it) or a visual model.
     bool outputIsMechanical() const { return outputState_ != nullptr; }
@@ -68,7 +79,8 @@ public:
     /// Writes the output's coordinates from the input's.
     virtual void apply(Configuration& q) const = 0;
     /// The Jacobian's sparsity: for output DOF k (local), the input DOFs
-    /// (local) of its row are inputDof[rowBegin[k] .. rowBegin[k+1]).
+    /// (local) of its row are inputDof[rowBegin[k] .. rowBegin[k+1]). With
+    /// several inputs, input i's DOFs are numbered after those of inputs 0..i-1.
     virtual void jacobianPattern(std::vector<int>& rowBegin, std::vector<int>& inputDof) const = 0;
     /// The Jacobian's coefficients at q, in the pattern's order.
     virtual void jacobianValues(const Configuration& q, double* values) const = 0;
@@ -89,6 +101,8 @@ public:
     virtual bool hasGeometricStiffness() const { return false; }
 
 protected:
+    /// Whether input may list several states (a multi-mapping).
+    virtual bool takesSeveralInputs() const { return false; }
     /// Computes what the mapping needs from the rest coordinates of input and
     /// output (barycentric coordinates, local coordinates). Throw ComponentError on bad input.
     virtual void initMapping(InitContext& ctx) = 0;
@@ -101,6 +115,8 @@ protected:
     /// For initialOutput, which runs before this mapping's init: the input
     /// its links name (initialised first), or nullptr.
     MechanicalState* inputForSizing(InitContext& ctx) const;
+    /// The same for every input; empty when one names no state.
+    std::vector<MechanicalState*> inputsForSizing(InitContext& ctx) const;
 
     /// The output's rest coordinates, read once in initMapping.
     std::vector<double> outputRest() const;
@@ -108,10 +124,11 @@ protected:
     std::vector<double> inputRest() const;
 
 private:
-    MechanicalState& resolveInput(InitContext& ctx);
+    MechanicalState& resolveInput(InitContext& ctx, Base* target, const std::string& path);
+    void resolveInputs(InitContext& ctx);
     void resolveOutput(InitContext& ctx);
 
-    MechanicalState* input_ = nullptr;
+    std::vector<MechanicalState*> inputs_;
     MappingOutput* output_ = nullptr;
     MechanicalState* outputState_ = nullptr;
     StateLayout outputLayout_;

@@ -30,8 +30,8 @@ void MechanicalSystem::separateMappedStates() {
     states = std::move(independent);
 }
 
-/// Force fields and masses on mapped states are listed through adapters;
-/// projective constraints act on independent DOFs only.
+/// Force fields and masses on mapped states are listed through adapters
+/// (projective constraints on them are translated in rebuildDofMap).
 void MechanicalSystem::mapComponents() {
     if (mappedSpace_.empty())
         return;
@@ -45,14 +45,44 @@ void MechanicalSystem::mapComponents() {
         f = adapter.get();
         adapters_.push_back(std::move(adapter));
     }
-    for (const ProjectiveConstraint* c : constraints)
-        for (const MechanicalState* s : c->states())
-            if (mappedSpace_.isMapped(*s))
-                throw SceneError(c->location(), c->path(),
-                                 "acts on " + s->path() +
-                                     ", a mapped state: a projective constraint removes independent DOFs, so put "
-                                     "it on the state the mapping reads (" +
+}
+
+bool MechanicalSystem::actsOnMappedState(const ProjectiveConstraint& c) const {
+    const std::vector<const MechanicalState*> acted = c.states();
+    return std::any_of(acted.begin(), acted.end(), [&](const MechanicalState* s) { return mappedSpace_.isMapped(*s); });
+}
+
+/// A constraint on mapped states declares into a map of the extended DOFs;
+/// each DOF it fixes is then fixed where it comes from, if a chain of
+/// selection mappings copies it from one independent DOF. Anything else
+/// (a point of a BarycentricMapping, a grasp's slaves) is refused.
+void MechanicalSystem::declareThroughMappings(ProjectiveConstraint& c) {
+    DofMap extended;
+    extended.reset(mappedSpace_.mechanicalDofCount());
+    c.declareDofs(extended);
+    const auto refuse = [&](int dof, const std::string& why) {
+        for (const MechanicalState* s : c.states()) {
+            const StateLayout& l = s->layout();
+            if (mappedSpace_.isMapped(*s) && dof >= l.dofOffset && dof < l.dofOffset + s->dofCount())
+                throw SceneError(c.location(), c.path(),
+                                 "acts on " + s->path() + ", a state mapped by " + mappedSpace_.producerOf(*s)->path() +
+                                     ", where " + why + "; put the constraint on the state the mapping reads (" +
                                      mappedSpace_.independentRoots(*s).front()->path() + ")");
+        }
+        throw std::logic_error(c.path() + ": declared a DOF outside its states");
+    };
+    for (int d = 0; d < extended.size(); ++d) {
+        if (extended.role(d) == DofMap::Role::Slave)
+            refuse(d, "a grasp's points would follow the hand: only independent points can");
+        if (extended.role(d) != DofMap::Role::Fixed)
+            continue;
+        const int source = mappedSpace_.selectedDof(d);
+        if (source < 0)
+            refuse(d, "a fixed point is a combination of DOFs (only Identity, Subset and SubsetMultiMapping "
+                      "copy one)");
+        if (dofMap_.role(source) != DofMap::Role::Fixed)
+            dofMap_.fix(source);
+    }
 }
 
 namespace {
@@ -70,7 +100,10 @@ void MechanicalSystem::rebuildDofMap() {
     constraintVersions_.clear();
     for (ProjectiveConstraint* c : constraints) {
         try {
-            c->declareDofs(dofMap_);
+            if (actsOnMappedState(*c))
+                declareThroughMappings(*c);
+            else
+                c->declareDofs(dofMap_);
         } catch (const std::logic_error& e) {
             throw SceneError(c->location(), c->path(), conflictMessage(e.what()));
         }

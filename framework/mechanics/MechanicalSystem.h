@@ -132,6 +132,8 @@ private:
     void rebuildDofMap();
     void separateMappedStates();
     void mapComponents();
+    bool actsOnMappedState(const ProjectiveConstraint& c) const;
+    void declareThroughMappings(ProjectiveConstraint& c);
 
     MappedSpace mappedSpace_;
     std::vector<std::unique_ptr<ForceField>> adapters_; ///< force fields and masses on mapped states, as seen from q

@@ -247,6 +247,17 @@ inline void addMappingFields(std::vector<IndexFieldFixture>& out) {
                                            "    <MechanicalObject position=\"0 1 0  1 1 0\"/>\n"
                                            "    <RigidMapping rigidIndexPerPoint=\"0 @VALUE@\"/>\n  </Node>\n"),
                    "1", "", 3});
+    // indexPairs alternates an input (of the two listed) and a point of it (of three).
+    const std::string twoInputs = state("Vec3d", "a") + state("Vec3d", "b").replace(0, 0, "  <Node name=\"b\">\n") +
+                                  "  </Node>\n  <Node name=\"joined\">\n    <MechanicalObject/>\n";
+    out.push_back({"SubsetMultiMapping", "Vec3d,Vec3d", "indexPairs", "point",
+                   root(twoInputs + "    <SubsetMultiMapping input=\"@../a @../b\" indexPairs=\"0 2  1 @VALUE@\"/>\n"
+                                    "  </Node>\n"),
+                   "1", "", 3});
+    out.push_back({"SubsetMultiMapping", "Vec3d,Vec3d", "indexPairs", "input",
+                   root(twoInputs + "    <SubsetMultiMapping input=\"@../a @../b\" indexPairs=\"0 2  @VALUE@ 0\"/>\n"
+                                    "  </Node>\n"),
+                   "1", "", 2});
 }
 
 } // namespace fixtures

@@ -152,6 +152,37 @@ const MappedScene mappedScenes[] = {
   <SpringForceField object1="@free/dofs" object2="@body/tip/dofs" indices1="0 1" indices2="1 0" stiffness="25"/>
 </Node>)",
      0.3, 12},
+    {"SubsetMultiOfTwoBodies", R"(
+<Node name="root" gravity="0 -9.81 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <Node name="a"><MechanicalObject name="dofs" position="0 0 0  1 0 0  1 1 0"/></Node>
+  <Node name="b"><MechanicalObject name="dofs" position="3 0 0  3 1 0.5"/></Node>
+  <Node name="joined">
+    <MechanicalObject name="points"/>
+    <SubsetMultiMapping input="@../a/dofs @../b/dofs" indexPairs="0 2  1 0  0 0  1 1"/>
+    <UniformMass vertexMass="0.4"/>
+    <SpringForceField spring="0 1 80 0 1.5  2 3 30 0 2  0 2 20 0 0.5"/>
+  </Node>
+</Node>)",
+     0.1, 15},
+    {"SubsetMultiOfFrameCentresThenRigid", R"(
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <Node name="a"><MechanicalObject template="Rigid3d" name="frame" position="0 0 0 0 0 0 1"/>
+    <Node name="tip">
+      <MechanicalObject template="Rigid3d" position="1 0 0 0 0 0 1"/>
+      <RigidMapping/>
+    </Node>
+  </Node>
+  <Node name="b"><MechanicalObject template="Rigid3d" name="frame" position="2 1 0 0 0.3826834 0 0.9238795"/></Node>
+  <Node name="joined">
+    <MechanicalObject name="centres"/>
+    <SubsetMultiMapping template="Rigid3,Vec3" input="@../a/tip @../b" indexPairs="0 0  1 0"/>
+    <SpringForceField spring="0 1 80 0 0.5"/>
+    <RestShapeSpringsForceField stiffness="20"/>
+  </Node>
+</Node>)",
+     0.3, 12},
 };
 
 class MappedHarness : public ::testing::TestWithParam<MappedScene> {};
