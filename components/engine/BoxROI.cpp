@@ -1,6 +1,10 @@
 /// BoxROI: selects the points, and the elements, that lie inside one or more
 /// axis-aligned boxes (SOFA's tag and fields). Its outputs (indices, ...)
 /// are read by other components through links: indices="@box.indices".
+/// The elements tested are those given (edges="@loader.edges", ...), else
+/// those of the topology in its context; computeEdges=false and its
+/// siblings leave a kind out. The selection is made once, at init, on the
+/// rest positions: doUpdate (SOFA's re-selection every step) is refused.
 
 #include <array>
 
@@ -25,6 +29,21 @@ public:
                         "an element is inside when all its points are (true) or when its centre is (false)"};
     Link<Topology> l_topology{this, "topology", "elements to test; default: the topology in this node, if any",
                               "Topology"};
+    Link<Base> l_src{this, "src", "a loader or topology whose same-named fields (position, edges, ...) fill these",
+                     "component", BaseLink::Role::Source};
+    Data<std::vector<Edge>> d_edges{this, "edges", {}, "edges to test, instead of the topology's"};
+    Data<std::vector<Triangle>> d_triangles{this, "triangles", {}, "triangles to test, instead of the topology's"};
+    Data<std::vector<Quad>> d_quads{this, "quads", {}, "quads to test, instead of the topology's"};
+    Data<std::vector<Tetrahedron>> d_tetrahedra{
+        this, "tetrahedra", {}, "tetrahedra to test, instead of the topology's"};
+    Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "hexahedra to test, instead of the topology's"};
+    Data<bool> d_computeEdges{this, "computeEdges", true, "select edges"};
+    Data<bool> d_computeTriangles{this, "computeTriangles", true, "select triangles"};
+    Data<bool> d_computeQuads{this, "computeQuads", true, "select quads"};
+    Data<bool> d_computeTetrahedra{this, "computeTetrahedra", true, "select tetrahedra"};
+    Data<bool> d_computeHexahedra{this, "computeHexahedra", true, "select hexahedra"};
+    Data<bool> d_doUpdate{this, "doUpdate", false,
+                          "SOFA's re-selection at every step; flexgraph selects once, at init, so only false"};
 
     Data<std::vector<Index>> d_indices{this, "indices", {}, "indices of the points inside", {}, BaseData::Kind::Output};
     Data<std::vector<Vec3>> d_pointsInROI{this, "pointsInROI", {}, "the points inside", {}, BaseData::Kind::Output};
@@ -53,15 +72,16 @@ public:
             for (int k = 0; k < 3; ++k)
                 if (b[k] > b[k + 3])
                     std::swap(b[k], b[k + 3]);
-        points_ = d_position.isSet() ? d_position.value() : defaultPoints(ctx);
+        if (d_doUpdate.value())
+            throw ComponentError("doUpdate=true: flexgraph's BoxROI selects once, at init, on the rest positions");
+        points_ = d_position.isSet() || l_src.boundObject() != nullptr ? d_position.value() : defaultPoints(ctx);
         selectPoints();
         Topology* topology = l_topology.get();
-        if (topology == nullptr)
+        if (topology == nullptr && !elementsGiven())
             topology = findInContext<Topology>(*node(), "topology");
-        if (topology != nullptr) {
+        if (topology != nullptr)
             ctx.require(*topology);
-            selectElements(*topology);
-        }
+        selectElements(topology);
     }
 
 private:
@@ -122,12 +142,34 @@ private:
             selected->setValue(std::move(chosen));
     }
 
-    void selectElements(const Topology& t) {
-        select(t.edges(), d_edgeIndices, &d_edgesInROI);
-        select(t.triangles(), d_triangleIndices, &d_trianglesInROI);
-        select<Quad>(t.quads(), d_quadIndices, nullptr);
-        select(t.tetrahedra(), d_tetrahedronIndices, &d_tetrahedraInROI);
-        select<Hexahedron>(t.hexahedra(), d_hexahedronIndices, nullptr);
+    bool elementsGiven() const {
+        return d_edges.isSet() || d_triangles.isSet() || d_quads.isSet() || d_tetrahedra.isSet() ||
+               d_hexahedra.isSet() || l_src.boundObject() != nullptr;
+    }
+
+    /// The given elements of one kind (written, or followed from src) when
+    /// any are given, else the topology's (none without one).
+    template <class Element>
+    const std::vector<Element>& tested(const Data<std::vector<Element>>& given,
+                                       const std::vector<Element>& (Topology::*ofTopology)() const,
+                                       const Topology* topology) const {
+        static const std::vector<Element> none;
+        if (elementsGiven())
+            return given.value();
+        return topology == nullptr ? none : (topology->*ofTopology)();
+    }
+
+    void selectElements(const Topology* t) {
+        if (d_computeEdges.value())
+            select(tested(d_edges, &Topology::edges, t), d_edgeIndices, &d_edgesInROI);
+        if (d_computeTriangles.value())
+            select(tested(d_triangles, &Topology::triangles, t), d_triangleIndices, &d_trianglesInROI);
+        if (d_computeQuads.value())
+            select<Quad>(tested(d_quads, &Topology::quads, t), d_quadIndices, nullptr);
+        if (d_computeTetrahedra.value())
+            select(tested(d_tetrahedra, &Topology::tetrahedra, t), d_tetrahedronIndices, &d_tetrahedraInROI);
+        if (d_computeHexahedra.value())
+            select<Hexahedron>(tested(d_hexahedra, &Topology::hexahedra, t), d_hexahedronIndices, nullptr);
     }
 
     std::vector<Box> boxes_;

@@ -10,10 +10,10 @@ namespace flexgraph {
 
 namespace {
 
-class MeshGmshLoader final : public MeshLoader {
+class MeshGmshLoader final : public MeshFileLoader {
 public:
     MeshGmshLoader()
-        : MeshLoader(true) {}
+        : MeshFileLoader(true) {}
 
 protected:
     LoadedMesh read(const std::string& file) override { return readGmsh(file); }

@@ -40,20 +40,24 @@ Rule<std::array<double, 16>> MeshLoader::affineRule() {
             }};
 }
 
-void MeshLoader::init(InitContext& ctx) {
+LoadedMesh MeshFileLoader::produceMesh(InitContext&, std::string& source) {
     if (!d_filename.isSet())
         throw ComponentError("no filename: give the mesh file");
-    const std::string file = resolveFile(d_filename.value());
-    LoadedMesh mesh;
+    source = resolveFile(d_filename.value());
     try {
-        mesh = read(file);
+        return read(source);
     } catch (const std::runtime_error& e) {
         throw ComponentError(e.what());
     } catch (const std::bad_alloc&) { // the lists grow with the data read, so this is a huge file
         std::error_code ec;
-        throw ComponentError(file + ": out of memory reading the mesh (" +
-                             std::to_string(std::filesystem::file_size(file, ec)) + " bytes)");
+        throw ComponentError(source + ": out of memory reading the mesh (" +
+                             std::to_string(std::filesystem::file_size(source, ec)) + " bytes)");
     }
+}
+
+void MeshLoader::init(InitContext& ctx) {
+    std::string file;
+    LoadedMesh mesh = produceMesh(ctx, file);
     for (const std::string& warning : mesh.warnings)
         ctx.diagnostics().warning(location(), path(), file + ": " + warning);
     if (d_triangulate.value())

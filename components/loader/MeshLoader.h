@@ -1,6 +1,7 @@
 #pragma once
 /// The part SOFA's mesh loaders share (MeshGmshLoader, MeshVTKLoader,
-/// MeshOBJLoader, MeshSTLLoader): a file read at init, SOFA's element options
+/// MeshOBJLoader, MeshSTLLoader, and the creators GridMeshCreator and
+/// StringMeshCreator): a mesh read (or built) at init, SOFA's element options
 /// (triangulate, createSubelements, flipNormals) and SOFA's transform applied
 /// to its points in SOFA's order: scale (scale3d times scale), then rotate
 /// (rotation, Euler angles in degrees about the fixed x, then y, then z axes),
@@ -25,7 +26,6 @@ public:
     /// `subelementsByDefault`: createSubelements' default (SOFA's Gmsh loader creates them unless told not to).
     explicit MeshLoader(bool subelementsByDefault = false);
 
-    Data<FilePath> d_filename{this, "filename", FilePath(), "the mesh file, relative to the scene"};
     Data<Vec3> d_scale3d{this, "scale3d", Vec3(1, 1, 1), "scale factors applied to the points, per axis"};
     Data<std::vector<double>> d_scale{this,
                                       "scale",
@@ -69,9 +69,9 @@ public:
     void init(InitContext& ctx) override;
 
 protected:
-    /// Reads `file`; throws std::runtime_error("FILE:LINE: what") on bad input. A loader may set outputs of its
-    /// own here (MeshTrianLoader's border lists).
-    virtual LoadedMesh read(const std::string& file) = 0;
+    /// The mesh before the element options and the transform, and what it
+    /// came from (a file, for messages). Throw ComponentError on bad input.
+    virtual LoadedMesh produceMesh(InitContext& ctx, std::string& source) = 0;
 
 private:
     static Rule<std::vector<double>> uniformScaleRule();
@@ -79,6 +79,22 @@ private:
     static Rule<std::array<double, 16>> affineRule();
     void transform(LoadedMesh& mesh) const;
     void checkTetrahedra(const LoadedMesh& mesh, const std::string& file) const;
+};
+
+/// A loader that reads a file (filename): every loader but the creators.
+class MeshFileLoader : public MeshLoader {
+public:
+    using MeshLoader::MeshLoader;
+
+    Data<FilePath> d_filename{this, "filename", FilePath(), "the mesh file, relative to the scene"};
+
+protected:
+    /// Reads `file`; throws std::runtime_error("FILE:LINE: what") on bad input. A loader may set outputs of its
+    /// own here (MeshTrianLoader's border lists).
+    virtual LoadedMesh read(const std::string& file) = 0;
+
+private:
+    LoadedMesh produceMesh(InitContext& ctx, std::string& source) final;
 };
 
 } // namespace flexgraph

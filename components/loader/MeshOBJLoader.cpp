@@ -9,7 +9,7 @@ namespace flexgraph {
 
 namespace {
 
-class MeshOBJLoader final : public MeshLoader {
+class MeshOBJLoader final : public MeshFileLoader {
 public:
     Data<bool> d_handleSeams{this, "handleSeams", false,
                              "make a point for each distinct (position, texture coordinate, normal) the faces use, "

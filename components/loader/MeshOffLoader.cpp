@@ -9,7 +9,7 @@ namespace flexgraph {
 
 namespace {
 
-class MeshOffLoader final : public MeshLoader {
+class MeshOffLoader final : public MeshFileLoader {
 protected:
     LoadedMesh read(const std::string& file) override { return readOff(file); }
 };

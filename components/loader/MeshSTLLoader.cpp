@@ -9,7 +9,7 @@ namespace flexgraph {
 
 namespace {
 
-class MeshSTLLoader final : public MeshLoader {
+class MeshSTLLoader final : public MeshFileLoader {
 protected:
     LoadedMesh read(const std::string& file) override { return readStl(file); }
 };

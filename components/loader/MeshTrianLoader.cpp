@@ -10,7 +10,7 @@ namespace flexgraph {
 
 namespace {
 
-class MeshTrianLoader final : public MeshLoader {
+class MeshTrianLoader final : public MeshFileLoader {
 public:
     Data<bool> d_trian2{this, "trian2", false, "the file is SOFA's trian2 variant (not supported: only false)",
                         Rule<bool>{"false", [](const bool& v) {

@@ -9,7 +9,7 @@ namespace flexgraph {
 
 namespace {
 
-class MeshVTKLoader final : public MeshLoader {
+class MeshVTKLoader final : public MeshFileLoader {
 protected:
     LoadedMesh read(const std::string& file) override { return readVtk(file); }
 };

@@ -7,7 +7,9 @@
 
 #include <functional>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "framework/core/BaseData.h"
 #include "framework/core/Error.h"
@@ -90,15 +92,32 @@ private:
     }
 
     void copyFrom(const BaseData& source) const override {
-        const auto* same = dynamic_cast<const Data<T>*>(&source);
-        if (same == nullptr)
-            throw ComponentError("field '" + name() + "' (" + typeName() + ") cannot follow '" + source.name() + "' (" +
-                                 source.typeName() + "): the types differ");
-        value_ = same->value();
+        if (!convertFrom(source)) {
+            const auto* same = dynamic_cast<const Data<T>*>(&source);
+            if (same == nullptr)
+                throw ComponentError("field '" + name() + "' (" + typeName() + ") cannot follow '" + source.name() +
+                                     "' (" + source.typeName() + "): the types differ");
+            value_ = same->value();
+        }
         if (rule_.violation) {
             if (std::string why = rule_.violation(value_); !why.empty())
                 throw ComponentError("field '" + name() + "' linked to '" + source.name() + "': " + why);
         }
+    }
+
+    /// The one conversion a src link makes, SOFA's: frames that follow
+    /// points (a Rigid3d state's src="@loader") sit there, unrotated.
+    bool convertFrom(const BaseData& source) const {
+        if constexpr (std::is_same_v<T, std::vector<Rigid3>>) {
+            if (const auto* points = dynamic_cast<const Data<std::vector<Vec3>>*>(&source)) {
+                value_.assign(points->value().size(), Rigid3{});
+                for (std::size_t i = 0; i < value_.size(); ++i)
+                    value_[i].center = points->value()[i];
+                return true;
+            }
+        }
+        (void)source;
+        return false;
     }
 
     mutable T value_;

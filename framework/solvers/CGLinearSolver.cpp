@@ -4,6 +4,8 @@
 /// (the step would be meaningless).
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
@@ -28,13 +30,23 @@ public:
 
     bool needsPositiveDefinite() const override { return true; }
 
+    /// A row that is zero throughout (a DOF with no mass and nothing acting
+    /// on it) keeps the matrix semi-definite, not indefinite: CG leaves that
+    /// DOF where it is, as SOFA's CG does, and fails to converge only if a
+    /// force acts there. A zero diagonal with off-diagonal entries, or a
+    /// negative one, makes it indefinite.
     Status factorize(const SparseMatrix& a, std::uint64_t) override {
         ++factorizationCount_;
         matrix_ = &a;
         inverseDiagonal_ = a.diagonal();
+        markCoupledRows(a);
         const bool jacobi = d_preconditioner.value() == "jacobi";
         for (int i = 0; i < inverseDiagonal_.size(); ++i) {
             const double d = inverseDiagonal_[i];
+            if (d == 0 && coupled_[static_cast<std::size_t>(i)] == 0) {
+                inverseDiagonal_[i] = 1.0;
+                continue;
+            }
             if (!(d > 0)) {
                 lastMessage_ = "non-positive diagonal at row " + std::to_string(i);
                 return Status::NotPositiveDefinite;
@@ -99,7 +111,17 @@ public:
     }
 
 private:
+    /// coupled_[i] = 1 when row i holds a non-zero off-diagonal entry.
+    void markCoupledRows(const SparseMatrix& a) {
+        coupled_.assign(static_cast<std::size_t>(a.rows()), 0);
+        for (int col = 0; col < a.outerSize(); ++col)
+            for (SparseMatrix::InnerIterator it(a, col); it; ++it)
+                if (it.row() != it.col() && it.value() != 0)
+                    coupled_[static_cast<std::size_t>(it.row())] = coupled_[static_cast<std::size_t>(it.col())] = 1;
+    }
+
     const SparseMatrix* matrix_ = nullptr;
+    std::vector<std::uint8_t> coupled_;
     DofVector inverseDiagonal_, r_, z_, p_, ap_, previous_;
     unsigned lastIterations_ = 0;
     double lastRelativeResidual_ = 0;

@@ -236,6 +236,22 @@ inline void addTopologyConsumers(std::vector<IndexFieldFixture>& out) {
     out.back().firstInvalid = 3;
 }
 
+/// BoxROI's element inputs, against the eight points it tests.
+inline void addBoxRoiFields(std::vector<IndexFieldFixture>& out) {
+    const std::vector<std::pair<std::string, std::string>> kinds = {{"edges", "0"},
+                                                                    {"triangles", "0 1"},
+                                                                    {"quads", "0 1 2"},
+                                                                    {"tetrahedra", "0 1 2"},
+                                                                    {"hexahedra", "0 1 2 3 4 5 6"}};
+    for (const auto& [field, before] : kinds)
+        out.push_back({"BoxROI", "Vec3d", field, "",
+                       root(state("Vec3d") +
+                            "  <BoxROI box=\"-1 -1 -1 2 2 2\" position=\"0 0 0  1 0 0  0 1 0  1 1 0  "
+                            "0 0 1  1 0 1  0 1 1  1 1 1\" " +
+                            field + "=\"" + before + " @VALUE@\"/>\n"),
+                       "7", "", 8});
+}
+
 /// The mappings' selections, in a child node of the three-point state.
 inline void addMappingFields(std::vector<IndexFieldFixture>& out) {
     out.push_back({"SubsetMapping", "Vec3d,Vec3d", "indices", "",
@@ -271,6 +287,7 @@ inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
         fixtures::addTopologyFields(out);
         fixtures::addTopologyConsumers(out);
         fixtures::addMappingFields(out);
+        fixtures::addBoxRoiFields(out);
         return out;
     }();
     return all;
