@@ -1,4 +1,4 @@
-/// FixedProjectiveConstraint<Vec3d | Rigid3d> (alias FixedConstraint): holds
+/// FixedProjectiveConstraint<Vec3d | Rigid3d | Vec1d | Vec2d> (alias FixedConstraint): holds
 /// chosen points (all their DOFs, rotations included) where they are.
 
 #include <array>
@@ -49,9 +49,9 @@ private:
 };
 
 const bool registered =
-    registerForStateTypes<FixedProjectiveConstraint>({.tag = "FixedProjectiveConstraint",
-                                                      .description = "Fixes chosen points (all their DOFs)",
-                                                      .aliases = {"FixedConstraint"}});
+    registerForAllStateTypes<FixedProjectiveConstraint>({.tag = "FixedProjectiveConstraint",
+                                                         .description = "Fixes chosen points (all their DOFs)",
+                                                         .aliases = {"FixedConstraint"}});
 
 } // namespace
 } // namespace flexgraph

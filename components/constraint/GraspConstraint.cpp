@@ -81,6 +81,9 @@ public:
         if (hand == nullptr)
             throw ComponentError("no hand: set hand=\"@path/to/hand/state\"");
         ctx.require(*hand);
+        if (!(hand->kind() == StateKind::Vec3 || hand->kind() == StateKind::Rigid3))
+            throw ComponentError("the hand " + hand->path() + " is " + stateTemplateName(hand->kind()) +
+                                 ": a hand is a 3-D point (Vec3d) or frame (Rigid3d)");
         hand_ = hand;
         if (hand_ == object_)
             throw ComponentError("the hand and the grasped object are the same state " + hand_->path());

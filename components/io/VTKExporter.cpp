@@ -328,7 +328,7 @@ private:
         if (!usePosition_ && state_ == nullptr && (topology_ == nullptr || topology_->points().empty()))
             throw ComponentError("no points to write: set position, or put the exporter beside a "
                                  "MechanicalObject or a topology with points");
-        writesVelocity_ = !usePosition_ && state_ != nullptr && state_->kind() == StateKind::Vec3;
+        writesVelocity_ = !usePosition_ && state_ != nullptr && isPointKind(state_->kind());
         const bool anyCells =
             d_edges.value() || d_triangles.value() || d_quads.value() || d_tetras.value() || d_hexas.value();
         if (topology_ == nullptr && anyCells)
@@ -401,9 +401,12 @@ private:
     Array velocities() const {
         std::vector<double> v(static_cast<std::size_t>(state_->dofCount()), 0.0);
         state_->writeVelocities(v.data());
-        std::vector<Vec3> perPoint(static_cast<std::size_t>(state_->size()));
+        // Points are written in 3-D: a Vec1 velocity is (v, 0, 0), a Vec2 one (vx, vy, 0).
+        const std::size_t n = static_cast<std::size_t>(dofSize(state_->kind()));
+        std::vector<Vec3> perPoint(static_cast<std::size_t>(state_->size()), Vec3::Zero());
         for (std::size_t i = 0; i < perPoint.size(); ++i)
-            perPoint[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+            for (std::size_t c = 0; c < n; ++c)
+                perPoint[i][static_cast<int>(c)] = v[n * i + c];
         return makeArray("velocity", perPoint);
     }
 

@@ -23,7 +23,8 @@ const bool registered = registerComponent<IdentityMapping>(
     {.tag = "IdentityMapping",
      .description = "Maps every input point (or frame) to the output point of the same index: x_out = x_in",
      .templateName = "Vec3d,Vec3d",
-     .templateAliases = {"Vec3,Vec3", "Rigid3d,Rigid3d", "Rigid3,Rigid3", "Rigid,Rigid"}});
+     .templateAliases = {"Vec3,Vec3", "Vec1d,Vec1d", "Vec2d,Vec2d", "Rigid3d,Rigid3d", "Rigid3,Rigid3",
+                         "Rigid,Rigid"}});
 
 } // namespace
 } // namespace flexgraph

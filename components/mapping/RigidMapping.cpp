@@ -48,7 +48,9 @@ public:
 
     RigidMapping() { addAlias(d_initialPoints, "points"); }
 
-    bool supports(StateKind in, StateKind) const override { return in == StateKind::Rigid3; }
+    bool supports(StateKind in, StateKind out) const override {
+        return in == StateKind::Rigid3 && (out == StateKind::Vec3 || out == StateKind::Rigid3);
+    }
     std::string supportedTemplates() const override { return "Rigid3d,Vec3d or Rigid3d,Rigid3d"; }
     bool constantJacobian() const override { return false; }
     bool hasGeometricStiffness() const override { return geometric_; }

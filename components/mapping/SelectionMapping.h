@@ -1,7 +1,8 @@
 #pragma once
 /// The mappings that copy input points: output point k is input point
 /// selection[k] (IdentityMapping: all of them in order; SubsetMapping: the
-/// listed ones). Vec3 to Vec3 and Rigid3 to Rigid3; J is a selection, with
+/// listed ones). Points to points of the same dimension (Vec1, Vec2, Vec3)
+/// and Rigid3 to Rigid3; J is a selection, with
 /// no geometric stiffness.
 
 #include <vector>
@@ -19,7 +20,9 @@ public:
     bool pointwiseLinear() const override { return kind_ == StateKind::Vec3; }
 
     bool supports(StateKind in, StateKind out) const override { return in == out; }
-    std::string supportedTemplates() const override { return "Vec3d,Vec3d or Rigid3d,Rigid3d"; }
+    std::string supportedTemplates() const override {
+        return "Vec1d,Vec1d, Vec2d,Vec2d, Vec3d,Vec3d or Rigid3d,Rigid3d";
+    }
 
     /// Sizes an empty output: the selected input points at rest.
     bool initialOutput(InitContext& ctx, StateKind kind, std::vector<double>& coords) override;

@@ -76,7 +76,8 @@ const bool registered = registerComponent<SubsetMapping>(
     {.tag = "SubsetMapping",
      .description = "Maps chosen input points (or frames) to the output: x_out[k] = x_in[indices[k]]",
      .templateName = "Vec3d,Vec3d",
-     .templateAliases = {"Vec3,Vec3", "Rigid3d,Rigid3d", "Rigid3,Rigid3", "Rigid,Rigid"}});
+     .templateAliases = {"Vec3,Vec3", "Vec1d,Vec1d", "Vec2d,Vec2d", "Rigid3d,Rigid3d", "Rigid3,Rigid3",
+                         "Rigid,Rigid"}});
 
 } // namespace
 } // namespace flexgraph

@@ -74,8 +74,13 @@ public:
 
 protected:
     bool takesSeveralInputs() const override { return true; }
-    bool supports(StateKind in, StateKind out) const override { return in == out || in == StateKind::Rigid3; }
-    std::string supportedTemplates() const override { return "Vec3d,Vec3d, Rigid3d,Rigid3d or Rigid3d,Vec3d"; }
+    /// Same kinds, or frames' origins to 3-D points.
+    bool supports(StateKind in, StateKind out) const override {
+        return in == out || (in == StateKind::Rigid3 && out == StateKind::Vec3);
+    }
+    std::string supportedTemplates() const override {
+        return "Vec1d,Vec1d, Vec2d,Vec2d, Vec3d,Vec3d, Rigid3d,Rigid3d or Rigid3d,Vec3d";
+    }
 
     void initMapping(InitContext&) override {
         flags_.check(*this);
@@ -116,8 +121,8 @@ const bool registered = registerComponent<SubsetMultiMapping>(
     {.tag = "SubsetMultiMapping",
      .description = "Gathers points (or frames) of several input states into one: x_out[k] = x_in(i_k)[p_k]",
      .templateName = "Vec3d,Vec3d",
-     .templateAliases = {"Vec3,Vec3", "Rigid3d,Rigid3d", "Rigid3,Rigid3", "Rigid,Rigid", "Rigid3d,Vec3d", "Rigid3,Vec3",
-                         "Rigid,Vec3d"}});
+     .templateAliases = {"Vec3,Vec3", "Vec1d,Vec1d", "Vec2d,Vec2d", "Rigid3d,Rigid3d", "Rigid3,Rigid3", "Rigid,Rigid",
+                         "Rigid3d,Vec3d", "Rigid3,Vec3", "Rigid,Vec3d"}});
 
 } // namespace
 } // namespace flexgraph

@@ -20,7 +20,7 @@ void UniformMass<Types>::init(InitContext& ctx) {
     if (total) {
         mass_.mass = d_totalMass.value() / state_->size();
         mass_.inertia = mass_.mass * Mat3::Identity();
-    } else if constexpr (Types::kind == StateKind::Vec3) {
+    } else if constexpr (isPointKind(Types::kind)) {
         if (!(d_vertexMass.value() > 0))
             throw ComponentError("vertexMass must be > 0");
         mass_.mass = d_vertexMass.value();
@@ -47,7 +47,7 @@ void UniformMass<Types>::addForce(const Configuration&, DofVector& f) const {
     const StateLayout& l = state_->layout();
     const Vec3 weight = mass_.mass * gravity_;
     for (int i = 0; i < l.size; ++i)
-        f.segment<3>(dofIndex<Types>(l, static_cast<Index>(i))) += weight;
+        f.segment<n>(dofIndex<Types>(l, static_cast<Index>(i))) += weight.head<n>();
 }
 
 template <class Types>
@@ -62,7 +62,11 @@ void UniformMass<Types>::addMassMatrix(const Configuration& q, MatrixAccumulator
     const Mat3 translational = scale * mass_.mass * Mat3::Identity();
     for (int i = 0; i < l.size; ++i) {
         const int d = dofIndex<Types>(l, static_cast<Index>(i));
-        M.addBlock(d, d, translational);
+        if constexpr (n == 3)
+            M.addBlock(d, d, translational);
+        else
+            for (int c = 0; c < n; ++c)
+                M.add(d + c, d + c, scale * mass_.mass);
         if constexpr (Types::kind == StateKind::Rigid3)
             M.addBlock(d + 3, d + 3, scale * worldInertia(q, static_cast<Index>(i)));
     }
@@ -74,7 +78,7 @@ double UniformMass<Types>::kineticEnergy(const Configuration& q, const DofVector
     double e = 0;
     for (int i = 0; i < l.size; ++i) {
         const int d = dofIndex<Types>(l, static_cast<Index>(i));
-        e += 0.5 * mass_.mass * v.segment<3>(d).squaredNorm();
+        e += 0.5 * mass_.mass * v.segment<n>(d).squaredNorm();
         if constexpr (Types::kind == StateKind::Rigid3) {
             const Vec3 w = v.segment<3>(d + 3);
             e += 0.5 * w.dot(worldInertia(q, static_cast<Index>(i)) * w);
@@ -99,9 +103,11 @@ void UniformMass<Types>::addInertialForce(const Configuration& q, const DofVecto
 
 template class UniformMass<Vec3Types>;
 template class UniformMass<Rigid3Types>;
+template class UniformMass<Vec1Types>;
+template class UniformMass<Vec2Types>;
 
 namespace {
-const bool registered = registerForStateTypes<UniformMass>(
+const bool registered = registerForAllStateTypes<UniformMass>(
     {.tag = "UniformMass", .description = "Equal mass on every point or frame; gravity as its potential"});
 } // namespace
 

@@ -1,7 +1,8 @@
 #pragma once
-/// UniformMass<Vec3d | Rigid3d>: the same mass on every point of a state
-/// (SOFA's tag). Its potential energy is the weight, E = -sum_i m g . x_i,
-/// with g the node's gravity. On rigid frames the mass matrix also holds the
+/// UniformMass<Vec3d | Rigid3d | Vec1d | Vec2d>: the same mass on every point
+/// of a state (SOFA's tag). Its potential energy is the weight,
+/// E = -sum_i m g . x_i, with g the node's gravity (on a Vec1 or Vec2 point,
+/// its first 1 or 2 components, as SOFA's). On rigid frames the mass matrix also holds the
 /// rotational inertia in world axes, R (m I) R^T, and the inertial force is
 /// the gyroscopic torque -w x (I_w w). Units: kg, kg m^2.
 
@@ -14,11 +15,11 @@ namespace flexgraph {
 template <class Types>
 class UniformMass final : public Mass {
 public:
-    /// Vec3: a mass (kg). Rigid3: SOFA's RigidMass "mass volume [inertia per unit mass]".
-    using VertexMass = std::conditional_t<Types::kind == StateKind::Vec3, double, RigidMass>;
+    /// Points: a mass (kg). Rigid3: SOFA's RigidMass "mass volume [inertia per unit mass]".
+    using VertexMass = std::conditional_t<isPointKind(Types::kind), double, RigidMass>;
 
     Data<VertexMass> d_vertexMass{this, "vertexMass", VertexMass{},
-                                  Types::kind == StateKind::Vec3
+                                  isPointKind(Types::kind)
                                       ? "mass of each point (kg); give this or totalMass"
                                       : "mass of each frame: 'mass volume [I00 I01 I02,I10 ...]', inertia per "
                                         "unit mass (m^2) in body axes; give this or totalMass"};
@@ -43,6 +44,8 @@ public:
     double pointMass() const { return mass_.mass; }
 
 private:
+    /// The translational DOFs of a point or frame (1, 2 or 3).
+    static constexpr int n = Types::spatialSize;
     /// World-frame inertia of frame i at q.
     Mat3 worldInertia(const Configuration& q, Index i) const;
 

@@ -41,7 +41,7 @@ void ConstantForceField<Types>::init(InitContext& ctx) {
             if (f.template tail<3>().squaredNorm() != 0)
                 throw ComponentError("a constant torque is not supported: it has no potential energy on "
                                      "rotations; give forces with zero torque");
-        forces_.push_back(f.template head<3>());
+        forces_.push_back(VecTypes<Types::spatialSize>::center(f.template head<Types::spatialSize>()));
     }
 }
 
@@ -56,14 +56,17 @@ double ConstantForceField<Types>::energy(const Configuration& q) const {
 template <class Types>
 void ConstantForceField<Types>::addForce(const Configuration&, DofVector& f) const {
     for (std::size_t k = 0; k < points_.size(); ++k)
-        f.segment<3>(dofIndex<Types>(state_->layout(), points_[k])) += forces_[k];
+        f.segment<Types::spatialSize>(dofIndex<Types>(state_->layout(), points_[k])) +=
+            forces_[k].template head<Types::spatialSize>();
 }
 
 template class ConstantForceField<Vec3Types>;
 template class ConstantForceField<Rigid3Types>;
+template class ConstantForceField<Vec1Types>;
+template class ConstantForceField<Vec2Types>;
 
 namespace {
-const bool registered = registerForStateTypes<ConstantForceField>(
+const bool registered = registerForAllStateTypes<ConstantForceField>(
     {.tag = "ConstantForceField", .description = "Constant force on chosen points (an external load)"});
 } // namespace
 

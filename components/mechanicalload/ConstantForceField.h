@@ -1,6 +1,7 @@
 #pragma once
-/// ConstantForceField<Vec3d | Rigid3d>: a constant force on chosen points
-/// (SOFA's tag), an external load with potential E = -sum_i f_i . x_i (J).
+/// ConstantForceField<Vec3d | Rigid3d | Vec1d | Vec2d>: a constant force on
+/// chosen points (SOFA's tag), an external load with potential
+/// E = -sum_i f_i . x_i (J); on Vec1/Vec2 points the force has 1 or 2 components.
 /// On rigid frames the force acts at the frame's origin; a constant torque
 /// has no potential energy on rotations, so torques must be zero.
 
@@ -34,7 +35,7 @@ public:
 private:
     const MechanicalState* state_ = nullptr;
     std::vector<Index> points_;
-    std::vector<Vec3> forces_; ///< per point of points_ (N)
+    std::vector<Vec3> forces_; ///< per point of points_ (N); 0 past a Vec1/Vec2 point's components
 };
 
 } // namespace flexgraph

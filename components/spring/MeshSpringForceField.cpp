@@ -59,8 +59,9 @@ public:
     void init(InitContext& ctx) override {
         state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
         const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
-        if (state_->kind() != StateKind::Vec3)
-            throw ComponentError("springs join Vec3d states; " + state_->path() + " is " + state_->templateName());
+        if (!isPointKind(state_->kind()))
+            throw ComponentError("springs join points (Vec1d, Vec2d, Vec3d); " + state_->path() + " is " +
+                                 state_->templateName());
         requireElementsIn(topology.edges(), "edge", topology.path(), *state_);
         requireElementsIn(topology.triangles(), "triangle", topology.path(), *state_);
         requireElementsIn(topology.quads(), "quad", topology.path(), *state_);
@@ -94,7 +95,7 @@ public:
     }
 
     void compileInto(SystemBuilder& builder) override {
-        network_.set(&state_->layout(), &state_->layout(), springs_);
+        network_.set(&state_->layout(), &state_->layout(), springs_, dofSize(state_->kind()));
         SpringNetworkForceField::compileInto(builder);
     }
 
@@ -133,7 +134,8 @@ private:
 const bool registered = registerComponent<MeshSpringForceField>(
     {.tag = "MeshSpringForceField",
      .description = "A spring on every edge of a topology's elements (SOFA's construction)",
-     .templateName = "Vec3d"});
+     .templateName = "Vec3d",
+     .templateAliases = {"Vec1d", "Vec2d"}});
 
 } // namespace
 } // namespace flexgraph

@@ -1,6 +1,8 @@
-/// RestShapeSpringsForceField<Vec3d | Rigid3d>: springs pulling points back
-/// to their rest positions (or to the positions of an external state), as in
-/// SOFA. Energy per point: 1/2 k |x - x0|^2, plus on rigid frames
+/// RestShapeSpringsForceField<Vec3d | Rigid3d | Vec1d | Vec2d>: springs
+/// pulling points back to their rest positions (or to the positions of an
+/// external state), as in SOFA. Energy per point: 1/2 k |x - x0|^2 (x in 1,
+/// 2 or 3 dimensions: on a DistanceMapping's Vec1 output, a stiff spring on
+/// the distance), plus on rigid frames
 /// 1/2 k_a |theta|^2 with theta = log(R R0^T) the rotation vector from rest.
 /// The rotational force is -k_a theta; the stiffness is the symmetric part of
 /// its derivative, k_a sym(J_l^-1(theta)), exact at equilibrium.
@@ -68,7 +70,7 @@ public:
         for (std::size_t k = 0; k < points_.size(); ++k) {
             const auto [dx, theta] = offset(q, k);
             const int d = dofIndex<Types>(state_->layout(), points_[k]);
-            f.segment<3>(d) -= stiffness_[k] * dx;
+            f.segment<n>(d) -= stiffness_[k] * dx.template head<n>();
             if constexpr (Types::kind == StateKind::Rigid3)
                 f.segment<3>(d + 3) -= angular_[k] * theta;
         }
@@ -77,7 +79,11 @@ public:
     void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
         for (std::size_t k = 0; k < points_.size(); ++k) {
             const int d = dofIndex<Types>(state_->layout(), points_[k]);
-            K.addBlock(d, d, scale * stiffness_[k] * Mat3::Identity());
+            if constexpr (n == 3)
+                K.addBlock(d, d, scale * stiffness_[k] * Mat3::Identity());
+            else
+                for (int c = 0; c < n; ++c)
+                    K.add(d + c, d + c, scale * stiffness_[k]);
             if constexpr (Types::kind == StateKind::Rigid3) {
                 const Mat3 j = rotation::invLeftJacobian(offset(q, k).second);
                 K.addBlock(d + 3, d + 3, scale * angular_[k] * 0.5 * (j + j.transpose()));
@@ -130,8 +136,11 @@ private:
             return {x.center - anchors_[k].center,
                     rotation::logMap(x.orientation * anchors_[k].orientation.conjugate())};
         else
-            return {x - anchors_[k], Vec3::Zero()};
+            return {Types::center(x) - Types::center(anchors_[k]), Vec3::Zero()};
     }
+
+    /// The translational DOFs of a point or frame (1, 2 or 3).
+    static constexpr int n = Types::spatialSize;
 
     const MechanicalState* state_ = nullptr;
     std::vector<Index> points_;
@@ -139,7 +148,7 @@ private:
     std::vector<typename Types::Coord> anchors_;
 };
 
-const bool registered = registerForStateTypes<RestShapeSpringsForceField>(
+const bool registered = registerForAllStateTypes<RestShapeSpringsForceField>(
     {.tag = "RestShapeSpringsForceField", .description = "Springs pulling points back to their rest shape"});
 
 } // namespace

@@ -1,7 +1,8 @@
 /// SpringForceField (alias StiffSpringForceField): linear springs between
 /// points of one state, or of two states (object1, object2), given as SOFA's
 /// "i j ks kd L" list or as index lists with shared stiffness and damping.
-/// Physics: SpringNetwork.h.
+/// Physics: SpringNetwork.h. The states hold points of one kind: Vec3d, or
+/// SOFA's 1-D and 2-D points (the template names the kind; the states decide).
 
 #include "components/spring/SpringNetwork.h"
 #include "framework/core/Node.h"
@@ -49,8 +50,12 @@ public:
         second_ = l_object2.get() != nullptr ? l_object2.get() : first_;
         ctx.require(*second_);
         for (const MechanicalState* s : {first_, second_})
-            if (s->kind() != StateKind::Vec3)
-                throw ComponentError("springs join Vec3d states; " + s->path() + " is " + s->templateName());
+            if (!isPointKind(s->kind()))
+                throw ComponentError("springs join points (Vec1d, Vec2d, Vec3d); " + s->path() + " is " +
+                                     s->templateName());
+        if (first_->kind() != second_->kind())
+            throw ComponentError("springs join points of one kind; " + first_->path() + " is " +
+                                 first_->templateName() + " but " + second_->path() + " is " + second_->templateName());
         const bool fromList = d_springs.isSet();
         if (fromList && (d_indices1.isSet() || d_indices2.isSet()))
             throw ComponentError("give springs either as 'spring' or as indices1/indices2, not both");
@@ -68,7 +73,7 @@ public:
         std::vector<SpringNetwork::Spring> springs;
         for (const LinearSpring& s : springs_)
             springs.push_back({s.a, s.b, s.stiffness, s.damping, s.restLength, d_elongationOnly.value()});
-        network_.set(&first_->layout(), &second_->layout(), std::move(springs));
+        network_.set(&first_->layout(), &second_->layout(), std::move(springs), dofSize(first_->kind()));
         SpringNetworkForceField::compileInto(builder);
     }
 
@@ -113,7 +118,8 @@ const bool registered = registerComponent<SpringForceField>(
     {.tag = "SpringForceField",
      .description = "Linear springs between points of one or two states (implicit damping)",
      .templateName = "Vec3d",
-     .aliases = {"StiffSpringForceField"}});
+     .aliases = {"StiffSpringForceField"},
+     .templateAliases = {"Vec1d", "Vec2d"}});
 
 } // namespace
 } // namespace flexgraph

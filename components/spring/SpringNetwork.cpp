@@ -63,10 +63,35 @@ SpringState springState(const S& s, const Vec3& xa, const Vec3& xb) {
 
 } // namespace
 
+Vec3 SpringNetwork::point(const Configuration& q, const StateLayout& l, Index i) const {
+    if (dimension_ == 3)
+        return q.point(l, i);
+    Vec3 p = Vec3::Zero();
+    for (int c = 0; c < dimension_; ++c)
+        p[c] = q.q[static_cast<std::size_t>(l.coordOffset + dimension_ * static_cast<int>(i) + c)];
+    return p;
+}
+
+void SpringNetwork::addSpringBlock(MatrixAccumulator& K, const Spring& s, const Mat3& block) const {
+    const int a = dof(*first_, s.a), b = dof(*second_, s.b);
+    if (dimension_ == 3) {
+        K.addPairBlock(a, b, block);
+        return;
+    }
+    // The Hessian on the point's own coordinates: the block's leading part.
+    for (int r = 0; r < dimension_; ++r)
+        for (int c = 0; c < dimension_; ++c) {
+            K.add(a + r, a + c, block(r, c));
+            K.add(b + r, b + c, block(r, c));
+            K.add(a + r, b + c, -block(r, c));
+            K.add(b + r, a + c, -block(r, c));
+        }
+}
+
 double SpringNetwork::energy(const Configuration& q) const {
     double e = 0;
     for (const Spring& s : springs_) {
-        const SpringState st = springState(s, q.point(*first_, s.a), q.point(*second_, s.b));
+        const SpringState st = springState(s, point(q, *first_, s.a), point(q, *second_, s.b));
         if (st.active)
             e += 0.5 * s.stiffness * (st.length - s.restLength) * (st.length - s.restLength);
     }
@@ -75,26 +100,29 @@ double SpringNetwork::energy(const Configuration& q) const {
 
 void SpringNetwork::addForce(const Configuration& q, DofVector& f) const {
     for (const Spring& s : springs_) {
-        const SpringState st = springState(s, q.point(*first_, s.a), q.point(*second_, s.b));
+        const SpringState st = springState(s, point(q, *first_, s.a), point(q, *second_, s.b));
         if (!st.active)
             continue;
         // Tension pulls a towards b.
         const Vec3 tension = s.stiffness * (st.length - s.restLength) * st.u;
-        f.segment<3>(dofIndex<Vec3Types>(*first_, s.a)) += tension;
-        f.segment<3>(dofIndex<Vec3Types>(*second_, s.b)) -= tension;
+        const int a = dof(*first_, s.a), b = dof(*second_, s.b);
+        for (int c = 0; c < dimension_; ++c) {
+            f[a + c] += tension[c];
+            f[b + c] -= tension[c];
+        }
     }
 }
 
 void SpringNetwork::addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const {
     for (const Spring& s : springs_) {
-        const SpringState st = springState(s, q.point(*first_, s.a), q.point(*second_, s.b));
+        const SpringState st = springState(s, point(q, *first_, s.a), point(q, *second_, s.b));
         if (!st.active)
             continue;
         const Mat3 uu = st.u * st.u.transpose();
         Mat3 block = s.stiffness * uu;
         if (st.length > 0)
             block += s.stiffness * (1.0 - s.restLength / st.length) * (Mat3::Identity() - uu);
-        K.addPairBlock(dofIndex<Vec3Types>(*first_, s.a), dofIndex<Vec3Types>(*second_, s.b), scale * block);
+        addSpringBlock(K, s, scale * block);
     }
 }
 
@@ -102,11 +130,10 @@ void SpringNetwork::addDamping(const Configuration& q, MatrixAccumulator& C, dou
     for (const Spring& s : springs_) {
         if (s.damping == 0)
             continue;
-        const SpringState st = springState(s, q.point(*first_, s.a), q.point(*second_, s.b));
+        const SpringState st = springState(s, point(q, *first_, s.a), point(q, *second_, s.b));
         if (!st.active)
             continue;
-        C.addPairBlock(dofIndex<Vec3Types>(*first_, s.a), dofIndex<Vec3Types>(*second_, s.b),
-                       scale * s.damping * st.u * st.u.transpose());
+        addSpringBlock(C, s, scale * s.damping * st.u * st.u.transpose());
     }
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 /// The physics shared by the spring force fields: a set of linear springs
-/// between points of two Vec3 states (possibly the same one).
+/// between points of two states of one point kind (possibly the same state):
+/// Vec3, or SOFA's 1-D and 2-D points (Vec1, Vec2), whose springs are the
+/// same formulas on (x, 0, 0) and (x, y, 0), restricted to their DOFs.
 ///
 /// A spring of stiffness ks (N/m) and rest length L (m) between x_a and x_b
 /// stores E = 1/2 ks (d - L)^2 with d = |x_b - x_a|; with elongationOnly, only
@@ -43,10 +45,12 @@ public:
         bool elongationOnly;
     };
 
-    void set(const StateLayout* first, const StateLayout* second, std::vector<Spring> springs) {
+    /// `dimension`: the points' 1, 2 or 3 coordinates (Vec1, Vec2, Vec3).
+    void set(const StateLayout* first, const StateLayout* second, std::vector<Spring> springs, int dimension = 3) {
         first_ = first;
         second_ = second;
         springs_ = std::move(springs);
+        dimension_ = dimension;
     }
     const std::vector<Spring>& springs() const { return springs_; }
 
@@ -57,9 +61,16 @@ public:
     bool hasDamping() const;
 
 private:
+    /// Point i of a state in 3-D (0 past its dimension).
+    Vec3 point(const Configuration& q, const StateLayout& l, Index i) const;
+    int dof(const StateLayout& l, Index i) const { return l.dofOffset + dimension_ * static_cast<int>(i); }
+    /// Adds a spring's 3x3 block [B -B; -B B], cut to the points' dimension.
+    void addSpringBlock(MatrixAccumulator& K, const Spring& s, const Mat3& block) const;
+
     const StateLayout* first_ = nullptr;
     const StateLayout* second_ = nullptr;
     std::vector<Spring> springs_;
+    int dimension_ = 3;
 };
 
 /// A force field whose energy is a SpringNetwork's; subclasses build the springs.

@@ -23,12 +23,22 @@ Vec3 place(const Vec3& p, const Vec3& scale, const Quat& rotation, const Vec3& t
     return rotation * p.cwiseProduct(scale) + translation;
 }
 
-template <class Coord>
-Coord identityCoord() {
-    if constexpr (std::is_same_v<Coord, Vec3>)
-        return Vec3::Zero();
+template <class Types>
+typename Types::Coord identityCoord() {
+    if constexpr (isPointKind(Types::kind))
+        return Types::Coord::Zero();
     else
         return Rigid3{};
+}
+
+/// A 3-D position as a point of `Types`: a Vec1 or Vec2 point keeps its
+/// first 1 or 2 coordinates (SOFA's DataTypes::set); a frame has no rotation.
+template <class Types>
+typename Types::Coord fromSpace(const Vec3& p) {
+    if constexpr (isPointKind(Types::kind))
+        return p.head<Types::spatialSize>();
+    else
+        return Rigid3{p, Quat::Identity()};
 }
 
 template <class Deriv>
@@ -73,8 +83,9 @@ void MechanicalObject<Types>::transform(std::vector<Coord>& coords, const Vec3& 
         return;
     const Quat r = eulerDegrees(rotationDegrees);
     for (Coord& c : coords) {
-        if constexpr (Types::kind == StateKind::Vec3) {
-            c = place(c, scale, r, translation);
+        if constexpr (isPointKind(Types::kind)) {
+            // A Vec1 or Vec2 point is placed as (x, 0, 0) or (x, y, 0), then cut back.
+            c = fromSpace<Types>(place(Types::center(c), scale, r, translation));
         } else {
             c.center = place(c.center, scale, r, translation);
             c.orientation = (r * c.orientation).normalized();
@@ -98,19 +109,16 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
             topology = findInContext<Topology>(*node(), "topology");
         if (topology != nullptr && topology->node() == node()) {
             ctx.require(*topology);
-            if constexpr (Types::kind == StateKind::Vec3)
-                positions = topology->points();
-            else if (!topology->points().empty())
-                for (const Vec3& p : topology->points())
-                    positions.push_back(Rigid3{p, Quat::Identity()});
+            for (const Vec3& p : topology->points())
+                positions.push_back(fromSpace<Types>(p));
         }
         if (positions.empty() && sizeField > 0)
-            positions.assign(static_cast<std::size_t>(sizeField), identityCoord<Coord>());
+            positions.assign(static_cast<std::size_t>(sizeField), identityCoord<Types>());
         if (positions.empty() && !d_size.isSet())
             positions = positionsFromMapping(ctx);
         if (positions.empty() && !d_size.isSet() && mappingInto(*node(), *this) == nullptr) {
             // SOFA's MechanicalObject holds one point (frame) until told otherwise.
-            positions.assign(1, identityCoord<Coord>());
+            positions.assign(1, identityCoord<Types>());
             ctx.diagnostics().notice(location(), path(),
                                      "no positions, size or topology given: one point at the origin, SOFA's default");
         }
@@ -250,11 +258,14 @@ std::vector<Vec3> MechanicalObject<Types>::restCenters() const {
 
 template class MechanicalObject<Vec3Types>;
 template class MechanicalObject<Rigid3Types>;
+template class MechanicalObject<Vec1Types>;
+template class MechanicalObject<Vec2Types>;
 
 namespace {
-const bool registered = registerForStateTypes<MechanicalObject>(
+const bool registered = registerForAllStateTypes<MechanicalObject>(
     {.tag = "MechanicalObject",
-     .description = "Positions and velocities of points (Vec3d, the default) or rigid frames (Rigid3d)",
+     .description = "Positions and velocities of points (Vec3d, the default; Vec1d, Vec2d: 1-D and 2-D points) "
+                    "or rigid frames (Rigid3d)",
      .templateFromContext = false});
 } // namespace
 

@@ -1,6 +1,8 @@
 #pragma once
-/// MechanicalObject<Vec3d | Rigid3d>: the positions, velocities and rest
-/// positions of a set of points or rigid frames (SOFA's tag and fields).
+/// MechanicalObject<Vec3d | Rigid3d | Vec1d | Vec2d>: the positions,
+/// velocities and rest positions of a set of points (of 3, 1 or 2
+/// coordinates) or rigid frames (SOFA's tag and fields). The placement
+/// fields act on a Vec1/Vec2 point as on (x, 0, 0) / (x, y, 0).
 /// Units: m, m/s; rotations as unit quaternions, angular velocity in rad/s
 /// about world axes.
 
@@ -118,5 +120,7 @@ private:
 
 using MechanicalObject3 = MechanicalObject<Vec3Types>;
 using MechanicalObjectRigid3 = MechanicalObject<Rigid3Types>;
+using MechanicalObject1 = MechanicalObject<Vec1Types>;
+using MechanicalObject2 = MechanicalObject<Vec2Types>;
 
 } // namespace flexgraph

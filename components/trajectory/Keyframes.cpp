@@ -7,7 +7,7 @@
 namespace flexgraph {
 
 const char* kindName(StateKind kind) {
-    return kind == StateKind::Vec3 ? Vec3Types::name : Rigid3Types::name;
+    return stateTemplateName(kind);
 }
 
 std::string keyframeProblem(const Keyframes& k) {

@@ -14,10 +14,11 @@
 namespace flexgraph {
 
 struct Keyframes {
-    std::string hand;                 ///< the hand's name ("left"); may be empty for an inline trajectory
-    StateKind kind = StateKind::Vec3; ///< Vec3: positions only; Rigid3: positions and orientations
-    std::vector<double> times;        ///< strictly increasing (s)
-    std::vector<Rigid3> poses;        ///< one per time
+    std::string hand; ///< the hand's name ("left"); may be empty for an inline trajectory
+    StateKind kind =
+        StateKind::Vec3;       ///< Vec3: positions only; Rigid3: positions and orientations (a hand is never Vec1/Vec2)
+    std::vector<double> times; ///< strictly increasing (s)
+    std::vector<Rigid3> poses; ///< one per time
 
     bool operator==(const Keyframes&) const = default;
 };

@@ -37,6 +37,9 @@ public:
 
     void init(InitContext& ctx) override {
         state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
+        if (!(state_->kind() == StateKind::Vec3 || state_->kind() == StateKind::Rigid3))
+            throw ComponentError("the state " + state_->path() + " is " + stateTemplateName(state_->kind()) +
+                                 ": a hand is drawn at a 3-D point (Vec3d) or frame (Rigid3d)");
         requireIndexIn(d_index.value(), *state_, "handIndex", "entries");
         q_.resize(static_cast<std::size_t>(state_->coordCount()));
     }

@@ -12,6 +12,10 @@ std::string canonicalStateTemplate(std::string_view t) {
     t = text::trim(t);
     if (t == "Vec3" || t == "Vec3d" || t == "Vec3Types" || t == "Vec3dTypes")
         return "Vec3d";
+    if (t == "Vec1" || t == "Vec1d" || t == "Vec1Types" || t == "Vec1dTypes")
+        return "Vec1d";
+    if (t == "Vec2" || t == "Vec2d" || t == "Vec2Types" || t == "Vec2dTypes")
+        return "Vec2d";
     if (t == "Rigid" || t == "Rigid3" || t == "Rigid3d" || t == "Rigid3Types" || t == "Rigid3dTypes")
         return "Rigid3d";
     return std::string(t);
@@ -20,10 +24,10 @@ std::string canonicalStateTemplate(std::string_view t) {
 /// SOFA's state kinds that flexgraph has no state for, by their spellings.
 const char* missingStateKind(std::string_view t) {
     t = text::trim(t);
-    if (t == "Vec1" || t == "Vec1d" || t == "Vec1f")
-        return "1-D points";
-    if (t == "Vec2" || t == "Vec2d" || t == "Vec2f")
-        return "2-D points";
+    if (t == "Vec1f")
+        return "1-D points in single precision";
+    if (t == "Vec2f")
+        return "2-D points in single precision";
     if (t == "Vec6" || t == "Vec6d" || t == "Vec6f")
         return "6-D vectors";
     if (t == "Rigid2" || t == "Rigid2d" || t == "Rigid2f")
@@ -44,7 +48,7 @@ bool isStateTemplate(std::string_view t) {
     if (const std::size_t comma = t.find(','); comma != std::string_view::npos)
         return isStateTemplate(t.substr(0, comma)) && isStateTemplate(t.substr(comma + 1));
     const std::string c = canonicalStateTemplate(t);
-    return c == "Vec3d" || c == "Rigid3d";
+    return c == "Vec1d" || c == "Vec2d" || c == "Vec3d" || c == "Rigid3d";
 }
 
 std::optional<std::string> missingStateKindProblem(std::string_view t) {
@@ -54,8 +58,8 @@ std::optional<std::string> missingStateKindProblem(std::string_view t) {
         const std::string_view part = text::trim(rest.substr(0, comma));
         if (const char* kind = missingStateKind(part))
             return "template " + text::quoted(t) + " names SOFA's " + std::string(kind) + " (" + std::string(part) +
-                   "), a state kind flexgraph does not have: flexgraph's states are Vec3d (3-D points) and "
-                   "Rigid3d (3-D rigid frames)";
+                   "), a state kind flexgraph does not have: flexgraph's states are Vec1d, Vec2d and Vec3d "
+                   "(1-, 2- and 3-D points) and Rigid3d (3-D rigid frames)";
         if (comma == std::string_view::npos)
             return std::nullopt;
         rest.remove_prefix(comma + 1);

@@ -83,6 +83,15 @@ struct Tuple<double> {
 };
 
 template <>
+struct Tuple<Vec1> {
+    static constexpr int size = 1;
+    static constexpr const char* name = "Vec1";
+    static void set(Vec1& t, int, std::string_view tok) { t[0] = parseNumber(tok); }
+    static void print(const Vec1& t, std::string& out) { text::appendDouble(out, t[0]); }
+    static void finish(Vec1&) {}
+};
+
+template <>
 struct Tuple<Vec2> {
     static constexpr int size = 2;
     static constexpr const char* name = "Vec2";

@@ -9,7 +9,8 @@
 
 namespace flexgraph {
 
-using Vec2 = Eigen::Vector2d; ///< texture coordinates (u, v)
+using Vec1 = Eigen::Matrix<double, 1, 1>; ///< a 1-D point (SOFA's Vec1d), e.g. a distance
+using Vec2 = Eigen::Vector2d;             ///< texture coordinates (u, v), a 2-D point
 using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat3 = Eigen::Matrix3d;

@@ -10,10 +10,6 @@ namespace flexgraph {
 
 namespace {
 
-const char* kindName(StateKind k) {
-    return k == StateKind::Vec3 ? "Vec3d" : "Rigid3d";
-}
-
 /// The one object of type T in `node`; nullptr if none; an error naming them if several.
 template <class T>
 T* onlyIn(const Node& node, std::string_view what, const std::string& linkName) {
@@ -94,8 +90,9 @@ void Mapping::resolveInputs(InitContext& ctx) {
         if (std::find(inputs_.begin(), inputs_.end(), &in) != inputs_.end())
             throw ComponentError("input names " + in.path() + " twice");
         if (!inputs_.empty() && in.kind() != inputs_.front()->kind())
-            throw ComponentError("inputs " + inputs_.front()->path() + " (" + kindName(inputs_.front()->kind()) +
-                                 ") and " + in.path() + " (" + kindName(in.kind()) + ") are of different kinds");
+            throw ComponentError("inputs " + inputs_.front()->path() + " (" +
+                                 stateTemplateName(inputs_.front()->kind()) + ") and " + in.path() + " (" +
+                                 stateTemplateName(in.kind()) + ") are of different kinds");
         inputs_.push_back(&in);
     }
 }
@@ -125,8 +122,8 @@ void Mapping::init(InitContext& ctx) {
     resolveOutput(ctx);
     const MechanicalState& in = *inputs_.front();
     if (!supports(in.kind(), output_->mappedKind()))
-        throw ComponentError("maps " + in.path() + " (" + kindName(in.kind()) + ") to " +
-                             output_->mappedComponent().path() + " (" + kindName(output_->mappedKind()) +
+        throw ComponentError("maps " + in.path() + " (" + stateTemplateName(in.kind()) + ") to " +
+                             output_->mappedComponent().path() + " (" + stateTemplateName(output_->mappedKind()) +
                              "); this mapping maps " + supportedTemplates());
     initMapping(ctx);
 }

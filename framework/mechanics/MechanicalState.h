@@ -16,7 +16,7 @@ namespace flexgraph {
 class MechanicalState : public Component, public MappingOutput {
 public:
     virtual StateKind kind() const = 0;
-    /// Number of points (Vec3) or frames (Rigid3).
+    /// Number of points (Vec1, Vec2, Vec3) or frames (Rigid3).
     virtual int size() const = 0;
     int coordCount() const { return size() * coordSize(kind()); }
     int dofCount() const { return size() * dofSize(kind()); }
@@ -33,7 +33,9 @@ public:
     virtual void writeVelocities(double* v) const = 0;
     virtual void readVelocities(const double* v) = 0;
 
-    /// The points' current (or rest) positions; a Rigid3 frame gives its origin.
+    /// The points' current (or rest) positions in 3-D, for rendering, exporters
+    /// and geometric queries: a Rigid3 frame gives its origin, a Vec1 point x
+    /// is (x, 0, 0) and a Vec2 point (x, y, 0).
     virtual std::vector<Vec3> centers() const = 0;
     virtual std::vector<Vec3> restCenters() const = 0;
 

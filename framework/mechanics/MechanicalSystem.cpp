@@ -158,10 +158,20 @@ void retractState(const StateLayout& l, const Configuration& q, const DofVector&
 void MechanicalSystem::retract(const Configuration& q, const DofVector& dx, double alpha, Configuration& out) const {
     out.q.resize(q.q.size());
     for (const MechanicalState* s : states) {
-        if (s->kind() == StateKind::Vec3)
+        switch (s->kind()) {
+        case StateKind::Vec1:
+            retractState<Vec1Types>(s->layout(), q, dx, alpha, out);
+            break;
+        case StateKind::Vec2:
+            retractState<Vec2Types>(s->layout(), q, dx, alpha, out);
+            break;
+        case StateKind::Vec3:
             retractState<Vec3Types>(s->layout(), q, dx, alpha, out);
-        else
+            break;
+        case StateKind::Rigid3:
             retractState<Rigid3Types>(s->layout(), q, dx, alpha, out);
+            break;
+        }
     }
 }
 
@@ -174,8 +184,11 @@ void MechanicalSystem::difference(const Configuration& a, const Configuration& b
         const StateLayout& l = s->layout();
         for (int i = 0; i < l.size; ++i) {
             const auto k = static_cast<Index>(i);
-            if (s->kind() == StateKind::Vec3) {
-                d.segment<3>(l.dofOffset + 3 * i) = a.point(l, k) - b.point(l, k);
+            if (isPointKind(s->kind())) { // points subtract, in any dimension
+                const int n = dofSize(s->kind()), at = l.coordOffset + n * i;
+                for (int c = 0; c < n; ++c)
+                    d[l.dofOffset + n * i + c] =
+                        a.q[static_cast<std::size_t>(at + c)] - b.q[static_cast<std::size_t>(at + c)];
                 continue;
             }
             const Rigid3 ra = a.frame(l, k), rb = b.frame(l, k);

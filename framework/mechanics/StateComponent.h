@@ -1,5 +1,6 @@
 #pragma once
-/// Helpers for components templated on the state type (Vec3Types, Rigid3Types).
+/// Helpers for components templated on the state type (Vec3Types, Rigid3Types,
+/// Vec1Types, Vec2Types).
 
 #include <string>
 
@@ -28,6 +29,18 @@ bool registerForStateTypes(ComponentInfo info) {
     rigid.templateName = Rigid3Types::name;
     const bool vec3 = registerComponent<C<Vec3Types>>(std::move(info));
     return registerComponent<C<Rigid3Types>>(std::move(rigid)) && vec3;
+}
+
+/// Registers the Vec3d, Rigid3d, Vec1d and Vec2d variants (SOFA's templates of
+/// masses, springs, loads and constraints that work on points of any dimension).
+template <template <class> class C>
+bool registerForAllStateTypes(ComponentInfo info) {
+    ComponentInfo vec1 = info, vec2 = info;
+    vec1.templateName = Vec1Types::name;
+    vec2.templateName = Vec2Types::name;
+    const bool main = registerForStateTypes<C>(std::move(info));
+    const bool one = registerComponent<C<Vec1Types>>(std::move(vec1));
+    return registerComponent<C<Vec2Types>>(std::move(vec2)) && one && main;
 }
 
 } // namespace flexgraph

@@ -50,6 +50,11 @@ inline std::string state(const std::string& templateName, const std::string& nam
         return "  <MechanicalObject name=\"" + name +
                "\" template=\"Rigid3d\" position=\"0 0 0 0 0 0 1  1 0 0 0 0 0 1  2 0 0 0 0 0 1\"/>\n"
                "  <UniformMass vertexMass=\"1\"/>\n";
+    if (templateName == "Vec1d" || templateName == "Vec2d")
+        return "  <MechanicalObject name=\"" + name + "\" template=\"" + templateName + "\" position=\"" +
+               (templateName == "Vec1d" ? "0  1  2" : "0 0  1 0  0 1") +
+               "\"/>\n"
+               "  <UniformMass vertexMass=\"1\"/>\n";
     return "  <MechanicalObject name=\"" + name +
            "\" position=\"0 0 0  1 0 0  0 1 0\"/>\n"
            "  <UniformMass vertexMass=\"1\"/>\n";
@@ -60,24 +65,36 @@ inline IndexFieldFixture onState(const std::string& tag, const std::string& temp
     return {tag, templateName, field, "", root(state(templateName) + "  " + component + "\n"), "1", "", 3};
 }
 
-/// The state-indexed fields of the components registered for Vec3d and Rigid3d.
+/// The total force of ConstantForceField's fixtures, in the template's numbers.
+inline std::string unitForce(const std::string& templateName) {
+    return templateName == "Rigid3d" ? "0 0 1 0 0 0"
+           : templateName == "Vec1d" ? "1"
+           : templateName == "Vec2d" ? "0 1"
+                                     : "0 0 1";
+}
+
+/// The state-indexed fields of the components registered for Vec3d and
+/// Rigid3d (and, for those SOFA templates on them, Vec1d and Vec2d).
 inline void addStateFields(std::vector<IndexFieldFixture>& out) {
-    for (const std::string t : {"Vec3d", "Rigid3d"}) {
+    for (const std::string t : {"Vec3d", "Rigid3d", "Vec1d", "Vec2d"}) {
         const std::string tt = " template=\"" + t + "\"";
-        const std::string flags = t == "Rigid3d" ? "1 1 1 1 1 @VALUE@" : "1 1 @VALUE@";
+        const bool spatial = t == "Vec3d" || t == "Rigid3d";
         out.push_back(onState("FixedProjectiveConstraint", t, "indices",
                               "<FixedProjectiveConstraint" + tt + " indices=\"0 @VALUE@\"/>"));
-        out.push_back(onState("PartialFixedProjectiveConstraint", t, "indices",
-                              "<PartialFixedProjectiveConstraint" + tt + " indices=\"0 @VALUE@\"/>"));
-        IndexFieldFixture directions =
-            onState("PartialFixedProjectiveConstraint", t, "fixedDirections",
-                    "<PartialFixedProjectiveConstraint" + tt + " fixedDirections=\"" + flags + "\"/>");
-        directions.validValue = "0";
-        directions.firstInvalid = 2; // flags are 0 or 1
-        out.push_back(directions);
-        out.push_back(onState("ConstantForceField", t, "indices",
-                              "<ConstantForceField" + tt + " indices=\"@VALUE@\" totalForce=\"" +
-                                  (t == "Rigid3d" ? "0 0 1 0 0 0" : "0 0 1") + "\"/>"));
+        if (spatial) {
+            const std::string flags = t == "Rigid3d" ? "1 1 1 1 1 @VALUE@" : "1 1 @VALUE@";
+            out.push_back(onState("PartialFixedProjectiveConstraint", t, "indices",
+                                  "<PartialFixedProjectiveConstraint" + tt + " indices=\"0 @VALUE@\"/>"));
+            IndexFieldFixture directions =
+                onState("PartialFixedProjectiveConstraint", t, "fixedDirections",
+                        "<PartialFixedProjectiveConstraint" + tt + " fixedDirections=\"" + flags + "\"/>");
+            directions.validValue = "0";
+            directions.firstInvalid = 2; // flags are 0 or 1
+            out.push_back(directions);
+        }
+        out.push_back(
+            onState("ConstantForceField", t, "indices",
+                    "<ConstantForceField" + tt + " indices=\"@VALUE@\" totalForce=\"" + unitForce(t) + "\"/>"));
         out.push_back(onState("RestShapeSpringsForceField", t, "points",
                               "<RestShapeSpringsForceField" + tt + " points=\"0 @VALUE@\" stiffness=\"10\"/>"));
         IndexFieldFixture external = onState(
@@ -89,6 +106,8 @@ inline void addStateFields(std::vector<IndexFieldFixture>& out) {
                               " points=\"0 1\" external_rest_shape=\"@anchor/anchors\" external_points=\"0 @VALUE@\" "
                               "stiffness=\"10\"/>\n");
         out.push_back(external);
+        if (!spatial)
+            continue; // hands are 3-D
         const std::string trajectory =
             t == "Rigid3d" ? "<Trajectory name=\"path\" template=\"Rigid3d\" times=\"0 1\" positions=\"0 0 0 0 0 0 1  "
                              "0 0 1 0 0 0 1\"/>\n  "

@@ -59,6 +59,35 @@ TEST(ForceDerivatives, Rigid3ForceFields) {
                                    0.4, 3);
 }
 
+// SOFA's 1-D and 2-D points: gravity acts through its first 1 or 2 components.
+TEST(ForceDerivatives, Vec1ForceFields) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root" gravity="0.7 -9.81 1.2">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Vec1" name="dofs" position="0  1  2.5  -0.4"/>
+  <UniformMass template="Vec1d" totalMass="1.5"/>
+  <ConstantForceField template="Vec1" indices="1 2" forces="2  -0.5"/>
+  <RestShapeSpringsForceField template="Vec1" points="0 2 3" stiffness="30 7 0.5"/>
+  <SpringForceField template="Vec1" spring="0 1 100 0 0.7  1 2 55 0 2  3 2 10 0 1"/>
+</Node>)",
+                                   0.1, 4);
+}
+
+TEST(ForceDerivatives, Vec2ForceFields) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root" gravity="0.7 -9.81 1.2">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Vec2d" name="dofs" position="0 0  1 0  1 1  0.3 -0.2"/>
+  <UniformMass vertexMass="0.3"/>
+  <ConstantForceField template="Vec2" force="1 -2"/>
+  <RestShapeSpringsForceField template="Vec2" stiffness="30"/>
+  <SpringForceField spring="0 1 100 0 0.7  1 2 55 0 2"/>
+  <MeshTopology triangles="0 1 2  0 2 3"/>
+  <MeshSpringForceField name="mesh" template="Vec2" stiffness="12"/>
+</Node>)",
+                                   0.1, 5);
+}
+
 TEST(ForceDerivatives, SpringsBetweenTwoStates) {
     expectAllForceFieldsConsistent(R"(
 <Node name="root">
