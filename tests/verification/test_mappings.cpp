@@ -183,6 +183,34 @@ const MappedScene mappedScenes[] = {
   </Node>
 </Node>)",
      0.3, 12},
+    {"DistanceOfPointsWithSpringOnTheElongations", R"(
+<Node name="root" gravity="0 -9.81 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0  1 1 0  0 1 0.2"/>
+  <EdgeSetTopologyContainer edges="0 1  1 2  2 3  0 2"/>
+  <UniformMass vertexMass="0.1"/>
+  <Node name="distances">
+    <MechanicalObject template="Vec1" name="lengths"/>
+    <DistanceMapping template="Vec3,Vec1" restLengths="0.8 1.2 1 1.5" geometricStiffness="Exact"/>
+    <RestShapeSpringsForceField template="Vec1" stiffness="50 20 30 10"/>
+    <ConstantForceField template="Vec1" indices="1" force="0.7"/>
+  </Node>
+</Node>)",
+     0.2, 12},
+    {"DistanceOfFrameOriginsComputeDistance", R"(
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" name="frames"
+      position="0 0 0 0 0 0 1   1 0 0 0.3826834 0 0 0.9238795   1 1 0.5 0 0 0 1"/>
+  <EdgeSetTopologyContainer edges="0 1  1 2  2 0"/>
+  <Node name="distances">
+    <MechanicalObject template="Vec1"/>
+    <DistanceMapping template="Rigid3,Vec1" computeDistance="1" applyRestPosition="1"/>
+    <RestShapeSpringsForceField template="Vec1" stiffness="40"/>
+    <ConstantForceField template="Vec1" forces="1 -0.5 0.3"/>
+  </Node>
+</Node>)",
+     0.3, 18},
 };
 
 class MappedHarness : public ::testing::TestWithParam<MappedScene> {};
@@ -331,6 +359,94 @@ TEST(RigidMappingNewton, WithoutGeometricStiffnessConvergesOnlyLinearly) {
         EXPECT_LT(ratio, 0.95) << "step " << k;
     }
     EXPECT_GT(r.size(), newtonResiduals("Exact").size());
+}
+
+/// |gradient| per Newton step of a net of points held by stiff springs on
+/// the distances between them (DistanceMapping), pulled by loads.
+std::vector<double> distanceNewtonResiduals(const std::string& geometricStiffness) {
+    auto sim = test::makeSimulation(R"(
+<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0  1 1 0  0 1 0"/>
+  <EdgeSetTopologyContainer edges="0 1  1 2  2 3  3 0  0 2"/>
+  <RestShapeSpringsForceField stiffness="1" points="0"/>
+  <ConstantForceField indices="1 2 3" forces="0.8 -0.3 0.2  0.5 0.9 -0.4  -0.6 0.7 0.3"/>
+  <Node name="distances">
+    <MechanicalObject template="Vec1"/>
+    <DistanceMapping geometricStiffness=")" +
+                                    geometricStiffness + R"("/>
+    <RestShapeSpringsForceField template="Vec1" stiffness="20"/>
+  </Node>
+</Node>)");
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v, g;
+    system.gather(q, v);
+    StaticObjective objective(system);
+    std::vector<double> residuals;
+    for (int it = 0; it < 30; ++it) {
+        objective.gradient(q, g);
+        residuals.push_back(g.norm());
+        if (g.norm() < 1e-13)
+            break;
+        DenseAccumulator h(system.dofCount());
+        system.addStiffness(q, h, 1.0);
+        const DofVector dx = h.matrix.ldlt().solve(-g);
+        Configuration next;
+        system.retract(q, dx, 1.0, next);
+        q = next;
+    }
+    return residuals;
+}
+
+TEST(DistanceMappingNewton, ExactGeometricStiffnessConvergesQuadratically) {
+    const std::vector<double> r = distanceNewtonResiduals("Exact");
+    ASSERT_GE(r.size(), 4u);
+    ASSERT_LT(r.back(), 1e-12) << "Newton did not converge";
+    int quadraticSteps = 0;
+    for (std::size_t k = 1; k + 1 < r.size(); ++k) {
+        const double rate = std::log(r[k + 1] / r[0]) / std::log(r[k] / r[0]);
+        if (r[k] / r[0] < 1e-2 && r[k + 1] > 1e-13) {
+            std::printf("Newton through DistanceMapping: |g| %.3g -> %.3g, rate %.2f\n", r[k], r[k + 1], rate);
+            EXPECT_GT(rate, 1.8) << "step " << k << ": residual " << r[k] << " -> " << r[k + 1];
+            ++quadraticSteps;
+        }
+    }
+    EXPECT_GE(quadraticSteps, 1);
+}
+
+TEST(DistanceMappingNewton, WithoutGeometricStiffnessNeedsMoreSteps) {
+    const std::vector<double> exact = distanceNewtonResiduals("Exact");
+    const std::vector<double> none = distanceNewtonResiduals("None");
+    EXPECT_GT(none.size(), exact.size());
+}
+
+// A pendulum whose rod is a stiff spring on a DistanceMapping's output: under
+// implicit Euler the bob swings and its distance to the pivot stays the rod's
+// length (to the spring's stretch under the load, m (g + v^2/L) / k).
+TEST(DistanceMappingPendulum, KeepsItsLength) {
+    auto sim = test::makeSimulation(R"(
+<Node name="root" gravity="0 -9.81 0" dt="0.005">
+  <EulerImplicitSolver/> <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0"/>
+  <EdgeSetTopologyContainer edges="0 1"/>
+  <UniformMass vertexMass="0.1"/>
+  <FixedProjectiveConstraint indices="0"/>
+  <Node name="rod">
+    <MechanicalObject template="Vec1" name="elongation"/>
+    <DistanceMapping/>
+    <RestShapeSpringsForceField template="Vec1" stiffness="1e5"/>
+  </Node>
+</Node>)");
+    const auto& dofs = test::componentAt<MechanicalState>(*sim, "/root/dofs");
+    double lowest = 0;
+    for (int n = 0; n < 400; ++n) {
+        sim->step();
+        const Vec3 bob = dofs.centers()[1];
+        lowest = std::min(lowest, bob.y());
+        EXPECT_NEAR(bob.norm(), 1.0, 1e-4) << "step " << n;
+    }
+    EXPECT_LT(lowest, -0.99) << "the bob swung down through the bottom";
 }
 
 // A mass on a mapped state is J^T M J: point masses on a rigid body give its
