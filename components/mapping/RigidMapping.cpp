@@ -120,8 +120,8 @@ std::vector<Rigid3> RigidMapping::givenLocal(StateKind kind) const {
 
 bool RigidMapping::initialOutput(InitContext& ctx, StateKind kind, std::vector<double>& coords) {
     MechanicalState* in = inputForSizing(ctx);
-    if (in == nullptr || in->kind() != StateKind::Rigid3 || d_initialPoints.value().empty())
-        return false;
+    if (in == nullptr || !supports(in->kind(), kind) || d_initialPoints.value().empty())
+        return false; // an unsupported pair is reported by init
     const std::vector<Rigid3> local = givenLocal(kind);
     const std::vector<Rigid3> frames = restFrames(*in);
     coords.resize(local.size() * static_cast<std::size_t>(coordSize(kind)));

@@ -285,6 +285,9 @@ private:
         if (given(d_normal) || !writtenNormals_.empty() || !d_updateNormals.value())
             throw ComponentError("normal and updateNormals=\"false\" need the model's own vertices (src or position)");
         state_ = &resolveDependency(ctx, *this, l_state, "mechanical state");
+        if (!(state_->kind() == StateKind::Vec3 || state_->kind() == StateKind::Rigid3))
+            throw ComponentError("the state " + state_->path() + " is " + stateTemplateName(state_->kind()) +
+                                 ": a surface is drawn on 3-D points (Vec3d) or frame origins (Rigid3d)");
         vertexCount_ = pointCountOf(*state_);
         initEdges();
         if (given(d_triangles) || given(d_quads) || !edges_.empty()) {
