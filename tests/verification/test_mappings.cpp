@@ -183,6 +183,31 @@ const MappedScene mappedScenes[] = {
   </Node>
 </Node>)",
      0.3, 12},
+    {"IdentityVec2", R"(
+<Node name="root" gravity="0.3 -9.81 1.2">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Vec2" name="dofs" position="0 0  1 0  1 1  0 1.2"/>
+  <Node name="mapped">
+    <MechanicalObject template="Vec2" name="points"/>
+    <IdentityMapping template="Vec2,Vec2"/>
+    <UniformMass totalMass="2"/>
+    <SpringForceField spring="0 1 100 0 1  1 2 55 0 0.5  0 3 10 0 1.5"/>
+    <ConstantForceField indices="1" forces="1 2"/>
+  </Node>
+</Node>)",
+     0.1, 8},
+    {"SubsetOfVec1Points", R"(
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Vec1" name="dofs" position="0  1  2.5  4"/>
+  <Node name="mapped">
+    <MechanicalObject template="Vec1" name="points"/>
+    <SubsetMapping indices="3 1 2"/>
+    <SpringForceField spring="0 1 100 0 1  1 2 55 0 0.5"/>
+    <RestShapeSpringsForceField stiffness="7"/>
+  </Node>
+</Node>)",
+     0.1, 4},
     {"DistanceOfPointsWithSpringOnTheElongations", R"(
 <Node name="root" gravity="0 -9.81 0">
   <StaticSolver/> <SparseLDLSolver/>
