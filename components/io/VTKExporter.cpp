@@ -56,8 +56,6 @@ constexpr VtkName vtkName<double>{"Float64", "double", 1};
 template <>
 constexpr VtkName vtkName<Vec3>{"Float64", "double", 3};
 template <>
-constexpr VtkName vtkName<int>{"Int32", "int", 1};
-template <>
 constexpr VtkName vtkName<Index>{"UInt32", "unsigned_int", 1};
 template <>
 constexpr VtkName vtkName<std::int64_t>{"Int64", "long", 1};

@@ -1,4 +1,4 @@
-<!-- expect: bad value for 'resolution' (int): must be in [2, 10000000] -->
+<!-- expect: bad value for 'resolution' (int): must be in [2, 4194304] -->
 <Node name="root">
   <StringMeshCreator name="loader" resolution="1"/>
 </Node>
