@@ -40,11 +40,7 @@ public:
                                             "the edge's initial length (0 with computeDistance)"};
     Data<bool> d_computeDistance{this, "computeDistance", false,
                                  "rest lengths 0: the output is each edge's length, not its elongation"};
-    Data<std::string> d_geometricStiffness{
-        this, "geometricStiffness", "Stabilized",
-        "None, or Exact: the second derivative of the mapping in the Hessian (SOFA's Stabilized, its default, "
-        "and 1, 2 are read as Exact: flexgraph's Newton handles an indefinite Hessian)",
-        rules::oneOf({"None", "Exact", "Stabilized", "0", "1", "2"})};
+    GeometricStiffnessChoice geometricStiffness_{this, "Stabilized"};
     Data<bool> d_applyRestPosition{
         this, "applyRestPosition", false,
         "the output's rest positions are the mapping of the input's, as flexgraph always sizes an empty output; "
@@ -162,8 +158,7 @@ void DistanceMapping::initMapping(InitContext& ctx) {
         throw ComponentError("computeDistance without applyRestPosition=\"true\": SOFA leaves the output's rest "
                              "distances at 0, flexgraph maps them from the input's rest positions; write "
                              "applyRestPosition=\"true\" (flexgraph's behaviour) or give restLengths");
-    const std::string& g = d_geometricStiffness.value();
-    geometric_ = g != "None" && g != "0";
+    geometric_ = geometricStiffness_.on();
     edges_ = resolveEdges(ctx, input());
     rest_ = restLengths(input(), edges_);
     if (static_cast<int>(edges_.size()) != output().mappedSize())

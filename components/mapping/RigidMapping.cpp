@@ -40,11 +40,7 @@ public:
     Data<bool> d_globalToLocalCoords{this, "globalToLocalCoords", true,
                                      "the output's rest positions are world coordinates (converted to local "
                                      "ones with the frame's rest pose); false: they are local already"};
-    Data<std::string> d_geometricStiffness{
-        this, "geometricStiffness", "Exact",
-        "None, or Exact: the second derivative of the mapping in the Hessian (SOFA's Stabilized and 1, 2 "
-        "are read as Exact: flexgraph's Newton handles an indefinite Hessian)",
-        rules::oneOf({"None", "Exact", "Stabilized", "0", "1", "2"})};
+    GeometricStiffnessChoice geometricStiffness_{this, "Exact"};
 
     RigidMapping() { addAlias(d_initialPoints, "points"); }
 
@@ -139,8 +135,7 @@ bool RigidMapping::initialOutput(InitContext& ctx, StateKind kind, std::vector<d
 void RigidMapping::initMapping(InitContext&) {
     flags_.check(*this);
     rigidOutput_ = output().mappedKind() == StateKind::Rigid3;
-    const std::string& g = d_geometricStiffness.value();
-    geometric_ = g != "None" && g != "0";
+    geometric_ = geometricStiffness_.on();
     const int n = output().mappedSize();
     const std::vector<Rigid3> frames = restFrames(input());
     frames_.resize(static_cast<std::size_t>(n));

@@ -35,4 +35,21 @@ private:
     Data<bool> d_mapForces, d_mapMasses, d_mapConstraints, d_isMechanical;
 };
 
+/// SOFA's geometricStiffness choice of a nonlinear mapping: None (0) leaves
+/// sum_i g_i d2phi_i out of the Hessian; Exact, and SOFA's Stabilized (1, 2),
+/// put it in exactly (flexgraph's Newton handles an indefinite Hessian).
+class GeometricStiffnessChoice {
+public:
+    GeometricStiffnessChoice(Base* owner, const char* sofaDefault)
+        : d_choice{owner, "geometricStiffness", sofaDefault,
+                   "None, or Exact: the second derivative of the mapping in the Hessian (SOFA's Stabilized and "
+                   "1, 2 are read as Exact: flexgraph's Newton handles an indefinite Hessian)",
+                   rules::oneOf({"None", "Exact", "Stabilized", "0", "1", "2"})} {}
+
+    bool on() const { return d_choice.value() != "None" && d_choice.value() != "0"; }
+
+private:
+    Data<std::string> d_choice;
+};
+
 } // namespace flexgraph

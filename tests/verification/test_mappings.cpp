@@ -318,28 +318,17 @@ TEST(BarycentricPatch, TrianglesReproduceAnAffineFieldInTheirPlane) {
                                 "0.7 0.2 0  0.2 0.6 0  1.2 0.5 0");
 }
 
-/// |gradient| after each Newton step of the static problem, with a dense
-/// Hessian and full steps, so the convergence rate is the Hessian's alone.
-std::vector<double> newtonResiduals(const std::string& geometricStiffness) {
-    auto sim = test::makeSimulation(R"(
-<Node name="root" gravity="0 0 0">
-  <StaticSolver/> <SparseLDLSolver/>
-  <MechanicalObject template="Rigid3d" name="body" position="0 0 0 0 0 0 1"/>
-  <RestShapeSpringsForceField stiffness="20" angularStiffness="2"/>
-  <Node name="points">
-    <MechanicalObject position="1 0 0  0 1 0  0 0 1  -1 -1 0"/>
-    <RigidMapping geometricStiffness=")" +
-                                    geometricStiffness + R"("/>
-    <ConstantForceField indices="0 1 2 3" forces="0 1 0  -0.7 0 0.3  0 -0.3 0.7  0.3 0.3 -0.3"/>
-  </Node>
-</Node>)");
+/// |gradient| after each Newton step of the static problem of `xml`, with a
+/// dense Hessian and full steps, so the convergence rate is the Hessian's alone.
+std::vector<double> newtonResidualsOf(const std::string& xml, int maxIterations) {
+    auto sim = test::makeSimulation(xml);
     MechanicalSystem& system = test::firstSystem(*sim);
     Configuration q;
     DofVector v, g;
     system.gather(q, v);
     StaticObjective objective(system);
     std::vector<double> residuals;
-    for (int it = 0; it < 12; ++it) {
+    for (int it = 0; it < maxIterations; ++it) {
         objective.gradient(q, g);
         residuals.push_back(g.norm());
         if (g.norm() < 1e-13)
@@ -354,22 +343,43 @@ std::vector<double> newtonResiduals(const std::string& geometricStiffness) {
     return residuals;
 }
 
-TEST(RigidMappingNewton, ExactGeometricStiffnessConvergesQuadratically) {
-    const std::vector<double> r = newtonResiduals("Exact");
+/// Checks the rates log(r_k+1) / log(r_k) (residuals scaled by the first)
+/// once in the quadratic basin: 2 for Newton; measured, not assumed.
+void expectQuadraticConvergence(const std::vector<double>& r, const char* through) {
     ASSERT_GE(r.size(), 4u);
     ASSERT_LT(r.back(), 1e-12) << "Newton did not converge";
-    // Rates log(r_k+1) / log(r_k) (residuals scaled by the first) once in the
-    // quadratic basin: 2 for Newton; measured, not assumed.
     int quadraticSteps = 0;
     for (std::size_t k = 1; k + 1 < r.size(); ++k) {
         const double rate = std::log(r[k + 1] / r[0]) / std::log(r[k] / r[0]);
         if (r[k] / r[0] < 1e-2 && r[k + 1] > 1e-13) {
-            std::printf("Newton through RigidMapping: |g| %.3g -> %.3g, rate %.2f\n", r[k], r[k + 1], rate);
+            std::printf("Newton through %s: |g| %.3g -> %.3g, rate %.2f\n", through, r[k], r[k + 1], rate);
             EXPECT_GT(rate, 1.8) << "step " << k << ": residual " << r[k] << " -> " << r[k + 1];
             ++quadraticSteps;
         }
     }
     EXPECT_GE(quadraticSteps, 1);
+}
+
+/// A rigid body under loads on mapped points.
+std::vector<double> newtonResiduals(const std::string& geometricStiffness) {
+    return newtonResidualsOf(R"(
+<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" name="body" position="0 0 0 0 0 0 1"/>
+  <RestShapeSpringsForceField stiffness="20" angularStiffness="2"/>
+  <Node name="points">
+    <MechanicalObject position="1 0 0  0 1 0  0 0 1  -1 -1 0"/>
+    <RigidMapping geometricStiffness=")" +
+                                 geometricStiffness + R"("/>
+    <ConstantForceField indices="0 1 2 3" forces="0 1 0  -0.7 0 0.3  0 -0.3 0.7  0.3 0.3 -0.3"/>
+  </Node>
+</Node>)",
+                             12);
+}
+
+TEST(RigidMappingNewton, ExactGeometricStiffnessConvergesQuadratically) {
+    const std::vector<double> r = newtonResiduals("Exact");
+    expectQuadraticConvergence(r, "RigidMapping");
     RecordProperty("iterations", static_cast<int>(r.size()));
 }
 
@@ -389,7 +399,7 @@ TEST(RigidMappingNewton, WithoutGeometricStiffnessConvergesOnlyLinearly) {
 /// |gradient| per Newton step of a net of points held by stiff springs on
 /// the distances between them (DistanceMapping), pulled by loads.
 std::vector<double> distanceNewtonResiduals(const std::string& geometricStiffness) {
-    auto sim = test::makeSimulation(R"(
+    return newtonResidualsOf(R"(
 <Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
   <MechanicalObject name="dofs" position="0 0 0  1 0 0  1 1 0  0 1 0"/>
@@ -399,45 +409,15 @@ std::vector<double> distanceNewtonResiduals(const std::string& geometricStiffnes
   <Node name="distances">
     <MechanicalObject template="Vec1"/>
     <DistanceMapping geometricStiffness=")" +
-                                    geometricStiffness + R"("/>
+                                 geometricStiffness + R"("/>
     <RestShapeSpringsForceField template="Vec1" stiffness="20"/>
   </Node>
-</Node>)");
-    MechanicalSystem& system = test::firstSystem(*sim);
-    Configuration q;
-    DofVector v, g;
-    system.gather(q, v);
-    StaticObjective objective(system);
-    std::vector<double> residuals;
-    for (int it = 0; it < 30; ++it) {
-        objective.gradient(q, g);
-        residuals.push_back(g.norm());
-        if (g.norm() < 1e-13)
-            break;
-        DenseAccumulator h(system.dofCount());
-        system.addStiffness(q, h, 1.0);
-        const DofVector dx = h.matrix.ldlt().solve(-g);
-        Configuration next;
-        system.retract(q, dx, 1.0, next);
-        q = next;
-    }
-    return residuals;
+</Node>)",
+                             30);
 }
 
 TEST(DistanceMappingNewton, ExactGeometricStiffnessConvergesQuadratically) {
-    const std::vector<double> r = distanceNewtonResiduals("Exact");
-    ASSERT_GE(r.size(), 4u);
-    ASSERT_LT(r.back(), 1e-12) << "Newton did not converge";
-    int quadraticSteps = 0;
-    for (std::size_t k = 1; k + 1 < r.size(); ++k) {
-        const double rate = std::log(r[k + 1] / r[0]) / std::log(r[k] / r[0]);
-        if (r[k] / r[0] < 1e-2 && r[k + 1] > 1e-13) {
-            std::printf("Newton through DistanceMapping: |g| %.3g -> %.3g, rate %.2f\n", r[k], r[k + 1], rate);
-            EXPECT_GT(rate, 1.8) << "step " << k << ": residual " << r[k] << " -> " << r[k + 1];
-            ++quadraticSteps;
-        }
-    }
-    EXPECT_GE(quadraticSteps, 1);
+    expectQuadraticConvergence(distanceNewtonResiduals("Exact"), "DistanceMapping");
 }
 
 TEST(DistanceMappingNewton, WithoutGeometricStiffnessNeedsMoreSteps) {
