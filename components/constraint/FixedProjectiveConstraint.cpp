@@ -1,4 +1,4 @@
-/// FixedProjectiveConstraint<Vec3d | Rigid3d | Vec1d | Vec2d> (alias FixedConstraint): holds
+/// FixedProjectiveConstraint<Vec3d | Rigid3d | Vec1d | Vec2d | Rigid2d> (alias FixedConstraint): holds
 /// chosen points (all their DOFs, rotations included) where they are.
 
 #include <array>
@@ -48,10 +48,11 @@ private:
     const MechanicalState* state_ = nullptr;
 };
 
-const bool registered =
-    registerForAllStateTypes<FixedProjectiveConstraint>({.tag = "FixedProjectiveConstraint",
-                                                         .description = "Fixes chosen points (all their DOFs)",
-                                                         .aliases = {"FixedConstraint"}});
+const ComponentInfo info{.tag = "FixedProjectiveConstraint",
+                         .description = "Fixes chosen points (all their DOFs)",
+                         .aliases = {"FixedConstraint"}};
+const bool registered = registerForAllStateTypes<FixedProjectiveConstraint>(info) &&
+                        registerPlanarFrameVariant<FixedProjectiveConstraint>(info);
 
 } // namespace
 } // namespace flexgraph

@@ -1,7 +1,8 @@
-/// PartialFixedProjectiveConstraint<Vec3d | Rigid3d> (SOFA's tag and fields):
-/// holds chosen DOFs of chosen points where they are. fixedDirections has one
-/// flag per DOF of a point (x y z on Vec3d; x y z, then the world-frame
-/// rotations about x y z on Rigid3d); a flagged DOF is fixed, the others stay
+/// PartialFixedProjectiveConstraint<Vec3d | Rigid3d | Rigid2d> (SOFA's tag and
+/// fields): holds chosen DOFs of chosen points where they are. fixedDirections
+/// has one flag per DOF of a point (x y z on Vec3d; x y z, then the
+/// world-frame rotations about x y z on Rigid3d; x y theta on Rigid2d); a
+/// flagged DOF is fixed, the others stay
 /// free. This is how a symmetry plane is modelled: fixing only the normal
 /// component lets the points slide in the plane. A DOF fixed here and by a
 /// FixedProjectiveConstraint is fixed once; a grasp's slave DOF cannot also be
@@ -38,7 +39,8 @@ public:
     Data<bool> d_fixAll{this, "fixAll", false, "constrain every point"};
     Data<std::vector<Index>> d_fixedDirections{this, "fixedDirections", std::vector<Index>(Types::dofSize, 1),
                                                "one flag per DOF of a point, 1 = fixed, 0 = free: 'x y z' on "
-                                               "Vec3d, 'x y z rx ry rz' (world axes) on Rigid3d",
+                                               "Vec3d, 'x y z rx ry rz' (world axes) on Rigid3d, 'x y theta' on "
+                                               "Rigid2d",
                                                flags()};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
@@ -72,10 +74,12 @@ private:
     std::vector<int> fixed_; ///< the flagged DOF offsets within a point
 };
 
-const bool registered = registerForStateTypes<PartialFixedProjectiveConstraint>(
-    {.tag = "PartialFixedProjectiveConstraint",
-     .description = "Fixes chosen DOFs (fixedDirections) of chosen points: symmetry planes, sliding supports",
-     .aliases = {"PartialFixedConstraint"}});
+const ComponentInfo info{.tag = "PartialFixedProjectiveConstraint",
+                         .description =
+                             "Fixes chosen DOFs (fixedDirections) of chosen points: symmetry planes, sliding supports",
+                         .aliases = {"PartialFixedConstraint"}};
+const bool registered = registerForStateTypes<PartialFixedProjectiveConstraint>(info) &&
+                        registerPlanarFrameVariant<PartialFixedProjectiveConstraint>(info);
 
 } // namespace
 } // namespace flexgraph

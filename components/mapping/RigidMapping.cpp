@@ -12,6 +12,11 @@
 ///     d2(g . x)/dw2 = 1/2 (g a^T + a g^T) - (g . a) I,
 /// exact, so Newton converges quadratically through the mapping
 /// (tests/verification/test_mappings.cpp measures it).
+///
+/// A planar frame (Rigid2d: c in the plane z = 0, angle theta) carries Vec2d
+/// points the same way, its rotation being R_z(theta): along (dc, dtheta),
+/// dx = dc + dtheta z x a, and d2x/dtheta2 = -a gives the geometric
+/// stiffness -(g . a) on the angle.
 
 #include <limits>
 
@@ -30,8 +35,8 @@ public:
         this,
         "initialPoints",
         {},
-        "local coordinates of the output points in their frame: x y z per point, x y z qx qy qz qw per "
-        "frame; default: from the output's rest positions"};
+        "local coordinates of the output points in their frame: x y z per point (x y on a planar frame), x y z "
+        "qx qy qz qw per frame; default: from the output's rest positions"};
     Data<int> d_index{this, "index", 0, "the input frame every output point rides on",
                       rules::inRange(0, std::numeric_limits<int>::max())};
     Data<bool> d_indexFromEnd{this, "indexFromEnd", false, "count index from the last input frame"};
@@ -45,9 +50,10 @@ public:
     RigidMapping() { addAlias(d_initialPoints, "points"); }
 
     bool supports(StateKind in, StateKind out) const override {
-        return in == StateKind::Rigid3 && (out == StateKind::Vec3 || out == StateKind::Rigid3);
+        return (in == StateKind::Rigid3 && (out == StateKind::Vec3 || out == StateKind::Rigid3)) ||
+               (in == StateKind::Rigid2 && out == StateKind::Vec2);
     }
-    std::string supportedTemplates() const override { return "Rigid3d,Vec3d or Rigid3d,Rigid3d"; }
+    std::string supportedTemplates() const override { return "Rigid3d,Vec3d, Rigid3d,Rigid3d or Rigid2d,Vec2d"; }
     bool constantJacobian() const override { return false; }
     bool hasGeometricStiffness() const override { return geometric_; }
 
@@ -65,23 +71,40 @@ private:
     Index frameOf(std::size_t k, int frameCount) const;
     /// initialPoints as local coordinates of `kind` outputs.
     std::vector<Rigid3> givenLocal(StateKind kind) const;
-    /// The frames' rest poses.
+    /// The frames' rest poses (a planar frame as the 3-D frame turned about z).
     static std::vector<Rigid3> restFrames(const MechanicalState& input);
+    /// Input frame i at q, as a 3-D frame.
+    Rigid3 frameAt(const Configuration& q, Index i) const;
 
     SofaMappingFlags flags_{this};
     std::vector<Index> frames_; ///< input frame of each output point
-    std::vector<Rigid3> local_; ///< each output point's local coordinates
+    std::vector<Rigid3> local_; ///< each output point's local coordinates (z = 0 for a planar frame's)
     bool rigidOutput_ = false;
+    bool planar_ = false; ///< Rigid2d input, Vec2d output
     bool geometric_ = true;
 };
+
+/// A planar frame as the 3-D frame it is: origin (x, y, 0), turned about z.
+Rigid3 spatialFrame(const Rigid2& f) {
+    return Rigid3{Rigid2Types::center(f), Quat(Eigen::AngleAxisd(f.angle, Vec3::UnitZ()))};
+}
 
 std::vector<Rigid3> RigidMapping::restFrames(const MechanicalState& input) {
     std::vector<double> rest(static_cast<std::size_t>(input.coordCount()));
     input.writeRestPositions(rest.data());
+    const bool planar = input.kind() == StateKind::Rigid2;
+    const int per = coordSize(input.kind());
     std::vector<Rigid3> frames(static_cast<std::size_t>(input.size()));
-    for (std::size_t i = 0; i < frames.size(); ++i)
-        frames[i] = Rigid3Types::read(rest.data() + 7 * i);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const double* c = rest.data() + per * static_cast<int>(i);
+        frames[i] = planar ? spatialFrame(Rigid2Types::read(c)) : Rigid3Types::read(c);
+    }
     return frames;
+}
+
+Rigid3 RigidMapping::frameAt(const Configuration& q, Index i) const {
+    const StateLayout& in = input().layout();
+    return planar_ ? spatialFrame(q.get<Rigid2Types>(in, i)) : q.frame(in, i);
 }
 
 Index RigidMapping::frameOf(std::size_t k, int frameCount) const {
@@ -104,10 +127,10 @@ std::vector<Rigid3> RigidMapping::givenLocal(StateKind kind) const {
     const std::size_t per = static_cast<std::size_t>(coordSize(kind));
     if (v.size() % per != 0)
         throw ComponentError("initialPoints has " + std::to_string(v.size()) + " numbers, not " + std::to_string(per) +
-                             " per output " + (per == 3 ? "point" : "frame"));
+                             " per output " + (per == 7 ? "frame" : "point"));
     std::vector<Rigid3> local(v.size() / per);
     for (std::size_t k = 0; k < local.size(); ++k) {
-        local[k].center = Vec3(v[per * k], v[per * k + 1], v[per * k + 2]);
+        local[k].center = Vec3(v[per * k], v[per * k + 1], per == 2 ? 0.0 : v[per * k + 2]);
         if (per == 7)
             local[k].orientation = Rigid3Types::read(v.data() + per * k).orientation.normalized();
     }
@@ -124,7 +147,9 @@ bool RigidMapping::initialOutput(InitContext& ctx, StateKind kind, std::vector<d
     for (std::size_t k = 0; k < local.size(); ++k) {
         const Rigid3& frame = frames[frameOf(k, in->size())];
         const Rigid3 x{frame.center + frame.orientation * local[k].center, frame.orientation * local[k].orientation};
-        if (kind == StateKind::Vec3)
+        if (kind == StateKind::Vec2)
+            Vec2Types::write(x.center.head<2>(), coords.data() + 2 * k);
+        else if (kind == StateKind::Vec3)
             Vec3Types::write(x.center, coords.data() + 3 * k);
         else
             Rigid3Types::write(x, coords.data() + 7 * k);
@@ -135,6 +160,7 @@ bool RigidMapping::initialOutput(InitContext& ctx, StateKind kind, std::vector<d
 void RigidMapping::initMapping(InitContext&) {
     flags_.check(*this);
     rigidOutput_ = output().mappedKind() == StateKind::Rigid3;
+    planar_ = input().kind() == StateKind::Rigid2;
     geometric_ = geometricStiffness_.on();
     const int n = output().mappedSize();
     const std::vector<Rigid3> frames = restFrames(input());
@@ -153,7 +179,7 @@ void RigidMapping::initMapping(InitContext&) {
     local_.resize(static_cast<std::size_t>(n));
     for (std::size_t k = 0; k < local_.size(); ++k) {
         Rigid3 x;
-        x.center = Vec3(rest[per * k], rest[per * k + 1], rest[per * k + 2]);
+        x.center = Vec3(rest[per * k], rest[per * k + 1], planar_ ? 0.0 : rest[per * k + 2]);
         if (rigidOutput_)
             x.orientation = Rigid3Types::read(rest.data() + per * k).orientation;
         if (d_globalToLocalCoords.value()) {
@@ -166,12 +192,15 @@ void RigidMapping::initMapping(InitContext&) {
 }
 
 void RigidMapping::apply(Configuration& q) const {
-    const StateLayout& in = input().layout();
     const StateLayout& out = outputLayout();
     for (std::size_t k = 0; k < local_.size(); ++k) {
-        const Rigid3 frame = q.frame(in, frames_[k]);
+        const Rigid3 frame = frameAt(q, frames_[k]);
         Rigid3 x;
         x.center = frame.center + frame.orientation * local_[k].center;
+        if (planar_) {
+            q.set<Vec2Types>(out, static_cast<Index>(k), x.center.head<2>());
+            continue;
+        }
         if (!rigidOutput_) {
             q.set<Vec3Types>(out, static_cast<Index>(k), x.center);
             continue;
@@ -185,6 +214,14 @@ void RigidMapping::jacobianPattern(std::vector<int>& rowBegin, std::vector<int>&
     rowBegin.clear();
     inputDof.clear();
     for (std::size_t k = 0; k < local_.size(); ++k) {
+        if (planar_) { // row c of dc + dtheta z x a: dc_c and dtheta
+            const int f = 3 * static_cast<int>(frames_[k]);
+            for (int c = 0; c < 2; ++c) {
+                rowBegin.push_back(static_cast<int>(inputDof.size()));
+                inputDof.insert(inputDof.end(), {f + c, f + 2});
+            }
+            continue;
+        }
         const int f = 6 * static_cast<int>(frames_[k]);
         // Row c of dc - [a]x w: dc_c and the two rotation components other than c.
         for (int c = 0; c < 3; ++c) {
@@ -202,9 +239,15 @@ void RigidMapping::jacobianPattern(std::vector<int>& rowBegin, std::vector<int>&
 }
 
 void RigidMapping::jacobianValues(const Configuration& q, double* values) const {
-    const StateLayout& in = input().layout();
     for (std::size_t k = 0; k < local_.size(); ++k) {
-        const Vec3 a = q.frame(in, frames_[k]).orientation * local_[k].center;
+        const Vec3 a = frameAt(q, frames_[k]).orientation * local_[k].center;
+        if (planar_) { // z x a = (-a_y, a_x)
+            *values++ = 1.0;
+            *values++ = -a.y();
+            *values++ = 1.0;
+            *values++ = a.x();
+            continue;
+        }
         // (w x a)_c = w_(c+1) a_(c+2) - w_(c+2) a_(c+1)
         for (int c = 0; c < 3; ++c) {
             *values++ = 1.0;
@@ -223,7 +266,13 @@ void RigidMapping::addGeometricStiffness(const Configuration& q, const DofVector
     const StateLayout& out = outputLayout();
     const int per = dofSize(output().mappedKind());
     for (std::size_t k = 0; k < local_.size(); ++k) {
-        const Vec3 a = q.frame(in, frames_[k]).orientation * local_[k].center;
+        const Vec3 a = frameAt(q, frames_[k]).orientation * local_[k].center;
+        if (planar_) {
+            const Vec2 g = -f.segment<2>(out.dofOffset + 2 * static_cast<int>(k));
+            const int theta = in.dofOffset + 3 * static_cast<int>(frames_[k]) + 2;
+            K.add(theta, theta, -scale * g.dot(a.head<2>()));
+            continue;
+        }
         const Vec3 g = -f.segment<3>(out.dofOffset + per * static_cast<int>(k));
         Mat3 h = 0.5 * (g * a.transpose() + a * g.transpose());
         h.diagonal().array() -= g.dot(a);
@@ -236,7 +285,8 @@ const bool registered = registerComponent<RigidMapping>(
     {.tag = "RigidMapping",
      .description = "Maps points (or frames) fixed in rigid bodies: x = c + R r, with the exact geometric stiffness",
      .templateName = "Rigid3d,Vec3d",
-     .templateAliases = {"Rigid3,Vec3", "Rigid,Vec3", "Rigid3d,Rigid3d", "Rigid3,Rigid3", "Rigid,Rigid"}});
+     .templateAliases = {"Rigid3,Vec3", "Rigid,Vec3", "Rigid3d,Rigid3d", "Rigid3,Rigid3", "Rigid,Rigid",
+                         "Rigid2d,Vec2d", "Rigid2,Vec2"}});
 
 } // namespace
 } // namespace flexgraph

@@ -24,6 +24,9 @@ void UniformMass<Types>::init(InitContext& ctx) {
         if (!(d_vertexMass.value() > 0))
             throw ComponentError("vertexMass must be > 0");
         mass_.mass = d_vertexMass.value();
+    } else if constexpr (Types::kind == StateKind::Rigid2) {
+        mass_.mass = d_vertexMass.value().mass;
+        mass_.inertia = mass_.mass * d_vertexMass.value().inertia * Mat3::Identity();
     } else {
         mass_.mass = d_vertexMass.value().mass;
         mass_.inertia = d_vertexMass.value().mass * d_vertexMass.value().inertia;
@@ -69,6 +72,8 @@ void UniformMass<Types>::addMassMatrix(const Configuration& q, MatrixAccumulator
                 M.add(d + c, d + c, scale * mass_.mass);
         if constexpr (Types::kind == StateKind::Rigid3)
             M.addBlock(d + 3, d + 3, scale * worldInertia(q, static_cast<Index>(i)));
+        if constexpr (Types::kind == StateKind::Rigid2)
+            M.add(d + 2, d + 2, scale * mass_.inertia(2, 2));
     }
 }
 
@@ -83,6 +88,8 @@ double UniformMass<Types>::kineticEnergy(const Configuration& q, const DofVector
             const Vec3 w = v.segment<3>(d + 3);
             e += 0.5 * w.dot(worldInertia(q, static_cast<Index>(i)) * w);
         }
+        if constexpr (Types::kind == StateKind::Rigid2)
+            e += 0.5 * mass_.inertia(2, 2) * v[d + 2] * v[d + 2];
     }
     return e;
 }
@@ -105,10 +112,12 @@ template class UniformMass<Vec3Types>;
 template class UniformMass<Rigid3Types>;
 template class UniformMass<Vec1Types>;
 template class UniformMass<Vec2Types>;
+template class UniformMass<Rigid2Types>;
 
 namespace {
-const bool registered = registerForAllStateTypes<UniformMass>(
-    {.tag = "UniformMass", .description = "Equal mass on every point or frame; gravity as its potential"});
+const ComponentInfo info{.tag = "UniformMass",
+                         .description = "Equal mass on every point or frame; gravity as its potential"};
+const bool registered = registerForAllStateTypes<UniformMass>(info) && registerPlanarFrameVariant<UniformMass>(info);
 } // namespace
 
 } // namespace flexgraph

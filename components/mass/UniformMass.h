@@ -1,10 +1,12 @@
 #pragma once
-/// UniformMass<Vec3d | Rigid3d | Vec1d | Vec2d>: the same mass on every point
-/// of a state (SOFA's tag). Its potential energy is the weight,
-/// E = -sum_i m g . x_i, with g the node's gravity (on a Vec1 or Vec2 point,
-/// its first 1 or 2 components, as SOFA's). On rigid frames the mass matrix also holds the
-/// rotational inertia in world axes, R (m I) R^T, and the inertial force is
-/// the gyroscopic torque -w x (I_w w). Units: kg, kg m^2.
+/// UniformMass<Vec3d | Rigid3d | Vec1d | Vec2d | Rigid2d>: the same mass on
+/// every point of a state (SOFA's tag). Its potential energy is the weight,
+/// E = -sum_i m g . x_i, with g the node's gravity (on a Vec1 or Vec2 point or
+/// a planar frame, its first 1 or 2 components, as SOFA's). On Rigid3 frames
+/// the mass matrix also holds the rotational inertia in world axes,
+/// R (m I) R^T, and the inertial force is the gyroscopic torque -w x (I_w w).
+/// A planar frame turns about z: its inertia m I_zz does not rotate and it
+/// has no gyroscopic torque. Units: kg, kg m^2.
 
 #include "framework/core/Data.h"
 #include "framework/mechanics/ForceField.h"
@@ -15,14 +17,12 @@ namespace flexgraph {
 template <class Types>
 class UniformMass final : public Mass {
 public:
-    /// Points: a mass (kg). Rigid3: SOFA's RigidMass "mass volume [inertia per unit mass]".
-    using VertexMass = std::conditional_t<isPointKind(Types::kind), double, RigidMass>;
+    /// Points: a mass (kg). Rigid3: SOFA's RigidMass "mass volume [inertia per
+    /// unit mass]". Rigid2: SOFA's Rigid2dMass "mass volume inertia".
+    using VertexMass = std::conditional_t<isPointKind(Types::kind), double,
+                                          std::conditional_t<Types::kind == StateKind::Rigid2, Rigid2Mass, RigidMass>>;
 
-    Data<VertexMass> d_vertexMass{this, "vertexMass", VertexMass{},
-                                  isPointKind(Types::kind)
-                                      ? "mass of each point (kg); give this or totalMass"
-                                      : "mass of each frame: 'mass volume [I00 I01 I02,I10 ...]', inertia per "
-                                        "unit mass (m^2) in body axes; give this or totalMass"};
+    Data<VertexMass> d_vertexMass{this, "vertexMass", VertexMass{}, vertexMassHelp()};
     Data<double> d_totalMass{this, "totalMass", 0.0,
                              "mass of the whole object (kg), shared equally; give this or vertexMass. On "
                              "rigid frames the inertia per unit mass is the identity (m^2), as in SOFA",
@@ -44,13 +44,25 @@ public:
     double pointMass() const { return mass_.mass; }
 
 private:
+    static constexpr const char* vertexMassHelp() {
+        if constexpr (isPointKind(Types::kind))
+            return "mass of each point (kg); give this or totalMass";
+        else if constexpr (Types::kind == StateKind::Rigid2)
+            return "mass of each planar frame: 'mass volume inertia', the inertia about z per unit mass (m^2); "
+                   "give this or totalMass";
+        else
+            return "mass of each frame: 'mass volume [I00 I01 I02,I10 ...]', inertia per unit mass (m^2) in body "
+                   "axes; give this or totalMass";
+    }
     /// The translational DOFs of a point or frame (1, 2 or 3).
     static constexpr int n = Types::spatialSize;
     /// World-frame inertia of frame i at q.
     Mat3 worldInertia(const Configuration& q, Index i) const;
 
     const MechanicalState* state_ = nullptr;
-    RigidMass mass_; ///< for points only .mass is used; inertia is mass * (per-unit-mass tensor)
+    /// For points only .mass is used; inertia is mass * (per-unit-mass tensor),
+    /// of which a planar frame uses I_zz.
+    RigidMass mass_;
     Vec3 gravity_ = Vec3::Zero();
 };
 

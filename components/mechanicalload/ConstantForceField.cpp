@@ -41,33 +41,46 @@ void ConstantForceField<Types>::init(InitContext& ctx) {
             if (f.template tail<3>().squaredNorm() != 0)
                 throw ComponentError("a constant torque is not supported: it has no potential energy on "
                                      "rotations; give forces with zero torque");
-        forces_.push_back(VecTypes<Types::spatialSize>::center(f.template head<Types::spatialSize>()));
+        forces_.push_back(VecTypes<loadSize>::center(f.template head<loadSize>()));
     }
 }
+
+namespace {
+/// What a load does work on: a point's 3-D position, a planar frame's x y theta.
+template <class Types>
+Vec3 workConjugate(const typename Types::Coord& c) {
+    if constexpr (Types::kind == StateKind::Rigid2)
+        return Vec3(c.center.x(), c.center.y(), c.angle);
+    else
+        return Types::center(c);
+}
+} // namespace
 
 template <class Types>
 double ConstantForceField<Types>::energy(const Configuration& q) const {
     double e = 0;
     for (std::size_t k = 0; k < points_.size(); ++k)
-        e -= forces_[k].dot(Types::center(q.get<Types>(state_->layout(), points_[k])));
+        e -= forces_[k].dot(workConjugate<Types>(q.get<Types>(state_->layout(), points_[k])));
     return e;
 }
 
 template <class Types>
 void ConstantForceField<Types>::addForce(const Configuration&, DofVector& f) const {
     for (std::size_t k = 0; k < points_.size(); ++k)
-        f.segment<Types::spatialSize>(dofIndex<Types>(state_->layout(), points_[k])) +=
-            forces_[k].template head<Types::spatialSize>();
+        f.segment<loadSize>(dofIndex<Types>(state_->layout(), points_[k])) += forces_[k].template head<loadSize>();
 }
 
 template class ConstantForceField<Vec3Types>;
 template class ConstantForceField<Rigid3Types>;
 template class ConstantForceField<Vec1Types>;
 template class ConstantForceField<Vec2Types>;
+template class ConstantForceField<Rigid2Types>;
 
 namespace {
-const bool registered = registerForAllStateTypes<ConstantForceField>(
-    {.tag = "ConstantForceField", .description = "Constant force on chosen points (an external load)"});
+const ComponentInfo info{.tag = "ConstantForceField",
+                         .description = "Constant force on chosen points (an external load)"};
+const bool registered =
+    registerForAllStateTypes<ConstantForceField>(info) && registerPlanarFrameVariant<ConstantForceField>(info);
 } // namespace
 
 } // namespace flexgraph

@@ -1,9 +1,10 @@
 #pragma once
-/// ConstantForceField<Vec3d | Rigid3d | Vec1d | Vec2d>: a constant force on
-/// chosen points (SOFA's tag), an external load with potential
+/// ConstantForceField<Vec3d | Rigid3d | Vec1d | Vec2d | Rigid2d>: a constant
+/// force on chosen points (SOFA's tag), an external load with potential
 /// E = -sum_i f_i . x_i (J); on Vec1/Vec2 points the force has 1 or 2 components.
-/// On rigid frames the force acts at the frame's origin; a constant torque
-/// has no potential energy on rotations, so torques must be zero.
+/// On rigid frames the force acts at the frame's origin. On a Rigid3 frame a
+/// constant torque has no potential energy on rotations, so torques must be
+/// zero; a planar frame's torque tau does work on its angle, E = -tau theta.
 
 #include "framework/core/Data.h"
 #include "framework/mechanics/ForceField.h"
@@ -35,7 +36,11 @@ public:
 private:
     const MechanicalState* state_ = nullptr;
     std::vector<Index> points_;
-    std::vector<Vec3> forces_; ///< per point of points_ (N); 0 past a Vec1/Vec2 point's components
+    /// The dual of a point's generalized coordinates: its 3-D position, or
+    /// x y theta for a planar frame.
+    static constexpr int loadSize = Types::kind == StateKind::Rigid2 ? 3 : Types::spatialSize;
+    /// Per point of points_ (N, N m); 0 past a Vec1/Vec2 point's components.
+    std::vector<Vec3> forces_;
 };
 
 } // namespace flexgraph

@@ -28,7 +28,7 @@ typename Types::Coord identityCoord() {
     if constexpr (isPointKind(Types::kind))
         return Types::Coord::Zero();
     else
-        return Rigid3{};
+        return typename Types::Coord{};
 }
 
 /// A 3-D position as a point of `Types`: a Vec1 or Vec2 point keeps its
@@ -37,6 +37,8 @@ template <class Types>
 typename Types::Coord fromSpace(const Vec3& p) {
     if constexpr (isPointKind(Types::kind))
         return p.head<Types::spatialSize>();
+    else if constexpr (Types::kind == StateKind::Rigid2)
+        return Rigid2{p.head<2>(), 0.0};
     else
         return Rigid3{p, Quat::Identity()};
 }
@@ -82,10 +84,17 @@ void MechanicalObject<Types>::transform(std::vector<Coord>& coords, const Vec3& 
     if (scale == Vec3::Ones() && translation == Vec3::Zero() && rotationDegrees == Vec3::Zero())
         return;
     const Quat r = eulerDegrees(rotationDegrees);
+    if constexpr (Types::kind == StateKind::Rigid2)
+        if (rotationDegrees.x() != 0 || rotationDegrees.y() != 0)
+            throw ComponentError("a Rigid2d frame turns in the plane z = 0: only a rotation about z (the third "
+                                 "angle) can place it");
     for (Coord& c : coords) {
         if constexpr (isPointKind(Types::kind)) {
             // A Vec1 or Vec2 point is placed as (x, 0, 0) or (x, y, 0), then cut back.
             c = fromSpace<Types>(place(Types::center(c), scale, r, translation));
+        } else if constexpr (Types::kind == StateKind::Rigid2) {
+            c.center = place(Types::center(c), scale, r, translation).template head<2>();
+            c.angle += rotationDegrees.z() * (std::numbers::pi / 180.0);
         } else {
             c.center = place(c.center, scale, r, translation);
             c.orientation = (r * c.orientation).normalized();
@@ -260,13 +269,15 @@ template class MechanicalObject<Vec3Types>;
 template class MechanicalObject<Rigid3Types>;
 template class MechanicalObject<Vec1Types>;
 template class MechanicalObject<Vec2Types>;
+template class MechanicalObject<Rigid2Types>;
 
 namespace {
-const bool registered = registerForAllStateTypes<MechanicalObject>(
-    {.tag = "MechanicalObject",
-     .description = "Positions and velocities of points (Vec3d, the default; Vec1d, Vec2d: 1-D and 2-D points) "
-                    "or rigid frames (Rigid3d)",
-     .templateFromContext = false});
+const ComponentInfo info{.tag = "MechanicalObject",
+                         .description = "Positions and velocities of points (Vec3d, the default; Vec1d, Vec2d: "
+                                        "1-D and 2-D points) or rigid frames (Rigid3d; Rigid2d: planar frames)",
+                         .templateFromContext = false};
+const bool registered =
+    registerForAllStateTypes<MechanicalObject>(info) && registerPlanarFrameVariant<MechanicalObject>(info);
 } // namespace
 
 } // namespace flexgraph

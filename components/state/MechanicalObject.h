@@ -1,10 +1,11 @@
 #pragma once
-/// MechanicalObject<Vec3d | Rigid3d | Vec1d | Vec2d>: the positions,
-/// velocities and rest positions of a set of points (of 3, 1 or 2
+/// MechanicalObject<Vec3d | Rigid3d | Vec1d | Vec2d | Rigid2d>: the
+/// positions, velocities and rest positions of a set of points (of 3, 1 or 2
 /// coordinates) or rigid frames (SOFA's tag and fields). The placement
-/// fields act on a Vec1/Vec2 point as on (x, 0, 0) / (x, y, 0).
-/// Units: m, m/s; rotations as unit quaternions, angular velocity in rad/s
-/// about world axes.
+/// fields act on a Vec1/Vec2 point as on (x, 0, 0) / (x, y, 0), and on a
+/// planar frame's origin likewise (it turns by the rotation about z).
+/// Units: m, m/s; rotations as unit quaternions (Rigid3d) or an angle about
+/// z in rad (Rigid2d: "x y theta"), angular velocity in rad/s about world axes.
 
 #include <vector>
 
@@ -122,5 +123,6 @@ using MechanicalObject3 = MechanicalObject<Vec3Types>;
 using MechanicalObjectRigid3 = MechanicalObject<Rigid3Types>;
 using MechanicalObject1 = MechanicalObject<Vec1Types>;
 using MechanicalObject2 = MechanicalObject<Vec2Types>;
+using MechanicalObjectRigid2 = MechanicalObject<Rigid2Types>;
 
 } // namespace flexgraph

@@ -106,13 +106,22 @@ private:
     }
 
     /// The one conversion a src link makes, SOFA's: frames that follow
-    /// points (a Rigid3d state's src="@loader") sit there, unrotated.
+    /// points (a Rigid3d state's src="@loader") sit there, unrotated; planar
+    /// frames (Rigid2d) take the points' x and y.
     bool convertFrom(const BaseData& source) const {
         if constexpr (std::is_same_v<T, std::vector<Rigid3>>) {
             if (const auto* points = dynamic_cast<const Data<std::vector<Vec3>>*>(&source)) {
                 value_.assign(points->value().size(), Rigid3{});
                 for (std::size_t i = 0; i < value_.size(); ++i)
                     value_[i].center = points->value()[i];
+                return true;
+            }
+        }
+        if constexpr (std::is_same_v<T, std::vector<Rigid2>>) {
+            if (const auto* points = dynamic_cast<const Data<std::vector<Vec3>>*>(&source)) {
+                value_.assign(points->value().size(), Rigid2{});
+                for (std::size_t i = 0; i < value_.size(); ++i)
+                    value_[i].center = points->value()[i].head<2>();
                 return true;
             }
         }

@@ -18,6 +18,8 @@ std::string canonicalStateTemplate(std::string_view t) {
         return "Vec2d";
     if (t == "Rigid" || t == "Rigid3" || t == "Rigid3d" || t == "Rigid3Types" || t == "Rigid3dTypes")
         return "Rigid3d";
+    if (t == "Rigid2" || t == "Rigid2d" || t == "Rigid2Types" || t == "Rigid2dTypes")
+        return "Rigid2d";
     return std::string(t);
 }
 
@@ -30,8 +32,8 @@ const char* missingStateKind(std::string_view t) {
         return "2-D points in single precision";
     if (t == "Vec6" || t == "Vec6d" || t == "Vec6f")
         return "6-D vectors";
-    if (t == "Rigid2" || t == "Rigid2d" || t == "Rigid2f")
-        return "2-D rigid frames";
+    if (t == "Rigid2f")
+        return "2-D rigid frames in single precision";
     return nullptr;
 }
 
@@ -48,7 +50,7 @@ bool isStateTemplate(std::string_view t) {
     if (const std::size_t comma = t.find(','); comma != std::string_view::npos)
         return isStateTemplate(t.substr(0, comma)) && isStateTemplate(t.substr(comma + 1));
     const std::string c = canonicalStateTemplate(t);
-    return c == "Vec1d" || c == "Vec2d" || c == "Vec3d" || c == "Rigid3d";
+    return c == "Vec1d" || c == "Vec2d" || c == "Vec3d" || c == "Rigid3d" || c == "Rigid2d";
 }
 
 std::optional<std::string> missingStateKindProblem(std::string_view t) {
@@ -59,7 +61,7 @@ std::optional<std::string> missingStateKindProblem(std::string_view t) {
         if (const char* kind = missingStateKind(part))
             return "template " + text::quoted(t) + " names SOFA's " + std::string(kind) + " (" + std::string(part) +
                    "), a state kind flexgraph does not have: flexgraph's states are Vec1d, Vec2d and Vec3d "
-                   "(1-, 2- and 3-D points) and Rigid3d (3-D rigid frames)";
+                   "(1-, 2- and 3-D points), Rigid2d and Rigid3d (2-D and 3-D rigid frames)";
         if (comma == std::string_view::npos)
             return std::nullopt;
         rest.remove_prefix(comma + 1);

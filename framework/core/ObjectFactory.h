@@ -88,11 +88,11 @@ bool registerComponent(ComponentInfo info) {
 /// two-sided components), or the input unchanged.
 std::string canonicalTemplate(std::string_view templateName);
 
-/// Whether every side of `templateName` is one of flexgraph's states (Vec1d, Vec2d, Vec3d, Rigid3d).
+/// Whether every side of `templateName` is one of flexgraph's states (Vec1d, Vec2d, Vec3d, Rigid2d, Rigid3d).
 bool isStateTemplate(std::string_view templateName);
 
 /// When a side of `templateName` is a SOFA state kind flexgraph does not
-/// have (Vec6d, Rigid2d, single-precision Vec1f..., in SOFA's spellings), the message
+/// have (Vec6d, single-precision Vec1f, Rigid2f..., in SOFA's spellings), the message
 /// saying so; else nothing.
 std::optional<std::string> missingStateKindProblem(std::string_view templateName);
 

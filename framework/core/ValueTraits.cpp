@@ -103,6 +103,14 @@ void Tuple<Rigid3>::finish(Rigid3& t) {
     t.orientation.normalize();
 }
 
+void Tuple<Rigid2>::print(const Rigid2& t, std::string& out) {
+    text::appendDouble(out, t.center.x());
+    out += ' ';
+    text::appendDouble(out, t.center.y());
+    out += ' ';
+    text::appendDouble(out, t.angle);
+}
+
 } // namespace detail
 
 double ValueTraits<double>::parse(std::string_view s) {
@@ -273,6 +281,32 @@ std::vector<Index> ValueTraits<std::vector<Index>>::parse(std::string_view s) {
             throw ParseError("more than " + std::to_string(maxIndexCount) + " indices in one list");
     }
     return out;
+}
+
+void ValueTraits<Rigid2Mass>::print(const Rigid2Mass& v, std::string& out) {
+    text::appendDouble(out, v.mass);
+    out += " 1 "; // volume, kept for SOFA's format
+    text::appendDouble(out, v.inertia);
+}
+
+Rigid2Mass ValueTraits<Rigid2Mass>::parse(std::string_view s) {
+    // SOFA's Rigid2dMass text is "mass volume inertia", the inertia per unit mass.
+    const auto toks = text::tokens(s);
+    Rigid2Mass m;
+    if (toks.size() == 1) {
+        m.mass = detail::parseNumber(toks[0]);
+    } else if (toks.size() == 3) {
+        m.mass = detail::parseNumber(toks[0]);
+        detail::parseNumber(toks[1]); // volume: validated, not used by the dynamics
+        m.inertia = detail::parseNumber(toks[2]);
+        if (!(m.inertia > 0))
+            throw ParseError("the inertia of a Rigid2Mass must be positive");
+    } else {
+        throw ParseError("expected 'mass' or 'mass volume inertia', got " + std::to_string(toks.size()) + " values");
+    }
+    if (!(m.mass > 0))
+        throw ParseError("a rigid mass must be positive");
+    return m;
 }
 
 } // namespace flexgraph

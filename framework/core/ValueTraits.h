@@ -131,6 +131,21 @@ struct Tuple<Rigid3> {
     static void finish(Rigid3& t);
 };
 
+template <>
+struct Tuple<Rigid2> {
+    static constexpr int size = 3;
+    static constexpr const char* name = "Rigid2";
+    static void set(Rigid2& t, int i, std::string_view tok) {
+        const double v = parseNumber(tok);
+        if (i < 2)
+            t.center[i] = v;
+        else
+            t.angle = v;
+    }
+    static void print(const Rigid2& t, std::string& out);
+    static void finish(Rigid2&) {}
+};
+
 template <std::size_t N>
 struct Tuple<std::array<Index, N>> {
     static constexpr int size = static_cast<int>(N);
@@ -230,6 +245,13 @@ struct ValueTraits<RigidMass> {
     static std::string typeName() { return "RigidMass (mass volume I00 I01 ... I22, or mass)"; }
     static void print(const RigidMass& v, std::string& out);
     static RigidMass parse(std::string_view s);
+};
+
+template <>
+struct ValueTraits<Rigid2Mass> {
+    static std::string typeName() { return "Rigid2Mass (mass volume inertia, or mass)"; }
+    static void print(const Rigid2Mass& v, std::string& out);
+    static Rigid2Mass parse(std::string_view s);
 };
 
 template <>

@@ -38,6 +38,15 @@ struct Rigid3 {
     }
 };
 
+/// A rigid frame in the plane (SOFA's Rigid2d): position of its origin (m)
+/// and rotation angle about z (rad). Text form, as in SOFA: "x y theta".
+struct Rigid2 {
+    Vec2 center = Vec2::Zero();
+    double angle = 0.0;
+
+    bool operator==(const Rigid2& o) const { return center == o.center && angle == o.angle; }
+};
+
 /// Mass properties of one rigid node: mass (kg) and inertia tensor about the
 /// node's origin in the body frame (kg m^2).
 struct RigidMass {
@@ -45,6 +54,15 @@ struct RigidMass {
     Mat3 inertia = Mat3::Identity();
 
     bool operator==(const RigidMass& o) const { return mass == o.mass && inertia == o.inertia; }
+};
+
+/// Mass properties of one planar rigid node: mass (kg) and inertia about
+/// the origin per unit mass (m^2), as in SOFA's Rigid2dMass.
+struct Rigid2Mass {
+    double mass = 1.0;
+    double inertia = 1.0;
+
+    bool operator==(const Rigid2Mass& o) const { return mass == o.mass && inertia == o.inertia; }
 };
 
 } // namespace flexgraph

@@ -171,6 +171,9 @@ void MechanicalSystem::retract(const Configuration& q, const DofVector& dx, doub
         case StateKind::Rigid3:
             retractState<Rigid3Types>(s->layout(), q, dx, alpha, out);
             break;
+        case StateKind::Rigid2:
+            retractState<Rigid2Types>(s->layout(), q, dx, alpha, out);
+            break;
         }
     }
 }
@@ -184,7 +187,7 @@ void MechanicalSystem::difference(const Configuration& a, const Configuration& b
         const StateLayout& l = s->layout();
         for (int i = 0; i < l.size; ++i) {
             const auto k = static_cast<Index>(i);
-            if (isPointKind(s->kind())) { // points subtract, in any dimension
+            if (isAdditiveKind(s->kind())) { // points and planar frames subtract
                 const int n = dofSize(s->kind()), at = l.coordOffset + n * i;
                 for (int c = 0; c < n; ++c)
                     d[l.dofOffset + n * i + c] =

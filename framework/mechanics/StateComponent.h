@@ -1,6 +1,6 @@
 #pragma once
 /// Helpers for components templated on the state type (Vec3Types, Rigid3Types,
-/// Vec1Types, Vec2Types).
+/// Vec1Types, Vec2Types, Rigid2Types).
 
 #include <string>
 
@@ -41,6 +41,14 @@ bool registerForAllStateTypes(ComponentInfo info) {
     const bool main = registerForStateTypes<C>(std::move(info));
     const bool one = registerComponent<C<Vec1Types>>(std::move(vec1));
     return registerComponent<C<Vec2Types>>(std::move(vec2)) && one && main;
+}
+
+/// Registers the Rigid2d variant (SOFA's planar frames), for the components
+/// that have one: states, masses, loads and fixed constraints.
+template <template <class> class C>
+bool registerPlanarFrameVariant(ComponentInfo info) {
+    info.templateName = Rigid2Types::name;
+    return registerComponent<C<Rigid2Types>>(std::move(info));
 }
 
 } // namespace flexgraph

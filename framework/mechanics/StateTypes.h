@@ -3,10 +3,13 @@
 /// of a compiled system.
 ///
 /// A system has a coordinate vector q (nq numbers: 1, 2 or 3 per Vec1, Vec2
-/// or Vec3 point, 7 per Rigid3 frame: x y z qx qy qz qw) and DOF vectors for
-/// velocities, forces and increments (nv numbers: 1, 2 or 3 per point, 6 per
-/// Rigid3 frame: linear part first, then the world-frame angular part). This
-/// is MuJoCo's qpos/qvel split. Points of every dimension move additively.
+/// or Vec3 point, 7 per Rigid3 frame: x y z qx qy qz qw, 3 per Rigid2 frame:
+/// x y theta) and DOF vectors for velocities, forces and increments (nv
+/// numbers: 1, 2 or 3 per point, 6 per Rigid3 frame: linear part first, then
+/// the world-frame angular part, 3 per Rigid2 frame: vx vy omega). This is
+/// MuJoCo's qpos/qvel split. Points of every dimension and planar frames
+/// move additively (a planar rotation is its angle); only Rigid3 frames turn
+/// by the exponential map.
 ///
 /// Vec1 and Vec2 are SOFA's 1-D and 2-D points: mostly the outputs of
 /// nonlinear mappings (a distance is a Vec1 point). Where 3-D positions are
@@ -18,7 +21,7 @@
 
 namespace flexgraph {
 
-enum class StateKind { Vec3, Rigid3, Vec1, Vec2 };
+enum class StateKind { Vec3, Rigid3, Vec1, Vec2, Rigid2 };
 
 /// Where one state's values start in the system vectors (set by the compiler).
 struct StateLayout {
@@ -90,19 +93,47 @@ struct Rigid3Types {
     }
 };
 
+/// SOFA's 2-D rigid frames: the origin moves in the plane z = 0 and the
+/// frame turns about z by its angle. Coordinates and DOFs are the same three
+/// numbers (x y theta / vx vy omega), so a frame moves additively.
+struct Rigid2Types {
+    using Coord = Rigid2;
+    using Deriv = Vec3;
+    static constexpr StateKind kind = StateKind::Rigid2;
+    static constexpr int coordSize = 3;
+    static constexpr int dofSize = 3;
+    static constexpr int spatialSize = 2; ///< translational DOFs, first in each frame's DOFs
+    static constexpr const char* name = "Rigid2d";
+
+    static Coord read(const double* q) { return Rigid2{Vec2(q[0], q[1]), q[2]}; }
+    static void write(const Coord& c, double* q) {
+        q[0] = c.center.x();
+        q[1] = c.center.y();
+        q[2] = c.angle;
+    }
+    static Vec3 center(const Coord& c) { return Vec3(c.center.x(), c.center.y(), 0.0); }
+    static Coord retract(const Coord& c, const double* dx, double alpha) {
+        return Rigid2{c.center + alpha * Vec2(dx[0], dx[1]), c.angle + alpha * dx[2]};
+    }
+};
+
 /// Whether a state of kind k holds points (Vec1, Vec2, Vec3), not frames.
 constexpr bool isPointKind(StateKind k) {
+    return k == StateKind::Vec1 || k == StateKind::Vec2 || k == StateKind::Vec3;
+}
+/// Whether q (-) q0 is a plain subtraction for kind k: all but Rigid3.
+constexpr bool isAdditiveKind(StateKind k) {
     return k != StateKind::Rigid3;
 }
-/// The dimension of a point kind's positions (3 for Rigid3's frame origins).
+/// The dimension of a kind's positions (3 for Rigid3's frame origins, 2 for Rigid2's).
 constexpr int spatialSize(StateKind k) {
-    return k == StateKind::Vec1 ? 1 : k == StateKind::Vec2 ? 2 : 3;
+    return k == StateKind::Vec1 ? 1 : k == StateKind::Vec2 || k == StateKind::Rigid2 ? 2 : 3;
 }
 constexpr int coordSize(StateKind k) {
-    return k == StateKind::Rigid3 ? 7 : spatialSize(k);
+    return k == StateKind::Rigid3 ? 7 : k == StateKind::Rigid2 ? 3 : spatialSize(k);
 }
 constexpr int dofSize(StateKind k) {
-    return k == StateKind::Rigid3 ? 6 : spatialSize(k);
+    return k == StateKind::Rigid3 ? 6 : k == StateKind::Rigid2 ? 3 : spatialSize(k);
 }
 /// SOFA's template name of a kind ("Vec1d", ..., "Rigid3d").
 constexpr const char* stateTemplateName(StateKind k) {
@@ -115,6 +146,8 @@ constexpr const char* stateTemplateName(StateKind k) {
         return Vec3Types::name;
     case StateKind::Rigid3:
         return Rigid3Types::name;
+    case StateKind::Rigid2:
+        return Rigid2Types::name;
     }
     return "?";
 }

@@ -64,10 +64,12 @@ const std::set<std::string> otherTypes = {
     "list of Vec3",
     "list of Vec6",
     "list of Rigid3",
+    "list of Rigid2",
     "numbers",
     "list of numbers",
     "list of scalar",
     "RigidMass (mass volume I00 I01 ... I22, or mass)",
+    "Rigid2Mass (mass volume inertia, or mass)",
 };
 
 /// Unsigned fields that are counts, not indices (they have their own bounds).

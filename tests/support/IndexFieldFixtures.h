@@ -50,6 +50,10 @@ inline std::string state(const std::string& templateName, const std::string& nam
         return "  <MechanicalObject name=\"" + name +
                "\" template=\"Rigid3d\" position=\"0 0 0 0 0 0 1  1 0 0 0 0 0 1  2 0 0 0 0 0 1\"/>\n"
                "  <UniformMass vertexMass=\"1\"/>\n";
+    if (templateName == "Rigid2d")
+        return "  <MechanicalObject name=\"" + name +
+               "\" template=\"Rigid2d\" position=\"0 0 0  1 0 0.5  2 0 1\"/>\n"
+               "  <UniformMass vertexMass=\"1\"/>\n";
     if (templateName == "Vec1d" || templateName == "Vec2d")
         return "  <MechanicalObject name=\"" + name + "\" template=\"" + templateName + "\" position=\"" +
                (templateName == "Vec1d" ? "0  1  2" : "0 0  1 0  0 1") +
@@ -67,21 +71,23 @@ inline IndexFieldFixture onState(const std::string& tag, const std::string& temp
 
 /// The total force of ConstantForceField's fixtures, in the template's numbers.
 inline std::string unitForce(const std::string& templateName) {
-    return templateName == "Rigid3d" ? "0 0 1 0 0 0"
-           : templateName == "Vec1d" ? "1"
-           : templateName == "Vec2d" ? "0 1"
-                                     : "0 0 1";
+    return templateName == "Rigid3d"   ? "0 0 1 0 0 0"
+           : templateName == "Vec1d"   ? "1"
+           : templateName == "Vec2d"   ? "0 1"
+           : templateName == "Rigid2d" ? "0 1 0"
+                                       : "0 0 1";
 }
 
 /// The state-indexed fields of the components registered for Vec3d and
-/// Rigid3d (and, for those SOFA templates on them, Vec1d and Vec2d).
+/// Rigid3d (and, for those SOFA templates on them, Vec1d, Vec2d and Rigid2d).
 inline void addStateFields(std::vector<IndexFieldFixture>& out) {
-    for (const std::string t : {"Vec3d", "Rigid3d", "Vec1d", "Vec2d"}) {
+    for (const std::string t : {"Vec3d", "Rigid3d", "Vec1d", "Vec2d", "Rigid2d"}) {
         const std::string tt = " template=\"" + t + "\"";
         const bool spatial = t == "Vec3d" || t == "Rigid3d";
+        const bool planarFrame = t == "Rigid2d";
         out.push_back(onState("FixedProjectiveConstraint", t, "indices",
                               "<FixedProjectiveConstraint" + tt + " indices=\"0 @VALUE@\"/>"));
-        if (spatial) {
+        if (spatial || planarFrame) {
             const std::string flags = t == "Rigid3d" ? "1 1 1 1 1 @VALUE@" : "1 1 @VALUE@";
             out.push_back(onState("PartialFixedProjectiveConstraint", t, "indices",
                                   "<PartialFixedProjectiveConstraint" + tt + " indices=\"0 @VALUE@\"/>"));
@@ -95,6 +101,8 @@ inline void addStateFields(std::vector<IndexFieldFixture>& out) {
         out.push_back(
             onState("ConstantForceField", t, "indices",
                     "<ConstantForceField" + tt + " indices=\"@VALUE@\" totalForce=\"" + unitForce(t) + "\"/>"));
+        if (planarFrame)
+            continue; // the springs and hands have no planar-frame variant
         out.push_back(onState("RestShapeSpringsForceField", t, "points",
                               "<RestShapeSpringsForceField" + tt + " points=\"0 @VALUE@\" stiffness=\"10\"/>"));
         IndexFieldFixture external = onState(

@@ -134,28 +134,30 @@ TEST(SofaSyntax, TemplateSpellings) {
     auto sim = test::makeSimulation(R"(<Node name="root">
   <MechanicalObject name="a" template="Vec3" position="0 0 0"/>
   <Node name="r"><MechanicalObject name="frames" template="Rigid3" position="0 0 0 0 0 0 1"/></Node>
+  <Node name="p"><MechanicalObject name="planar" template="Rigid2" position="0 0 0"/></Node>
   <TetrahedronSetTopologyContainer name="t" template="Vec3,Vec3"/>
 </Node>)");
     EXPECT_EQ(test::componentAt<Component>(*sim, "a").templateName(), "Vec3d");
     EXPECT_EQ(test::componentAt<Component>(*sim, "r/frames").templateName(), "Rigid3d");
+    EXPECT_EQ(test::componentAt<Component>(*sim, "p/planar").templateName(), "Rigid2d");
     EXPECT_NE(noticesOf("<Node name=\"root\"><TetrahedronSetTopologyContainer template=\"Vec3\"/></Node>")
                   .find("template 'Vec3' ignored: flexgraph's <TetrahedronSetTopologyContainer> is not templated"),
               std::string::npos);
-    for (const char* t : {"Vec6d", "Vec1f", "Rigid2d", "Vec3,Vec6"}) {
+    for (const char* t : {"Vec6d", "Vec1f", "Rigid2f", "Vec3,Vec6"}) {
         const std::string e = errorOf("<Node name=\"root\">\n<MechanicalObject template=\"" + std::string(t) +
                                       "\" position=\"0\"/>\n</Node>");
         EXPECT_NE(e.find("scene.xml:2: error: /root/MechanicalObject: template '" + std::string(t) + "' names SOFA's"),
                   std::string::npos)
             << e;
         EXPECT_NE(e.find("a state kind flexgraph does not have: flexgraph's states are Vec1d, Vec2d and Vec3d "
-                         "(1-, 2- and 3-D points) and Rigid3d (3-D rigid frames)"),
+                         "(1-, 2- and 3-D points), Rigid2d and Rigid3d (2-D and 3-D rigid frames)"),
                   std::string::npos)
             << e;
     }
-    EXPECT_NE(
-        errorOf("<Node name=\"root\"><MechanicalObject template=\"Vec4d\"/></Node>")
-            .find("template 'Vec4d' is not available for <MechanicalObject>; available: Vec3d, Rigid3d, Vec1d, Vec2d"),
-        std::string::npos);
+    EXPECT_NE(errorOf("<Node name=\"root\"><MechanicalObject template=\"Vec4d\"/></Node>")
+                  .find("template 'Vec4d' is not available for <MechanicalObject>; available: Vec3d, Rigid3d, Vec1d, "
+                        "Vec2d, Rigid2d"),
+              std::string::npos);
 }
 
 TEST(SofaSyntax, ExporterVectorsOfAMechanicalObject) {

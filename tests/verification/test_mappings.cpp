@@ -236,6 +236,22 @@ const MappedScene mappedScenes[] = {
   </Node>
 </Node>)",
      0.3, 18},
+    {"RigidPlanarFramesCarryingPoints", R"(
+<Node name="root" gravity="0.4 -9.81 3">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid2d" name="frames" position="0 0 0.3  1.5 0.2 -0.8"/>
+  <UniformMass vertexMass="0.5 1 0.1"/>
+  <ConstantForceField indices="1" force="0.3 -0.2 0.7"/>
+  <Node name="points">
+    <MechanicalObject template="Vec2" position="1 0  0 1  2 0.5  1.5 -1"/>
+    <RigidMapping rigidIndexPerPoint="0 0 1 1"/>
+    <UniformMass vertexMass="0.2"/>
+    <SpringForceField spring="0 2 80 0 1  1 3 30 0 2"/>
+    <RestShapeSpringsForceField template="Vec2" stiffness="15"/>
+    <ConstantForceField indices="0" forces="1 -1"/>
+  </Node>
+</Node>)",
+     0.3, 6},
 };
 
 class MappedHarness : public ::testing::TestWithParam<MappedScene> {};
@@ -381,6 +397,23 @@ TEST(RigidMappingNewton, ExactGeometricStiffnessConvergesQuadratically) {
     const std::vector<double> r = newtonResiduals("Exact");
     expectQuadraticConvergence(r, "RigidMapping");
     RecordProperty("iterations", static_cast<int>(r.size()));
+}
+
+/// A planar frame turned by loads on points it carries, against springs to their rest positions.
+TEST(RigidMappingNewton, PlanarFramesConvergeQuadratically) {
+    const std::vector<double> r = newtonResidualsOf(R"(
+<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid2d" name="body" position="0.2 -0.1 0.4"/>
+  <Node name="points">
+    <MechanicalObject template="Vec2" position="1 0  0 1  -1 -0.5"/>
+    <RigidMapping/>
+    <RestShapeSpringsForceField template="Vec2" stiffness="3" points="0 2"/>
+    <ConstantForceField indices="0 1 2" forces="0 2  -1.5 0  0.5 -0.8"/>
+  </Node>
+</Node>)",
+                                                    12);
+    expectQuadraticConvergence(r, "RigidMapping (planar)");
 }
 
 TEST(RigidMappingNewton, WithoutGeometricStiffnessConvergesOnlyLinearly) {

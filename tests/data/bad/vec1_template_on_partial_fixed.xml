@@ -1,4 +1,4 @@
-<!-- expect: template 'Vec1' is not available for <PartialFixedProjectiveConstraint>; available: Vec3d, Rigid3d -->
+<!-- expect: template 'Vec1' is not available for <PartialFixedProjectiveConstraint>; available: Vec3d, Rigid3d, Rigid2d -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
