@@ -102,7 +102,7 @@ grep -q "penalty stiffness per point (N/m)" "$work/doc.txt"
 
 step "the plugin's bad input is refused with file:line and path"
 bad_plane() { # bad_plane ATTRIBUTES EXPECTED
-  printf '<Node name="root">\n  <RequiredPlugin pluginName="FlexgraphExample"/>\n  <StaticSolver/> <SparseLDLSolver/>\n  <MechanicalObject position="0 0 0"/>\n  <PlaneForceField name="floor" %s/>\n</Node>\n' "$1" >"$work/bad.xml"
+  printf '<Node name="root">\n  <RequiredPlugin pluginName="FlexgraphExample"/>\n  <StaticSolver/> <SparseLDLSolver/>\n  <MechanicalObject position="0 0 0"/>\n  <ExamplePlaneForceField name="floor" %s/>\n</Node>\n' "$1" >"$work/bad.xml"
   if "$prefix/bin/flexgraph" check "$work/bad.xml" >"$work/bad.log" 2>&1; then
     echo "FAIL: PlaneForceField accepted $1"; exit 1
   fi

@@ -89,3 +89,26 @@ TEST(NoAllocation, MappedStates) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// The explicit solver: forces, damping, the lumped division, and, with a
+// consistent mass, the linear solver (the factor is kept while M holds).
+TEST(NoAllocation, ExplicitEuler) {
+    for (const char* mass :
+         {"<UniformMass vertexMass=\"0.1\"/>", "<MeshMatrixMass massDensity=\"100\"/> <CholmodSolver/>"}) {
+        auto sim = test::makeSimulation(std::string(R"(<Node name="root" gravity="0 0 -9.81" dt="0.001">
+  <EulerExplicitSolver/>
+  <MechanicalObject position="0 0 0  0.1 0 0  0 0.1 0  0 0 0.1"/>
+  <MeshTopology tetrahedra="0 1 2 3"/>
+  )") + mass + R"(
+  <FixedProjectiveConstraint indices="0"/>
+  <SpringForceField spring="0 1 100 0.5 0.1  1 2 100 0.5 0.14  2 3 100 0.5 0.14"/>
+</Node>)");
+        EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0) << mass;
+    }
+}
+
+} // namespace
+} // namespace flexgraph

@@ -77,7 +77,7 @@ nlohmann::ordered_json PlaneForceField::result() const {
 namespace {
 // The same one-statement registration as a built-in component.
 const bool registered =
-    flexgraph::registerComponent<PlaneForceField>({.tag = "PlaneForceField",
+    flexgraph::registerComponent<PlaneForceField>({.tag = "ExamplePlaneForceField",
                                                    .description = "Rigid plane with penalty contact (example plugin)",
                                                    .templateName = "Vec3d"});
 } // namespace

@@ -25,7 +25,7 @@ int check(const std::string& planeAttributes) {
     const std::string xml = R"(<Node name="root">
   <StaticSolver/> <SparseLDLSolver/>
   <MechanicalObject name="dofs" position="0 0.3 0  1 -0.2 0  0.5 -0.5 1  2 0.4 -1  -1 -0.3 0.5"/>
-  <PlaneForceField name="plane" )" +
+  <ExamplePlaneForceField name="plane" )" +
                             planeAttributes + R"(/>
 </Node>)";
     Diagnostics notices;
