@@ -92,6 +92,16 @@ inline void addStateFields(std::vector<IndexFieldFixture>& out) {
             directions.firstInvalid = 2; // flags are 0 or 1
             out.push_back(directions);
         }
+        const std::string width = t == "Rigid3d" ? "0 0 0 0 0 0" : t == "Vec1d" ? "0" : t == "Vec2d" ? "0 0" : "0 0 0";
+        out.push_back(onState("LinearMovementProjectiveConstraint", t, "indices",
+                              "<LinearMovementProjectiveConstraint" + tt +
+                                  " indices=\"0 @VALUE@\" keyTimes=\"0 1\" "
+                                  "movements=\"" +
+                                  width + "  " + width + "\"/>"));
+        if (spatial)
+            out.push_back(
+                onState("FixedPlaneProjectiveConstraint", t, "indices",
+                        "<FixedPlaneProjectiveConstraint" + tt + " direction=\"0 0 1\" indices=\"0 @VALUE@\"/>"));
         out.push_back(
             onState("ConstantForceField", t, "indices",
                     "<ConstantForceField" + tt + " indices=\"@VALUE@\" totalForce=\"" + unitForce(t) + "\"/>"));

@@ -1,0 +1,8 @@
+<!-- expect: cannot also follow a prescribed movement -->
+<Node name="root">
+  <EulerImplicitSolver/> <SparseLDLSolver/>
+  <MechanicalObject position="0 0 0  1 0 0"/>
+  <UniformMass vertexMass="1"/>
+  <FixedProjectiveConstraint indices="0"/>
+  <LinearMovementProjectiveConstraint indices="0" keyTimes="0 1" movements="0 0 0  1 0 0"/>
+</Node>
