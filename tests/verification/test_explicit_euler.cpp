@@ -12,6 +12,7 @@
 //    without one the scene is refused;
 //  - fixed points stay, runs are bit-identical.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -71,6 +72,8 @@ TEST(ExplicitEuler, SymplecticOscillatorFollowsItsExactDiscreteSolution) {
         lowest = std::min(lowest, energy(o));
         highest = std::max(highest, energy(o));
     }
+    RecordProperty("largestError", text::formatDouble(largestError));
+    RecordProperty("energyBand", text::formatDouble((highest - lowest) / e0));
     EXPECT_LT(largestError, 1e-11 * u0);
     // |E - E~| <= (w h / 2) E: bounded, no drift over 2000 steps (64 periods).
     EXPECT_GE(lowest, e0 / (1 + 0.5 * wh) * (1 - 1e-12));
@@ -81,13 +84,15 @@ TEST(ExplicitEuler, SymplecticOscillatorFollowsItsExactDiscreteSolution) {
 TEST(ExplicitEuler, ForwardEulerGrowsTheEnergyByOnePlusOmegaDtSquaredPerStep) {
     const double h = 0.002, wh = std::sqrt(k / m) * h;
     auto sim = test::makeSimulation(oscillator(h, false));
-    double previous = energy(readOscillator(*sim));
+    double previous = energy(readOscillator(*sim)), worst = 0;
     for (int n = 1; n <= 500; ++n) {
         sim->step();
         const double e = energy(readOscillator(*sim));
         EXPECT_NEAR(e / previous, 1 + wh * wh, 1e-12) << "step " << n;
+        worst = std::max(worst, std::abs(e / previous - (1 + wh * wh)));
         previous = e;
     }
+    RecordProperty("largestRatioError", text::formatDouble(worst));
 }
 
 std::string fallingPoint(bool symplectic) {
