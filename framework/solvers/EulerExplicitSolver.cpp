@@ -10,9 +10,11 @@
 /// The acceleration is solved on the free DOFs, P^T M P a = P^T f (the DOF
 /// map, DofMap.h): fixed DOFs do not move, and slaves (a grasp, a prescribed
 /// movement) follow their constraint at t + dt, with the velocity of their
-/// motion over the step, (x_n+1 - x_n) / dt. A diagonal (lumped) mass is
-/// divided directly; any other needs the linear solver of the node, as in
-/// SOFA; a mass that is not diagonal with no linear solver is an error. The
+/// motion over the step, (x_n+1 - x_n) / dt. A mass that couples DOFs only
+/// within each point or frame (lumped masses, rigid inertia, masses mapped
+/// rigidly onto one frame) is inverted node by node (NodeBlockMass.h); any
+/// other (a consistent mass) needs the linear solver of the node, as in SOFA,
+/// and without one the scene is refused. The
 /// solver is only stable for dt below about 2 / omega_max, which it cannot
 /// check: a step that goes non-finite fails the run (Simulation).
 
@@ -25,6 +27,7 @@
 #include "framework/core/Text.h"
 #include "framework/linalg/SparseAssembler.h"
 #include "framework/solvers/LinearSolver.h"
+#include "framework/solvers/NodeBlockMass.h"
 #include "framework/solvers/OdeSolver.h"
 
 namespace flexgraph {
@@ -54,6 +57,8 @@ public:
         system_ = &system;
         const int n = system.dofCount();
         noneFixed_.assign(static_cast<std::size_t>(n), 0);
+        blocks_.setup(system);
+        f_.setZero(n);
         system.gather(q_, v_);
         // The mass at the start decides whether a linear solver is needed;
         // the check is repeated each step (a rigid frame's world inertia turns).
@@ -102,9 +107,12 @@ private:
         }
         system_->reduce(q_, f_); // linearises the constraints at q_ too
         assembleMass(q_);
-        if (isDiagonal()) {
-            if (!divideByDiagonal(report))
+        if (blocks_.isBlockDiagonal(mass_.matrix())) {
+            if (const int dof = blocks_.solve(mass_.matrix(), f_, a_); dof >= 0) {
+                report.converged = false;
+                report.failure = noMass(dof);
                 return false;
+            }
         } else if (!solveWithLinearSolver(report)) {
             return false;
         }
@@ -122,63 +130,21 @@ private:
         a_.setZero(system_->dofCount());
     }
 
-    /// a_ = f_ / diag(M); false when a free DOF has no mass.
-    bool divideByDiagonal(StepReport& report) {
-        const SparseMatrix& m = mass_.matrix();
-        for (int col = 0; col < m.outerSize(); ++col) {
-            double diagonal = 0;
-            for (SparseMatrix::InnerIterator it(m, col); it; ++it)
-                if (it.row() == col)
-                    diagonal = it.value();
-            if (!(diagonal > 0)) {
-                report.converged = false;
-                report.failure = noMass(col);
-                return false;
-            }
-            a_[col] = f_[col] / diagonal;
-        }
-        return true;
-    }
-
-    /// Whether every off-diagonal entry of the assembled mass is zero.
-    bool isDiagonal() const {
-        const SparseMatrix& m = mass_.matrix();
-        for (int col = 0; col < m.outerSize(); ++col)
-            for (SparseMatrix::InnerIterator it(m, col); it; ++it)
-                if (it.row() != col && it.value() != 0.0)
-                    return false;
-        return true;
-    }
-
-    /// The first DOF whose diagonal mass is not positive, -1 if none.
-    int masslessDof() const {
-        const SparseMatrix& m = mass_.matrix();
-        for (int col = 0; col < m.outerSize(); ++col) {
-            double diagonal = 0;
-            for (SparseMatrix::InnerIterator it(m, col); it; ++it)
-                if (it.row() == col)
-                    diagonal = it.value();
-            if (!(diagonal > 0))
-                return col;
-        }
-        return -1;
-    }
-
     std::string noMass(int dof) const {
         return "no mass on " + system_->describeDof(dof) +
                ": explicit integration divides by the mass of every free DOF";
     }
 
     /// Why the assembled mass cannot be used, "" if it can.
-    std::string massProblem() const {
-        if (isDiagonal()) {
-            const int dof = masslessDof();
+    std::string massProblem() {
+        if (blocks_.isBlockDiagonal(mass_.matrix())) {
+            const int dof = blocks_.solve(mass_.matrix(), f_, a_); // f_ = 0: only the blocks are checked
             return dof < 0 ? std::string() : noMass(dof);
         }
         if (linearSolver_ != nullptr)
             return {};
-        return "the mass matrix is not diagonal (a consistent mass such as MeshMatrixMass, a mass on a mapped "
-               "state, or a rigid body's inertia): add a linear solver (SparseLDLSolver, CholmodSolver, "
+        return "the mass matrix is not diagonal (it couples DOFs of different points, as a consistent mass "
+               "such as MeshMatrixMass does): add a linear solver (SparseLDLSolver, CholmodSolver, "
                "CGLinearSolver) to node " +
                node()->path() + " or set linearSolver, or use a lumped mass (UniformMass, DiagonalMass)";
     }
@@ -237,6 +203,7 @@ private:
     Configuration q_, q1_;
     DofVector v_, a_, f_, product_, motion_;
     SparseAssembler mass_, damping_;
+    NodeBlockMass blocks_; ///< the direct inverse of masses that couple DOFs within nodes only
     std::vector<std::uint8_t> noneFixed_;
     std::vector<double> factoredValues_; ///< the mass values of the last factorisation
     std::uint64_t factoredPattern_ = 0;

@@ -7,13 +7,16 @@
 //    per step;
 //  - a falling mass: x_n = x0 + h^2 g n (n + 1) / 2 (symplectic) or
 //    n (n - 1) / 2 (forward), v_n = n h g;
-//  - a consistent mass (MeshMatrixMass) and a mass on a mapped state (J^T M J)
-//    under gravity alone fall at g exactly, solved with the linear solver;
-//    without one the scene is refused;
+//  - a consistent mass (MeshMatrixMass, with the linear solver; without one
+//    the scene is refused) and a mass on a mapped state (J^T M J, a block per
+//    frame) under gravity alone fall at g exactly;
+//  - a rigid body with a non-diagonal world inertia spins about a principal
+//    axis at constant rate;
 //  - fixed points stay, runs are bit-identical.
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -160,11 +163,12 @@ TEST(ExplicitEuler, ConsistentMassWithoutLinearSolverIsRefused) {
     }
 }
 
-// A rigid body whose mass sits on mapped points: J^T M J is not diagonal.
-// Under gravity alone it translates at g and does not turn.
+// A rigid body whose mass sits on mapped points: J^T M J couples its
+// translation and rotation (one node's 6 x 6 block, inverted without a
+// linear solver). Under gravity alone it translates at g and does not turn.
 TEST(ExplicitEuler, MassOnAMappedStateFallsAtG) {
     auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81" dt="0.01">
-  <EulerExplicitSolver/> <CholmodSolver/>
+  <EulerExplicitSolver/>
   <MechanicalObject name="body" template="Rigid3d" position="0 0 0 0 0 0 1"/>
   <Node name="corners">
     <MechanicalObject position="0.3 0 0  0 0.2 0  0 0 0.1  -0.1 -0.1 -0.1"/>
@@ -179,6 +183,28 @@ TEST(ExplicitEuler, MassOnAMappedStateFallsAtG) {
     EXPECT_NEAR(pose.center.z(), -9.81 * 1e-4 * 0.5 * 40 * 41, 1e-11);
     EXPECT_NEAR(pose.center.x(), 0, 1e-12);
     EXPECT_NEAR(pose.orientation.angularDistance(Quat::Identity()), 0, 1e-12);
+}
+
+// A rigid body turned 45 degrees about z with unequal inertia: its world
+// inertia R I R^T is not diagonal (a 3 x 3 block, no linear solver needed).
+// Spinning about its principal axis z it feels no gyroscopic torque: the
+// angular velocity stays, and the frame turns by w t.
+TEST(ExplicitEuler, RigidBodySpinsAboutAPrincipalAxis) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0" dt="0.001">
+  <EulerExplicitSolver/>
+  <MechanicalObject name="frame" template="Rigid3d" position="0 0 0 0 0 0.3826834 0.9238795"
+                    velocity="0.5 0 0 0 0 2"/>
+  <UniformMass vertexMass="2 1 [0.3 0 0,0 0.1 0,0 0 0.2]"/>
+</Node>)");
+    const auto& frame = test::componentAt<MechanicalObjectRigid3>(*sim, "/frame");
+    for (int n = 0; n < 500; ++n)
+        sim->step();
+    const Vec6 v = frame.d_velocity.value()[0];
+    EXPECT_LT((v - (Vec6() << 0.5, 0, 0, 0, 0, 2).finished()).norm(), 1e-12);
+    const Rigid3 pose = frame.d_position.value()[0];
+    EXPECT_NEAR(pose.center.x(), 0.25, 1e-12);
+    const Quat expected = Quat(Eigen::AngleAxisd(std::numbers::pi / 4 + 1.0, Vec3::UnitZ()));
+    EXPECT_NEAR(pose.orientation.angularDistance(expected), 0, 1e-6); // the position's 7 digits
 }
 
 TEST(ExplicitEuler, RunsAreBitIdentical) {

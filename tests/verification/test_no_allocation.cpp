@@ -112,3 +112,32 @@ TEST(NoAllocation, ExplicitEuler) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// The explicit solver's other paths: a rigid body's inertia block (a
+// Cholesky on the stack), a prescribed movement (slaves put on their path),
+// a tilted fixed plane (slaves of their own point) and a plane contact with
+// damping.
+TEST(NoAllocation, ExplicitEulerBlocksAndConstraints) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81" dt="0.001">
+  <EulerExplicitSolver/>
+  <Node name="body">
+    <MechanicalObject template="Rigid3d" position="0 0 0 0 0 0.3826834 0.9238795" velocity="0 0 0 1 0 2"/>
+    <UniformMass vertexMass="2 1 [0.3 0 0,0 0.1 0,0 0 0.2]"/>
+  </Node>
+  <Node name="points">
+    <MechanicalObject position="0 0 0  0.1 0 0  0 0.1 0  0 0 0.1"/>
+    <UniformMass vertexMass="0.1"/>
+    <LinearMovementProjectiveConstraint indices="0" keyTimes="0 1" movements="0 0 0  0 0 0.2"/>
+    <FixedPlaneProjectiveConstraint direction="1 1 0" indices="2"/>
+    <PlaneForceField normal="0 0 1" d="0.05" stiffness="100" damping="2"/>
+    <SpringForceField spring="0 1 100 0.5 0.1  1 2 100 0.5 0.14  2 3 100 0.5 0.14"/>
+  </Node>
+</Node>)");
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
+}
+
+} // namespace
+} // namespace flexgraph
