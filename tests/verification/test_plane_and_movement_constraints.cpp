@@ -129,6 +129,22 @@ TEST(LinearMovementConstraint, RigidFrameTurnsByTheInterpolatedEulerAngles) {
     EXPECT_LT((frame.d_velocity.value()[0] - (Vec6() << 0, 0, -1, 0, 0, 1.5).finished()).norm(), 1e-9);
 }
 
+// SOFA's Euler angles (createQuaterFromEuler, order ZYX): angles (0.3, -0.7,
+// 1.1) are the quaternion below, computed from SOFA's formula (x y z w).
+TEST(LinearMovementConstraint, EulerAnglesAreSofas) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0" dt="0.5">
+  <EulerImplicitSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" name="frame" position="0 0 0 0 0 0 1"/>
+  <UniformMass vertexMass="1 1 [0.1 0 0,0 0.1 0,0 0 0.1]"/>
+  <LinearMovementProjectiveConstraint template="Rigid3d" keyTimes="0 1" movements="0 0 0 0 0 0  0 0 0 0.3 -0.7 1.1"/>
+</Node>)");
+    sim->step();
+    sim->step();
+    const Quat q = test::componentAt<MechanicalObjectRigid3>(*sim, "/frame").d_position.value()[0].orientation;
+    const Quat sofa(0.76506218, 0.29689154, -0.21567241, 0.52916981); // Eigen's order: w x y z
+    EXPECT_NEAR(q.angularDistance(sofa), 0, 1e-7);
+}
+
 TEST(LinearMovementConstraint, AFixedPointCannotAlsoMove) {
     try {
         test::makeSimulation(R"(<Node name="root" dt="0.1">
