@@ -15,7 +15,8 @@
 /// explicit solver applies as -C(x) v. SOFA caps the sum of the spring and
 /// damping forces at maxForce; here the cap applies to the spring force (the
 /// part with an energy). `localRange` "first last" (-1: no bound) restricts
-/// the points considered, as SOFA's does.
+/// the points considered, as SOFA's does. Reported in summary.json: the
+/// points acting at the end and the plane's total spring force on them (N).
 
 #include <cmath>
 #include <string>
@@ -23,6 +24,7 @@
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
+#include "framework/io/ResultReporter.h"
 #include "framework/mechanics/Configuration.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
@@ -32,7 +34,7 @@ namespace flexgraph {
 
 namespace {
 
-class PlaneForceField final : public ForceField {
+class PlaneForceField final : public ForceField, public ResultReporter {
 public:
     Data<Vec3> d_normal{this, "normal", Vec3(0, 1, 0),
                         "the plane's normal, towards the free side (normalised at init)"};
@@ -99,6 +101,25 @@ public:
     bool hasDamping() const override { return c_ > 0; }
 
     std::vector<const MechanicalState*> states() const override { return {state_}; }
+
+    /// The points acting and the spring force along the normal (N), from the state's current positions.
+    nlohmann::ordered_json result() const override {
+        Configuration now;
+        now.q.resize(static_cast<std::size_t>(state_->coordCount()));
+        state_->writePositions(now.q.data());
+        const StateLayout layout{0, 0, state_->size()};
+        int contacts = 0;
+        double force = 0;
+        for (int i = first_; i <= last_; ++i) {
+            const double s = normal_.dot(now.point(layout, static_cast<Index>(i))) - offset_;
+            if (!acts(s))
+                continue;
+            const double r = std::abs(s);
+            ++contacts;
+            force += (s < 0 ? 1.0 : -1.0) * (cap_ > 0 && k_ * r > cap_ ? cap_ : k_ * r);
+        }
+        return {{"contacts", contacts}, {"normalForce", force}};
+    }
 
 private:
     /// first_..last_ from SOFA's localRange, each bound -1 (none) or a point index.

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "components/state/MechanicalObject.h"
+#include "framework/io/ResultReporter.h"
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
@@ -64,6 +65,11 @@ TEST(PlaneForceField, PointMassRestsSunkByWeightOverStiffness) {
     const auto& x = test::componentAt<MechanicalObject3>(*sim, "/dofs").d_position.value();
     for (const Vec3& p : x)
         EXPECT_NEAR(p.y(), -0.1 - 0.1 * 9.81 / 500, 1e-12);
+    // The reported plane force carries both weights.
+    const auto& plane = test::componentAt<ResultReporter>(*sim, "/PlaneForceField");
+    const nlohmann::ordered_json r = plane.result();
+    EXPECT_EQ(r["contacts"], 2);
+    EXPECT_NEAR(r["normalForce"].get<double>(), 2 * 0.1 * 9.81, 1e-10);
 }
 
 TEST(PlaneForceField, DampingIsSofasPenetrationScaledViscosity) {
