@@ -8,6 +8,7 @@
 
 #include <array>
 
+#include "components/topology/TopologyChoice.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/IndexCheck.h"
@@ -78,7 +79,7 @@ public:
         selectPoints();
         Topology* topology = l_topology.get();
         if (topology == nullptr && !elementsGiven())
-            topology = findInContext<Topology>(*node(), "topology");
+            topology = volumeTopologyInContext(ctx, *node()); // TopologyChoice.h
         if (topology != nullptr)
             ctx.require(*topology);
         selectElements(topology);

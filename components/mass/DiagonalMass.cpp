@@ -13,6 +13,7 @@
 
 #include "components/fem/RestTetrahedron.h"
 #include "components/mass/LumpedPointMass.h"
+#include "components/topology/TopologyChoice.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/ForceField.h"
@@ -69,7 +70,7 @@ public:
                                      state_->path() + " has " + std::to_string(n) + " points");
             points_.mass = d_vertexMass.value();
         } else {
-            const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
+            const Topology& topology = linkedOrVolumeTopology(ctx, *this, l_topology); // TopologyChoice.h
             lumpElements(topology, n);
         }
         points_.gravity = node()->gravity();

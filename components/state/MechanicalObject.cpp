@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "components/topology/TopologyChoice.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/Mapping.h"
@@ -105,8 +106,8 @@ void MechanicalObject<Types>::initialPositions(InitContext& ctx) {
     const int sizeField = d_size.value();
     if (positions.empty()) {
         Topology* topology = l_topology.get();
-        if (topology == nullptr)
-            topology = findInContext<Topology>(*node(), "topology");
+        if (topology == nullptr) // several in the node: they must agree on the points (TopologyChoice.h)
+            topology = pointTopologyOfNode(ctx, *node());
         if (topology != nullptr && topology->node() == node()) {
             ctx.require(*topology);
             for (const Vec3& p : topology->points())
