@@ -67,10 +67,10 @@ std::string errorOf(const std::string& xml) {
 }
 
 TEST(SofaExampleScenes, WhatFlexgraphLacksIsAClearError) {
-    // The corotational beam of SOFA's scene.
+    // The corotational beam of SOFA's scene without its tetrahedra.
     EXPECT_NE(errorOf(R"(<Node name="root"><MechanicalObject position="0 0 0"/>
       <TetrahedronFEMForceField youngModulus="10000" poissonRatio="0.45" method="large"/></Node>)")
-                  .find("TetrahedronFEMForceField"),
+                  .find("no topology found"),
               std::string::npos);
     // The collision pipeline.
     EXPECT_NE(errorOf(R"(<Node name="root"><CollisionPipeline verbose="0"/></Node>)").find("CollisionPipeline"),
