@@ -134,8 +134,11 @@ public:
         BaseData::Kind::Output};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
-    Link<Topology> l_topology{this, "topology", "the tetrahedra; default: the topology in this node or an ancestor",
-                              "Topology"};
+    Link<Topology> l_topology{
+        this, "topology",
+        "the tetrahedra; default: the topology of the nearest node (this one, then its ancestors) holding any, or, "
+        "when it holds several (SOFA's grid and Hexa2Tetra container), the only one with tetrahedra",
+        "Topology"};
 
     LinearTetrahedronFEMForceField() { addAlias(d_computeGlobalMatrix, "assembling"); }
 
