@@ -39,6 +39,7 @@
 #include "components/state/MechanicalObject.h"
 #include "framework/linalg/MatrixAccumulator.h"
 
+#include "support/Calculix.h"
 #include "support/TestScene.h"
 #include "support/TetBox.h"
 
@@ -71,74 +72,23 @@ struct Problem {
     }
 };
 
-/// A number CalculiX reads exactly as written: its fields hold 20 characters.
-std::string ccxNumber(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.13g", v);
-    return buffer;
-}
-
 std::string calculixInput(const Problem& p) {
     std::ostringstream s;
-    s << "*HEADING\nflexgraph comparison: Mooney-Rivlin cantilever under a tip load\n*NODE, NSET=Nall\n";
-    for (std::size_t n = 0; n < p.mesh.points.size(); ++n) {
-        const Vec3& x = p.mesh.points[n];
-        s << n + 1 << ", " << ccxNumber(x.x()) << ", " << ccxNumber(x.y()) << ", " << ccxNumber(x.z()) << '\n';
-    }
-    s << "*ELEMENT, TYPE=C3D4, ELSET=Eall\n";
-    for (std::size_t e = 0; e < p.mesh.tetrahedra.size(); ++e) {
-        s << e + 1;
-        for (Index n : p.mesh.tetrahedra[e])
-            s << ", " << n + 1;
-        s << '\n';
-    }
+    s << "*HEADING\nflexgraph comparison: Mooney-Rivlin cantilever under a tip load\n" << test::calculixMesh(p.mesh);
     s << "*NSET, NSET=Nclamp\n";
     for (std::size_t k = 0; k < p.clamped.size(); ++k)
         s << p.clamped[k] + 1 << (k % 8 == 7 || k + 1 == p.clamped.size() ? "\n" : ", ");
     s << "*MATERIAL, NAME=Rubber\n*HYPERELASTIC, MOONEY-RIVLIN\n"
-      << ccxNumber(c10) << ", " << ccxNumber(c01) << ", " << ccxNumber(2 / bulk) << '\n'
+      << test::ccxNumber(c10) << ", " << test::ccxNumber(c01) << ", " << test::ccxNumber(2 / bulk) << '\n'
       << "*SOLID SECTION, ELSET=Eall, MATERIAL=Rubber\n"
       << "*STEP, NLGEOM, INC=1000\n*STATIC\n0.1, 1.0\n"
       // Residual and correction criteria 1e-7 (CalculiX's defaults: 0.005 and 0.01).
       << "*CONTROLS, PARAMETERS=FIELD\n1e-7, 1e-7\n"
       << "*BOUNDARY\nNclamp, 1, 3\n*CLOAD\n";
     for (std::size_t k = 0; k < p.tip.size(); ++k)
-        s << p.tip[k] + 1 << ", 3, " << ccxNumber(p.tipForce[k]) << '\n';
+        s << p.tip[k] + 1 << ", 3, " << test::ccxNumber(p.tipForce[k]) << '\n';
     s << "*NODE PRINT, NSET=Nall\nU\n*END STEP\n";
     return s.str();
-}
-
-/// The displacements of the last block of job.dat, which must be at step time 1.
-std::vector<Vec3> readDisplacements(const std::string& datFile, std::size_t nodes) {
-    std::ifstream in(datFile);
-    std::string line;
-    std::vector<Vec3> u;
-    bool inBlock = false;
-    double time = -1;
-    while (std::getline(in, line)) {
-        if (line.find("displacements (vx,vy,vz)") != std::string::npos) {
-            const auto at = line.find("time");
-            time = std::stod(line.substr(at + 4));
-            u.assign(nodes, Vec3::Constant(std::nan("")));
-            inBlock = true;
-            continue;
-        }
-        std::istringstream fields(line);
-        std::size_t node;
-        Vec3 d;
-        if (inBlock && fields >> node >> d.x() >> d.y() >> d.z()) {
-            if (node < 1 || node > nodes)
-                throw std::runtime_error("node " + std::to_string(node) + " out of range in " + datFile);
-            u[node - 1] = d;
-        }
-    }
-    if (std::abs(time - 1.0) > 1e-12)
-        throw std::runtime_error(datFile + ": no displacements at step time 1 (last block at time " +
-                                 std::to_string(time) + "): CalculiX did not finish the step");
-    for (std::size_t n = 0; n < nodes; ++n)
-        if (std::isnan(u[n].x()))
-            throw std::runtime_error(datFile + ": no displacement for node " + std::to_string(n + 1));
-    return u;
 }
 
 std::string commandOutput(const std::string& command) {
@@ -156,25 +106,9 @@ std::string commandOutput(const std::string& command) {
 
 /// Runs ccx on the problem in a fresh folder; returns the displacements.
 std::vector<Vec3> runCalculix(const Problem& p) {
-    const std::string dir = test::temporaryFolder("ccx");
-    test::writeFile(dir + "/job.inp", calculixInput(p));
-    // One thread: the machine is shared, and the result must not depend on it.
-    const std::string command = "cd '" + dir + "' && OMP_NUM_THREADS=1 ccx -i job > ccx.log 2>&1";
-    if (const int code = std::system(command.c_str()); code != 0)
-        throw std::runtime_error("ccx failed (status " + std::to_string(code) + "); see " + dir + "/ccx.log");
-    std::vector<Vec3> u = readDisplacements(dir + "/job.dat", p.mesh.points.size());
-    // job.sta: one line per converged increment, "STEP INC ATT ITRS ...".
-    std::istringstream status(test::readFile(dir + "/job.sta"));
-    int increments = 0, iterations = 0;
-    for (std::string line; std::getline(status, line);) {
-        std::istringstream fields(line);
-        int step, increment, attempt, its;
-        if (fields >> step >> increment >> attempt >> its)
-            ++increments, iterations += its;
-    }
-    std::printf("CalculiX: %d increments, %d iterations\n", increments, iterations);
-    std::filesystem::remove_all(dir);
-    return u;
+    const test::CalculixResult r = test::runCalculix(calculixInput(p), p.mesh.points.size());
+    std::printf("CalculiX: %d increments, %d iterations\n", r.increments, r.iterations);
+    return r.displacements;
 }
 
 std::string flexgraphScene(const Problem& p) {
@@ -256,19 +190,8 @@ std::vector<Vec3> volumetricCorrection(const Problem& p, MechanicalSystem& syste
     return correction;
 }
 
-bool calculixAvailable() {
-    return std::system("command -v ccx > /dev/null 2>&1") == 0;
-}
-
 TEST(CalculixComparison, MooneyRivlinCantileverMatchesWithinOnePercent) {
-    if (!calculixAvailable()) {
-        const char* require = std::getenv("FLEXGRAPH_REQUIRE_CCX");
-        if (require != nullptr && std::string(require) == "1")
-            FAIL() << "ccx (Debian package calculix-ccx) is not installed but FLEXGRAPH_REQUIRE_CCX=1; run "
-                      "tools/install-deps.sh";
-        GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed: the CalculiX comparison did not run; "
-                        "tools/install-deps.sh installs it";
-    }
+    FLEXGRAPH_SKIP_UNLESS_CALCULIX();
     std::printf("%s", commandOutput("ccx -v 2>&1 | grep -i version").c_str());
 
     const Problem p;
