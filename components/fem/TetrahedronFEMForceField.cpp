@@ -18,12 +18,15 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "components/fem/LinearTetrahedronMethod.h"
 #include "components/fem/RestTetrahedron.h"
 #include "components/fem/material/CorotatedElastic.h"
 #include "components/fem/material/SmallStrainElastic.h"
+#include "components/topology/HexahedronSplit.h"
+#include "components/topology/RegularGridTopology.h"
 #include "components/topology/TopologyChoice.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
@@ -149,9 +152,7 @@ public:
         checkOptions();
         noteInertOptions(ctx);
         const std::vector<Vec3> rest = state_->restCenters();
-        const auto& tetrahedra = topology.tetrahedra();
-        if (tetrahedra.empty())
-            throw ComponentError(topology.path() + " has no tetrahedra");
+        const std::vector<Tetrahedron> tetrahedra = tetrahedraOf(topology, rest);
         const std::vector<double> young = perElement(d_youngModulus, tetrahedra.size());
         const std::vector<double> poisson = perElement(d_poissonRatio, tetrahedra.size());
         elements_.clear();
@@ -267,6 +268,36 @@ private:
                                              "' is one of SOFA's options without effect here; "
                                              "accepted (see flexgraph doc " +
                                              tag() + ")");
+    }
+
+    /// The topology's tetrahedra; a RegularGridTopology without any is split as SOFA's
+    /// TetrahedronFEMForceField splits it (six per cell, cells mirrored by parity:
+    /// Hexa2TetraTopologicalMapping with swapping), each ordered to a positive volume.
+    static std::vector<Tetrahedron> tetrahedraOf(const Topology& topology, const std::vector<Vec3>& rest) {
+        if (!topology.tetrahedra().empty())
+            return topology.tetrahedra();
+        const auto* grid = dynamic_cast<const RegularGridTopology*>(&topology);
+        if (grid == nullptr || grid->hexahedra().empty())
+            throw ComponentError(topology.path() + " has no tetrahedra" +
+                                 (topology.hexahedra().empty()
+                                      ? std::string()
+                                      : " (its hexahedra are split only on a RegularGridTopology, as SOFA does; "
+                                        "use Hexa2TetraTopologicalMapping)"));
+        const auto& n = grid->nodesPerAxis();
+        const Index cx = n[0] - 1, cy = n[1] - 1;
+        std::vector<Tetrahedron> out;
+        out.reserve(6 * grid->hexahedra().size());
+        for (std::size_t h = 0; h < grid->hexahedra().size(); ++h)
+            for (Tetrahedron t : hexsplit::split(grid->hexahedra()[h],
+                                                 hexsplit::swappingMirrors(h % cx, (h / cx) % cy, h / (cx * cy)))) {
+                const auto at = [&](int a) {
+                    return rest.at(t[a]);
+                };
+                if ((at(1) - at(0)).dot((at(2) - at(0)).cross(at(3) - at(0))) < 0)
+                    std::swap(t[2], t[3]);
+                out.push_back(t);
+            }
+        return out;
     }
 
     /// One value per element from a field holding one value or one per element.

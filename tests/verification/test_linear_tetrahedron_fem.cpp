@@ -256,3 +256,34 @@ TEST(LinearTetrahedronFEM, LargeDiffersFromSofasFrameForceAtSecondOrder) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// On a RegularGridTopology alone the element splits the cells as SOFA's
+// TetrahedronFEMForceField does, which is Hexa2TetraTopologicalMapping with
+// swapping: the same tetrahedra in the same order, so the same energy, force
+// and stiffness at any configuration.
+TEST(LinearTetrahedronFEM, SplitsAGridAsHexa2TetraWithSwapping) {
+    const std::string head = R"(<Node name="root" gravity="0 0 0"><StaticSolver/> <SparseLDLSolver/>
+  <RegularGridTopology name="grid" min="0 0 0" max="0.04 0.03 0.05" n="5 4 6"/>
+  <MechanicalObject name="dofs"/>)";
+    const std::string fem =
+        R"(<TetrahedronFEMForceField youngModulus="1e5" poissonRatio="0.35" method="polar"/></Node>)";
+    auto alone = test::makeSimulation(head + fem);
+    auto mapped = test::makeSimulation(head + R"(<TetrahedronSetTopologyContainer name="tetrahedra"/>
+  <Hexa2TetraTopologicalMapping input="@grid" output="@tetrahedra" swapping="true"/>)" +
+                                       fem);
+    MechanicalSystem& a = test::firstSystem(*alone);
+    MechanicalSystem& b = test::firstSystem(*mapped);
+    Configuration rest;
+    a.restConfiguration(rest);
+    const Configuration q = testing::perturbed(a, rest, 2e-3, 11);
+    DofVector fa = DofVector::Zero(a.dofCount()), fb = DofVector::Zero(b.dofCount());
+    EXPECT_EQ(a.forceFields.front()->energyAndForce(q, fa), b.forceFields.front()->energyAndForce(q, fb));
+    EXPECT_EQ(fa, fb);
+    EXPECT_GT(fa.norm(), 0.0);
+}
+
+} // namespace
+} // namespace flexgraph
