@@ -46,6 +46,20 @@ TEST(ForceDerivatives, Vec3ForceFields) {
                                    0.05, 6);
 }
 
+// SOFA's linear tetrahedra, one per tag, each with another method.
+TEST(ForceDerivatives, LinearTetrahedra) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0  0 1 0  0.1 0.2 1  1 1 1"/>
+  <MeshTopology tetrahedra="0 1 2 3  1 4 2 3"/>
+  <TetrahedronFEMForceField method="svd" youngModulus="100 300" poissonRatio="0.3"/>
+  <TetrahedralCorotationalFEMForceField method="large" youngModulus="200" poissonRatio="0.2 0.45"/>
+  <FastTetrahedralCorotationalForceField method="none" youngModulus="50" poissonRatio="0.4"/>
+</Node>)",
+                                   0.05, 3);
+}
+
 TEST(ForceDerivatives, Rigid3ForceFields) {
     expectAllForceFieldsConsistent(R"(
 <Node name="root" gravity="0 0 -9.81">
