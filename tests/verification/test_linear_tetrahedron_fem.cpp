@@ -9,12 +9,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "components/fem/material/CorotatedElastic.h"
 #include "components/fem/material/SmallStrainElastic.h"
+#include "framework/core/Error.h"
 #include "framework/testing/ForceFieldChecker.h"
 
 #include "support/TestScene.h"
@@ -283,6 +285,48 @@ TEST(LinearTetrahedronFEM, SplitsAGridAsHexa2TetraWithSwapping) {
     EXPECT_EQ(a.forceFields.front()->energyAndForce(q, fa), b.forceFields.front()->energyAndForce(q, fb));
     EXPECT_EQ(fa, fb);
     EXPECT_GT(fa.norm(), 0.0);
+}
+
+} // namespace
+} // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// A static solve from a configuration with an inverted element: svd's energy
+// is finite there and Newton brings the element back to its rest shape;
+// polar's is infinite, and the solve fails with the element named.
+TEST(LinearTetrahedronFEM, InvertedStartSvdRecoversPolarNamesTheElement) {
+    for (const std::string method : {"svd", "polar"}) {
+        const std::string xml = R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MeshTopology name="mesh" tetrahedra="0 1 2 3  1 2 3 4"/>
+  <MechanicalObject name="dofs" rest_position="0 0 0  1 0 0  0 1 0  0 0 1  1 1 1"
+                    position="0.6 0.6 0.6  1 0 0  0 1 0  0 0 1  1 1 1"/>
+  <FixedProjectiveConstraint indices="1 2 3"/>
+  <TetrahedronFEMForceField name="fem" method=")" +
+                                method +
+                                R"(" youngModulus="1e4" poissonRatio="0.3"/>
+</Node>)";
+        auto sim = test::makeSimulation(xml);
+        if (method == "polar") {
+            try {
+                sim->step();
+                ADD_FAILURE() << "polar solved from an inverted element";
+            } catch (const SceneError& e) {
+                EXPECT_NE(std::string(e.what()).find("tetrahedron 0 (nodes 0 1 2 3) is inverted or flat"),
+                          std::string::npos)
+                    << e.what();
+            }
+            continue;
+        }
+        sim->step();
+        const auto* field = test::findByPath(sim->root(), "/root/dofs")->findField("position");
+        std::istringstream values(field->text());
+        Vec3 x0;
+        values >> x0.x() >> x0.y() >> x0.z();
+        EXPECT_LT(x0.norm(), 1e-9) << field->text();
+    }
 }
 
 } // namespace
