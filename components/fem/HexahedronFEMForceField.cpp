@@ -112,6 +112,7 @@ public:
         method_ = d_method.value() == "small"   ? HexahedronMethod::Small
                   : d_method.value() == "polar" ? HexahedronMethod::Polar
                                                 : HexahedronMethod::Large;
+        methodName_ = d_method.value(); // evaluation reads no Data (ForceField.h)
         checkMethod();
         buildElements(topology);
     }
@@ -224,6 +225,7 @@ private:
 
     const MechanicalState* state_ = nullptr;
     HexahedronMethod method_ = HexahedronMethod::Large;
+    std::string methodName_;
     std::vector<Element> elements_;
 };
 
