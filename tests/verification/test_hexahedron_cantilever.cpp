@@ -135,5 +135,43 @@ TEST(HexahedronCantilever, LargeDeflectionNewtonIterations) {
     }
 }
 
+/// scenes/examples/hexahedron_bar.xml: after 2 s of backward Euler the bar
+/// rests on the static solution of the same scene (its solver swapped for
+/// StaticSolver), and the program runs it.
+TEST(HexahedronCantilever, ExampleBarSettlesOnItsStaticSag) {
+    const std::string file = std::string(FLEXGRAPH_SOURCE_DIR) + "/scenes/examples/hexahedron_bar.xml";
+    const std::string xml = test::readFile(file);
+    const std::string dynamicSolver =
+        R"(<EulerImplicitSolver name="solver" rayleighStiffness="0.1" rayleighMass="0.1"/>)";
+    ASSERT_NE(xml.find(dynamicSolver), std::string::npos);
+    std::string staticXml = xml;
+    staticXml.replace(staticXml.find(dynamicSolver), dynamicSolver.size(), R"(<StaticSolver name="solver"/>)");
+
+    auto dynamic = test::makeSimulation(xml, file);
+    const std::vector<Vec3> x0 = test::componentAt<MechanicalObject3>(*dynamic, "/bar/dofs").d_position.value();
+    for (int step = 0; step < 200; ++step)
+        dynamic->step();
+    auto statics = test::makeSimulation(staticXml, file);
+    statics->step();
+    const auto& x = test::componentAt<MechanicalObject3>(*dynamic, "/bar/dofs").d_position.value();
+    const auto& xs = test::componentAt<MechanicalObject3>(*statics, "/bar/dofs").d_position.value();
+    double clampedMove = 0, worst = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (x0[i].z() == 0)
+            clampedMove = std::max(clampedMove, (x[i] - x0[i]).norm());
+        worst = std::max(worst, (x[i] - xs[i]).norm());
+    }
+    const double sag = x0.back().y() - xs.back().y();
+    std::printf("static tip sag %.5f m (%ld Newton iterations); dynamic after 2 s within %.2e m of it\n", sag,
+                statics->statistics().newtonIterations, worst);
+    EXPECT_EQ(clampedMove, 0.0);
+    EXPECT_GT(sag, 0.02);
+    EXPECT_LT(worst, 1e-6 * sag);
+
+    const std::string out = test::temporaryFolder("hexahedron-bar");
+    const test::CommandResult r = test::runFlexgraph("run '" + file + "' --quiet --output '" + out + "'");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+}
+
 } // namespace
 } // namespace flexgraph
