@@ -18,10 +18,13 @@
 #include <sstream>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
 #include <gtest/gtest.h>
 
+#include "components/fem/CorotatedHexahedron.h"
 #include "components/state/MechanicalObject.h"
 
+#include "support/HexBox.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -42,6 +45,7 @@ double timoshenko(double load) {
 struct Result {
     double tipDeflection = 0; ///< mean -u_y of the tip face (m)
     long newtonIterations = 0;
+    std::vector<Vec3> positions; ///< the equilibrium (m)
 };
 
 Result solve(int cellsX, int cellsYZ, const std::string& method, double load) {
@@ -86,6 +90,7 @@ Result solve(int cellsX, int cellsYZ, const std::string& method, double load) {
     for (int p : tipNodes)
         r.tipDeflection += (x0[p].y() - x[p].y()) / static_cast<double>(tipNodes.size());
     r.newtonIterations = sim->statistics().newtonIterations;
+    r.positions = x;
     return r;
 }
 
@@ -133,6 +138,103 @@ TEST(HexahedronCantilever, LargeDeflectionNewtonIterations) {
         EXPECT_GT(r.tipDeflection, 0.1 * length);
         EXPECT_LT(r.tipDeflection, timoshenko(load));
     }
+}
+
+/// The equilibrium of SOFA's force model on the same bar: sum_e -Q K u + P = 0,
+/// solved as SOFA's static solver does, with SOFA's stiffness Q K Q^T (not the
+/// force's derivative, so the iteration converges linearly), from x.
+std::vector<Vec3> sofaEquilibrium(int cellsX, int cellsYZ, const std::string& method, double load, std::vector<Vec3> x,
+                                  int& iterations) {
+    const test::HexBox mesh = test::hexBox(cellsX, cellsYZ, cellsYZ, Vec3(length, side, side));
+    const auto kind = method == "large" ? fem::hex::HexahedronMethod::Large : fem::hex::HexahedronMethod::Polar;
+    std::vector<fem::hex::CorotatedHexahedron> elements;
+    for (const auto& h : mesh.hexahedra) {
+        fem::hex::Nodes rest;
+        for (int a = 0; a < 8; ++a)
+            rest.col(a) = mesh.points[static_cast<std::size_t>(h[a])];
+        elements.emplace_back(kind, rest, youngModulus, poissonRatio);
+    }
+    const int n = static_cast<int>(mesh.points.size());
+    Eigen::VectorXd external = Eigen::VectorXd::Zero(3 * n);
+    for (int p : mesh.pointsOn(0, length)) {
+        const int j = (p / (cellsX + 1)) % (cellsYZ + 1), k = p / ((cellsX + 1) * (cellsYZ + 1));
+        const auto weight = [&](int s) {
+            return s == 0 || s == cellsYZ ? 0.5 : 1.0;
+        };
+        external[3 * p + 1] = -load * weight(j) * weight(k) / (cellsYZ * cellsYZ);
+    }
+    std::vector<bool> fixed(static_cast<std::size_t>(n), false);
+    for (int p : mesh.pointsOn(0, 0))
+        fixed[static_cast<std::size_t>(p)] = true;
+    for (iterations = 0; iterations < 200; ++iterations) {
+        Eigen::VectorXd residual = external;
+        std::vector<Eigen::Triplet<double>> entries;
+        for (std::size_t e = 0; e < elements.size(); ++e) {
+            fem::hex::Nodes corners;
+            for (int a = 0; a < 8; ++a)
+                corners.col(a) = x[static_cast<std::size_t>(mesh.hexahedra[e][a])];
+            const fem::hex::Vec24 f = elements[e].sofaForce(corners);
+            const Mat3 q = elements[e].rotation(corners);
+            for (int a = 0; a < 8; ++a) {
+                const int pa = mesh.hexahedra[e][a];
+                residual.segment<3>(3 * pa) += f.segment<3>(3 * a);
+                for (int b = 0; b < 8; ++b) {
+                    const Mat3 block = q * elements[e].stiffness().block<3, 3>(3 * a, 3 * b) * q.transpose();
+                    for (int r = 0; r < 3; ++r)
+                        for (int c = 0; c < 3; ++c)
+                            entries.emplace_back(3 * pa + r, 3 * mesh.hexahedra[e][b] + c, block(r, c));
+                }
+            }
+        }
+        for (int p = 0; p < n; ++p)
+            if (fixed[static_cast<std::size_t>(p)])
+                for (int r = 0; r < 3; ++r) {
+                    residual[3 * p + r] = 0;
+                    entries.emplace_back(3 * p + r, 3 * p + r, 1e3 * youngModulus); // decoupled below
+                }
+        if (residual.cwiseAbs().maxCoeff() < 1e-10 * load)
+            break;
+        Eigen::SparseMatrix<double> k(3 * n, 3 * n);
+        k.setFromTriplets(entries.begin(), entries.end());
+        for (int p = 0; p < n; ++p) // fixed rows and columns: identity-like, no coupling
+            if (fixed[static_cast<std::size_t>(p)])
+                for (int r = 0; r < 3; ++r) {
+                    k.row(3 * p + r) *= 0;
+                    k.col(3 * p + r) *= 0;
+                    k.coeffRef(3 * p + r, 3 * p + r) = 1;
+                }
+        const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(k);
+        const Eigen::VectorXd dx = solver.solve(residual);
+        for (int p = 0; p < n; ++p)
+            x[static_cast<std::size_t>(p)] += dx.segment<3>(3 * p);
+        if (dx.cwiseAbs().maxCoeff() < 1e-14 * length) // converged to round-off
+            break;
+    }
+    return x;
+}
+
+/// How far flexgraph's equilibrium (the energy's) is from SOFA's force
+/// model's: the forces differ by O(|u|^2), so the equilibria's relative
+/// difference falls with the square of the deflection.
+TEST(HexahedronCantilever, EquilibriumAgainstSofasForceModel) {
+    for (const char* method : {"large", "polar"})
+        for (const double load : {smallLoad, 200 * smallLoad, 2000 * smallLoad}) {
+            const Result ours = solve(20, 2, method, load);
+            int iterations = 0;
+            const std::vector<Vec3> sofa = sofaEquilibrium(20, 2, method, load, ours.positions, iterations);
+            const test::HexBox mesh = test::hexBox(20, 2, 2, Vec3(length, side, side));
+            double largest = 0, difference = 0;
+            for (std::size_t p = 0; p < sofa.size(); ++p) {
+                largest = std::max(largest, (sofa[p] - mesh.points[p]).norm());
+                difference = std::max(difference, (sofa[p] - ours.positions[p]).norm());
+            }
+            std::printf("%s, P = %g N: max |u| %.4e m, max |x - x_SOFA| / max |u| = %.3e (SOFA model: %d "
+                        "iterations)\n",
+                        method, load, largest, difference / largest, iterations);
+            EXPECT_LT(iterations, 200) << method << " " << load;
+            // Quadratic in the deflection (relative), down to the solvers' round-off.
+            EXPECT_LT(difference / largest, 0.01 * std::pow(largest / length, 2) + 1e-8) << method << " " << load;
+        }
 }
 
 /// scenes/examples/hexahedron_bar.xml: after 2 s of backward Euler the bar

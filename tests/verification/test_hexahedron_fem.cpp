@@ -17,6 +17,7 @@
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/AllocationCounter.h"
 #include "support/HexBox.h"
 #include "support/TestScene.h"
 
@@ -233,6 +234,42 @@ TEST(HexahedronFEM, PatchTest) {
             std::printf("%s, regular mesh, 10 %% strain turned 0.9 rad: interior force %.2e\n", method, force);
             EXPECT_LT(force, 1e-10);
         }
+    }
+}
+
+/// SOFA's GPU and drawing fields load with a notice each; HexahedralFEMForceField runs on a grid.
+TEST(HexahedronFEM, SofaOnlyFieldsAreAcceptedWithNotices) {
+    const std::string dir = test::temporaryFolder("hexahedron-fields");
+    test::writeFile(dir + "/scene.xml", R"(<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="3 2 2" min="0 0 0" max="2 1 1"/>
+  <MechanicalObject name="dofs"/>
+  <HexahedronFEMForceField name="fem" template="Vec3" youngModulus="1e5" poissonRatio="0.3" drawing="false"
+                           drawPercentageOffset="0.1" gatherPt="8" gatherBsize="16" updateStiffnessMatrix="false"/>
+  <HexahedralFEMForceField name="other" method="polar" youngModulus="2e5" poissonRatio="0.2"/>
+</Node>)");
+    const test::CommandResult r = test::runFlexgraph("check '" + dir + "/scene.xml'");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    for (const char* notice : {"'drawing' is a display-only attribute", "'drawPercentageOffset' is a display-only",
+                               "gatherPt has no effect", "gatherBsize has no effect"})
+        EXPECT_NE(r.output.find(notice), std::string::npos) << notice << " in " << r.output;
+}
+
+/// A warmed-up time step allocates nothing (frames, their derivatives and
+/// the element matrices are fixed-size), for each method.
+TEST(HexahedronFEM, NoAllocationInATimeStep) {
+    for (const char* method : methods) {
+        SCOPED_TRACE(method);
+        auto sim = test::makeSimulation(std::string(R"(<Node name="root" gravity="0 -9.81 0">
+  <EulerImplicitSolver rayleighMass="0.1" rayleighStiffness="0.01"/> <CholmodSolver/>
+  <RegularGridTopology name="grid" n="3 3 5" min="0 0 0" max="0.1 0.1 0.4"/>
+  <MechanicalObject name="dofs"/>
+  <UniformMass totalMass="1"/>
+  <HexahedronFEMForceField method=")") + method +
+                                        R"(" youngModulus="1e5" poissonRatio="0.3"/>
+  <FixedProjectiveConstraint indices="0 1 2 3 4 5 6 7 8"/>
+</Node>)");
+        EXPECT_EQ(test::allocationsDuringSteps(*sim, 10), 0);
     }
 }
 
