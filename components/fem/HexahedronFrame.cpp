@@ -1,17 +1,25 @@
-// The frame functions are written once as templates on the scalar type and
-// evaluated on double (the value), on first-order AutoDiff scalars (the
-// gradient) and on nested ones (the Hessian). The polar rotation has no
-// closed form: Q-bar is computed by SVD in double, and its variation
-// Q = Q-bar exp([theta]x) solves the symmetry condition
-//   r(theta) = vee(A - A^T) = 0,  A = exp(-[theta]x) Q-bar^T M,
-// whose Jacobian at theta = 0 is -(tr S I - S), S = Q-bar^T M-bar (from
-// [theta]x S + S [theta]x = [(tr S I - S) theta]x for symmetric S). The
-// fixed-point iteration theta <- theta + (tr S I - S)^-1 r(theta), run on
-// truncated Taylor series, gains one order per pass: two passes give theta's
-// first and second derivatives exactly, and exp([theta]x) = I + T + T^2 / 2
-// holds to the same order (theta's value is 0).
+// The large frame (Gram-Schmidt) is written once as a template on the scalar
+// type and evaluated on double (the value), on first-order AutoDiff scalars
+// (the gradient) and on nested ones (the Hessian).
+//
+// The polar rotation has no closed form, but its derivatives do. Q-bar and
+// S (M-bar = Q-bar S) come from an SVD; nearby, Q = Q-bar exp([theta]x) with
+// theta(M) the root of the symmetry condition
+//   r(theta, M) = vee(A - A^T) = 0,   A = exp(-[theta]x) N,   N = Q-bar^T M
+// (vee: the axial vector of a skew matrix). At theta = 0:
+//   r_theta [v]        = -vee(V N + N^T V)            (V = [v]x), = -D v with
+//                        D = tr S I - S at M-bar ([v]x S + S [v]x = [D v]x),
+//   r_theta,M_n [v]    = -vee(V N_n + N_n^T V),       N_n = Q-bar^T dM/dM_n,
+//   r_theta,theta[v,w] = vee(P - P^T),  P = (V W + W V) / 2 S,
+// and r is linear in M. Differentiating r(theta(M), M) = 0 once and twice:
+//   theta_m  = D^-1 vee(N_m - N_m^T),
+//   theta_mn = D^-1 (r_theta,theta[theta_m, theta_n] + r_theta,M_n[theta_m]
+//                    + r_theta,M_m[theta_n]),
+// and Q_m = Q-bar [theta_m]x, Q_mn = Q-bar ([theta_mn]x + (T_m T_n + T_n T_m) / 2).
+// D is positive definite where det M > 0 (its eigenvalues are sums of two
+// singular values).
 
-#include "components/fem/HexahedronFrame.h"
+#include "components/fem/HexahedronFrame.h" // first: it brings Eigen/Core, which AutoDiff needs
 
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
@@ -47,28 +55,15 @@ Mat3T<T> largeFrame(const Mat3T<T>& m) {
     return q;
 }
 
-template <class T>
-Mat3T<T> skew(const Vec3T<T>& t) {
-    Mat3T<T> s;
-    s << T(0.0), -t.z(), t.y(), t.z(), T(0.0), -t.x(), -t.y(), t.x(), T(0.0);
+Mat3 skew(const Vec3& t) {
+    Mat3 s;
+    s << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
     return s;
 }
 
-/// Q-bar exp([theta]x) with theta from the fixed-point iteration above.
-template <class T>
-Mat3T<T> polarFrame(const Mat3T<T>& m, const Mat3& rotation, const Mat3& stretch) {
-    const Mat3 inverse = (stretch.trace() * Mat3::Identity() - stretch).inverse();
-    const Mat3T<T> n = rotation.transpose().template cast<T>() * m;
-    const Mat3T<T> identity = Mat3::Identity().template cast<T>();
-    Vec3T<T> theta = Vec3::Zero().template cast<T>();
-    for (int pass = 0; pass < 2; ++pass) {
-        const Mat3T<T> t = skew<T>(theta);
-        const Mat3T<T> a = (identity - t + T(0.5) * (t * t)) * n;
-        const Vec3T<T> r(a(2, 1) - a(1, 2), a(0, 2) - a(2, 0), a(1, 0) - a(0, 1));
-        theta += inverse.template cast<T>() * r;
-    }
-    const Mat3T<T> t = skew<T>(theta);
-    return rotation.template cast<T>() * (identity + t + T(0.5) * (t * t));
+/// vee(A - A^T).
+Vec3 skewPart(const Mat3& a) {
+    return Vec3(a(2, 1) - a(1, 2), a(0, 2) - a(2, 0), a(1, 0) - a(0, 1));
 }
 
 /// The polar decomposition M = Q S of a matrix with det M > 0.
@@ -78,13 +73,58 @@ void polarDecomposition(const Mat3& m, Mat3& rotation, Mat3& stretch) {
     stretch = svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose();
 }
 
-template <class T>
-Mat3T<T> frameOf(FrameMethod method, const Mat3T<T>& m, const Mat3& value) {
-    if (method == FrameMethod::Large)
-        return largeFrame<T>(m);
-    Mat3 rotation, stretch;
-    polarDecomposition(value, rotation, stretch);
-    return polarFrame<T>(m, rotation, stretch);
+/// The polar frame's rotation, N_m and theta_m (header comment).
+struct PolarFirstOrder {
+    Mat3 rotation, stretch, inverseD;
+    std::array<Mat3, 9> n;
+    std::array<Vec3, 9> theta;
+
+    explicit PolarFirstOrder(const Mat3& m) {
+        polarDecomposition(m, rotation, stretch);
+        inverseD = (stretch.trace() * Mat3::Identity() - stretch).inverse();
+        for (int k = 0; k < 9; ++k) {
+            n[k].setZero();
+            n[k].col(k / 3) = rotation.row(k % 3).transpose(); // Q-bar^T e_r e_c^T
+            theta[k] = inverseD * skewPart(n[k]);
+        }
+    }
+};
+
+template <class Out>
+void largeFrameWithDerivatives(const Mat3& edges, Out& out);
+
+template <>
+void largeFrameWithDerivatives(const Mat3& edges, FrameDerivatives& out) {
+    Mat3T<First> m;
+    for (int k = 0; k < 9; ++k)
+        m(k % 3, k / 3) = First(edges(k % 3, k / 3), 9, k);
+    const Mat3T<First> q = largeFrame<First>(m);
+    for (int k = 0; k < 9; ++k) {
+        out.q(k % 3, k / 3) = q(k % 3, k / 3).value();
+        for (int d = 0; d < 9; ++d)
+            out.d[d](k % 3, k / 3) = q(k % 3, k / 3).derivatives()(d);
+    }
+}
+
+template <>
+void largeFrameWithDerivatives(const Mat3& edges, FrameSecondDerivatives& out) {
+    Mat3T<Second> m;
+    for (int k = 0; k < 9; ++k) {
+        Second& s = m(k % 3, k / 3);
+        s.value() = First(edges(k % 3, k / 3), 9, k);
+        for (int d = 0; d < 9; ++d)
+            s.derivatives()(d) = First(d == k ? 1.0 : 0.0, Gradient::Zero());
+    }
+    const Mat3T<Second> q = largeFrame<Second>(m);
+    for (int k = 0; k < 9; ++k) {
+        const Second& s = q(k % 3, k / 3);
+        out.q(k % 3, k / 3) = s.value().value();
+        for (int d = 0; d < 9; ++d) {
+            out.d[d](k % 3, k / 3) = s.value().derivatives()(d);
+            for (int e = 0; e < 9; ++e)
+                out.dd[d + 9 * e](k % 3, k / 3) = s.derivatives()(d).derivatives()(e);
+        }
+    }
 }
 
 } // namespace
@@ -115,35 +155,35 @@ Mat3 frame(FrameMethod method, const Mat3& edges) {
 }
 
 void frame(FrameMethod method, const Mat3& edges, FrameDerivatives& out) {
-    Mat3T<First> m;
-    for (int k = 0; k < 9; ++k)
-        m(k % 3, k / 3) = First(edges(k % 3, k / 3), 9, k);
-    const Mat3T<First> q = frameOf<First>(method, m, edges);
-    for (int k = 0; k < 9; ++k) {
-        out.q(k % 3, k / 3) = q(k % 3, k / 3).value();
-        for (int d = 0; d < 9; ++d)
-            out.d[d](k % 3, k / 3) = q(k % 3, k / 3).derivatives()(d);
+    if (method == FrameMethod::Large) {
+        largeFrameWithDerivatives(edges, out);
+        return;
     }
+    const PolarFirstOrder p(edges);
+    out.q = p.rotation;
+    for (int k = 0; k < 9; ++k)
+        out.d[k] = p.rotation * skew(p.theta[k]);
 }
 
 void frame(FrameMethod method, const Mat3& edges, FrameSecondDerivatives& out) {
-    Mat3T<Second> m;
-    for (int k = 0; k < 9; ++k) {
-        Second& s = m(k % 3, k / 3);
-        s.value() = First(edges(k % 3, k / 3), 9, k);
-        for (int d = 0; d < 9; ++d)
-            s.derivatives()(d) = First(d == k ? 1.0 : 0.0, Gradient::Zero());
+    if (method == FrameMethod::Large) {
+        largeFrameWithDerivatives(edges, out);
+        return;
     }
-    const Mat3T<Second> q = frameOf<Second>(method, m, edges);
+    const PolarFirstOrder p(edges);
+    out.q = p.rotation;
+    std::array<Mat3, 9> t;
     for (int k = 0; k < 9; ++k) {
-        const Second& s = q(k % 3, k / 3);
-        out.q(k % 3, k / 3) = s.value().value();
-        for (int d = 0; d < 9; ++d) {
-            out.d[d](k % 3, k / 3) = s.value().derivatives()(d);
-            for (int e = 0; e < 9; ++e)
-                out.dd[d + 9 * e](k % 3, k / 3) = s.derivatives()(d).derivatives()(e);
+        t[k] = skew(p.theta[k]);
+        out.d[k] = p.rotation * t[k];
+    }
+    for (int m = 0; m < 9; ++m)
+        for (int n = m; n < 9; ++n) {
+            const Mat3 sym = 0.5 * (t[m] * t[n] + t[n] * t[m]);
+            const Vec3 rhs = skewPart(sym * p.stretch) - skewPart(t[m] * p.n[n]) - skewPart(t[n] * p.n[m]);
+            out.dd[m + 9 * n] = p.rotation * (skew(p.inverseD * rhs) + sym);
+            out.dd[n + 9 * m] = out.dd[m + 9 * n];
         }
-    }
 }
 
 } // namespace flexgraph::fem::hex

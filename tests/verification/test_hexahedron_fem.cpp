@@ -67,6 +67,39 @@ Nodes cellCorners(const test::HexBox& mesh, std::size_t e) {
     return x;
 }
 
+/// The frames' first and second derivatives (AutoDiff for large, the implicit
+/// function's closed form for polar) against central differences of the frame
+/// and of its first derivatives.
+TEST(HexahedronFEM, FrameDerivativesMatchFiniteDifferences) {
+    using fem::hex::FrameDerivatives;
+    using fem::hex::FrameMethod;
+    using fem::hex::FrameSecondDerivatives;
+    Mat3 m;
+    m << 1.2, 0.3, -0.2, -0.4, 0.9, 0.25, 0.1, -0.3, 1.4; // stretched, sheared, turned
+    const double h = 1e-6;
+    for (FrameMethod method : {FrameMethod::Large, FrameMethod::Polar}) {
+        FrameSecondDerivatives exact;
+        fem::hex::frame(method, m, exact);
+        double first = 0, second = 0;
+        for (int k = 0; k < 9; ++k) {
+            Mat3 step = Mat3::Zero();
+            step(k % 3, k / 3) = h;
+            const Mat3 fd = (fem::hex::frame(method, m + step) - fem::hex::frame(method, m - step)) / (2 * h);
+            first = std::max(first, (fd - exact.d[k]).cwiseAbs().maxCoeff());
+            FrameDerivatives plus, minus;
+            fem::hex::frame(method, m + step, plus);
+            fem::hex::frame(method, m - step, minus);
+            for (int j = 0; j < 9; ++j)
+                second =
+                    std::max(second, ((plus.d[j] - minus.d[j]) / (2 * h) - exact.dd[j + 9 * k]).cwiseAbs().maxCoeff());
+        }
+        std::printf("%s frame: |dQ - fd| %.2e, |d2Q - fd| %.2e\n", method == FrameMethod::Large ? "large" : "polar",
+                    first, second);
+        EXPECT_LT(first, 1e-8);
+        EXPECT_LT(second, 1e-7);
+    }
+}
+
 TEST(HexahedronFEM, DerivativesMatchFiniteDifferences) {
     const test::HexBox mesh = test::hexBox(2, 2, 2, Vec3::Constant(edge), 0.15);
     const Mat3 turn = Eigen::AngleAxisd(1.1, Vec3(0.3, -1, 0.4).normalized()).toRotationMatrix();
