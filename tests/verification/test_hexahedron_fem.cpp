@@ -212,6 +212,32 @@ TEST(HexahedronFEM, ForceDiffersFromSofasByASecondOrderTerm) {
     }
 }
 
+/// Why SOFA's force needs replacing: its Jacobian is not symmetric away from
+/// rest (it is no gradient), while the energy's Hessian is by construction.
+TEST(HexahedronFEM, SofasForceIsNotAGradient) {
+    const test::HexBox mesh = test::hexBox(1, 1, 1, Vec3(0.02, 0.01, 0.015), 0);
+    const Nodes rest = cellCorners(mesh, 0);
+    Mat3 d;
+    d << 0.7, -0.3, 0.5, 0.2, -0.6, 0.4, -0.5, 0.9, 0.3;
+    const Nodes x = rest + 0.05 * d * rest;
+    for (HexahedronMethod method : {HexahedronMethod::Large, HexahedronMethod::Polar}) {
+        const CorotatedHexahedron h(method, rest, youngModulus, poissonRatio);
+        fem::hex::Mat24 jacobian;
+        const double step = 1e-9;
+        for (int k = 0; k < 24; ++k) {
+            Nodes plus = x, minus = x;
+            plus(k % 3, k / 3) += step;
+            minus(k % 3, k / 3) -= step;
+            jacobian.col(k) = (h.sofaForce(plus) - h.sofaForce(minus)) / (2 * step);
+        }
+        const double asymmetry =
+            (jacobian - jacobian.transpose()).cwiseAbs().maxCoeff() / jacobian.cwiseAbs().maxCoeff();
+        std::printf("%s: SOFA's force Jacobian at 5 %% strain: asymmetry %.2e of its largest entry\n",
+                    method == HexahedronMethod::Large ? "large" : "polar", asymmetry);
+        EXPECT_GT(asymmetry, 1e-3); // far above the differences' round-off (~1e-6)
+    }
+}
+
 /// Patch test: x = F X gives each element the strain of F and no force on
 /// the interior nodes. Returns max |interior force| / max |force| and the
 /// largest deviation of an element's strain (back in the world) from
