@@ -1,0 +1,257 @@
+// The triangle membranes (TriangularFEMForceField, TriangleFEMForceField):
+// the corotated element's polar factors, stress and tangent against finite
+// differences of its own energy; the finite-difference harness on whole
+// meshes for every method and option; rigid motions (no energy or force for
+// `large` at any rotation; `small` invariant under translations only).
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "components/shell/CorotatedMembrane.h"
+#include "components/shell/LinearMembrane.h"
+#include "framework/testing/ForceFieldChecker.h"
+
+#include "support/TestScene.h"
+#include "support/TriangleSheet.h"
+
+namespace flexgraph {
+namespace {
+
+using shell::Mat32;
+using shell::Mat6;
+
+const shell::PlaneElasticity elasticity = shell::PlaneElasticity::fromYoungPoisson(2e5, 0.3, false);
+
+/// Deformation gradients far from rest: stretched, sheared, compressed, turned out of plane.
+std::vector<Mat32> testGradients() {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> u(-0.4, 0.4);
+    std::vector<Mat32> out;
+    for (int k = 0; k < 12; ++k) {
+        Mat32 F;
+        F << 1 + u(random), u(random), u(random), 1 + u(random), u(random), u(random);
+        const Mat3 Q = Eigen::AngleAxisd(3 * u(random), Vec3(u(random), u(random), 1).normalized()).toRotationMatrix();
+        out.push_back(Q * F);
+    }
+    Mat32 compressed; // in-plane compression: c = lambda* (t - 2) - 2 mu < 0, the tangent is indefinite
+    compressed << 0.6, 0.1, 0, 0.7, 0.05, 0;
+    out.push_back(compressed);
+    return out;
+}
+
+Eigen::Map<const shell::Vec6> vec(const Mat32& m) {
+    return Eigen::Map<const shell::Vec6>(m.data());
+}
+
+TEST(Membrane, PolarFactorsOfAThreeByTwoGradient) {
+    for (const Mat32& F : testGradients()) {
+        const auto p = shell::polarFactors(F);
+        ASSERT_TRUE(p);
+        EXPECT_LT((p->rotation.transpose() * p->rotation - shell::Mat2::Identity()).norm(), 1e-14);
+        EXPECT_LT((p->rotation * p->stretch - F).norm(), 1e-14);
+        EXPECT_EQ(p->stretch(0, 1), p->stretch(1, 0));
+        EXPECT_GT(p->stretch.determinant(), 0);
+        EXPECT_GT(p->stretch.trace(), 0);
+        EXPECT_NEAR(p->trace, p->stretch.trace(), 1e-14);
+    }
+    Mat32 flat; // collinear corners: no rotation
+    flat << 1, 2, 0, 0, 0, 0;
+    EXPECT_FALSE(shell::polarFactors(flat));
+}
+
+// P against central differences of W, A against central differences of P,
+// at each gradient: the derivation in CorotatedMembrane.h, dR/dF included.
+TEST(Membrane, CorotatedStressAndTangentAreTheEnergyDerivatives) {
+    const double h = 1e-6;
+    for (const Mat32& F : testGradients()) {
+        const auto p = shell::polarFactors(F);
+        const Mat32 P = shell::corotatedStress(elasticity, *p);
+        const Mat6 A = shell::corotatedTangent(elasticity, *p);
+        Mat32 Pfd;
+        Mat6 Afd;
+        for (int k = 0; k < 6; ++k) {
+            Mat32 up = F, down = F;
+            up.data()[k] += h;
+            down.data()[k] -= h;
+            const auto pu = shell::polarFactors(up), pd = shell::polarFactors(down);
+            Pfd.data()[k] = (shell::corotatedEnergy(elasticity, *pu) - shell::corotatedEnergy(elasticity, *pd)) / (2 * h);
+            Afd.col(k) = (vec(shell::corotatedStress(elasticity, *pu)) - vec(shell::corotatedStress(elasticity, *pd))) /
+                         (2 * h);
+        }
+        const double scale = 2 * elasticity.mu + elasticity.lambda;
+        EXPECT_LT((P - Pfd).lpNorm<Eigen::Infinity>(), 1e-7 * scale);
+        EXPECT_LT((A - Afd).lpNorm<Eigen::Infinity>(), 1e-6 * scale);
+        EXPECT_LT((A - A.transpose()).lpNorm<Eigen::Infinity>(), 1e-10 * scale);
+    }
+}
+
+TEST(Membrane, LinearStressAndTangentAreTheEnergyDerivatives) {
+    Mat32 frame;
+    frame.col(0) = Vec3(1, 2, 2) / 3;
+    frame.col(1) = Vec3(2, 1, -2) / 3;
+    const Mat6 A = shell::linearTangent(elasticity, frame);
+    const double h = 1e-6, scale = 2 * elasticity.mu + elasticity.lambda;
+    for (const Mat32& F : testGradients()) {
+        const Mat32 P = shell::linearStress(elasticity, frame, F);
+        for (int k = 0; k < 6; ++k) {
+            Mat32 up = F, down = F;
+            up.data()[k] += h;
+            down.data()[k] -= h;
+            const double dW = (shell::linearEnergy(elasticity, frame, up) - shell::linearEnergy(elasticity, frame, down)) /
+                              (2 * h);
+            EXPECT_NEAR(P.data()[k], dW, 1e-7 * scale);
+            const shell::Vec6 dP =
+                (vec(shell::linearStress(elasticity, frame, up)) - vec(shell::linearStress(elasticity, frame, down))) /
+                (2 * h);
+            EXPECT_LT((A.col(k) - dP).lpNorm<Eigen::Infinity>(), 1e-7 * scale);
+        }
+    }
+}
+
+// A sheet of 4 x 3 cells, distorted, placed in a tilted plane.
+const test::TriangleSheet sheet = test::triangleSheet(4, 3, 0.4, 0.3, 0.25);
+const Mat3 tilt = Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
+
+std::string membraneScene(const std::string& forceField, bool quads = false) {
+    const std::vector<Vec3> placed = sheet.mapped([](const Vec3& x) -> Vec3 { return tilt * x + Vec3(0.1, 0, 0.2); });
+    std::string elements = "triangles=\"" + sheet.trianglesText() + "\"";
+    if (quads) {
+        elements = "quads=\"";
+        for (int j = 0; j < sheet.ny; ++j)
+            for (int i = 0; i < sheet.nx; ++i)
+                elements += std::to_string(sheet.node(i, j)) + " " + std::to_string(sheet.node(i + 1, j)) + " " +
+                            std::to_string(sheet.node(i + 1, j + 1)) + " " + std::to_string(sheet.node(i, j + 1)) +
+                            "  ";
+        elements += "\"";
+    }
+    return R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MeshTopology name="mesh" position=")" +
+           test::TriangleSheet::text(placed) + "\" " + elements + R"(/>
+  <MechanicalObject name="dofs" position="@mesh.position"/>
+  )" + forceField +
+           R"(
+</Node>)";
+}
+
+struct Variant {
+    const char* name;
+    std::string forceField;
+    bool quads = false;
+};
+
+const std::vector<Variant>& variants() {
+    static const std::vector<Variant> v = {
+        {"TriangularFEM large", R"(<TriangularFEMForceField name="fem" youngModulus="60" poissonRatio="0.3"/>)"},
+        {"TriangularFEM small",
+         R"(<TriangularFEMForceField name="fem" method="small" youngModulus="60" poissonRatio="0.45"/>)"},
+        {"TriangularFEM per-triangle E and nu",
+         R"(<TriangularFEMForceField name="fem" youngModulus="10 20 30 40 50 60 70 80 90 100 110 120 130 140 150 160 170 180 190 200 210 220 230 240" poissonRatio="0.3"/>)"},
+        {"TriangleFEM large",
+         R"(<TriangleFEMForceField name="fem" youngModulus="5000" poissonRatio="0.3" thickness="0.01"/>)"},
+        {"TriangleFEM small",
+         R"(<TriangleFEMForceField name="fem" method="small" youngModulus="5000" poissonRatio="0.3" thickness="0.01"/>)"},
+        {"TriangleFEM plane strain",
+         R"(<TriangleFEMForceField name="fem" youngModulus="5000" poissonRatio="0.45" planeStrain="true"/>)"},
+        {"TriangleFEM on quads", R"(<TriangleFEMForceField name="fem" youngModulus="5000" poissonRatio="0.3"/>)",
+         true},
+    };
+    return v;
+}
+
+/// q with every point moved to map(rest point).
+template <class Map>
+Configuration mapped(const MechanicalSystem& system, Map map) {
+    Configuration q;
+    system.restConfiguration(q);
+    for (std::size_t i = 0; i < q.q.size(); i += 3) {
+        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
+        for (int k = 0; k < 3; ++k)
+            q.q[i + k] = x[k];
+    }
+    return q;
+}
+
+TEST(Membrane, DerivativesMatchFiniteDifferencesForEveryVariant) {
+    for (const Variant& v : variants()) {
+        SCOPED_TRACE(v.name);
+        auto sim = test::makeSimulation(membraneScene(v.forceField, v.quads));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        ASSERT_EQ(system.forceFields.size(), 1u);
+        // Stretched 30 % along one in-plane axis, sheared, bent out of the plane, then jittered.
+        const Vec3 normal = tilt.col(2), along = tilt.col(0);
+        const Configuration large = mapped(system, [&](const Vec3& x) -> Vec3 {
+            const double s = along.dot(x), n = normal.dot(x);
+            return x + 0.3 * s * along + 0.15 * s * tilt.col(1) + (0.8 * s * s - n) * normal;
+        });
+        for (unsigned seed = 1; seed <= 3; ++seed) {
+            const Configuration q = testing::perturbed(system, large, 0.01, seed);
+            const testing::DerivativeCheck r = testing::checkForceField(*system.forceFields.front(), system, q,
+                                                                        {.step = 1e-7, .tolerance = 1e-6});
+            EXPECT_TRUE(r.passed) << "seed " << seed << ": force " << r.forceError << ", stiffness "
+                                  << r.stiffnessError << ", asymmetry " << r.symmetryError << ", combined "
+                                  << r.combinedError << " at " << r.worst;
+        }
+    }
+}
+
+TEST(Membrane, LargeCarriesNoEnergyOrForceUnderRigidMotions) {
+    for (const Variant& v : variants()) {
+        if (v.forceField.find("small") != std::string::npos)
+            continue;
+        SCOPED_TRACE(v.name);
+        auto sim = test::makeSimulation(membraneScene(v.forceField, v.quads));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        const ForceField& fem = *system.forceFields.front();
+        // The scale: the force of a 10 % stretch.
+        DofVector f = DofVector::Zero(system.dofCount());
+        fem.addForce(mapped(system, [](const Vec3& x) -> Vec3 { return 1.1 * x; }), f);
+        const double scale = f.lpNorm<Eigen::Infinity>();
+        for (const double angle : {0.3, 2.1, 3.1}) {
+            const Mat3 Q = Eigen::AngleAxisd(angle, Vec3(1, 2, -0.5).normalized()).toRotationMatrix();
+            const Configuration q = mapped(system, [&](const Vec3& x) -> Vec3 { return Q * x + Vec3(0.3, -1, 2); });
+            EXPECT_NEAR(fem.energy(q), 0.0, 1e-14);
+            f.setZero();
+            fem.addForce(q, f);
+            EXPECT_LT(f.lpNorm<Eigen::Infinity>(), 1e-12 * scale) << "rotation by " << angle << " rad";
+        }
+    }
+}
+
+// `small` is linear elasticity: a translation leaves it at rest, a rotation
+// does not. Turning the sheet by a about its normal gives eps = (cos a - 1) I
+// in every triangle: E = (2 mu + 2 lambda*) (1 - cos a)^2 x area x thickness,
+// growing like a^4.
+TEST(Membrane, SmallIsInvariantUnderTranslationsOnly) {
+    const double young = 60, poisson = 0.45;
+    auto sim = test::makeSimulation(membraneScene(R"(<TriangularFEMForceField name="fem" method="small" youngModulus="60" poissonRatio="0.45"/>)"));
+    MechanicalSystem& system = test::firstSystem(*sim);
+    const ForceField& fem = *system.forceFields.front();
+    const Configuration moved = mapped(system, [](const Vec3& x) -> Vec3 { return x + Vec3(0.3, -1, 2); });
+    EXPECT_LT(std::abs(fem.energy(moved)), 1e-25); // round-off of X + d - d
+    DofVector f = DofVector::Zero(system.dofCount());
+    fem.addForce(moved, f);
+    EXPECT_LT(f.lpNorm<Eigen::Infinity>(), 1e-13);
+
+    const shell::PlaneElasticity e = shell::PlaneElasticity::fromYoungPoisson(young, poisson, false);
+    const double area = 0.4 * 0.3; // the sheet's area: distortion moves interior nodes only
+    std::printf("small, sheet turned about its normal by a: energy / closed form\n");
+    for (const double a : {0.01, 0.1, 0.5, 1.0}) {
+        const Mat3 Q = tilt * Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix() * tilt.transpose();
+        const Configuration turned = mapped(system, [&](const Vec3& x) -> Vec3 { return Q * x; });
+        const double closedForm = 2 * (e.mu + e.lambda) * std::pow(1 - std::cos(a), 2) * area;
+        const double energy = fem.energy(turned);
+        f.setZero();
+        fem.addForce(turned, f);
+        std::printf("  a = %.2f rad: E = %.6e J (closed form %.6e), max |f| = %.3e N\n", a, energy, closedForm,
+                    f.lpNorm<Eigen::Infinity>());
+        EXPECT_NEAR(energy, closedForm, 1e-9 * closedForm);
+        EXPECT_GT(f.lpNorm<Eigen::Infinity>(), 0.0);
+    }
+}
+
+} // namespace
+} // namespace flexgraph
