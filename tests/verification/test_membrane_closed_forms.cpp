@@ -294,5 +294,79 @@ TEST(MembraneClosedForms, SquareUnderSimpleShear) {
     }
 }
 
+// ---- pre-tensioned membrane under a transverse load ------------------------------
+
+// alpha = 16 / pi^4 sum_{m, n odd} (-1)^((m + n)/2 - 1) / (m n (m^2 + n^2)): the
+// centre deflection of the square membrane T lap(w) = -p, w = 0 on the edges
+// (Fourier series; 0.0736713...). The double series is summed to m, n < 4001,
+// where its terms are below 1e-11.
+double squareMembraneCentreFactor() {
+    double sum = 0;
+    for (int m = 1; m < 4001; m += 2)
+        for (int n = 1; n < 4001; n += 2)
+            sum += (((m + n) / 2 - 1) % 2 == 0 ? 1.0 : -1.0) / (double(m) * n * (double(m) * m + double(n) * n));
+    return 16 / std::pow(M_PI, 4) * sum;
+}
+
+// The square [0, a]^2 stretched by l0 in both directions (its edges held there)
+// carries the uniform tension T = P / l0 per current length, P = 2 (mu +
+// lambda*) (l0 - 1) = E (l0 - 1) / (1 - nu) the nominal stress. A uniform load
+// p per current area (nodal forces p A / 3 from each current triangle) then
+// deflects it by w_c = alpha p (l0 a)^2 / T at the centre, while w_c << a
+// keeps the extra tension from the deflection negligible (relative (w/a)^2 E / T).
+TEST(MembraneClosedForms, PretensionedSquareUnderTransverseLoad) {
+    const double a = 1, l0 = 1.02, E = 1000, nu = 0.3;
+    const double T = E * (l0 - 1) / (1 - nu) / l0;
+    const double side = l0 * a;
+    const double alpha = squareMembraneCentreFactor();
+    const double p = 1e-4 * side * T / (alpha * side * side); // w_c = side / 10^4
+    const double closedForm = alpha * p * side * side / T;
+    double previousError = 0;
+    for (const int n : {8, 16, 32}) {
+        const test::TriangleSheet sheet = test::triangleSheet(n, n, a, a);
+        const std::vector<Vec3> start = sheet.mapped([&](const Vec3& X) -> Vec3 { return l0 * X; });
+        std::vector<double> nodeArea(start.size(), 0.0);
+        for (const auto& t : sheet.triangles) {
+            const double area = 0.5 * (start[t[1]] - start[t[0]]).cross(start[t[2]] - start[t[0]]).norm();
+            for (int v : t)
+                nodeArea[v] += area / 3;
+        }
+        std::ostringstream loads;
+        loads.precision(17);
+        std::vector<int> all, boundary;
+        for (std::size_t v = 0; v < start.size(); ++v) {
+            all.push_back(static_cast<int>(v));
+            loads << "0 0 " << -p * nodeArea[v] << "  ";
+            if (sheet.onBoundary(static_cast<int>(v)))
+                boundary.push_back(static_cast<int>(v));
+        }
+        auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MeshTopology name="mesh" triangles=")" + sheet.trianglesText() +
+                                        R"("/>
+  <MechanicalObject name="dofs" rest_position=")" + sheet.positionText() +
+                                        "\" position=\"" + test::TriangleSheet::text(start) + R"("/>
+  <TriangularFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3"/>
+  <FixedProjectiveConstraint indices=")" + indexList(boundary) +
+                                        R"("/>
+  <ConstantForceField indices=")" + indexList(all) +
+                                        "\" forces=\"" + loads.str() + R"("/>
+</Node>)");
+        sim->step();
+        const double w = -solvedPositions(*sim)[sheet.node(n / 2, n / 2)].z();
+        const double error = std::abs(w - closedForm) / closedForm;
+        std::printf("pre-tensioned square, %2d x %2d cells: w_c = %.9e m (closed form %.9e), error %.2e, %ld "
+                    "Newton iterations\n",
+                    n, n, w, closedForm, error, sim->statistics().newtonIterations);
+        if (n == 32) {
+            EXPECT_LT(error, 5e-4);
+        }
+        if (previousError > 0) { // second order: each halving of the cells divides the error by about 4
+            EXPECT_LT(error, previousError / 3.5);
+        }
+        previousError = error;
+    }
+}
+
 } // namespace
 } // namespace flexgraph
