@@ -40,7 +40,7 @@ struct PlaneElasticity {
                                             const std::string& where = {}) {
         const std::string at = where.empty() ? "" : " (" + where + ")";
         if (!(young > 0))
-            throw ComponentError("youngModulus" + at + " must be > 0 Pa, not " + text::formatDouble(young));
+            throw ComponentError("youngModulus" + at + " must be > 0, not " + text::formatDouble(young));
         const bool inRange = poisson > -1 && (planeStrain ? poisson < 0.5 : poisson <= 0.5);
         if (!inRange)
             throw ComponentError("poissonRatio" + at + " must be in " + (planeStrain ? "(-1, 0.5)" : "(-1, 0.5]") +
