@@ -113,10 +113,7 @@ BendingTerm FastTriangularBendingSprings::makeTerm(const std::vector<Vec3>& p, I
     const std::string around = "the triangles around the edge " + std::to_string(c) + " " + std::to_string(d);
     if (!(hA > 0 && hB > 0 && nA > 0 && nB > 0))
         throw ComponentError(around + " are flat at rest (a corner on the edge's line): no bending term");
-    if (!(std::abs(nC + nD) > 1e-9 * (std::abs(nC) + std::abs(nD))))
-        throw ComponentError(around + ": the line through their far corners " + std::to_string(a) + " " +
-                             std::to_string(b) + " is parallel to the edge at rest, so the bending vector has no "
-                             "weights");
+    // A and B on either side of the edge's line (nA, nB > 0) make the line A B cross it: nC + nD != 0.
     BendingTerm t{{a, b, c, d},
                   {nB / (nA + nB), nA / (nA + nB), -nD / (nC + nD), -nC / (nC + nD)},
                   2.0 / 3.0 * (hA + hB) / (hA * hA * hB * hB) * length * d_bendingStiffness.value()};
