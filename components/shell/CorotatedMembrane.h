@@ -31,11 +31,11 @@
 namespace flexgraph::shell {
 
 struct PolarFactors {
-    Mat32 rotation;   ///< R
-    Mat2 stretch;     ///< S
-    double trace = 0; ///< t = tr S
+    Mat32 rotation;       ///< R
+    Mat2 stretch;         ///< S
+    double trace = 0;     ///< t = tr S
     double areaRatio = 0; ///< J = det S
-    Vec3 normal;      ///< n, the unit normal of the current triangle
+    Vec3 normal;          ///< n, the unit normal of the current triangle
 };
 
 /// The polar factors of F, or nothing when F has rank < 2 (the current

@@ -14,12 +14,10 @@
 /// h_B^2) l k_b (h_A, h_B the rest distances of A and B from the edge line, l its
 /// rest length, k_b = bendingStiffness, J): folding two triangles whose far
 /// corners are at h from an edge of length l by a small angle theta stores
-/// E = k_b l theta^2 / (6 h) (tests/verification/test_bending_springs.cpp). E is quadratic in the positions: force -lambda
-/// alpha_i R, stiffness lambda alpha_i alpha_j I, both exact.
-/// As in SOFA, the flat shape is the one without energy: a curved rest shape
-/// is not at rest (its rest curvature is not subtracted). Edges whose corners
-/// (C, D) or opposite corners (A, B) are closer than minDistValidity at rest get
-/// no term, as in SOFA.
+/// E = k_b l theta^2 / (6 h) (tests/verification/test_bending_springs.cpp). E is quadratic in the positions: force
+/// -lambda alpha_i R, stiffness lambda alpha_i alpha_j I, both exact. As in SOFA, the flat shape is the one without
+/// energy: a curved rest shape is not at rest (its rest curvature is not subtracted). Edges whose corners (C, D) or
+/// opposite corners (A, B) are closer than minDistValidity at rest get no term, as in SOFA.
 
 #include <array>
 #include <cmath>
@@ -56,8 +54,8 @@ public:
                                    rules::nonNegative<double>()};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
-    Link<Topology> l_topology{this, "topology",
-                              "the triangles; default: the topology in this node or an ancestor", "Topology"};
+    Link<Topology> l_topology{this, "topology", "the triangles; default: the topology in this node or an ancestor",
+                              "Topology"};
 
     void init(InitContext& ctx) override;
 

@@ -49,8 +49,7 @@ Mat32 MembraneForceField::deformation(const Configuration& q, const MembraneElem
                                q.point(l, el.rest.nodes[2]));
 }
 
-bool MembraneForceField::evaluate(const MembraneElement& el, const Mat32& F, double* w, Mat32* P,
-                                  Mat6* tangent) const {
+bool MembraneForceField::evaluate(const MembraneElement& el, const Mat32& F, double* w, Mat32* P, Mat6* tangent) const {
     if (method_ == MembraneMethod::Small) {
         if (w)
             *w = linearEnergy(el.elasticity, el.rest.frame, F);

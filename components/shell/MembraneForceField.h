@@ -35,8 +35,8 @@ enum class MembraneMethod { Large, Small };
 struct MembraneElement {
     RestTriangle rest;
     PlaneElasticity elasticity;
-    double volume = 0;                     ///< V = area x thickness (m^3, or m^2 with unit thickness)
-    Mat6 smallTangent = Mat6::Zero();      ///< `small`: the constant A
+    double volume = 0;                ///< V = area x thickness (m^3, or m^2 with unit thickness)
+    Mat6 smallTangent = Mat6::Zero(); ///< `small`: the constant A
 };
 
 class MembraneForceField : public ForceField {
@@ -45,8 +45,7 @@ public:
     void addForce(const Configuration& q, DofVector& f) const override;
     void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override;
     double energyAndForce(const Configuration& q, DofVector& f) const override;
-    void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K,
-                              double scale) const override;
+    void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const override;
     std::string explainInvalid(const Configuration& q) const override;
     std::vector<const MechanicalState*> states() const override { return {state_}; }
 
@@ -55,8 +54,8 @@ protected:
     /// `poisson` hold one value, or one per triangle. Throws ComponentError
     /// (naming the triangle) on a bad value or a degenerate triangle.
     void build(const MechanicalState& state, const std::vector<Triangle>& triangles, const std::vector<Vec3>& rest,
-               const std::vector<double>& young, const std::vector<double>& poisson, double thickness,
-               bool planeStrain, MembraneMethod method);
+               const std::vector<double>& young, const std::vector<double>& poisson, double thickness, bool planeStrain,
+               MembraneMethod method);
 
 private:
     Mat32 deformation(const Configuration& q, const MembraneElement& el) const;

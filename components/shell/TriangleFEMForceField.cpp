@@ -42,9 +42,8 @@ public:
         this, "initialPoints", {}, "rest positions (m); default: the state's rest positions"};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
-    Link<Topology> l_topology{this, "topology",
-                              "the triangles (or quads); default: the topology in this node or an ancestor",
-                              "Topology"};
+    Link<Topology> l_topology{
+        this, "topology", "the triangles (or quads); default: the topology in this node or an ancestor", "Topology"};
 
     void init(InitContext& ctx) override {
         const MechanicalState& state = resolveState<Vec3Types>(ctx, *this, l_state);

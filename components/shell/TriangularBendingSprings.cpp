@@ -33,8 +33,8 @@ public:
                            rules::nonNegative<double>()};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
-    Link<Topology> l_topology{this, "topology",
-                              "the triangles; default: the topology in this node or an ancestor", "Topology"};
+    Link<Topology> l_topology{this, "topology", "the triangles; default: the topology in this node or an ancestor",
+                              "Topology"};
 
     void init(InitContext& ctx) override {
         state_ = &resolveState<Vec3Types>(ctx, *this, l_state);

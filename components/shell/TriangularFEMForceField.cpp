@@ -36,8 +36,8 @@ public:
                                         "triangle; SOFA's default 0.3"};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
-    Link<Topology> l_topology{this, "topology",
-                              "the triangles; default: the topology in this node or an ancestor", "Topology"};
+    Link<Topology> l_topology{this, "topology", "the triangles; default: the topology in this node or an ancestor",
+                              "Topology"};
 
     void init(InitContext& ctx) override {
         const MechanicalState& state = resolveState<Vec3Types>(ctx, *this, l_state);

@@ -79,11 +79,10 @@ TEST(BendingSprings, DerivativesMatchFiniteDifferences) {
             return Vec3(x.x(), 0.9 * x.y(), 0.8 * x.x() * x.x() - 0.5 * x.y() * x.y() + 0.3 * x.x() * x.y());
         });
         for (unsigned seed = 1; seed <= 3; ++seed) {
-            const testing::DerivativeCheck r =
-                testing::checkForceField(*system.forceFields.front(), system,
-                                         testing::perturbed(system, folded, 0.01, seed), {.step = 1e-7});
-            EXPECT_TRUE(r.passed) << "seed " << seed << ": force " << r.forceError << ", stiffness "
-                                  << r.stiffnessError << ", asymmetry " << r.symmetryError << " at " << r.worst;
+            const testing::DerivativeCheck r = testing::checkForceField(
+                *system.forceFields.front(), system, testing::perturbed(system, folded, 0.01, seed), {.step = 1e-7});
+            EXPECT_TRUE(r.passed) << "seed " << seed << ": force " << r.forceError << ", stiffness " << r.stiffnessError
+                                  << ", asymmetry " << r.symmetryError << " at " << r.worst;
         }
     }
 }
@@ -159,16 +158,17 @@ TEST(BendingSprings, HowEachResistsAFold) {
     const double h = 0.1, l = 0.3, k = 300, kb = 2.0;
     const auto folded = [&](double theta) {
         // C, D on the x axis; A at y = -h; B turned by theta about the x axis from y = +h.
-        return std::vector<Vec3>{Vec3(0.1, -h, 0), Vec3(0.12, h * std::cos(theta), h * std::sin(theta)),
-                                 Vec3(0, 0, 0), Vec3(l, 0, 0)};
+        return std::vector<Vec3>{Vec3(0.1, -h, 0), Vec3(0.12, h * std::cos(theta), h * std::sin(theta)), Vec3(0, 0, 0),
+                                 Vec3(l, 0, 0)};
     };
     const auto energyAt = [&](const std::string& forceField, double theta) {
         const std::vector<Vec3> rest = folded(0);
         auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
   <MeshTopology name="mesh" triangles="0 2 3  1 3 2"/>
-  <MechanicalObject name="dofs" rest_position=")" + test::TriangleSheet::text(rest) +
-                                        "\" position=\"" + test::TriangleSheet::text(folded(theta)) + R"("/>
+  <MechanicalObject name="dofs" rest_position=")" +
+                                        test::TriangleSheet::text(rest) + "\" position=\"" +
+                                        test::TriangleSheet::text(folded(theta)) + R"("/>
   )" + forceField + R"(
 </Node>)");
         Configuration q;

@@ -34,8 +34,8 @@ namespace {
 
 constexpr double restLength = 2.0, width = 0.1, span = 1.8;
 constexpr double young = 1000, density = 0.5, gravity = 9.81; // N/m, kg/m^2, m/s^2
-constexpr double axialStiffness = young * width;               // EA (N)
-constexpr double weight = density * width * gravity;           // w (N/m)
+constexpr double axialStiffness = young * width;              // EA (N)
+constexpr double weight = density * width * gravity;          // w (N/m)
 
 double spanOf(double H) {
     return H * restLength / axialStiffness + 2 * H / weight * std::asinh(weight * restLength / (2 * H));
@@ -90,15 +90,18 @@ Drape drape(int cells, const std::string& bending) {
     }
     auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
-  <MeshTopology name="mesh" triangles=")" + ribbon.trianglesText() +
+  <MeshTopology name="mesh" triangles=")" +
+                                    ribbon.trianglesText() +
                                     R"("/>
-  <MechanicalObject name="dofs" rest_position=")" + ribbon.positionText() +
-                                    "\" position=\"" + test::TriangleSheet::text(start) + R"("/>
+  <MechanicalObject name="dofs" rest_position=")" +
+                                    ribbon.positionText() + "\" position=\"" + test::TriangleSheet::text(start) + R"("/>
   <TriangularFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3"/>
   )" + bending + R"(
-  <FixedProjectiveConstraint indices=")" + ends.str() +
+  <FixedProjectiveConstraint indices=")" +
+                                    ends.str() +
                                     R"("/>
-  <ConstantForceField indices=")" + indices.str() + "\" forces=\"" + forces.str() +
+  <ConstantForceField indices=")" + indices.str() +
+                                    "\" forces=\"" + forces.str() +
                                     R"("/>
 </Node>)");
     sim->step();

@@ -77,9 +77,10 @@ TEST(Membrane, CorotatedStressAndTangentAreTheEnergyDerivatives) {
             up.data()[k] += h;
             down.data()[k] -= h;
             const auto pu = shell::polarFactors(up), pd = shell::polarFactors(down);
-            Pfd.data()[k] = (shell::corotatedEnergy(elasticity, *pu) - shell::corotatedEnergy(elasticity, *pd)) / (2 * h);
-            Afd.col(k) = (vec(shell::corotatedStress(elasticity, *pu)) - vec(shell::corotatedStress(elasticity, *pd))) /
-                         (2 * h);
+            Pfd.data()[k] =
+                (shell::corotatedEnergy(elasticity, *pu) - shell::corotatedEnergy(elasticity, *pd)) / (2 * h);
+            Afd.col(k) =
+                (vec(shell::corotatedStress(elasticity, *pu)) - vec(shell::corotatedStress(elasticity, *pd))) / (2 * h);
         }
         const double scale = 2 * elasticity.mu + elasticity.lambda;
         EXPECT_LT((P - Pfd).lpNorm<Eigen::Infinity>(), 1e-7 * scale);
@@ -100,8 +101,8 @@ TEST(Membrane, LinearStressAndTangentAreTheEnergyDerivatives) {
             Mat32 up = F, down = F;
             up.data()[k] += h;
             down.data()[k] -= h;
-            const double dW = (shell::linearEnergy(elasticity, frame, up) - shell::linearEnergy(elasticity, frame, down)) /
-                              (2 * h);
+            const double dW =
+                (shell::linearEnergy(elasticity, frame, up) - shell::linearEnergy(elasticity, frame, down)) / (2 * h);
             EXPECT_NEAR(P.data()[k], dW, 1e-7 * scale);
             const shell::Vec6 dP =
                 (vec(shell::linearStress(elasticity, frame, up)) - vec(shell::linearStress(elasticity, frame, down))) /
@@ -156,8 +157,7 @@ const std::vector<Variant>& variants() {
          R"(<TriangleFEMForceField name="fem" method="small" youngModulus="5000" poissonRatio="0.3" thickness="0.01"/>)"},
         {"TriangleFEM plane strain",
          R"(<TriangleFEMForceField name="fem" youngModulus="5000" poissonRatio="0.45" planeStrain="true"/>)"},
-        {"TriangleFEM on quads", R"(<TriangleFEMForceField name="fem" youngModulus="5000" poissonRatio="0.3"/>)",
-         true},
+        {"TriangleFEM on quads", R"(<TriangleFEMForceField name="fem" youngModulus="5000" poissonRatio="0.3"/>)", true},
     };
     return v;
 }
@@ -189,11 +189,11 @@ TEST(Membrane, DerivativesMatchFiniteDifferencesForEveryVariant) {
         });
         for (unsigned seed = 1; seed <= 3; ++seed) {
             const Configuration q = testing::perturbed(system, large, 0.01, seed);
-            const testing::DerivativeCheck r = testing::checkForceField(*system.forceFields.front(), system, q,
-                                                                        {.step = 1e-7, .tolerance = 1e-6});
-            EXPECT_TRUE(r.passed) << "seed " << seed << ": force " << r.forceError << ", stiffness "
-                                  << r.stiffnessError << ", asymmetry " << r.symmetryError << ", combined "
-                                  << r.combinedError << " at " << r.worst;
+            const testing::DerivativeCheck r =
+                testing::checkForceField(*system.forceFields.front(), system, q, {.step = 1e-7, .tolerance = 1e-6});
+            EXPECT_TRUE(r.passed) << "seed " << seed << ": force " << r.forceError << ", stiffness " << r.stiffnessError
+                                  << ", asymmetry " << r.symmetryError << ", combined " << r.combinedError << " at "
+                                  << r.worst;
         }
     }
 }
@@ -227,7 +227,8 @@ TEST(Membrane, LargeCarriesNoEnergyOrForceUnderRigidMotions) {
 // growing like a^4.
 TEST(Membrane, SmallIsInvariantUnderTranslationsOnly) {
     const double young = 60, poisson = 0.45;
-    auto sim = test::makeSimulation(membraneScene(R"(<TriangularFEMForceField name="fem" method="small" youngModulus="60" poissonRatio="0.45"/>)"));
+    auto sim = test::makeSimulation(
+        membraneScene(R"(<TriangularFEMForceField name="fem" method="small" youngModulus="60" poissonRatio="0.45"/>)"));
     MechanicalSystem& system = test::firstSystem(*sim);
     const ForceField& fem = *system.forceFields.front();
     const Configuration moved = mapped(system, [](const Vec3& x) -> Vec3 { return x + Vec3(0.3, -1, 2); });

@@ -84,11 +84,14 @@ void patchTest(const std::string& method) {
     const double E = 60, nu = 0.3;
     auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
-  <MeshTopology name="mesh" triangles=")" + sheet.trianglesText() +
+  <MeshTopology name="mesh" triangles=")" +
+                                    sheet.trianglesText() +
                                     R"("/>
-  <MechanicalObject name="dofs" rest_position=")" + test::TriangleSheet::text(rest) +
-                                    "\" position=\"" + test::TriangleSheet::text(moved) + R"("/>
-  <TriangularFEMForceField name="fem" method=")" + method +
+  <MechanicalObject name="dofs" rest_position=")" +
+                                    test::TriangleSheet::text(rest) + "\" position=\"" +
+                                    test::TriangleSheet::text(moved) + R"("/>
+  <TriangularFEMForceField name="fem" method=")" +
+                                    method +
                                     R"(" youngModulus="60" poissonRatio="0.3"/>
 </Node>)");
     // The closed form: W and P (per area, w.r.t. the sheet's coordinates) of G.
@@ -165,14 +168,14 @@ TEST(MembraneClosedForms, StripUnderUniaxialTension) {
     const std::vector<StripCase> cases = {
         {"TriangularFEM large, 1 %", R"(<TriangularFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3"/>)",
          1000, nu, 2.0},
-        {"TriangularFEM large, 25 %",
-         R"(<TriangularFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3"/>)", 1000, nu, 50.0},
+        {"TriangularFEM large, 25 %", R"(<TriangularFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3"/>)",
+         1000, nu, 50.0},
         {"TriangularFEM small, 1 %",
          R"(<TriangularFEMForceField name="fem" method="small" youngModulus="1000" poissonRatio="0.3"/>)", 1000, nu,
          2.0},
         {"TriangleFEM large, h = 2 mm, 10 %",
-         R"(<TriangleFEMForceField name="fem" youngModulus="5e5" poissonRatio="0.3" thickness="0.002"/>)",
-         5e5 * 0.002, nu, 20.0},
+         R"(<TriangleFEMForceField name="fem" youngModulus="5e5" poissonRatio="0.3" thickness="0.002"/>)", 5e5 * 0.002,
+         nu, 20.0},
         {"TriangleFEM large, plane strain, 10 %",
          R"(<TriangleFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3" planeStrain="1"/>)",
          1000 / (1 - nu * nu), nu / (1 - nu), 20.0 / (1 - nu * nu)},
@@ -192,8 +195,8 @@ TEST(MembraneClosedForms, StripUnderUniaxialTension) {
             loads << c.force / strip.ny * ((j == 0 || j == strip.ny) ? 0.5 : 1.0) << " 0 0  ";
         auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
-  <MeshTopology name="mesh" position=")" + strip.positionText() +
-                                        "\" triangles=\"" + strip.trianglesText() + R"("/>
+  <MeshTopology name="mesh" position=")" +
+                                        strip.positionText() + "\" triangles=\"" + strip.trianglesText() + R"("/>
   <MechanicalObject name="dofs" position="@mesh.position"/>
   )" + c.forceField + R"(
   <PartialFixedProjectiveConstraint name="leftEnd" fixedDirections="1 0 0" indices=")" +
@@ -263,17 +266,20 @@ TEST(MembraneClosedForms, SquareUnderSimpleShear) {
                 start[n].y() += 0.2 * a / square.ny * std::cos(5.3 * static_cast<double>(n));
             }
         }
-        auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
+        auto sim =
+            test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
-  <MeshTopology name="mesh" triangles=")" + square.trianglesText() +
-                                        R"("/>
-  <MechanicalObject name="dofs" rest_position=")" + square.positionText() +
-                                        "\" position=\"" + test::TriangleSheet::text(start) + R"("/>
+  <MeshTopology name="mesh" triangles=")" +
+                                 square.trianglesText() +
+                                 R"("/>
+  <MechanicalObject name="dofs" rest_position=")" +
+                                 square.positionText() + "\" position=\"" + test::TriangleSheet::text(start) + R"("/>
   <TriangularFEMForceField name="fem" youngModulus="60" poissonRatio="0.3"/>
-  <FixedProjectiveConstraint indices=")" + indexList(boundary) +
-                                        R"("/>
+  <FixedProjectiveConstraint indices=")" +
+                                 indexList(boundary) +
+                                 R"("/>
   <PartialFixedProjectiveConstraint fixedDirections="0 0 1" indices=")" +
-                                        indexList(all) + R"("/>
+                                 indexList(all) + R"("/>
 </Node>)");
         sim->step();
         const std::vector<Vec3> x = solvedPositions(*sim);
@@ -340,17 +346,20 @@ TEST(MembraneClosedForms, PretensionedSquareUnderTransverseLoad) {
             if (sheet.onBoundary(static_cast<int>(v)))
                 boundary.push_back(static_cast<int>(v));
         }
-        auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
+        auto sim =
+            test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
-  <MeshTopology name="mesh" triangles=")" + sheet.trianglesText() +
-                                        R"("/>
-  <MechanicalObject name="dofs" rest_position=")" + sheet.positionText() +
-                                        "\" position=\"" + test::TriangleSheet::text(start) + R"("/>
+  <MeshTopology name="mesh" triangles=")" +
+                                 sheet.trianglesText() +
+                                 R"("/>
+  <MechanicalObject name="dofs" rest_position=")" +
+                                 sheet.positionText() + "\" position=\"" + test::TriangleSheet::text(start) + R"("/>
   <TriangularFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3"/>
-  <FixedProjectiveConstraint indices=")" + indexList(boundary) +
-                                        R"("/>
-  <ConstantForceField indices=")" + indexList(all) +
-                                        "\" forces=\"" + loads.str() + R"("/>
+  <FixedProjectiveConstraint indices=")" +
+                                 indexList(boundary) +
+                                 R"("/>
+  <ConstantForceField indices=")" +
+                                 indexList(all) + "\" forces=\"" + loads.str() + R"("/>
 </Node>)");
         sim->step();
         const double w = -solvedPositions(*sim)[sheet.node(n / 2, n / 2)].z();

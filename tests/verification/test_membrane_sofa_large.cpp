@@ -16,8 +16,8 @@
 // as gradient), while this element's is symmetric and the same for any order.
 
 #include <cmath>
-#include <functional>
 #include <cstdio>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -83,7 +83,8 @@ struct OneTriangle {
             points += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "  ";
         sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
-  <MeshTopology name="mesh" position=")" + points + "\" triangles=\"" + order +
+  <MeshTopology name="mesh" position=")" +
+                                   points + "\" triangles=\"" + order +
                                    R"("/>
   <MechanicalObject name="dofs" position="@mesh.position"/>
   <TriangularFEMForceField name="fem" youngModulus="1000" poissonRatio="0.3"/>
@@ -126,7 +127,8 @@ struct OneTriangle {
 Corners deformed(const Corners& rest, double eps) {
     const Vec3 n = (rest[1] - rest[0]).cross(rest[2] - rest[0]).normalized();
     const Vec3 e1 = (rest[2] - rest[0]).normalized(), e2 = n.cross(e1);
-    const Mat3 H = 0.8 * e1 * e1.transpose() - 0.3 * e2 * e2.transpose() + 0.5 * (e1 * e2.transpose() + e2 * e1.transpose());
+    const Mat3 H =
+        0.8 * e1 * e1.transpose() - 0.3 * e2 * e2.transpose() + 0.5 * (e1 * e2.transpose() + e2 * e1.transpose());
     const Mat3 Q = Eigen::AngleAxisd(1.2, Vec3(0.2, -1, 0.4).normalized()).toRotationMatrix();
     Corners x;
     for (int a = 0; a < 3; ++a)
@@ -183,7 +185,9 @@ TEST(MembraneSofaLarge, SofaDependsOnTheCornerOrderAndHasNoEnergy) {
     const Mat9 k = first.stiffness(x);
     EXPECT_LT((k - k.transpose()).norm(), 1e-12 * k.norm());
     // SOFA's: corners (b, c, a) give another force, and its Jacobian has a skew part.
-    const auto rotate = [](const Corners& c) { return Corners{c[1], c[2], c[0]}; };
+    const auto rotate = [](const Corners& c) {
+        return Corners{c[1], c[2], c[0]};
+    };
     Vec9 sofaSecond, sofaFirst = sofaLargeForce(rest, x);
     const Vec9 turned = sofaLargeForce(rotate(rest), rotate(x)); // corners b c a
     for (int a = 0; a < 3; ++a)

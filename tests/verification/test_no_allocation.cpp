@@ -89,3 +89,27 @@ TEST(NoAllocation, MappedStates) {
 
 } // namespace
 } // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// A cloth: the membrane (both methods), the bending springs of both kinds and
+// Volino's bending, on a 3 x 3 sheet held at two corners.
+TEST(NoAllocation, ClothMembraneAndBending) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81">
+  <EulerImplicitSolver rayleighMass="0.1"/> <CholmodSolver/>
+  <RegularGridTopology name="grid" n="4 4 1" min="0 0 0" max="0.3 0.3 0"/>
+  <MechanicalObject/>
+  <DiagonalMass massDensity="0.2"/>
+  <TriangularFEMForceField youngModulus="60" poissonRatio="0.3"/>
+  <TriangleFEMForceField method="small" youngModulus="600" poissonRatio="0.3" thickness="0.01"/>
+  <TriangularBendingSprings stiffness="3" damping="0.1"/>
+  <QuadularBendingSprings stiffness="3" damping="0.1"/>
+  <FastTriangularBendingSprings bendingStiffness="0.01"/>
+  <FixedProjectiveConstraint indices="0 3"/>
+</Node>)");
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
+}
+
+} // namespace
+} // namespace flexgraph
