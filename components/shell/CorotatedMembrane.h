@@ -19,8 +19,10 @@
 /// (R^T dR = w [[0, -1], [1, 0]], w = (r2.df1 - r1.df2) / t), the second the
 /// turning of the plane (n^T dR = n^T dF S^-1). dR/dF is the Hessian of tr S,
 /// a convex function of F (the sum of the singular values), so it is symmetric
-/// and positive semi-definite; c < 0 in compression makes A indefinite there
-/// (the sheet wrinkles), as it should.
+/// and positive semi-definite. Along the normal, A is 2 mu + c / s_i = sigma_i /
+/// s_i for the principal stretches s_i and stresses sigma_i of sigma(S - I): the
+/// geometric stiffness of the sheet's tension, zero at rest and negative in
+/// compression (the sheet wrinkles), as it should be.
 /// Rigid motions give S = I: W = 0 and P = 0 whatever the rotation.
 
 #include <optional>
