@@ -127,5 +127,22 @@ TEST(ForceDerivatives, BeamForceFields) {
                                    0.1, 2);
 }
 
+// Issue 15's membranes and bending force fields on a bent 3 x 3 grid
+// (tests/verification/test_membrane.cpp and test_bending_springs.cpp check them further).
+TEST(ForceDerivatives, MembraneAndBendingForceFields) {
+    expectAllForceFieldsConsistent(R"(
+<Node name="root" gravity="0 0 -9.81">
+  <StaticSolver/> <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="4 4 1" min="0 0 0" max="0.3 0.3 0"/>
+  <MechanicalObject/>
+  <TriangularFEMForceField youngModulus="60" poissonRatio="0.3"/>
+  <TriangleFEMForceField method="small" youngModulus="600" poissonRatio="0.3" thickness="0.01"/>
+  <TriangularBendingSprings stiffness="300" damping="1"/>
+  <QuadularBendingSprings stiffness="300" damping="1"/>
+  <FastTriangularBendingSprings bendingStiffness="2"/>
+</Node>)",
+                                   0.05, 5);
+}
+
 } // namespace
 } // namespace flexgraph
