@@ -200,8 +200,8 @@ TEST(Membrane, DerivativesMatchFiniteDifferencesForEveryVariant) {
 
 TEST(Membrane, LargeCarriesNoEnergyOrForceUnderRigidMotions) {
     for (const Variant& v : variants()) {
-        if (v.forceField.find("small") != std::string::npos)
-            continue;
+        if (v.forceField.find("small") != std::string::npos || v.forceField.find("restScale") != std::string::npos)
+            continue; // small is not rotation invariant; a pre-stretched sheet is not at rest
         SCOPED_TRACE(v.name);
         auto sim = test::makeSimulation(membraneScene(v.forceField, v.quads));
         MechanicalSystem& system = test::firstSystem(*sim);
@@ -251,6 +251,25 @@ TEST(Membrane, SmallIsInvariantUnderTranslationsOnly) {
                     f.lpNorm<Eigen::Infinity>());
         EXPECT_NEAR(energy, closedForm, 1e-9 * closedForm);
         EXPECT_GT(f.lpNorm<Eigen::Infinity>(), 0.0);
+    }
+}
+
+// restScale = s shrinks every rest triangle by s: the sheet as placed is
+// stretched by 1/s in every direction, S = I / s, and its energy is
+// (2 mu + 2 lambda*) (1/s - 1)^2 per rest area, the rest area being s^2 times
+// the placed one; invariant under rigid motions.
+TEST(Membrane, OptimRestScaleStretchesTheSheet) {
+    auto sim = test::makeSimulation(membraneScene(
+        R"(<TriangularFEMForceFieldOptim name="fem" youngModulus="600" poissonRatio="0.3" restScale="0.97"/>)"));
+    MechanicalSystem& system = test::firstSystem(*sim);
+    const ForceField& fem = *system.forceFields.front();
+    const shell::PlaneElasticity e = shell::PlaneElasticity::fromYoungPoisson(600, 0.3, false);
+    const double s = 0.97, area = 0.4 * 0.3;
+    const double closedForm = 2 * (e.mu + e.lambda) * std::pow(1 / s - 1, 2) * s * s * area;
+    const Mat3 Q = Eigen::AngleAxisd(2.1, Vec3(1, 2, -0.5).normalized()).toRotationMatrix();
+    for (const bool turned : {false, true}) {
+        const Configuration q = mapped(system, [&](const Vec3& x) -> Vec3 { return turned ? Q * x : x; });
+        EXPECT_NEAR(fem.energy(q), closedForm, 1e-12 * closedForm) << (turned ? "turned" : "as placed");
     }
 }
 
