@@ -1,4 +1,4 @@
-<!-- expect: /root/frames: a Rigid2d frame turns in the plane z = 0: only a rotation about z (the third angle) can place it -->
+<!-- expect: a Rigid2d frame turns in the plane z = 0: only a rotation about z (the third angle) can place it -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>

@@ -1,4 +1,4 @@
-<!-- expect: maps /root/body (Rigid3d) to /root/points/MechanicalObject (Vec1d); this mapping maps Rigid3d,Vec3d or Rigid3d,Rigid3d -->
+<!-- expect: maps /root/body (Rigid3d) to /root/points/MechanicalObject (Vec1d); this mapping maps Rigid3d,Vec3d, Rigid3d,Rigid3d or Rigid2d,Vec2d -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
