@@ -99,11 +99,12 @@ inline void addStateFields(std::vector<IndexFieldFixture>& out) {
             out.push_back(directions);
         }
         const std::string width = t == "Rigid3d" ? "0 0 0 0 0 0" : t == "Vec1d" ? "0" : t == "Vec2d" ? "0 0" : "0 0 0";
-        out.push_back(onState("LinearMovementProjectiveConstraint", t, "indices",
-                              "<LinearMovementProjectiveConstraint" + tt +
-                                  " indices=\"0 @VALUE@\" keyTimes=\"0 1\" "
-                                  "movements=\"" +
-                                  width + "  " + width + "\"/>"));
+        if (!planarFrame) // no planar-frame variant
+            out.push_back(onState("LinearMovementProjectiveConstraint", t, "indices",
+                                  "<LinearMovementProjectiveConstraint" + tt +
+                                      " indices=\"0 @VALUE@\" keyTimes=\"0 1\" "
+                                      "movements=\"" +
+                                      width + "  " + width + "\"/>"));
         if (spatial)
             out.push_back(
                 onState("FixedPlaneProjectiveConstraint", t, "indices",
