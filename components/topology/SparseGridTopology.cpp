@@ -1,0 +1,213 @@
+#include "components/topology/SparseGridTopology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "components/loader/MeshFile.h"
+#include "framework/core/ObjectFactory.h"
+
+namespace flexgraph {
+
+namespace {
+
+constexpr const char* axisName[3] = {"x", "y", "z"};
+constexpr double maxNodes = 10'000'000;
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// The corners of cell (x, y, z) in RegularGridTopology's order.
+std::array<std::array<Index, 3>, 8> cellCorners(Index x, Index y, Index z) {
+    return {{{x, y, z},
+             {x + 1, y, z},
+             {x + 1, y + 1, z},
+             {x, y + 1, z},
+             {x, y, z + 1},
+             {x + 1, y, z + 1},
+             {x + 1, y + 1, z + 1},
+             {x, y + 1, z + 1}}};
+}
+
+} // namespace
+
+SparseGridTopology::SparseGridTopology() {
+    addAlias(d_fileTopology, "filename");
+}
+
+ClosedSurface SparseGridTopology::readSurface() {
+    if (!d_fileTopology.isSet())
+        return makeClosedSurface(d_position.value(), d_triangles.value(), d_quads.value(),
+                                 "the surface given by position, triangles and quads");
+    for (const BaseData* field : {static_cast<const BaseData*>(&d_position), static_cast<const BaseData*>(&d_triangles),
+                                  static_cast<const BaseData*>(&d_quads)})
+        if (field->isSet())
+            throw ComponentError("'" + field->name() + "' is given and fileTopology too: give the surface one way");
+    if (!l_src.empty())
+        throw ComponentError("give fileTopology or src, not both");
+    const std::string file = resolveFile(d_fileTopology.value());
+    if (endsWith(file, ".raw") || endsWith(file, ".voxel"))
+        throw ComponentError("voxel files (" + file + ") are not supported: give a closed surface mesh");
+    LoadedMesh mesh;
+    try {
+        mesh = readMeshFile(file);
+    } catch (const std::runtime_error& e) {
+        throw ComponentError(e.what());
+    }
+    return makeClosedSurface(std::move(mesh.points), mesh.triangles, mesh.quads, file);
+}
+
+void SparseGridTopology::chooseGrid(const ClosedSurface& surface) {
+    if (d_min.isSet() != d_max.isSet())
+        throw ComponentError("give min and max together (or neither: the surface's bounding box)");
+    if (d_min.isSet()) {
+        grid_.lo = d_min.value();
+        grid_.hi = d_max.value();
+    } else { // SOFA's default: the bounding box, widened by 1 % of its size each way
+        Vec3 lo = surface.points[0], hi = surface.points[0];
+        for (const Vec3& p : surface.points) {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+        const Vec3 margin = (hi - lo) / 100;
+        grid_.lo = lo - margin;
+        grid_.hi = hi + margin;
+    }
+    const std::vector<Index>& n = d_n.value();
+    grid_.n = {n[0], n[1], n[2]};
+    for (int a = 0; a < 3; ++a) {
+        if (!(grid_.lo[a] < grid_.hi[a]))
+            throw ComponentError("min " + printValue(grid_.lo[a]) + " must be below max " + printValue(grid_.hi[a]) +
+                                 " along " + axisName[a] + (d_min.isSet() ? "" : " (the surface is flat there)"));
+        if (d_cellWidth.value() > 0) {
+            if (d_n.isSet())
+                throw ComponentError("set either n or cellWidth, not both");
+            const double count = std::ceil((grid_.hi[a] - grid_.lo[a]) / d_cellWidth.value()) + 1;
+            if (!(count <= maxNodes))
+                throw ComponentError("cellWidth " + printValue(d_cellWidth.value()) + " m gives " + printValue(count) +
+                                     " nodes along " + axisName[a]);
+            grid_.n[a] = static_cast<Index>(std::max(count, 2.0));
+        }
+        if (grid_.n[a] < 2)
+            throw ComponentError("n = " + printValue(n) + ": every axis needs at least 2 nodes (" + axisName[a] +
+                                 " has " + std::to_string(grid_.n[a]) + "); SOFA would silently use 2");
+    }
+    if (double(grid_.n[0]) * grid_.n[1] * grid_.n[2] > maxNodes)
+        throw ComponentError("n = " + printValue(n) + " makes more than 10 million grid nodes");
+}
+
+/// Numbers the kept cells' nodes in increasing x, then y, then z, and lists
+/// the boundary cells, then the inside ones.
+void SparseGridTopology::keepCells(const std::vector<CellKind>& kinds) {
+    const std::array<Index, 3> c = grid_.cellsPerAxis();
+    kinds_.clear();
+    regularCells_.clear();
+    for (CellKind wanted : {CellKind::Boundary, CellKind::Inside}) {
+        if (wanted == CellKind::Boundary && d_onlyInsideCells.value())
+            continue;
+        for (std::size_t cell = 0; cell < kinds.size(); ++cell)
+            if (kinds[cell] == wanted) {
+                kinds_.push_back(wanted);
+                regularCells_.push_back(cell);
+            }
+    }
+    const auto nodeOf = [&](const std::array<Index, 3>& ijk) {
+        return ijk[0] + std::size_t(grid_.n[0]) * (ijk[1] + std::size_t(grid_.n[1]) * ijk[2]);
+    };
+    std::vector<Index> number(std::size_t(grid_.n[0]) * grid_.n[1] * grid_.n[2], 0); // 0: unused, else 1 + number
+    for (std::size_t cell : regularCells_)
+        for (const auto& ijk :
+             cellCorners(Index(cell % c[0]), Index(cell / c[0] % c[1]), Index(cell / (std::size_t(c[0]) * c[1]))))
+            number[nodeOf(ijk)] = 1;
+    std::vector<Vec3> points;
+    for (Index i = 0; i < grid_.n[0]; ++i)
+        for (Index j = 0; j < grid_.n[1]; ++j)
+            for (Index k = 0; k < grid_.n[2]; ++k)
+                if (Index& slot = number[nodeOf({i, j, k})]; slot != 0) {
+                    points.push_back(grid_.node(i, j, k));
+                    slot = Index(points.size());
+                }
+    std::vector<Hexahedron> hexahedra;
+    hexahedra.reserve(regularCells_.size());
+    for (std::size_t cell : regularCells_) {
+        Hexahedron h;
+        const auto corners =
+            cellCorners(Index(cell % c[0]), Index(cell / c[0] % c[1]), Index(cell / (std::size_t(c[0]) * c[1])));
+        for (int v = 0; v < 8; ++v)
+            h[v] = number[nodeOf(corners[v])] - 1;
+        hexahedra.push_back(h);
+    }
+    d_position.setValue(std::move(points));
+    d_hexahedra.setValue(std::move(hexahedra));
+}
+
+/// The cells' faces (in RegularGridTopology's orientation: normal to z, y,
+/// x) and grid lines, each listed once, in order of first appearance.
+void SparseGridTopology::listFacesAndEdges() {
+    static constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                        {3, 2, 6, 7}, {0, 3, 7, 4}, {1, 2, 6, 5}};
+    static constexpr int lines[12][2] = {{0, 1}, {3, 2}, {4, 5}, {7, 6}, {0, 3}, {1, 2},
+                                         {4, 7}, {5, 6}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    std::vector<Quad> quads;
+    std::vector<Edge> edges;
+    std::map<Quad, bool> seenFaces;
+    std::map<Edge, bool> seenLines;
+    for (const Hexahedron& h : d_hexahedra.value()) {
+        for (const auto& f : faces) {
+            const Quad q{h[f[0]], h[f[1]], h[f[2]], h[f[3]]};
+            Quad key = q;
+            std::sort(key.begin(), key.end());
+            if (seenFaces.emplace(key, true).second)
+                quads.push_back(q);
+        }
+        for (const auto& l : lines) {
+            const Edge e{h[l[0]], h[l[1]]};
+            if (seenLines.emplace(Edge{std::min(e[0], e[1]), std::max(e[0], e[1])}, true).second)
+                edges.push_back(e);
+        }
+    }
+    d_quads.setValue(std::move(quads));
+    d_edges.setValue(std::move(edges));
+    d_triangles.setValue({});
+}
+
+void SparseGridTopology::init(InitContext&) {
+    if (d_nbVirtualFinerLevels.value() > 0)
+        throw ComponentError("nbVirtualFinerLevels = " + std::to_string(d_nbVirtualFinerLevels.value()) +
+                             ": SOFA's virtual finer grids (which its composite and non-uniform hexahedral elements "
+                             "use for finer mass and stiffness) are not implemented; only 0 is supported");
+    if (!d_fileTopology.isSet() && !d_position.isSet() && l_src.empty())
+        throw ComponentError("no surface: give fileTopology (alias filename), or position with triangles or quads "
+                             "(e.g. src=\"@loader\")");
+    const ClosedSurface surface = readSurface();
+    chooseGrid(surface);
+    keepCells(voxelizeClosedSurface(grid_, surface));
+    if (kinds_.empty())
+        throw ComponentError(std::string("no cell kept: the surface meets no cell of the grid between min ") +
+                             printValue(grid_.lo) + ") and max (" + printValue(grid_.hi) + ")" +
+                             (d_onlyInsideCells.value() ? " or has none wholly inside (onlyInsideCells)" : ""));
+    listFacesAndEdges();
+    d_min.setValue(grid_.lo); // as SOFA does, so that @grid.min and @grid.max show the box used
+    d_max.setValue(grid_.hi);
+    d_n.setValue({grid_.n[0], grid_.n[1], grid_.n[2]});
+}
+
+std::vector<double> SparseGridTopology::cellWeights() const {
+    std::vector<double> w(kinds_.size(), 1.0);
+    if (d_fillWeighted.value())
+        for (std::size_t h = 0; h < kinds_.size(); ++h)
+            if (kinds_[h] == CellKind::Boundary)
+                w[h] = 0.5;
+    return w;
+}
+
+namespace {
+const bool registered = registerComponent<SparseGridTopology>(
+    {.tag = "SparseGridTopology",
+     .description = "The hexahedra of a regular grid that meet or lie inside a closed surface mesh (voxelised)",
+     .aliases = {"SparseGrid"}});
+} // namespace
+
+} // namespace flexgraph

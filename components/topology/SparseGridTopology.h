@@ -1,0 +1,95 @@
+#pragma once
+/// SparseGridTopology (SOFA's tag and fields): the cells of a regular grid
+/// (RegularGridTopology's n, min, max, cellWidth; node (i, j, k) at
+/// min + (i dx, j dy, k dz), m) that meet or lie inside a closed surface mesh,
+/// read from `fileTopology` or given as `position` with `triangles` and/or
+/// `quads` (e.g. from a loader by src). Cells are classified by
+/// SurfaceVoxelizer.h. As in SOFA: the box defaults to the surface's bounding
+/// box widened by 1 % of its size on each side; the hexahedra list the
+/// boundary cells first, then the inside cells, each group in grid order,
+/// with RegularGridTopology's corner order; the nodes of the kept cells are
+/// numbered in increasing x, then y, then z (SOFA sorts them by position).
+/// After init `position` holds those nodes (as in SOFA, the field is input and
+/// output), `quads` the cells' faces and `edges` their grid lines, each once;
+/// `triangles` is emptied. A MechanicalObject in the node takes the nodes.
+
+#include <array>
+
+#include "components/topology/SurfaceVoxelizer.h"
+#include "framework/core/Data.h"
+#include "framework/core/Link.h"
+#include "framework/topology/Topology.h"
+
+namespace flexgraph {
+
+class SparseGridTopology final : public Topology {
+public:
+    Data<std::vector<Index>> d_n{this,
+                                 "n",
+                                 {2, 2, 2},
+                                 "grid nodes along x, y, z: 3 numbers, each >= 2",
+                                 {"3 numbers", [](const std::vector<Index>& n) {
+                                      return n.size() == 3 ? std::string()
+                                                           : "needs 3 numbers (nodes along x, y, z), got " +
+                                                                 std::to_string(n.size());
+                                  }}};
+    Data<FilePath> d_fileTopology{this, "fileTopology", FilePath(),
+                                  "the closed surface to voxelise: a mesh file (.obj, .off, .stl, .msh, .vtk, .vtu, "
+                                  ".vtp) whose triangles and quads are used"};
+    Data<Vec3> d_min{this, "min", Vec3::Zero(),
+                     "lower corner of the grid (m); default: the surface's bounding box widened by 1 % each way"};
+    Data<Vec3> d_max{this, "max", Vec3::Zero(), "upper corner of the grid (m); give min and max together"};
+    Data<double> d_cellWidth{this, "cellWidth", 0.0,
+                             "if > 0, n is ceil((max - min) / cellWidth) + 1 on each axis (then do not set n)",
+                             rules::nonNegative<double>()};
+    Data<int> d_nbVirtualFinerLevels{this, "nbVirtualFinerLevels", 0,
+                                     "SOFA's virtual finer grids (for its composite hexahedra); only 0 is supported",
+                                     rules::nonNegative<int>()};
+    Data<bool> d_fillWeighted{this, "fillWeighted", true,
+                              "cell weights (cellWeights()) are 0.5 on boundary cells and 1 inside; else all 1. "
+                              "SOFA's non-uniform hexahedral elements read them; no flexgraph component does yet"};
+    Data<bool> d_onlyInsideCells{this, "onlyInsideCells", false, "keep the inside cells only, not the boundary ones"};
+    Data<std::vector<Vec3>> d_position{this,
+                                       "position",
+                                       {},
+                                       "in: the surface's points (m), with triangles and/or quads; out: the grid "
+                                       "nodes of the kept cells"};
+    Data<std::vector<Triangle>> d_triangles{this, "triangles", {}, "in: the surface's triangles; emptied at init"};
+    Data<std::vector<Quad>> d_quads{this, "quads", {}, "in: the surface's quads; out: the faces of the kept cells"};
+    Data<std::vector<Edge>> d_edges{this, "edges", {}, "the grid lines of the kept cells", {}, BaseData::Kind::Output};
+    Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "the kept cells", {}, BaseData::Kind::Output};
+    Link<Base> l_src{this, "src", "copy same-named fields (position, triangles, quads) from this object, e.g. a loader",
+                     "object", BaseLink::Role::Source};
+
+    SparseGridTopology();
+    void init(InitContext& ctx) override;
+
+    const std::vector<Vec3>& points() const override { return d_position.value(); }
+    const std::vector<Edge>& edges() const override { return d_edges.value(); }
+    const std::vector<Triangle>& triangles() const override { return d_triangles.value(); }
+    const std::vector<Quad>& quads() const override { return d_quads.value(); }
+    const std::vector<Tetrahedron>& tetrahedra() const override { return noTetrahedra_; }
+    const std::vector<Hexahedron>& hexahedra() const override { return d_hexahedra.value(); }
+
+    /// The regular grid the cells come from, after init.
+    const GridBox& grid() const { return grid_; }
+    /// Per hexahedron: Boundary or Inside.
+    const std::vector<CellKind>& cellKinds() const { return kinds_; }
+    /// Per hexahedron: its cell number in the regular grid (GridBox::cell).
+    const std::vector<std::size_t>& regularCells() const { return regularCells_; }
+    /// Per hexahedron: SOFA's mass and stiffness coefficient (fillWeighted).
+    std::vector<double> cellWeights() const;
+
+private:
+    ClosedSurface readSurface();
+    void chooseGrid(const ClosedSurface& surface);
+    void keepCells(const std::vector<CellKind>& kinds);
+    void listFacesAndEdges();
+
+    GridBox grid_;
+    std::vector<CellKind> kinds_;
+    std::vector<std::size_t> regularCells_;
+    std::vector<Tetrahedron> noTetrahedra_;
+};
+
+} // namespace flexgraph
