@@ -185,7 +185,7 @@ void SparseGridTopology::init(InitContext&) {
     chooseGrid(surface);
     keepCells(voxelizeClosedSurface(grid_, surface));
     if (kinds_.empty())
-        throw ComponentError(std::string("no cell kept: the surface meets no cell of the grid between min ") +
+        throw ComponentError(std::string("no cell kept: the surface meets no cell of the grid between min (") +
                              printValue(grid_.lo) + ") and max (" + printValue(grid_.hi) + ")" +
                              (d_onlyInsideCells.value() ? " or has none wholly inside (onlyInsideCells)" : ""));
     listFacesAndEdges();

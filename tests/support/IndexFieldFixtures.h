@@ -162,6 +162,22 @@ inline void addModelFields(std::vector<IndexFieldFixture>& out) {
     out.push_back({"RegularGridTopology", "", "n", "",
                    root("  <RegularGridTopology n=\"@VALUE@ 2 2\" min=\"0 0 0\" max=\"1 1 1\"/>\n"), "2", "",
                    2'500'001}); // past the 10-million-node guard with 2 x 2 nodes across
+    // SparseGridTopology: the unit cube's surface, as triangles or as quads.
+    const std::string cubePoints = "position=\"0 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1\"";
+    const std::string cubeTriangles =
+        "triangles=\"0 3 2  0 2 1  4 5 6  4 6 7  0 1 5  0 5 4  3 7 6  3 6 2  0 4 7  0 7 3  1 2 6  1 6 5\"";
+    out.push_back({"SparseGridTopology", "", "n", "",
+                   root("  <SparseGridTopology n=\"@VALUE@ 2 2\" " + cubePoints + " " + cubeTriangles + "/>\n"), "2",
+                   "", 2'500'001});
+    out.push_back({"SparseGridTopology", "", "triangles", "",
+                   root("  <SparseGridTopology n=\"3 3 3\" " + cubePoints +
+                        " triangles=\"0 3 2  0 2 1  4 5 6  4 6 7  0 1 5  0 5 4  3 7 6  3 6 2  0 4 7  0 7 3  1 2 6  1 6 "
+                        "@VALUE@\"/>\n"),
+                   "5", "", 8});
+    out.push_back({"SparseGridTopology", "", "quads", "",
+                   root("  <SparseGridTopology n=\"3 3 3\" " + cubePoints +
+                        " quads=\"0 3 2 1  4 5 6 7  0 1 5 4  3 7 6 2  0 4 7 3  1 2 6 @VALUE@\"/>\n"),
+                   "5", "", 8});
 }
 
 /// An element list with @VALUE@ as its last index, and the points it needs.
