@@ -180,7 +180,7 @@ private:
                                    const std::vector<Vec3>& rest, const std::string& topology,
                                    const std::string& noun) const {
         if (field.isSet() && field.value().empty())
-            throw ComponentError(field.name() + " is set but empty: SOFA would then load every one of the " + topology +
+            throw ComponentError(field.name() + " is set but empty: SOFA would then load every one of " + topology +
                                  "'s " + noun + "; leave it unset for that");
         if (!field.value().empty())
             return pressure::checkedElementList(field.value(), elements.size(), topology, field.name(), noun);
@@ -214,8 +214,8 @@ private:
         if (p == 0)
             throw ComponentError("pulseMode with pressure 0: set the pressure the pulse reaches first");
         if ((p > 0 && !(lower < p)) || (p < 0 && !(lower > p)))
-            throw ComponentError("pressureLowerBound " + std::to_string(lower) + " must lie on the other side of " +
-                                 "pressure " + std::to_string(p) +
+            throw ComponentError("pressureLowerBound " + printValue(lower) + " must lie on the other side of " +
+                                 "pressure " + printValue(p) +
                                  " from 0's direction of travel (below it when "
                                  "pressure > 0, above it when < 0)");
         double speed = d_pressureSpeed.value();

@@ -295,6 +295,42 @@ inline void addMappingFields(std::vector<IndexFieldFixture>& out) {
                    "1", "", 2});
 }
 
+/// The pressure loads' element lists, on the cube's points: four triangles and two quads.
+inline void addPressureFields(std::vector<IndexFieldFixture>& out) {
+    const std::string body =
+        std::string("  <MechanicalObject name=\"dofs\" position=\"") + cube +
+        "\"/>\n  <UniformMass vertexMass=\"1\"/>\n"
+        "  <MeshTopology triangles=\"0 1 2  0 2 3  4 5 6  4 6 7\" quads=\"0 1 2 3  4 5 6 7\"/>\n  ";
+    out.push_back({"SurfacePressureForceField", "Vec3d", "triangleIndices", "",
+                   root(body + "<SurfacePressureForceField pressure=\"1\" coneApex=\"0 0 0\" "
+                               "triangleIndices=\"0 @VALUE@\"/>\n"),
+                   "3", "", 4});
+    out.push_back({"SurfacePressureForceField", "Vec3d", "quadIndices", "",
+                   root(body + "<SurfacePressureForceField pressure=\"1\" coneApex=\"0 0 0\" "
+                               "triangleIndices=\"0\" quadIndices=\"@VALUE@\"/>\n"),
+                   "1", "", 2});
+    out.push_back({"TrianglePressureForceField", "Vec3d", "triangleList", "",
+                   root(body + "<TrianglePressureForceField pressure=\"0 0 1\" triangleList=\"0 @VALUE@\"/>\n"), "3",
+                   "", 4});
+    out.push_back({"QuadPressureForceField", "Vec3d", "quadList", "",
+                   root(body + "<QuadPressureForceField pressure=\"0 0 1\" quadList=\"@VALUE@\"/>\n"), "1", "", 2});
+    // The topology's corners, which each load checks against its state.
+    const std::string points = std::string("  <MechanicalObject name=\"dofs\" position=\"") + cube +
+                               "\"/>\n  <UniformMass vertexMass=\"1\"/>\n";
+    out.push_back({"MeshTopology", "", "triangles", "surfacePressure",
+                   root(points + "  <MeshTopology triangles=\"0 1 @VALUE@\"/>\n"
+                                 "  <SurfacePressureForceField pressure=\"1\" coneApex=\"0 0 0\"/>\n"),
+                   "7", "", 8});
+    out.push_back({"MeshTopology", "", "triangles", "trianglePressure",
+                   root(points + "  <MeshTopology triangles=\"0 1 @VALUE@\"/>\n"
+                                 "  <TrianglePressureForceField pressure=\"0 0 1\" triangleList=\"0\"/>\n"),
+                   "7", "", 8});
+    out.push_back({"MeshTopology", "", "quads", "quadPressure",
+                   root(points + "  <MeshTopology quads=\"0 1 2 @VALUE@\"/>\n"
+                                 "  <QuadPressureForceField pressure=\"0 0 1\" quadList=\"0\"/>\n"),
+                   "3", "", 8});
+}
+
 } // namespace fixtures
 
 inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
@@ -307,6 +343,7 @@ inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
         fixtures::addTopologyConsumers(out);
         fixtures::addMappingFields(out);
         fixtures::addBoxRoiFields(out);
+        fixtures::addPressureFields(out);
         return out;
     }();
     return all;
