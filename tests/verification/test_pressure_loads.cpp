@@ -29,6 +29,7 @@
 #include "framework/testing/ForceFieldChecker.h"
 #include "framework/topology/BoundarySurface.h"
 
+#include "support/AllocationCounter.h"
 #include "support/TestScene.h"
 #include "support/TetBox.h"
 
@@ -429,6 +430,24 @@ TEST(PressureLoads, PulseMatchesSofasSteppedRuleOnWholeSteps) {
     }
     std::printf("pulse: largest difference from SOFA's steps over 2000 steps %.1e Pa\n", worst);
     EXPECT_LT(worst, 1e-6 * pressure);
+}
+
+// --- No allocation in a time step ---------------------------------------------
+
+// A spring box under a pulsed pressure with volume conservation (its dense
+// Hessian term uses a per-thread workspace) and a constant triangle load.
+TEST(PressureLoads, NoAllocationInATimeStep) {
+    const auto surface = boxSurface(unitBox());
+    std::string xml = surfaceScene(unitBox(), surface,
+                                   R"(<SurfacePressureForceField pressure="50" pulseMode="true" pressureSpeed="500"
+        volumeConservationMode="true"/>
+    <TrianglePressureForceField pressure="0 0 -2" triangleList="0 1 2"/>)");
+    xml.replace(xml.find("<StaticSolver/> <SparseLDLSolver/>"), 34, "<EulerImplicitSolver/> <CholmodSolver/>");
+    xml.replace(xml.find("<UniformMass vertexMass=\"1\"/>"), 28,
+                "<UniformMass vertexMass=\"1\"/>\n  <MeshTopology tetrahedra=\"" + unitBox().tetrahedraText() +
+                    "\"/>\n  <MeshSpringForceField stiffness=\"1e3\"/>");
+    auto sim = test::makeSimulation(xml);
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
 }
 
 } // namespace
