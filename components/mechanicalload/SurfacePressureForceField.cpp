@@ -68,10 +68,11 @@ public:
                                      "accepted for SOFA; the stiffness is always the exact (symmetric) Hessian"};
     Data<Vec3> d_mainDirection{this, "mainDirection", Vec3::Zero(),
                                "refused unless zero: SOFA's |n . d| scaling has no potential"};
-    Data<Vec3> d_coneApex{this, "coneApex", Vec3::Zero(),
-                          "flexgraph's: the point closing an open surface (m); required on one. The energy -p V is "
-                          "then the cones' volume from it: exact where the boundary is fixed or slides in planes "
-                          "through it"};
+    Data<Vec3> d_coneApex{
+        this, "coneApex", Vec3::Zero(),
+        "flexgraph's: the point closing an open surface (m), required on one; V is then the volume of the "
+        "cones from it to the triangles, and the force exact where the boundary is fixed or slides "
+        "in planes through it"};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology", "the surface; default: the topology in this node or an ancestor",
@@ -241,6 +242,12 @@ private:
         restVolume_ = v0 > 0 ? v0 : restConeVolume_;
         if (restVolume_ == 0)
             throw ComponentError("the surface encloses no volume at rest, so p V0 / V is undefined");
+        const std::size_t n = volume_.pointCount();
+        if (n > 1000) // the exact Hessian's volume term couples every pair of the surface's points
+            ctx.diagnostics().notice(location(), path(),
+                                     "volumeConservationMode couples all " + std::to_string(n) +
+                                         " surface points in the stiffness (" + std::to_string(n * n) +
+                                         " 3x3 blocks per assembly)");
     }
 
     const MechanicalState* state_ = nullptr;
@@ -254,7 +261,7 @@ private:
 
 const bool registered = registerComponent<SurfacePressureForceField>(
     {.tag = "SurfacePressureForceField",
-     .description = "Uniform follower pressure on a surface's triangles and quads, potential -p V (Pa)",
+     .description = "Uniform follower pressure (Pa) on a surface's triangles and quads, potential -p (V - V_rest)",
      .templateName = "Vec3d"});
 
 } // namespace

@@ -52,6 +52,7 @@ public:
 
     const std::vector<Triangle>& triangles() const { return triangles_; }
     const Vec3& apex() const { return apex_; }
+    std::size_t pointCount() const { return points_.size(); }
 
 private:
     /// The corners of triangle t relative to the apex.

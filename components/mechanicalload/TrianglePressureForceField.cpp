@@ -22,7 +22,7 @@ public:
     Data<bool> d_useConstantForce{this, "useConstantForce", true,
                                   "true: pressure times the rest area (the only choice: see the description)"};
     Data<std::vector<double>> d_cauchyStress{
-        this, "cauchyStress", {}, "refused: used by SOFA only with useConstantForce=false"};
+        this, "cauchyStress", {}, "no effect: SOFA uses it only with useConstantForce=false, which is refused"};
 
     TrianglePressureForceField() { addAlias(d_list, "triangleIndices"); }
 
@@ -31,8 +31,8 @@ public:
             throw ComponentError("useConstantForce=false (cauchyStress times the current area) is not supported: a "
                                  "traction sigma n on the moving surface has a potential only for an isotropic "
                                  "sigma = s I on a closed surface; use SurfacePressureForceField pressure=s for that");
-        if (d_cauchyStress.isSet())
-            throw ComponentError("cauchyStress is used only with useConstantForce=false, which is not supported");
+        if (d_cauchyStress.isSet()) // SOFA ignores it too with the rest area
+            ctx.diagnostics().notice(location(), path(), "cauchyStress has no effect with useConstantForce=true");
         ElementPressureForceField<Triangle>::init(ctx);
     }
 };
