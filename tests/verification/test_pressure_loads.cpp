@@ -215,6 +215,63 @@ TEST(PressureLoads, ClosedSurfaceEnergyIsRigidMotionInvariant) {
     EXPECT_NEAR(e, -900 * (volume - 1.0), 1e-11 * 900);
 }
 
+// A closed surface of quads (a unit cube's six faces, outward), each the two
+// triangles (0 1 2) and (0 2 3) as in SOFA: the harness, and SOFA's quad force
+// (p1 = p/6 (ab x ac) on corners 0 1 2, p2 = p/6 (ac x ad) on corners 0 2 3).
+// The same cube with a selection box around its top face: an open surface
+// with a free boundary, where the cone-volume load is not SOFA's.
+TEST(PressureLoads, QuadSurfaces) {
+    const std::string cube = R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0  1 1 0  0 1 0  0 0 1  1 0 1  1 1 1  0 1 1"/>
+  <UniformMass vertexMass="1"/>
+  <MeshTopology quads="0 3 2 1  4 5 6 7  0 1 5 4  1 2 6 5  2 3 7 6  3 0 4 7"/>
+  LOAD
+</Node>)";
+    const auto withLoad = [&](const std::string& load) {
+        std::string xml = cube;
+        return xml.replace(xml.find("LOAD"), 4, load);
+    };
+    expectHarnessPasses(withLoad(R"(<SurfacePressureForceField pressure="700"/>)"), "SurfacePressureForceField", 0.1);
+    expectHarnessPasses(withLoad(R"(<SurfacePressureForceField pressure="700" volumeConservationMode="true"/>)"),
+                        "SurfacePressureForceField", 0.1);
+
+    auto sim = test::makeSimulation(withLoad(R"(<SurfacePressureForceField pressure="700"/>)"));
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q0;
+    DofVector v;
+    system.gather(q0, v);
+    const Configuration q = testing::perturbed(system, q0, 0.1, 11);
+    DofVector f = DofVector::Zero(system.dofCount());
+    loadOf(system, "SurfacePressureForceField").addForce(q, f);
+    const std::vector<Triangle> halves = {{0, 3, 2}, {0, 2, 1}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                                          {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+    const DofVector expected = sofaForce(system, q, halves, 700);
+    EXPECT_LT((f - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff());
+
+    // The box at rest around the top face selects that quad only.
+    auto top = test::makeSimulation(withLoad(
+        R"(<SurfacePressureForceField pressure="700" min="-0.1 -0.1 0.9" max="1.1 1.1 1.1" coneApex="0.5 0.5 0"/>)"));
+    MechanicalSystem& topSystem = test::firstSystem(*top);
+    Configuration rest;
+    topSystem.gather(rest, v);
+    DofVector g = DofVector::Zero(topSystem.dofCount());
+    loadOf(topSystem, "SurfacePressureForceField").addForce(rest, g);
+    Vec3 total = Vec3::Zero();
+    for (int i = 0; i < 8; ++i) {
+        if (i < 4) {
+            EXPECT_EQ(g.segment<3>(3 * i).norm(), 0) << "point " << i << " is below the box";
+        }
+        total += g.segment<3>(3 * i);
+    }
+    // The limit of an open surface with a free boundary, made visible: the
+    // cone's volume (1/3) A h grows by A/3 per unit lift of the face, so the
+    // total force is p A / 3, not SOFA's follower p A. Exact only where the
+    // boundary is held (fixed, or sliding in planes through the apex).
+    EXPECT_NEAR(total.z(), 700.0 / 3, 1e-12);
+    EXPECT_NEAR(total.head<2>().norm(), 0, 1e-12);
+}
+
 // --- The closed form: a pressurised NeoHookean cube --------------------------
 
 constexpr double mu = 1e5, lambdaLame = 4e5, side = 1.0; // m: Newton stops at steps below 1e-10 max(1 m, |q|)
