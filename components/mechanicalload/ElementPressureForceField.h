@@ -11,7 +11,9 @@
 /// The elements are a list (`triangleList`, `quadList`: indices into the
 /// topology's elements), or SOFA's plane selection: those whose corners all
 /// have dmin < x . normal < dmax at rest. Exactly one of the two is required,
-/// and it must select at least one element.
+/// and it must select at least one element, except a list linked to an
+/// engine's output (a BoxROI that found nothing): then, as in SOFA, the load
+/// does nothing, with a warning.
 
 #include <map>
 #include <string>
@@ -54,7 +56,7 @@ public:
         requireElementsIn(elements, noun, topology.path(), *state_);
         const std::vector<Vec3> rest = state_->restCenters();
         std::map<Index, Vec3> perPoint; // ordered: the same sums in the same order every run
-        for (Index k : selection(elements, rest, topology.path())) {
+        for (Index k : selection(ctx, elements, rest, topology.path())) {
             const Element& e = elements[k];
             pressure::requireNonZeroArea(rest, {e.begin(), e.end()}, k, noun, topology.path());
             double area = 0;
@@ -88,7 +90,7 @@ private:
             return t.quads();
     }
 
-    std::vector<Index> selection(const std::vector<Element>& elements, const std::vector<Vec3>& rest,
+    std::vector<Index> selection(InitContext& ctx, const std::vector<Element>& elements, const std::vector<Vec3>& rest,
                                  const std::string& topology) const {
         const bool byPlane = d_dmin.value() != d_dmax.value();
         if (d_list.isSet() == byPlane)
@@ -111,6 +113,13 @@ private:
                 if (inside)
                     chosen.push_back(static_cast<Index>(k));
             }
+        }
+        if (chosen.empty() && d_list.source() != nullptr) { // an engine's selection that found nothing
+            ctx.diagnostics().warning(location(), path(),
+                                      d_list.name() + " (linked to " + d_list.source()->owner()->path() + "." +
+                                          d_list.source()->name() + ") selects no " + noun +
+                                          ": this load does nothing, as in SOFA");
+            return chosen;
         }
         if (chosen.empty())
             throw ComponentError(

@@ -459,6 +459,25 @@ TEST(PressureLoads, QuadTotalForceIsPressureTimesRestArea) {
                 1e-14); // point 2 is a corner of both quads
 }
 
+// A list linked to an engine that selected nothing (SOFA's examples have
+// such BoxROIs): as in SOFA the load does nothing, with a warning; an empty
+// list written in the scene is an error (tests/data/bad/pressure_triangle_list_empty.xml).
+TEST(PressureLoads, EmptyLinkedSelectionLoadsNothing) {
+    const auto surface = boxSurface(unitBox());
+    auto sim = test::makeSimulation(surfaceScene(unitBox(), surface, R"(<BoxROI name="roi" box="5 5 5 6 6 6"
+        position="@/root/dofs.position" triangles="@faces.triangles"/>
+    <TrianglePressureForceField pressure="0 0 1" triangleList="@roi.triangleIndices"/>)"));
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    DofVector f = DofVector::Zero(system.dofCount());
+    const ForceField& load = loadOf(system, "TrianglePressureForceField");
+    load.addForce(q, f);
+    EXPECT_EQ(f.cwiseAbs().maxCoeff(), 0);
+    EXPECT_EQ(load.energy(q), 0);
+}
+
 // --- pulseMode ---------------------------------------------------------------
 
 // SOFA's stepped rule, from its source: p starts at 0 and moves by speed dt per
