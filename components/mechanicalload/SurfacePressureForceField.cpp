@@ -146,8 +146,8 @@ public:
             return {};
         const double v = volume_.volume(q);
         return v / restVolume_ > 0 ? std::string()
-                                   : "the enclosed volume " + std::to_string(v) +
-                                         " m^3 has not the sign of V0 = " + std::to_string(restVolume_) +
+                                   : "the enclosed volume " + printValue(v) +
+                                         " m^3 has not the sign of V0 = " + printValue(restVolume_) +
                                          " m^3: the surface turned inside out";
     }
 
