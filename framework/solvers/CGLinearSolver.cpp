@@ -29,6 +29,7 @@ public:
                                        rules::oneOf({"jacobi", "none"})};
 
     bool needsPositiveDefinite() const override { return true; }
+    bool isFixedLinearOperator() const override { return false; }
 
     /// A row that is zero throughout (a DOF with no mass and nothing acting
     /// on it) keeps the matrix semi-definite, not indefinite: CG leaves that

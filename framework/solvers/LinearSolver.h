@@ -21,6 +21,10 @@ public:
     virtual Status solve(const DofVector& b, DofVector& x) = 0;
     /// True when factorize fails on matrices that are not positive definite.
     virtual bool needsPositiveDefinite() const = 0;
+    /// Whether solve applies one fixed linear operator to b (a factorisation,
+    /// a preconditioner), as PCGLinearSolver needs of its preconditioner; an
+    /// iterative solver's result depends on b through its stopping test.
+    virtual bool isFixedLinearOperator() const { return true; }
 
     /// What went wrong in the last call, for reports (composed on demand, so
     /// that a solve that merely stops early allocates nothing).

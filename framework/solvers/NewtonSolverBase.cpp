@@ -1,11 +1,12 @@
 #include "framework/solvers/NewtonSolverBase.h"
 
 #include "framework/core/Messages.h"
+#include "framework/solvers/LinearSolverLookup.h"
 
 namespace flexgraph {
 
 void NewtonSolverBase::init(InitContext& ctx) {
-    linearSolver_ = &resolveDependency(ctx, *this, l_linearSolver, "linear solver");
+    linearSolver_ = &resolveLinearSolver(ctx, *this, l_linearSolver);
     newton_ = l_newton.get();
     if (newton_ == nullptr)
         newton_ = findInContext<NewtonRaphsonSolver>(*node(), "NewtonRaphsonSolver");
