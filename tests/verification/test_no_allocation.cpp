@@ -32,6 +32,17 @@ TEST_P(NoAllocation, InATimeStep) {
 // matrix, and its work arrays beyond 128 KiB, on every factorisation.
 INSTANTIATE_TEST_SUITE_P(LinearSolvers, NoAllocation, ::testing::Values("CholmodSolver", "CGLinearSolver"));
 
+// PCGLinearSolver with each preconditioner (the tag's text closes the PCG and
+// opens the preconditioner); the factor is refreshed every second solve.
+INSTANTIATE_TEST_SUITE_P(
+    PCG, NoAllocation,
+    ::testing::Values("PCGLinearSolver use_precond=\"false\"",
+                      "PCGLinearSolver preconditioner=\"@p\"/><JacobiPreconditioner name=\"p\"",
+                      "PCGLinearSolver preconditioner=\"@p\"/><BlockJacobiPreconditioner name=\"p\"",
+                      "PCGLinearSolver preconditioner=\"@p\"/><SSORPreconditioner name=\"p\"",
+                      "PCGLinearSolver preconditioner=\"@p\" update_step=\"2\"/><CholmodSolver "
+                      "name=\"p\""));
+
 } // namespace
 } // namespace flexgraph
 
@@ -83,6 +94,26 @@ TEST(NoAllocation, MappedStates) {
       </Node>
     </Node>
   </Node>
+</Node>)");
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
+}
+
+} // namespace
+} // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+// BTDLinearSolver on a chain of beams: its blocks are sized at the first
+// factorisation.
+TEST(NoAllocation, BlockTridiagonalBeams) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 -9.81 0">
+  <EulerImplicitSolver rayleighMass="0.1"/> <BTDLinearSolver/>
+  <MechanicalObject template="Rigid3d" position="0 0 0 0 0 0 1  1 0 0 0 0 0 1  2 0 0 0 0 0 1  3 0 0 0 0 0 1"/>
+  <MeshTopology lines="0 1 1 2 2 3"/>
+  <FixedProjectiveConstraint indices="0"/>
+  <UniformMass vertexMass="1 1 0.01 0 0 0 0.1 0 0 0 0.1"/>
+  <BeamFEMForceField radius="0.1" youngModulus="2e7" poissonRatio="0.49"/>
 </Node>)");
     EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
 }
