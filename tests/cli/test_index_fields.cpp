@@ -72,6 +72,7 @@ const std::set<std::string> otherTypes = {
 
 /// Unsigned fields that are counts, not indices (they have their own bounds).
 const std::set<std::pair<std::string, std::string>> countFields = {
+    {"BTDLinearSolver", "blockSize"},
     {"CGLinearSolver", "iterations"},
     {"ChompPlanner", "iterations"},
     {"ChompPlanner", "nbWaypoints"},
@@ -80,6 +81,8 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"NewtonRaphsonSolver", "maxNbIterationsLineSearch"},
     {"NewtonRaphsonSolver", "maxNbIterationsNewton"},
     {"ObstacleContactForceField", "samplesPerEdge"},
+    {"PCGLinearSolver", "iterations"},
+    {"PCGLinearSolver", "update_step"},
     {"StaticSolver", "newton_iterations"},
     {"TrajectoryOptimizer", "iterations"},
     {"TrajectoryOptimizer", "nbSamples"},
