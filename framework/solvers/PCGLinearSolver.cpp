@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "framework/core/Messages.h"
+#include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 
@@ -12,7 +13,30 @@ PCGLinearSolver::PCGLinearSolver() {
     addAlias(l_preconditioner, "preconditioners"); // SOFA's older name
 }
 
+void PCGLinearSolver::chooseUpdateStep(InitContext& ctx) {
+    PreconditionedMatrixFreeSystem* system = l_linearSystem.get();
+    if (system == nullptr) // only this node's: it configures this solver, not a subtree
+        for (const auto& c : node()->components())
+            if (auto* s = dynamic_cast<PreconditionedMatrixFreeSystem*>(c.get())) {
+                if (system != nullptr)
+                    throw ComponentError("node " + node()->path() +
+                                         " has more than one PreconditionedMatrixFreeSystem; choose one with "
+                                         "'linearSystem'");
+                system = s;
+            }
+    updateStep_ = d_updateStep.value();
+    if (system == nullptr)
+        return;
+    if (d_updateStep.isSet())
+        throw ComponentError("both update_step and " + system->path() +
+                             ".assemblingRate set the preconditioner's refresh rate; keep one (SOFA v25: "
+                             "assemblingRate)");
+    ctx.require(*system);
+    updateStep_ = system->d_assemblingRate.value();
+}
+
 void PCGLinearSolver::init(InitContext& ctx) {
+    chooseUpdateStep(ctx);
     LinearSolver* m = l_preconditioner.get();
     usePreconditioner_ = m != nullptr && d_usePreconditioner.value();
     if (m == nullptr)
@@ -54,7 +78,7 @@ LinearSolver::Status PCGLinearSolver::factorize(const SparseMatrix& a, std::uint
         return refreshPreconditioner(a, patternVersion);
     if (!d_buildPreconditioner.value())
         return Status::Ok;
-    if (solvesSinceRefresh_ >= d_updateStep.value())
+    if (solvesSinceRefresh_ >= updateStep_)
         return refreshPreconditioner(a, patternVersion);
     ++solvesSinceRefresh_;
     return Status::Ok;

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "framework/solvers/LinearSolver.h"
+#include "framework/solvers/PreconditionedMatrixFreeSystem.h"
 
 namespace flexgraph {
 
@@ -32,8 +33,14 @@ public:
                                         "none: plain conjugate gradient",
                                         "LinearSolver"};
     Data<unsigned> d_updateStep{this, "update_step", 1,
-                                "refactorise the preconditioner every this many Newton solves (reused in between)",
+                                "refactorise the preconditioner every this many Newton solves (reused in between); "
+                                "SOFA v25 sets it as a PreconditionedMatrixFreeSystem's assemblingRate",
                                 rules::positive<unsigned>()};
+    Link<PreconditionedMatrixFreeSystem> l_linearSystem{
+        this, "linearSystem",
+        "a PreconditionedMatrixFreeSystem whose assemblingRate replaces update_step; default: the one in this "
+        "node, if any",
+        "PreconditionedMatrixFreeSystem"};
     Data<bool> d_buildPreconditioner{this, "build_precond", true,
                                      "refactorise the preconditioner every update_step solves; false: only at "
                                      "the first solve (and when the matrix pattern changes)"};
@@ -57,8 +64,11 @@ private:
     /// z = M^-1 r (z = r without preconditioner); false if the preconditioner failed.
     bool applyPreconditioner(const DofVector& r, DofVector& z);
     Status refreshPreconditioner(const SparseMatrix& a, std::uint64_t patternVersion);
+    /// updateStep_ from update_step or from the PreconditionedMatrixFreeSystem.
+    void chooseUpdateStep(InitContext& ctx);
 
     const SparseMatrix* matrix_ = nullptr;
+    unsigned updateStep_ = 1; ///< update_step, or the linked system's assemblingRate
     bool usePreconditioner_ = false;
     bool factorised_ = false;         ///< the preconditioner holds a factor
     std::uint64_t factorPattern_ = 0; ///< pattern version of that factor

@@ -163,7 +163,7 @@ const bool registered = registerComponent<SparseLDLSolver>(
     {.tag = "SparseLDLSolver",
      .description = "Direct sparse LDL^T solver (Eigen SimplicialLDLT); accepts indefinite matrices",
      .templateName = "CompressedRowSparseMatrixd",
-     .aliases = {"EigenSimplicialLDLT"},
+     .aliases = {"EigenSimplicialLDLT", "AsyncSparseLDLSolver"}, // factorised synchronously: docs/scene-format.md
      .templateAliases = {"CompressedRowSparseMatrixMat3x3d", "CompressedRowSparseMatrixMat3x3",
                          "CompressedRowSparseMatrix"}});
 

@@ -135,6 +135,19 @@ TEST_F(PcgLinearSolver, AStaleFactorisationTakesAFewIterationsUntilItsRefresh) {
     EXPECT_EQ(iterations[2], 1u);
 }
 
+// SOFA v25's form: the refresh rate is a PreconditionedMatrixFreeSystem's assemblingRate.
+TEST_F(PcgLinearSolver, APreconditionedMatrixFreeSystemSetsTheRefreshRate) {
+    std::string xml = barScene(10, "");
+    xml.replace(xml.find(solvers), std::string(solvers).size(),
+                R"(<StaticSolver linearSolver="@reference"/> <SparseLDLSolver name="reference"/>
+  <Node name="rated"><PreconditionedMatrixFreeSystem assemblingRate="3"/> <SparseLDLSolver name="ldl"/>
+    <PCGLinearSolver name="pcg" preconditioner="@ldl" iterations="1000" tolerance="1e-16"/></Node>)");
+    load(xml);
+    for (int solve = 1; solve <= 4; ++solve)
+        solveWith("rated/pcg");
+    EXPECT_EQ(pcg("rated/pcg").preconditionerRefreshes(), 2); // solves 1 and 4
+}
+
 TEST_F(PcgLinearSolver, PreconditionersBeatPlainCgOnTwoMaterials) {
     load(barScene(2.5, "3.448e6 3.103e7")); // the upper half 10^3 times stiffer
     const DofVector reference = solveWith("reference");
