@@ -60,6 +60,7 @@ LinearSolver::Status PCGLinearSolver::refreshPreconditioner(const SparseMatrix& 
     ++refreshes_;
     solvesSinceRefresh_ = 1;
     factorised_ = s == Status::Ok;
+    factorCount_ = m.factorizationCount();
     factorPattern_ = patternVersion;
     factorSize_ = a.rows();
     if (s != Status::Ok)
@@ -74,7 +75,10 @@ LinearSolver::Status PCGLinearSolver::factorize(const SparseMatrix& a, std::uint
     if (!usePreconditioner_)
         return Status::Ok;
     // A factor of another pattern or size does not even apply to r.
-    if (!factorised_ || factorPattern_ != patternVersion || factorSize_ != a.rows())
+    // Nor does one that another user of the preconditioner (a second PCG, an
+    // ODE solver linked to it) has replaced since.
+    if (!factorised_ || factorPattern_ != patternVersion || factorSize_ != a.rows() ||
+        l_preconditioner.get()->factorizationCount() != factorCount_)
         return refreshPreconditioner(a, patternVersion);
     if (!d_buildPreconditioner.value())
         return Status::Ok;

@@ -5,12 +5,13 @@
 /// CholmodSolver, or a Preconditioner: JacobiPreconditioner,
 /// BlockJacobiPreconditioner, SSORPreconditioner). It is factorised at the
 /// first Newton solve and then every `update_step` solves (SOFA's rule, with
-/// build_precond), and whenever the matrix pattern changes; in between the
-/// stale factor is reused. Stopping rule, on squared norms as in SOFA:
+/// build_precond), and whenever the matrix pattern changes or another user of
+/// the preconditioner factorised it; in between the stale factor is reused.
+/// Stopping rule, on squared norms as in SOFA:
 ///     r.z <= tolerance * b.z0,   z = M^-1 r,  z0 = M^-1 b   (x starts at 0),
 /// i.e. |r|^2 / |b|^2 <= tolerance without preconditioner (SOFA's rule
 /// exactly); with one, SOFA compares r.z with tolerance * b.b, which is not
-/// invariant under a scaling of A (docs/scene-format.md).
+/// invariant under a scaling of A (docs/linear-solvers.md).
 
 #include <cstdint>
 
@@ -73,6 +74,7 @@ private:
     bool factorised_ = false;         ///< the preconditioner holds a factor
     std::uint64_t factorPattern_ = 0; ///< pattern version of that factor
     long factorSize_ = -1;            ///< matrix size of that factor
+    int factorCount_ = -1;            ///< the preconditioner's factorizationCount() after it
     unsigned solvesSinceRefresh_ = 0; ///< SOFA's next_refresh_step
     int refreshes_ = 0;
     DofVector r_, z_, p_, ap_;

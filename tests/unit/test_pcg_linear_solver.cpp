@@ -30,6 +30,9 @@ const char* const solvers = R"(
   <SSORPreconditioner name="ssor"/> <SSORPreconditioner name="ssor15" omega="1.5"/>
   <PCGLinearSolver name="exact" preconditioner="@ldl" iterations="1000" tolerance="1e-16"/>
   <PCGLinearSolver name="stale" preconditioner="@ldl3" update_step="3" iterations="1000" tolerance="1e-16"/>
+  <SparseLDLSolver name="shared"/>
+  <PCGLinearSolver name="shareA" preconditioner="@shared" update_step="100" iterations="1000" tolerance="1e-16"/>
+  <PCGLinearSolver name="shareB" preconditioner="@shared" update_step="100" iterations="1000" tolerance="1e-16"/>
   <PCGLinearSolver name="plain" iterations="20000" tolerance="1e-16"/>
   <PCGLinearSolver name="off" preconditioner="@jacobi" use_precond="false" iterations="20000" tolerance="1e-16"/>
   <PCGLinearSolver name="pcgJacobi" preconditioner="@jacobi" iterations="5000" tolerance="1e-16"/>
@@ -133,6 +136,22 @@ TEST_F(PcgLinearSolver, AStaleFactorisationTakesAFewIterationsUntilItsRefresh) {
     EXPECT_LE(iterations[0], 15u);
     EXPECT_EQ(iterations[1], iterations[0]);
     EXPECT_EQ(iterations[2], 1u);
+}
+
+// Two PCGs sharing one preconditioner: each refreshes it when the other has
+// factorised it since, instead of applying the other's factor.
+TEST_F(PcgLinearSolver, ASharedPreconditionerIsRefreshedForEachUser) {
+    withMass = true;
+    load(barScene(10, ""));
+    solveWith("shareA");
+    assembleAt(testing::perturbed(*system, q0, 0.02, 3));
+    solveWith("shareB");
+    assembleAt(q0);
+    const DofVector reference = solveWith("reference");
+    const DofVector x = solveWith("shareA");
+    EXPECT_EQ(pcg("shareA").preconditionerRefreshes(), 2);
+    EXPECT_EQ(pcg("shareA").lastIterations(), 1u);
+    EXPECT_LT((x - reference).norm(), 1e-10 * reference.norm());
 }
 
 // SOFA v25's form: the refresh rate is a PreconditionedMatrixFreeSystem's assemblingRate.
