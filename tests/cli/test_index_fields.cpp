@@ -83,6 +83,7 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"ObstacleContactForceField", "samplesPerEdge"},
     {"PCGLinearSolver", "iterations"},
     {"PCGLinearSolver", "update_step"},
+    {"PreconditionedMatrixFreeSystem", "assemblingRate"},
     {"StaticSolver", "newton_iterations"},
     {"TrajectoryOptimizer", "iterations"},
     {"TrajectoryOptimizer", "nbSamples"},
