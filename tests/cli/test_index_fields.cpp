@@ -74,6 +74,7 @@ const std::set<std::string> otherTypes = {
 
 /// Unsigned fields that are counts, not indices (they have their own bounds).
 const std::set<std::pair<std::string, std::string>> countFields = {
+    {"BTDLinearSolver", "blockSize"},
     {"CGLinearSolver", "iterations"},
     {"ChompPlanner", "iterations"},
     {"ChompPlanner", "nbWaypoints"},
@@ -82,6 +83,9 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"NewtonRaphsonSolver", "maxNbIterationsLineSearch"},
     {"NewtonRaphsonSolver", "maxNbIterationsNewton"},
     {"ObstacleContactForceField", "samplesPerEdge"},
+    {"PCGLinearSolver", "iterations"},
+    {"PCGLinearSolver", "update_step"},
+    {"PreconditionedMatrixFreeSystem", "assemblingRate"},
     {"StaticSolver", "newton_iterations"},
     {"TrajectoryOptimizer", "iterations"},
     {"TrajectoryOptimizer", "nbSamples"},
