@@ -65,9 +65,10 @@ TEST(BtdLinearSolver, AgreesWithSparseLdlOnAChainOfBeams) {
             assembler.multiply(x, residual);
             EXPECT_LT((residual - rhs).norm(), 1e-10 * rhs.norm()) << name << " at " << amplitude;
         }
-        if (amplitude > 0) // the bent chain's stiffness has negative pivots, which BTD reports
+        if (amplitude > 0) { // the bent chain's stiffness has negative pivots, which BTD reports
             EXPECT_NE(test::componentAt<LinearSolver>(*sim, "/btd").lastMessage().find("indefinite"),
                       std::string::npos);
+        }
     }
 }
 
