@@ -5,7 +5,7 @@
      a corotated plane-stress membrane (TriangularFEMForceField, E h = 60 N/m,
      nu = 0.3) with springs across every inner edge (TriangularBendingSprings,
      300 N/m), on the triangles of a 21 x 21 grid, 0.1 kg/m^2.
-       flexgraph run scenes/examples/cloth.xml -->
+       flexgraph run scenes/examples/cloth.xml --snapshots out/frames -->
 <Node name="root" dt="0.01" gravity="0 0 -9.81" endTime="2">
   <DefaultAnimationLoop/>
   <Node name="cloth">
@@ -18,5 +18,9 @@
     <TriangularBendingSprings name="bending" stiffness="300" damping="1"/>
     <!-- the corners (0, 0) and (1, 0) -->
     <FixedProjectiveConstraint name="pins" indices="0 20"/>
+    <Node name="visual">
+      <OglModel name="surface" src="@../grid" color="0.85 0.35 0.25 1"/>
+      <IdentityMapping input="@../dofs" output="@surface"/>
+    </Node>
   </Node>
 </Node>
