@@ -152,7 +152,11 @@ TEST(BadScenes, FolderHoldsEnoughCases) {
     const std::vector<BadScene> cases = listCases();
     EXPECT_GE(cases.size(), 25u);
     const auto runOnly = std::count_if(cases.begin(), cases.end(), [](const BadScene& c) { return c.failsAtRun; });
-    EXPECT_LE(runOnly, 2) << "most cases must be caught before the run";
+    // A few errors exist only once the run computes something (a diverging
+    // Newton solve, a matrix's structure, a configuration the first step
+    // reaches); every other must be caught by check.
+    EXPECT_LE(runOnly * 50, static_cast<std::ptrdiff_t>(cases.size()))
+        << runOnly << " of " << cases.size() << " cases fail only at the run: most must be caught before it";
 }
 
 // An empty file cannot carry an expect comment: it is written here.
