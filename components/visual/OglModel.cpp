@@ -35,6 +35,7 @@
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/mechanics/IndexCheck.h"
+#include "framework/mechanics/Mapping.h"
 #include "framework/mechanics/MappingOutput.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/render/Image.h"
@@ -129,7 +130,9 @@ public:
         readNormalsAttribute();
         own_ = given(d_position) || given(d_vertices);
         if (own_)
-            initOwnVertices(ctx);
+            initOwnVertices(ctx, given(d_position) ? d_position.value() : d_vertices.value());
+        else if (std::vector<Vec3> mapped = verticesFromMapping(ctx); !mapped.empty())
+            initMappedVertices(ctx, std::move(mapped));
         else
             initStateVertices(ctx);
         initTexture();
@@ -201,8 +204,40 @@ private:
                                  "src=\"@loader\" or position to be a mapping's output");
     }
 
-    void initOwnVertices(InitContext& ctx) {
-        std::vector<Vec3> points = given(d_position) ? d_position.value() : d_vertices.value();
+    /// SOFA's OglModel with no vertices under a mapping (IdentityMapping
+    /// output="@Visual") takes as many as the mapping gives it: its input's
+    /// rest points. None when no mapping of this node writes into it.
+    std::vector<Vec3> verticesFromMapping(InitContext& ctx) const {
+        Mapping* mapping = mappingInto(*node(), *this);
+        std::vector<double> coords;
+        if (mapping == nullptr || !mapping->initialOutput(ctx, StateKind::Vec3, coords))
+            return {};
+        std::vector<Vec3> points(coords.size() / 3);
+        for (std::size_t i = 0; i < points.size(); ++i)
+            points[i] = Vec3Types::read(coords.data() + 3 * i);
+        return points;
+    }
+
+    /// Vertices given by the mapping, faces from the fields or else from the
+    /// topology in context (its boundary, for a volume), as SOFA's model
+    /// follows its context's topology.
+    void initMappedVertices(InitContext& ctx, std::vector<Vec3> points) {
+        own_ = true;
+        if (given(d_triangles) || given(d_quads) || d_edges.isSet()) {
+            initOwnVertices(ctx, points);
+            return;
+        }
+        Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
+        mappedSurface_ = OglModelFaces::stateSurface(topology);
+        if (mappedSurface_.empty())
+            throw ComponentError("the topology '" + topology.path() + "' has no triangles or tetrahedra to draw");
+        for (const Triangle& t : mappedSurface_)
+            for (Index i : t)
+                requireIndexBelow(i, points.size(), path(), "triangle vertex", "vertices its mapping gives");
+        initOwnVertices(ctx, points);
+    }
+
+    void initOwnVertices(InitContext& ctx, const std::vector<Vec3>& points) {
         if (given(d_position) && given(d_vertices) && d_vertices.value() != points)
             throw ComponentError("vertices differ from position: SOFA's split vertices (vertPosIdx) are not "
                                  "supported; give position alone");
@@ -215,6 +250,8 @@ private:
         if (given(d_triangles) || given(d_quads))
             triangles_ = OglModelFaces::fromFields(d_triangles.value(), d_quads.value(), facesOrigin())
                              .drawnTriangles(vertexCount_, path(), !edges_.empty());
+        else if (!mappedSurface_.empty())
+            triangles_ = mappedSurface_;
         else if (edges_.empty())
             triangles_ = OglModelFaces::fromTopology(resolveDependency(ctx, *this, l_topology, "topology"))
                              .drawnTriangles(vertexCount_, path(), false);
@@ -378,6 +415,7 @@ private:
     std::vector<Vec3> writtenNormals_;
     std::size_t vertexCount_ = 0;
     const MechanicalState* state_ = nullptr;
+    std::vector<Triangle> mappedSurface_; ///< faces from the context, for vertices a mapping gives
     std::vector<Triangle> triangles_;
     std::vector<Edge> edges_;
     std::vector<Vec3> rest_, current_, normals_;
