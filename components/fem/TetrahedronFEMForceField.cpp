@@ -33,6 +33,7 @@
 #include "framework/core/Text.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
+#include "framework/mechanics/OrderedElementLoop.h"
 #include "framework/mechanics/PublishListener.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/SystemBuilder.h"
@@ -60,6 +61,18 @@ struct ElementState {
     double energy;
     Mat3 stress;
     Mat9 tangent;
+};
+
+/// What one element adds: V W, and -V P Dm^-T (nodalForces).
+struct EnergyAndForces {
+    double energy;
+    Mat3 forces;
+};
+
+/// What one element adds in a Newton assembly: its forces and scaled stiffness.
+struct ForcesAndStiffness {
+    Mat3 forces;
+    Mat12 stiffness;
 };
 
 Rule<std::vector<double>> youngModulusRule() {
@@ -177,39 +190,72 @@ public:
             builder.addPublishListener(*this);
     }
 
+    // Every loop runs through forEachElementInOrder: elements are evaluated
+    // on the worker threads and summed here in element order, so the numbers
+    // do not depend on the thread count (OrderedElementLoop.h).
+
     double energy(const Configuration& q) const override {
         double e = 0;
-        for (const LinearTetElement& el : elements_)
-            e += el.volume * evaluate(el, deformation(q, el), false).energy;
+        forEachElementInOrder<double>(
+            elements_.size(),
+            [&](std::size_t k, double& w) {
+                const LinearTetElement& el = elements_[k];
+                w = el.volume * evaluate(el, deformation(q, el), false).energy;
+            },
+            [&](std::size_t, double w) { e += w; });
         return std::isnan(e) ? invalidEnergy : e;
     }
 
     void addForce(const Configuration& q, DofVector& f) const override {
-        for (const LinearTetElement& el : elements_)
-            scatterStress(el, evaluate(el, deformation(q, el), false).stress, f);
+        forEachElementInOrder<Mat3>(
+            elements_.size(),
+            [&](std::size_t k, Mat3& h) {
+                const LinearTetElement& el = elements_[k];
+                h = nodalForces(el, evaluate(el, deformation(q, el), false).stress);
+            },
+            [&](std::size_t k, const Mat3& h) { scatterForces(elements_[k], h, f); });
     }
 
     double energyAndForce(const Configuration& q, DofVector& f) const override {
         double e = 0;
-        for (const LinearTetElement& el : elements_) {
-            const ElementState s = evaluate(el, deformation(q, el), false);
-            e += el.volume * s.energy;
-            scatterStress(el, s.stress, f);
-        }
+        forEachElementInOrder<EnergyAndForces>(
+            elements_.size(),
+            [&](std::size_t k, EnergyAndForces& r) {
+                const LinearTetElement& el = elements_[k];
+                const ElementState s = evaluate(el, deformation(q, el), false);
+                r.energy = el.volume * s.energy;
+                r.forces = nodalForces(el, s.stress);
+            },
+            [&](std::size_t k, const EnergyAndForces& r) {
+                e += r.energy;
+                scatterForces(elements_[k], r.forces, f);
+            });
         return std::isnan(e) ? invalidEnergy : e;
     }
 
     void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
-        for (const LinearTetElement& el : elements_)
-            addElementStiffness(el, evaluate(el, deformation(q, el), true).tangent, K, scale);
+        forEachElementInOrder<Mat12>(
+            elements_.size(),
+            [&](std::size_t k, Mat12& stiffness) {
+                const LinearTetElement& el = elements_[k];
+                stiffness = scale * elementStiffness(el, evaluate(el, deformation(q, el), true).tangent);
+            },
+            [&](std::size_t k, const Mat12& stiffness) { addElementStiffness(elements_[k], stiffness, K); });
     }
 
     void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const override {
-        for (const LinearTetElement& el : elements_) {
-            const ElementState s = evaluate(el, deformation(q, el), true);
-            scatterStress(el, s.stress, f);
-            addElementStiffness(el, s.tangent, K, scale);
-        }
+        forEachElementInOrder<ForcesAndStiffness>(
+            elements_.size(),
+            [&](std::size_t k, ForcesAndStiffness& r) {
+                const LinearTetElement& el = elements_[k];
+                const ElementState s = evaluate(el, deformation(q, el), true);
+                r.forces = nodalForces(el, s.stress);
+                r.stiffness = scale * elementStiffness(el, s.tangent);
+            },
+            [&](std::size_t k, const ForcesAndStiffness& r) {
+                scatterForces(elements_[k], r.forces, f);
+                addElementStiffness(elements_[k], r.stiffness, K);
+            });
     }
 
     void published(const Configuration& q) override {
@@ -339,20 +385,26 @@ private:
         return ds * el.restInverse;
     }
 
-    /// f -= V P Dm^-T on corners 1..3 (columns), and minus their sum on corner 0.
-    void scatterStress(const LinearTetElement& el, const Mat3& P, DofVector& f) const {
-        const Mat3 h = -el.volume * P * el.restInverse.transpose();
+    /// -V P Dm^-T: the forces on corners 1..3 (columns); corner 0 takes minus their sum.
+    static Mat3 nodalForces(const LinearTetElement& el, const Mat3& P) {
+        return -el.volume * P * el.restInverse.transpose();
+    }
+
+    void scatterForces(const LinearTetElement& el, const Mat3& h, DofVector& f) const {
         for (int a = 0; a < 3; ++a)
             f.segment<3>(dof(el.nodes[a + 1])) += h.col(a);
         f.segment<3>(dof(el.nodes[0])) -= h.rowwise().sum();
     }
 
-    void addElementStiffness(const LinearTetElement& el, const Mat9& tangent, MatrixAccumulator& K,
-                             double scale) const {
-        const Mat12 k = fem::elementStiffness(el.restInverse, tangent, el.volume);
+    static Mat12 elementStiffness(const LinearTetElement& el, const Mat9& tangent) {
+        return fem::elementStiffness(el.restInverse, tangent, el.volume);
+    }
+
+    /// Adds the (scaled) element stiffness, block by block.
+    void addElementStiffness(const LinearTetElement& el, const Mat12& k, MatrixAccumulator& K) const {
         for (int a = 0; a < 4; ++a)
             for (int c = 0; c < 4; ++c)
-                K.addBlock(dof(el.nodes[a]), dof(el.nodes[c]), scale * k.block<3, 3>(3 * a, 3 * c));
+                K.addBlock(dof(el.nodes[a]), dof(el.nodes[c]), k.block<3, 3>(3 * a, 3 * c));
     }
 
     const MechanicalState* state_ = nullptr;

@@ -47,6 +47,7 @@
 #include "framework/core/Text.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
+#include "framework/mechanics/OrderedElementLoop.h"
 #include "framework/mechanics/PublishListener.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/SystemBuilder.h"
@@ -292,17 +293,24 @@ private:
     }
 
     /// K += scale V B^T A B per element, A = tangentOf(element index, F).
+    /// Elements are evaluated on the worker threads and added here in
+    /// element order (OrderedElementLoop.h): tangentOf must be pure.
     template <class TangentOf>
     void addElementStiffness(const Configuration& q, MatrixAccumulator& K, double scale, TangentOf tangentOf) const {
-        for (std::size_t e = 0; e < elements_.size(); ++e) {
-            const TetElement& el = elements_[e];
-            Mat12 k = fem::elementStiffness(el.restInverse, tangentOf(e, deformation(q, el)), el.volume);
-            if (projectToPSD_)
-                k = positivePart(k);
-            for (int a = 0; a < 4; ++a)
-                for (int c = 0; c < 4; ++c)
-                    K.addBlock(dof(el.nodes[a]), dof(el.nodes[c]), scale * k.block<3, 3>(3 * a, 3 * c));
-        }
+        forEachElementInOrder<Mat12>(
+            elements_.size(),
+            [&](std::size_t e, Mat12& k) {
+                const TetElement& el = elements_[e];
+                k = fem::elementStiffness(el.restInverse, tangentOf(e, deformation(q, el)), el.volume);
+                if (projectToPSD_)
+                    k = positivePart(k);
+            },
+            [&](std::size_t e, const Mat12& k) {
+                const TetElement& el = elements_[e];
+                for (int a = 0; a < 4; ++a)
+                    for (int c = 0; c < 4; ++c)
+                        K.addBlock(dof(el.nodes[a]), dof(el.nodes[c]), scale * k.block<3, 3>(3 * a, 3 * c));
+            });
     }
 
     static Mat12 positivePart(const Mat12& k) {

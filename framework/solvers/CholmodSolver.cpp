@@ -9,6 +9,7 @@
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/solvers/BlasThreads.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/OrderingMethod.h"
 
@@ -39,6 +40,7 @@ public:
     }
 
     void init(InitContext& ctx) override {
+        useSingleThreadedBlas(); // results independent of the thread count (BlasThreads.h)
         OrderingMethod* ordering = l_ordering.get();
         if (ordering == nullptr)
             ordering = findInContext<OrderingMethod>(*node(), "ordering method");

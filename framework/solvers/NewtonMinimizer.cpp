@@ -134,6 +134,10 @@ NewtonReport NewtonMinimizer::iterate(Objective& objective, Configuration& q, do
         chord = settings.reuseFactorization > 0 && decrement_ >= 0 &&
                 decrement_ <= settings.reuseFactorization * stepDecrement_;
     }
+    if (settings.acceptAtIterationLimit) {
+        report.acceptedAtLimit = true;
+        return succeed(report, q);
+    }
     return fail(report, objective, q, settings,
                 "not converged in " + std::to_string(settings.maxIterations) + " iterations");
 }

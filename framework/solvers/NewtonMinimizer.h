@@ -56,6 +56,10 @@ struct NewtonSettings {
     double armijoCoefficient = linesearch::armijoCoefficient; ///< sufficient-decrease factor
     bool regularize = true;
     bool restoreOnFailure = false; ///< on failure return the start instead of the last iterate
+    /// Accept the iterate reached after maxIterations without convergence
+    /// (SOFA's NewtonRaphsonSolver with updateStateWhenDiverged; with
+    /// maxIterations = 1 a backward-Euler step is SOFA's one linearisation).
+    bool acceptAtIterationLimit = false;
     /// Chord steps with the last factor while the Newton decrement falls by
     /// at least this factor per iteration (0: off, every iteration factorises).
     double reuseFactorization = 0;
@@ -73,6 +77,7 @@ struct NewtonReport {
     int linearSolves = 0;
     int regularizedSteps = 0;
     int chordSteps = 0; ///< iterations that reused the last factorisation
+    bool acceptedAtLimit = false; ///< converged only by acceptAtIterationLimit
     double initialResidual = 0;
     double finalResidual = 0;
     std::string failure; ///< empty when converged

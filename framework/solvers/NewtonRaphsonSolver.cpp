@@ -17,6 +17,7 @@ NewtonSettings NewtonRaphsonSolver::settings() const {
     s.armijoCoefficient = d_armijo.value();
     s.regularize = d_regularize.value();
     s.restoreOnFailure = !d_updateStateWhenDiverged.value();
+    s.acceptAtIterationLimit = d_acceptAtIterationLimit.value();
     s.reuseFactorization = d_reuseFactorization.value();
     s.decrementTolerance = d_decrementTolerance.value();
     s.correctionTolerance = d_correctionTolerance.value();

@@ -60,6 +60,11 @@ public:
         rules::nonNegative<double>()};
     Data<bool> d_updateStateWhenDiverged{this, "updateStateWhenDiverged", true,
                                          "on failure keep the last iterate (true) or the start (false)"};
+    Data<bool> d_acceptAtIterationLimit{
+        this, "acceptAtIterationLimit", false,
+        "accept the last iterate when maxNbIterationsNewton is reached unconverged, as SOFA does with "
+        "updateStateWhenDiverged (maxNbIterationsNewton=1: SOFA's one linearisation per step); off, such a "
+        "solve is an error (flexgraph)"};
     Data<bool> d_warnWhenLineSearchFails{this, "warnWhenLineSearchFails", true,
                                          "print a warning when a line search fails and the step is regularised"};
     Data<bool> d_warnWhenDiverge{this, "warnWhenDiverge", true,

@@ -38,3 +38,10 @@ target_link_libraries(bench_beam PRIVATE flexgraph_components benchmark::benchma
 # tetrahedra), and the overhead of springs on a mapped state.
 add_executable(bench_mappings bench_mappings.cpp)
 target_link_libraries(bench_mappings PRIVATE flexgraph_components benchmark::benchmark)
+
+# The clamped bar of issue 15 (RegularGridTopology + Hexa2TetraTopologicalMapping,
+# TetrahedronFEMForceField large, EulerImplicitSolver dt = 10 ms) at 3k, 31k and
+# 171k tetrahedra: time per step and peak memory, CHOLMOD and CG, one Newton
+# iteration per step and converged, 1 and 2 threads.
+add_executable(bench_clamped_bar bench_clamped_bar.cpp)
+target_link_libraries(bench_clamped_bar PRIVATE flexgraph_components benchmark::benchmark nlohmann_json::nlohmann_json)

@@ -5,14 +5,17 @@
 ///   plan.json] [--report FILE] flexgraph check SCENE flexgraph doc [TAG] run, check and doc take --plugin PATH
 ///   (repeatable) to load plugins first flexgraph --version
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "components/BuiltinComponents.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/core/WorkerPool.h"
 #include "framework/plugin/PluginLoader.h"
 
 #include "Commands.h"
@@ -26,6 +29,17 @@ bool loadPlugins(const std::vector<std::string>& plugins) {
             flexgraph::loadPlugin(p, ".");
         return true;
     } catch (const flexgraph::PluginError& e) {
+        std::fprintf(stderr, "flexgraph: error: %s\n", e.what());
+        return false;
+    }
+}
+
+/// Sizes the element-evaluation pool (WorkerPool.h); false after printing the error.
+bool startWorkerThreads(unsigned threads) {
+    try {
+        flexgraph::WorkerPool::shared().setThreadCount(threads);
+        return true;
+    } catch (const flexgraph::ComponentError& e) {
         std::fprintf(stderr, "flexgraph: error: %s\n", e.what());
         return false;
     }
@@ -106,7 +120,17 @@ int main(int argc, char** argv) {
                           "or by path (docs/plugins.md, trust model)");
     }
 
+    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    for (CLI::App* command : {runCommand, planCommand})
+        command
+            ->add_option("--threads", threads,
+                         "threads that evaluate elements within a step (default: the machine's cores); the results "
+                         "are the same, bit for bit, for any number")
+            ->check(CLI::Range(1u, 256u));
+
     CLI11_PARSE(app, argc, argv);
+    if (!startWorkerThreads(threads))
+        return 1;
     setScenePluginsAllowed(allowScenePlugins);
     if (!loadPlugins(plugins))
         return 1;
