@@ -18,6 +18,13 @@ void useSingleThreadedBlas() {
         // (Debian's alternatives), and only OpenBLAS has this symbol.
         if (const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
             set(1);
+        // CHOLMOD's supernodal scatter asks OpenMP for 4 threads outright
+        // (num_threads(4), which OMP_NUM_THREADS does not cap); on 2 cores
+        // their waking and spinning cost 40% of a step's CPU time on the
+        // clamped bar. Zero active levels makes every parallel region run on
+        // the thread that meets it (a process-wide setting in GCC 12's libgomp).
+        if (const auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels")))
+            set(0);
     });
 }
 

@@ -9,12 +9,19 @@
 /// (WorkerPool.h) keep results identical for any thread count, and the
 /// default OpenBLAS thread count is the machine's core count: so the solvers
 /// that call BLAS pin it to one thread first.
+///
+/// CHOLMOD's own OpenMP loops (the supernodal scatter) do not change the
+/// numbers, but they ask for 4 threads whatever OMP_NUM_THREADS says; on a
+/// 2-core machine waking them cost 40% of the CPU time of a step of the
+/// 3k-tetrahedron bar (2.75 s against 1.71 s for 100 steps, identical
+/// states). They are made to run on the calling thread too.
 
 namespace flexgraph {
 
 /// Sets OpenBLAS (if it is the BLAS loaded: found by its symbol) to run on
-/// the calling thread only, once per process. Other BLAS libraries are left
-/// as they are (the reference BLAS is single-threaded).
+/// the calling thread only, and OpenMP's parallel regions to run inactive,
+/// once per process. Other BLAS libraries are left as they are (the
+/// reference BLAS is single-threaded).
 void useSingleThreadedBlas();
 
 /// The threads the loaded OpenBLAS uses, or 0 when the BLAS is not OpenBLAS.
