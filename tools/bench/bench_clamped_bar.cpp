@@ -15,6 +15,11 @@
 //             converged: Newton to flexgraph's default tolerances
 //     threads the WorkerPool's threads (the numbers do not depend on them)
 //
+//   Factorize/<nodes>
+//     CHOLMOD's numeric factorisation alone (symbolic analysis reused) of
+//     the first step's matrix M/h^2 + K(x0): the yardstick for how a step's
+//     time grows with the mesh.
+//
 // One benchmark iteration is one time step; the scene is loaded, initialised
 // and stepped twice (the first factorisation's symbolic analysis) before
 // timing. Counters:
@@ -37,8 +42,10 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
+#include "BenchSupport.h"
 #include "components/BuiltinComponents.h"
 #include "framework/core/WorkerPool.h"
+#include "framework/linalg/SparseAssembler.h"
 #include "framework/io/RunSummary.h"
 #include "framework/io/SceneLoader.h"
 #include "framework/simulation/Simulation.h"
@@ -132,6 +139,40 @@ void BM_Bar(benchmark::State& state, Grid grid, std::string solver, std::string 
     fg::WorkerPool::shared().setThreadCount(1);
 }
 
+void BM_Factorize(benchmark::State& state, Grid grid) {
+    const fs::path scene = fs::temp_directory_path() / ("flexgraph-bench-bar-factor-" + grid.label() + ".xml");
+    {
+        std::ofstream out(scene);
+        out << barScene(grid, "cholmod", "");
+    }
+    fg::Diagnostics notices;
+    auto sim = std::make_unique<fg::Simulation>(fg::loadScene(scene.string(), notices));
+    sim->init();
+    const fg::MechanicalSystem& system = *sim->compiled().systems.front();
+    fg::Configuration q;
+    fg::DofVector v;
+    system.gather(q, v);
+    fg::SparseAssembler H;
+    H.configure(system.dofMap());
+    H.begin();
+    system.addStiffness(q, H, 1.0);
+    system.addMassMatrix(q, H, 1.0 / (0.01 * 0.01));
+    H.finish();
+
+    fg::Node holders("solvers");
+    fg::bench::StandaloneInit ctx;
+    fg::LinearSolver& solver = fg::bench::makeLinearSolver(holders, ctx, {"cholmod", "CholmodSolver", {}});
+    if (solver.factorize(H.matrix(), H.patternVersion()) != fg::LinearSolver::Status::Ok) {
+        state.SkipWithError("the first step's matrix is not positive definite");
+        return;
+    }
+    for (auto _ : state)
+        benchmark::DoNotOptimize(solver.factorize(H.matrix(), H.patternVersion()));
+    state.counters["dofs"] = static_cast<double>(H.size());
+    state.counters["tetrahedra"] = grid.tetrahedra();
+    fs::remove(scene);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -142,6 +183,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_clamped_bar: built-in components are not registered\n");
         return 1;
     }
+    for (const Grid grid : {Grid{6, 6, 20}, Grid{12, 12, 44}, Grid{20, 20, 80}})
+        benchmark::RegisterBenchmark(("Factorize/" + grid.label()).c_str(), BM_Factorize, grid)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
     for (const Grid grid : {Grid{6, 6, 20}, Grid{12, 12, 44}, Grid{20, 20, 80}})
         for (const char* solver : {"cholmod", "cg"})
             for (const char* newton : {"one", "converged"})
