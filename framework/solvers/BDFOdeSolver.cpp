@@ -47,12 +47,9 @@ public:
                                      rules::nonNegative<double>()};
     Data<double> d_rayleighMass{this, "rayleighMass", 0.0, "Rayleigh damping proportional to mass, alpha (1/s)",
                                 rules::nonNegative<double>()};
-    Data<unsigned> d_currentOrder{this,
-                                  "currentOrder",
-                                  0,
-                                  "the order the last step used (lower than order during start-up)",
-                                  {},
-                                  BaseData::Kind::Output};
+    Data<unsigned> d_currentOrder{this, "currentOrder",
+                                  0,    "the order the last step used (lower than order during start-up)",
+                                  {},   BaseData::Kind::Output};
 
     void setup(MechanicalSystem& system) override {
         NewtonSolverBase::setup(system);
@@ -183,8 +180,8 @@ private:
     std::array<DofVector, historySize> velocities_;
     std::array<double, historySize> times_{}; ///< s
     std::array<double, historySize> steps_{}; ///< the step that reached each state (s); 0: none
-    int head_ = 0;  ///< ring index of the newest state
-    int count_ = 0; ///< states known, at most historySize
+    int head_ = 0;                            ///< ring index of the newest state
+    int count_ = 0;                           ///< states known, at most historySize
 };
 
 const bool registered = registerComponent<BDFOdeSolver>(
