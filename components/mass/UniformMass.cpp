@@ -17,6 +17,13 @@ void UniformMass<Types>::init(InitContext& ctx) {
                                     : "no mass given: set vertexMass or totalMass");
     if (state_->size() == 0)
         throw ComponentError("the state " + state_->path() + " has no points");
+    if (Topology* topology = l_topology.get()) {
+        ctx.require(*topology);
+        if (topology->pointCount() != static_cast<std::size_t>(state_->size()))
+            throw ComponentError("the topology '" + topology->path() + "' has " +
+                                 std::to_string(topology->pointCount()) + " points, the state " + state_->path() + " " +
+                                 std::to_string(state_->size()));
+    }
     if (total) {
         mass_.mass = d_totalMass.value() / state_->size();
         mass_.inertia = mass_.mass * Mat3::Identity();

@@ -11,6 +11,7 @@
 #include "framework/core/Data.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/MechanicalState.h"
+#include "framework/topology/Topology.h"
 
 namespace flexgraph {
 
@@ -29,6 +30,10 @@ public:
                              rules::positive<double>()};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
+    Link<Topology> l_topology{this, "topology",
+                              "SOFA's topology of the points: when linked, its point count must be the state's "
+                              "(the mass is spread over the state's points)",
+                              "Topology"};
 
     void init(InitContext& ctx) override;
 
