@@ -74,6 +74,7 @@ const std::set<std::string> otherTypes = {
 
 /// Unsigned fields that are counts, not indices (they have their own bounds).
 const std::set<std::pair<std::string, std::string>> countFields = {
+    {"BDFOdeSolver", "order"},
     {"BTDLinearSolver", "blockSize"},
     {"CGLinearSolver", "iterations"},
     {"ChompPlanner", "iterations"},
