@@ -5,7 +5,8 @@
 //    for BDF-1 and 2 for BDF-2 (and 2 for BDF-3..6, whose first steps are
 //    BDF-1 and BDF-2 as in SOFA: their error is that of the start-up);
 //  - undamped, the amplitude changes per step by |zeta|, the principal root
-//    of the method's characteristic polynomial at h i omega;
+//    of the method's characteristic polynomial at h i omega, and zeta fitted
+//    to the trajectory has the formula's one-step error O((omega h)^(k+1));
 //  - start-up raises the order one step at a time; a state written between
 //    steps restarts it; a step allocates nothing; rigid frames are refused.
 
@@ -13,6 +14,7 @@
 #include <complex>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -177,6 +179,52 @@ TEST(BDFOdeSolver, UndampedOscillatorEnergyFollowsTheAmplificationFactor) {
         const double predicted = std::abs(principalRoot(k, 0.25));
         std::printf("BDF-%d: |zeta| predicted %.9f, measured %.9f\n", k, predicted, measured);
         EXPECT_NEAR(measured, predicted, 0.01 * std::abs(1 - predicted) + 1e-9) << "BDF-" << k;
+    }
+}
+
+/// The per-step factor zeta = r e^(i theta) of the oscillation the solver
+/// produces at omega h: after the start-up and the parasitic roots have died
+/// out (400 steps) the displacements obey x_{n+1} = p x_n - q x_{n-1} with
+/// p = 2 r cos(theta), q = r^2; p and q are fitted by least squares over 200 steps.
+std::complex<double> measuredRoot(int order, double omegaH) {
+    auto sim = test::makeSimulation(oscillator(bdf(order), omegaH / 20));
+    for (int i = 0; i < 400; ++i)
+        sim->step();
+    std::vector<double> x;
+    for (int i = 0; i < 200; ++i) {
+        sim->step();
+        x.push_back(displacement(*sim));
+    }
+    Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    for (std::size_t n = 1; n + 1 < x.size(); ++n) {
+        const Eigen::Vector2d row(x[n], -x[n - 1]);
+        normal += row * row.transpose();
+        rhs += row * x[n + 1];
+    }
+    const Eigen::Vector2d pq = normal.ldlt().solve(rhs);
+    const double r = std::sqrt(pq[1]);
+    return std::polar(r, std::acos(pq[0] / (2 * r)));
+}
+
+TEST(BDFOdeSolver, MeasuredRootShowsTheFormulasOrder) {
+    // The one-step error |log(zeta) - i omega h| of BDF-k is O((omega h)^(k+1)):
+    // measured at omega h = 0.2 and 0.1, its ratio gives k, which the error at
+    // T cannot show (the start-up's O(h^2) dominates it), and it matches the
+    // predicted root.
+    for (int k = 1; k <= 6; ++k) {
+        double error[2];
+        for (int i = 0; i < 2; ++i) {
+            const double y = i == 0 ? 0.2 : 0.1;
+            const std::complex<double> measured = measuredRoot(k, y), predicted = principalRoot(k, y);
+            error[i] = std::abs(std::log(measured) - std::complex<double>(0, y));
+            const double expected = std::abs(std::log(predicted) - std::complex<double>(0, y));
+            std::printf("BDF-%d, omega h = %.1f: one-step error %.4e (predicted %.4e)\n", k, y, error[i], expected);
+            EXPECT_NEAR(error[i], expected, 1e-3 * expected) << "BDF-" << k << " at omega h = " << y;
+        }
+        const double p = std::log2(error[0] / error[1]) - 1;
+        std::printf("BDF-%d: measured order of the formula %.3f\n", k, p);
+        EXPECT_NEAR(p, k, 0.1) << "BDF-" << k;
     }
 }
 
