@@ -21,11 +21,22 @@ Vec3 CorotatedElastic::principalStress(const Vec3& s) const {
 Mat9 CorotatedElastic::tangentOf(const SignedSvd& svd) const {
     const Vec3& s = svd.sigma;
     const Vec3 w = principalStress(s);
-    // In the SVD basis: dP~ = A~ dM~ with dM~ = U^T dF V, dP~ = U^T dP V.
-    Mat9 basis = Mat9::Zero();
+    // vec(U M V^T) = (V kron U) vec(M): column (i, j) of k is vec(u_i v_j^T).
+    Mat9 k;
+    for (int J = 0; J < 3; ++J)
+        for (int L = 0; L < 3; ++L)
+            k.block<3, 3>(3 * J, 3 * L) = svd.V(J, L) * svd.U;
+    // In the SVD basis, dP~ = A~ dM~ (dM~ = U^T dF V, dP~ = U^T dP V), and A~
+    // is sparse: lambda + 2 mu [i = j] between the diagonal entries (ii, jj),
+    // and a block [a b; b a] on each off-diagonal pair (ij, ji). So
+    // A = k A~ k^T is formed as k W with W = A~ k^T built row by row, and
+    // k W as a coefficient-based product (a general 9 x 9 product would go
+    // through Eigen's blocked GEMM, slower at this size).
+    Mat9 W;
+    const Eigen::Matrix<double, 1, 9> traceRow =
+        (k.col(vecIndex(0, 0)) + k.col(vecIndex(1, 1)) + k.col(vecIndex(2, 2))).transpose();
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            basis(vecIndex(i, i), vecIndex(j, j)) = lambda + (i == j ? 2 * mu : 0.0);
+        W.row(vecIndex(i, i)) = lambda * traceRow + 2 * mu * k.col(vecIndex(i, i)).transpose();
     for (int i = 0; i < 3; ++i)
         for (int j = i + 1; j < 3; ++j) {
             double sum = s[i] + s[j];
@@ -34,15 +45,10 @@ Mat9 CorotatedElastic::tangentOf(const SignedSvd& svd) const {
             const double flip = 2 * mu, twist = (w[i] + w[j]) / sum;
             const double a = 0.5 * (flip + twist), b = 0.5 * (flip - twist);
             const int ij = vecIndex(i, j), ji = vecIndex(j, i);
-            basis(ij, ij) = basis(ji, ji) = a;
-            basis(ij, ji) = basis(ji, ij) = b;
+            W.row(ij) = a * k.col(ij).transpose() + b * k.col(ji).transpose();
+            W.row(ji) = b * k.col(ij).transpose() + a * k.col(ji).transpose();
         }
-    // vec(U M V^T) = (V kron U) vec(M).
-    Mat9 k;
-    for (int J = 0; J < 3; ++J)
-        for (int L = 0; L < 3; ++L)
-            k.block<3, 3>(3 * J, 3 * L) = svd.V(J, L) * svd.U;
-    return k * basis * k.transpose();
+    return k.lazyProduct(W);
 }
 
 CorotatedElastic::Evaluation CorotatedElastic::evaluate(const Mat3& F, bool withTangent) const {
