@@ -21,9 +21,8 @@
 
 #include <array>
 #include <cmath>
-#include <map>
-#include <utility>
 
+#include "components/shell/ElementsAroundEdges.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/Configuration.h"
@@ -125,25 +124,15 @@ void FastTriangularBendingSprings::init(InitContext& ctx) {
     if (triangles.empty())
         throw ComponentError(topology.path() + " has no triangles");
     const std::vector<Vec3> rest = state_->restCenters();
-    std::map<std::pair<Index, Index>, std::vector<Index>> opposite; // edge -> the corners opposite it
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-            if (triangles[t][k] >= rest.size())
-                throw ComponentError("triangle " + std::to_string(t) + " uses point " +
-                                     std::to_string(triangles[t][k]) + ", but " + state_->path() + " has " +
-                                     std::to_string(rest.size()));
-            const Index a = triangles[t][(k + 1) % 3], b = triangles[t][(k + 2) % 3];
-            opposite[{std::min(a, b), std::max(a, b)}].push_back(triangles[t][k]);
-        }
     const double minDistance = d_minDistValidity.value();
     terms_.clear();
-    for (const auto& [edge, corners] : opposite) {
-        if (corners.size() != 2)
+    for (const auto& [edge, sides] : shell::trianglesAroundEdges(triangles, rest.size(), state_->path())) {
+        if (sides.size() != 2)
             continue;
-        if ((rest[corners[1]] - rest[corners[0]]).norm() <= minDistance ||
-            (rest[edge.second] - rest[edge.first]).norm() <= minDistance)
+        const Index a = sides[0].nearFirst, b = sides[1].nearFirst; // the corners opposite the edge
+        if ((rest[b] - rest[a]).norm() <= minDistance || (rest[edge.second] - rest[edge.first]).norm() <= minDistance)
             continue;
-        terms_.push_back(makeTerm(rest, corners[0], corners[1], edge.first, edge.second));
+        terms_.push_back(makeTerm(rest, a, b, edge.first, edge.second));
     }
     if (terms_.empty())
         throw ComponentError(topology.path() + " has no edge shared by two triangles: no bending term");
