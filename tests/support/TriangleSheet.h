@@ -39,6 +39,15 @@ struct TriangleSheet {
             s += std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "  ";
         return s;
     }
+    /// The cells as quads (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1), counter-clockwise.
+    std::string quadsText() const {
+        std::string s;
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i)
+                s += std::to_string(node(i, j)) + " " + std::to_string(node(i + 1, j)) + " " +
+                     std::to_string(node(i + 1, j + 1)) + " " + std::to_string(node(i, j + 1)) + "  ";
+        return s;
+    }
     /// The points mapped by x -> map(x).
     template <class Map>
     std::vector<Vec3> mapped(Map map) const {

@@ -1,5 +1,6 @@
-// SOFA's bending springs: TriangularBendingSprings, QuadularBendingSprings and
-// FastTriangularBendingSprings. The finite-difference harness on a folded,
+// SOFA's bending springs: TriangularBendingSprings, QuadularBendingSprings,
+// FastTriangularBendingSprings, TriangleBendingSprings and QuadBendingSprings
+// (test_sofa_bending_springs.cpp checks the last two further). The finite-difference harness on a folded,
 // distorted sheet; rigid motions; the springs each builds on a small mesh; and
 // how each resists a fold by theta of two triangles: the springs between the
 // opposite corners like theta^4 (no linear bending stiffness), Volino's
@@ -10,8 +11,8 @@
 
 #include <gtest/gtest.h>
 
-#include "framework/testing/ForceFieldChecker.h"
-
+#include "support/DerivativeChecks.h"
+#include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 #include "support/TriangleSheet.h"
 
@@ -20,20 +21,11 @@ namespace {
 
 const test::TriangleSheet sheet = test::triangleSheet(4, 3, 0.4, 0.3, 0.25);
 
-std::string quadsText(const test::TriangleSheet& s) {
-    std::string q;
-    for (int j = 0; j < s.ny; ++j)
-        for (int i = 0; i < s.nx; ++i)
-            q += std::to_string(s.node(i, j)) + " " + std::to_string(s.node(i + 1, j)) + " " +
-                 std::to_string(s.node(i + 1, j + 1)) + " " + std::to_string(s.node(i, j + 1)) + "  ";
-    return q;
-}
-
 std::string scene(const test::TriangleSheet& s, const std::string& forceField, bool quads = false) {
     return R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
   <MeshTopology name="mesh" position=")" +
-           s.positionText() + "\" " + (quads ? "quads=\"" + quadsText(s) : "triangles=\"" + s.trianglesText()) +
+           s.positionText() + "\" " + (quads ? "quads=\"" + s.quadsText() : "triangles=\"" + s.trianglesText()) +
            R"("/>
   <MechanicalObject name="dofs" position="@mesh.position"/>
   )" + forceField +
@@ -53,21 +45,14 @@ const std::vector<Variant>& variants() {
         {"QuadularBendingSprings", R"(<QuadularBendingSprings name="bend" stiffness="3000" damping="1"/>)", true},
         {"FastTriangularBendingSprings", R"(<FastTriangularBendingSprings name="bend" bendingStiffness="100"/>)",
          false},
+        {"TriangleBendingSprings", R"(<TriangleBendingSprings name="bend" stiffness="300" damping="1"/>)", false},
+        {"TriangleBendingSprings on quads", R"(<TriangleBendingSprings name="bend" stiffness="300"/>)", true},
+        {"QuadBendingSprings", R"(<QuadBendingSprings name="bend" stiffness="3000" damping="1"/>)", true},
     };
     return v;
 }
 
-template <class Map>
-Configuration mapped(const MechanicalSystem& system, Map map) {
-    Configuration q;
-    system.restConfiguration(q);
-    for (std::size_t i = 0; i < q.q.size(); i += 3) {
-        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
-        for (int k = 0; k < 3; ++k)
-            q.q[i + k] = x[k];
-    }
-    return q;
-}
+using test::mapped;
 
 TEST(BendingSprings, DerivativesMatchFiniteDifferences) {
     for (const Variant& v : variants()) {
@@ -78,12 +63,7 @@ TEST(BendingSprings, DerivativesMatchFiniteDifferences) {
         const Configuration folded = mapped(system, [](const Vec3& x) -> Vec3 {
             return Vec3(x.x(), 0.9 * x.y(), 0.8 * x.x() * x.x() - 0.5 * x.y() * x.y() + 0.3 * x.x() * x.y());
         });
-        for (unsigned seed = 1; seed <= 3; ++seed) {
-            const testing::DerivativeCheck r = testing::checkForceField(
-                *system.forceFields.front(), system, testing::perturbed(system, folded, 0.01, seed), {.step = 1e-7});
-            EXPECT_TRUE(r.passed) << "seed " << seed << ": force " << r.forceError << ", stiffness " << r.stiffnessError
-                                  << ", asymmetry " << r.symmetryError << " at " << r.worst;
-        }
+        test::expectDerivativesMatch(*system.forceFields.front(), system, folded, 0.01, {.step = 1e-7});
     }
 }
 

@@ -3,8 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "framework/testing/ForceFieldChecker.h"
-
+#include "support/DerivativeChecks.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -18,16 +17,8 @@ void expectAllForceFieldsConsistent(const std::string& xml, double amplitude, in
     DofVector v;
     system.gather(q, v);
     ASSERT_EQ(static_cast<int>(system.forceFields.size()), expectedCount);
-    for (unsigned seed = 1; seed <= 3; ++seed) {
-        const Configuration qp = testing::perturbed(system, q, amplitude, seed);
-        for (const ForceField* ff : system.forceFields) {
-            const testing::DerivativeCheck r = testing::checkForceField(*ff, system, qp);
-            EXPECT_TRUE(r.passed) << ff->path() << " (" << ff->tag() << "<" << ff->templateName() << ">)"
-                                  << " seed " << seed << ": force error " << r.forceError << ", stiffness error "
-                                  << r.stiffnessError << ", asymmetry " << r.symmetryError << ", combined "
-                                  << r.combinedError << "; worst " << r.worst;
-        }
-    }
+    for (const ForceField* ff : system.forceFields)
+        test::expectDerivativesMatch(*ff, system, q, amplitude);
 }
 
 TEST(ForceDerivatives, Vec3ForceFields) {

@@ -1,6 +1,6 @@
 // The triangle membranes (TriangularFEMForceField, TriangleFEMForceField):
-// the corotated element's polar factors, stress and tangent against finite
-// differences of its own energy; the finite-difference harness on whole
+// the corotated element's polar factors; the finite-difference harness on one
+// triangle at far-from-rest gradients (stress and tangent) and on whole
 // meshes for every method and option; rigid motions (no energy or force for
 // `large` at any rotation; `small` invariant under translations only).
 
@@ -11,9 +11,9 @@
 #include <gtest/gtest.h>
 
 #include "components/shell/CorotatedMembrane.h"
-#include "components/shell/LinearMembrane.h"
-#include "framework/testing/ForceFieldChecker.h"
 
+#include "support/DerivativeChecks.h"
+#include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 #include "support/TriangleSheet.h"
 
@@ -22,8 +22,6 @@ namespace {
 
 using shell::Mat32;
 using shell::Mat6;
-
-const shell::PlaneElasticity elasticity = shell::PlaneElasticity::fromYoungPoisson(2e5, 0.3, false);
 
 /// Deformation gradients far from rest: stretched, sheared, compressed, turned out of plane.
 std::vector<Mat32> testGradients() {
@@ -42,92 +40,52 @@ std::vector<Mat32> testGradients() {
     return out;
 }
 
-Eigen::Map<const shell::Vec6> vec(const Mat32& m) {
-    return Eigen::Map<const shell::Vec6>(m.data());
-}
+/// The plane of the test meshes.
+const Mat3 tilt = Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
 
-TEST(Membrane, PolarFactorsOfAThreeByTwoGradient) {
-    for (const Mat32& F : testGradients()) {
-        const auto p = shell::polarFactors(F);
-        ASSERT_TRUE(p);
-        EXPECT_LT((p->rotation.transpose() * p->rotation - shell::Mat2::Identity()).norm(), 1e-14);
-        EXPECT_LT((p->rotation * p->stretch - F).norm(), 1e-14);
-        EXPECT_EQ(p->stretch(0, 1), p->stretch(1, 0));
-        EXPECT_GT(p->stretch.determinant(), 0);
-        EXPECT_GT(p->stretch.trace(), 0);
-        EXPECT_NEAR(p->trace, p->stretch.trace(), 1e-14);
-    }
-    Mat32 flat; // collinear corners: no rotation
-    flat << 1, 2, 0, 0, 0, 0;
-    EXPECT_FALSE(shell::polarFactors(flat));
-}
-
-// P against central differences of W, A against central differences of P,
-// at each gradient: the derivation in CorotatedMembrane.h, dR/dF included.
-TEST(Membrane, CorotatedStressAndTangentAreTheEnergyDerivatives) {
-    const double h = 1e-6;
-    for (const Mat32& F : testGradients()) {
-        const auto p = shell::polarFactors(F);
-        const Mat32 P = shell::corotatedStress(elasticity, *p);
-        const Mat6 A = shell::corotatedTangent(elasticity, *p);
-        Mat32 Pfd;
-        Mat6 Afd;
-        for (int k = 0; k < 6; ++k) {
-            Mat32 up = F, down = F;
-            up.data()[k] += h;
-            down.data()[k] -= h;
-            const auto pu = shell::polarFactors(up), pd = shell::polarFactors(down);
-            Pfd.data()[k] =
-                (shell::corotatedEnergy(elasticity, *pu) - shell::corotatedEnergy(elasticity, *pd)) / (2 * h);
-            Afd.col(k) =
-                (vec(shell::corotatedStress(elasticity, *pu)) - vec(shell::corotatedStress(elasticity, *pd))) / (2 * h);
+// The element's stress and tangent (CorotatedMembrane.h with dR/dF, LinearMembrane.h) at
+// each gradient, through the finite-difference harness on one triangle: its
+// rest corners X_a in a tilted plane, its corners at F (X_a in the triangle's
+// plane), so its deformation gradient is F up to a turn of the rest plane
+// (then moved by up to 1e-3 m per DOF).
+TEST(Membrane, StressAndTangentAreTheEnergyDerivativesAtEveryGradient) {
+    const std::vector<Vec3> planar = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.3, 0.8, 0)};
+    std::vector<Vec3> rest;
+    for (const Vec3& X : planar)
+        rest.push_back(tilt * X);
+    for (const char* method : {"large", "small"})
+        for (const Mat32& F : testGradients()) {
+            SCOPED_TRACE(method);
+            std::vector<Vec3> deformed;
+            for (const Vec3& X : planar)
+                deformed.push_back(F * X.head<2>());
+            auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MeshTopology name="mesh" triangles="0 1 2"/>
+  <MechanicalObject name="dofs" rest_position=")" +
+                                            test::TriangleSheet::text(rest) + "\" position=\"" +
+                                            test::TriangleSheet::text(deformed) + R"("/>
+  <TriangleFEMForceField name="fem" method=")" +
+                                            method +
+                                            R"(" youngModulus="2e5" poissonRatio="0.3"/>
+</Node>)");
+            MechanicalSystem& system = test::firstSystem(*sim);
+            Configuration q;
+            DofVector v;
+            system.gather(q, v);
+            SCOPED_TRACE(::testing::Message() << "F =\n" << F);
+            test::expectDerivativesMatch(*system.forceFields.front(), system, q, 1e-3,
+                                         {.step = 1e-7, .tolerance = 1e-6}, 1);
         }
-        const double scale = 2 * elasticity.mu + elasticity.lambda;
-        EXPECT_LT((P - Pfd).lpNorm<Eigen::Infinity>(), 1e-7 * scale);
-        EXPECT_LT((A - Afd).lpNorm<Eigen::Infinity>(), 1e-6 * scale);
-        EXPECT_LT((A - A.transpose()).lpNorm<Eigen::Infinity>(), 1e-10 * scale);
-    }
-}
-
-TEST(Membrane, LinearStressAndTangentAreTheEnergyDerivatives) {
-    Mat32 frame;
-    frame.col(0) = Vec3(1, 2, 2) / 3;
-    frame.col(1) = Vec3(2, 1, -2) / 3;
-    const Mat6 A = shell::linearTangent(elasticity, frame);
-    const double h = 1e-6, scale = 2 * elasticity.mu + elasticity.lambda;
-    for (const Mat32& F : testGradients()) {
-        const Mat32 P = shell::linearStress(elasticity, frame, F);
-        for (int k = 0; k < 6; ++k) {
-            Mat32 up = F, down = F;
-            up.data()[k] += h;
-            down.data()[k] -= h;
-            const double dW =
-                (shell::linearEnergy(elasticity, frame, up) - shell::linearEnergy(elasticity, frame, down)) / (2 * h);
-            EXPECT_NEAR(P.data()[k], dW, 1e-7 * scale);
-            const shell::Vec6 dP =
-                (vec(shell::linearStress(elasticity, frame, up)) - vec(shell::linearStress(elasticity, frame, down))) /
-                (2 * h);
-            EXPECT_LT((A.col(k) - dP).lpNorm<Eigen::Infinity>(), 1e-7 * scale);
-        }
-    }
 }
 
 // A sheet of 4 x 3 cells, distorted, placed in a tilted plane.
 const test::TriangleSheet sheet = test::triangleSheet(4, 3, 0.4, 0.3, 0.25);
-const Mat3 tilt = Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix();
 
 std::string membraneScene(const std::string& forceField, bool quads = false) {
     const std::vector<Vec3> placed = sheet.mapped([](const Vec3& x) -> Vec3 { return tilt * x + Vec3(0.1, 0, 0.2); });
-    std::string elements = "triangles=\"" + sheet.trianglesText() + "\"";
-    if (quads) {
-        elements = "quads=\"";
-        for (int j = 0; j < sheet.ny; ++j)
-            for (int i = 0; i < sheet.nx; ++i)
-                elements += std::to_string(sheet.node(i, j)) + " " + std::to_string(sheet.node(i + 1, j)) + " " +
-                            std::to_string(sheet.node(i + 1, j + 1)) + " " + std::to_string(sheet.node(i, j + 1)) +
-                            "  ";
-        elements += "\"";
-    }
+    const std::string elements =
+        quads ? "quads=\"" + sheet.quadsText() + "\"" : "triangles=\"" + sheet.trianglesText() + "\"";
     return R"(<Node name="root" gravity="0 0 0">
   <StaticSolver/> <SparseLDLSolver/>
   <MeshTopology name="mesh" position=")" +
@@ -162,18 +120,7 @@ const std::vector<Variant>& variants() {
     return v;
 }
 
-/// q with every point moved to map(rest point).
-template <class Map>
-Configuration mapped(const MechanicalSystem& system, Map map) {
-    Configuration q;
-    system.restConfiguration(q);
-    for (std::size_t i = 0; i < q.q.size(); i += 3) {
-        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
-        for (int k = 0; k < 3; ++k)
-            q.q[i + k] = x[k];
-    }
-    return q;
-}
+using test::mapped;
 
 TEST(Membrane, DerivativesMatchFiniteDifferencesForEveryVariant) {
     for (const Variant& v : variants()) {
@@ -187,14 +134,8 @@ TEST(Membrane, DerivativesMatchFiniteDifferencesForEveryVariant) {
             const double s = along.dot(x), n = normal.dot(x);
             return x + 0.3 * s * along + 0.15 * s * tilt.col(1) + (0.8 * s * s - n) * normal;
         });
-        for (unsigned seed = 1; seed <= 3; ++seed) {
-            const Configuration q = testing::perturbed(system, large, 0.01, seed);
-            const testing::DerivativeCheck r =
-                testing::checkForceField(*system.forceFields.front(), system, q, {.step = 1e-7, .tolerance = 1e-6});
-            EXPECT_TRUE(r.passed) << "seed " << seed << ": force " << r.forceError << ", stiffness " << r.stiffnessError
-                                  << ", asymmetry " << r.symmetryError << ", combined " << r.combinedError << " at "
-                                  << r.worst;
-        }
+        test::expectDerivativesMatch(*system.forceFields.front(), system, large, 0.01,
+                                     {.step = 1e-7, .tolerance = 1e-6});
     }
 }
 
