@@ -1,22 +1,10 @@
 #include "components/shell/ElementsAroundEdges.h"
 
 #include <algorithm>
-#include <array>
-
-#include "framework/core/Error.h"
 
 namespace flexgraph::shell {
 
 namespace {
-
-template <std::size_t N>
-void checkCorners(const std::array<Index, N>& element, std::size_t index, const char* kind, std::size_t pointCount,
-                  const std::string& statePath) {
-    for (const Index corner : element)
-        if (corner >= pointCount)
-            throw ComponentError(std::string(kind) + " " + std::to_string(index) + " uses point " +
-                                 std::to_string(corner) + ", but " + statePath + " has " + std::to_string(pointCount));
-}
 
 std::pair<Index, Index> sorted(Index a, Index b) {
     return {std::min(a, b), std::max(a, b)};
@@ -26,10 +14,10 @@ std::pair<Index, Index> sorted(Index a, Index b) {
 
 SidesOfEdges trianglesAroundEdges(const std::vector<Triangle>& triangles, std::size_t pointCount,
                                   const std::string& statePath) {
+    requireCornersIn(triangles, "triangle", pointCount, statePath);
     SidesOfEdges around;
     for (std::size_t t = 0; t < triangles.size(); ++t) {
         const Triangle& tri = triangles[t];
-        checkCorners(tri, t, "triangle", pointCount, statePath);
         for (int k = 0; k < 3; ++k)
             around[sorted(tri[(k + 1) % 3], tri[(k + 2) % 3])].push_back({t, tri[k], tri[k]});
     }
@@ -37,10 +25,10 @@ SidesOfEdges trianglesAroundEdges(const std::vector<Triangle>& triangles, std::s
 }
 
 SidesOfEdges quadsAroundEdges(const std::vector<Quad>& quads, std::size_t pointCount, const std::string& statePath) {
+    requireCornersIn(quads, "quad", pointCount, statePath);
     SidesOfEdges around;
     for (std::size_t q = 0; q < quads.size(); ++q) {
         const Quad& quad = quads[q];
-        checkCorners(quad, q, "quad", pointCount, statePath);
         for (int k = 0; k < 4; ++k) {
             // The edge (quad[k], quad[k + 1]); quad[k - 1] is joined to quad[k], quad[k + 2] to quad[k + 1].
             const Index a = quad[k], b = quad[(k + 1) % 4];

@@ -4,11 +4,13 @@
 /// them: for every edge, each element on it, in the order the elements are
 /// listed, with its corners off the edge next to each end of the edge.
 
+#include <array>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "framework/core/Error.h"
 #include "framework/topology/Topology.h"
 
 namespace flexgraph::shell {
@@ -24,6 +26,19 @@ struct EdgeSide {
 
 /// Every edge (its ends sorted), in increasing order, with the elements on it.
 using SidesOfEdges = std::map<std::pair<Index, Index>, std::vector<EdgeSide>>;
+
+/// Throws ComponentError naming the first element (`kind` i) with a corner
+/// past `pointCount`, the points of the state named `statePath`.
+template <std::size_t N>
+void requireCornersIn(const std::vector<std::array<Index, N>>& elements, const char* kind, std::size_t pointCount,
+                      const std::string& statePath) {
+    for (std::size_t i = 0; i < elements.size(); ++i)
+        for (const Index corner : elements[i])
+            if (corner >= pointCount)
+                throw ComponentError(std::string(kind) + " " + std::to_string(i) + " uses point " +
+                                     std::to_string(corner) + ", but " + statePath + " has " +
+                                     std::to_string(pointCount));
+}
 
 /// The triangles around each edge. Throws ComponentError when a triangle uses a
 /// point past `pointCount` (the points of the state named `statePath`).

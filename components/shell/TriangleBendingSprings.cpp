@@ -31,6 +31,8 @@ public:
 private:
     std::vector<SpringNetwork::Spring> buildSprings(const Topology& topology,
                                                     const MechanicalState& state) const override {
+        const std::vector<Vec3> initial = state.centers();
+        shell::requireCornersIn(topology.quads(), "quad", initial.size(), state.path());
         std::vector<Triangle> triangles = topology.triangles();
         for (const Quad& q : topology.quads()) {
             triangles.push_back({q[0], q[1], q[2]});
@@ -38,10 +40,10 @@ private:
         }
         if (triangles.empty())
             throw ComponentError(topology.path() + " has neither triangles nor quads");
-        const std::vector<Vec3> initial = state.centers();
-        return shell::bendingSprings(shell::trianglesAroundEdges(triangles, initial.size(), state.path()), initial,
-                                     d_stiffness.value(), d_damping.value(),
-                                     {.onlyEdgesWithTwo = false, .skipSamePoint = true}, "triangles");
+        return shell::bendingSprings(
+            shell::trianglesAroundEdges(triangles, initial.size(), state.path()), initial, d_stiffness.value(),
+            d_damping.value(), {.onlyEdgesWithTwo = false, .skipSamePoint = true},
+            topology.quads().empty() ? "triangles" : "triangles (the quads' halves numbered after them)");
     }
 };
 
