@@ -150,8 +150,8 @@ TEST(NoAllocation, ExplicitEulerBlocksAndConstraints) {
     EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
 }
 
-// A cloth: the membrane (both methods), the bending springs of both kinds and
-// Volino's bending, on a 3 x 3 sheet held at two corners.
+// A cloth: the membrane (both methods), the bending springs of all four kinds
+// and Volino's bending, on a 3 x 3 sheet held at two corners.
 TEST(NoAllocation, ClothMembraneAndBending) {
     auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81">
   <EulerImplicitSolver rayleighMass="0.1"/> <CholmodSolver/>
@@ -163,6 +163,8 @@ TEST(NoAllocation, ClothMembraneAndBending) {
   <TriangularBendingSprings stiffness="3" damping="0.1"/>
   <QuadularBendingSprings stiffness="3" damping="0.1"/>
   <FastTriangularBendingSprings bendingStiffness="0.01"/>
+  <TriangleBendingSprings stiffness="3" damping="0.1"/>
+  <QuadBendingSprings stiffness="3" damping="0.1"/>
   <FixedProjectiveConstraint indices="0 3"/>
 </Node>)");
     EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
