@@ -28,9 +28,8 @@ void addPair(const std::pair<Index, Index>& edge, const EdgeSide& first, const E
             throw ComponentError(elements + " " + std::to_string(first.element) + " and " +
                                  std::to_string(later.element) + " around the edge " + std::to_string(edge.first) +
                                  " " + std::to_string(edge.second) +
-                                 " give a spring of zero rest length between "
-                                 "points " +
-                                 std::to_string(from) + " and " + std::to_string(to));
+                                 " give a spring of zero rest length between points " + std::to_string(from) + " and " +
+                                 std::to_string(to));
         springs.push_back({from, to, stiffness, damping, length, false});
     }
 }
