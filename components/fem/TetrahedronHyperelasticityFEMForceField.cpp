@@ -1,6 +1,14 @@
-/// TetrahedronHyperelasticityFEMForceField<Vec3d> (SOFA's tag, materialName
-/// and ParameterSet): linear tetrahedra of a hyperelastic material
-/// (components/fem/material/, SOFA's parameter meanings).
+/// TetrahedronHyperelasticityFEMForceField<Vec3d> and
+/// StandardTetrahedralFEMForceField<Vec3d> (SOFA's tags, materialName and
+/// ParameterSet): linear tetrahedra of a hyperelastic material
+/// (components/fem/material/, SOFA's parameter meanings). SOFA's two
+/// components build the same material classes from the same ParameterSet
+/// (copied as is into the material's parameter array), both default to
+/// ArrudaBoyce, and both apply f = -V P grad N per corner (StandardTetrahedral
+/// stores its stiffness per edge, the same Hessian); so one element serves
+/// both tags. AnisotropyDirections is refused when set: the materials here
+/// are isotropic (SOFA's ignore it too), and SOFA's anisotropic Costa,
+/// VerondaWestman and Ogden are not provided.
 ///
 /// Element e with rest edge matrix Dm = [X1-X0 X2-X0 X3-X0] and volume
 /// V = det(Dm) / 6 has F = Ds Dm^-1 (Ds the same edges now), J = det F, and
@@ -78,12 +86,18 @@ struct CurrentVolume {
 class TetrahedronHyperelasticityFEMForceField final : public ForceField, public PublishListener {
 public:
     Data<std::string> d_materialName{
-        this, "materialName", "NeoHookean",
-        "required (SOFA's default, ArrudaBoyce, is not available): NeoHookean [mu lambda], MooneyRivlin [c1 c2 k0] (W "
-        "= c1 (J^-2/3 I1 - 3) + c2 (J^-4/3 I2 - 3) + k0/2 ln^2 J, "
-        "the energy SOFA's stress and tangent imply) or StVenantKirchhoff [mu lambda]",
-        rules::oneOf({"NeoHookean", "MooneyRivlin", "StVenantKirchhoff"})};
+        this, "materialName", "ArrudaBoyce",
+        "ArrudaBoyce [mu k0] (SOFA's default: five-term eight-chain series, N = 8, + k0/2 ln^2 J; small-strain "
+        "shear modulus 1.0851 mu), NeoHookean [mu lambda], MooneyRivlin [c1 c2 k0] (W = c1 (J^-2/3 I1 - 3) + "
+        "c2 (J^-4/3 I2 - 3) + k0/2 ln^2 J, the energy SOFA's stress and tangent imply) or StVenantKirchhoff "
+        "[mu lambda]; SOFA's Costa, VerondaWestman, Ogden and StableNeoHookean are not provided",
+        rules::oneOf({"ArrudaBoyce", "NeoHookean", "MooneyRivlin", "StVenantKirchhoff"})};
     Data<std::vector<double>> d_parameters{this, "ParameterSet", {}, "the material's parameters (Pa), SOFA's order"};
+    Data<std::vector<Vec3>> d_anisotropy{this,
+                                         "AnisotropyDirections",
+                                         {},
+                                         "SOFA's fibre directions of anisotropic materials: refused when set, as "
+                                         "every material here is isotropic"};
     Data<std::string> d_formulation{
         this, "formulation", "displacement",
         "displacement: the material's W(F) as is (SOFA); mixed: P1/P0 u/p, W(J^-1/3 F) + per-element pressure "
@@ -118,8 +132,10 @@ public:
     void init(InitContext& ctx) override {
         state_ = &resolveState<Vec3Types>(ctx, *this, l_state);
         const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
-        if (!d_materialName.isSet()) // SOFA's scenes rely on its default, which would silently change meaning here
-            throw ComponentError("set materialName: SOFA's default is ArrudaBoyce, which flexgraph does not have");
+        if (!d_anisotropy.value().empty())
+            throw ComponentError("AnisotropyDirections is set, but " + d_materialName.value() +
+                                 " is isotropic (SOFA ignores the directions for it; its anisotropic materials are "
+                                 "not provided): remove AnisotropyDirections");
         try {
             material_ = fem::makeHyperelasticMaterial(d_materialName.value(), d_parameters.value());
         } catch (const std::invalid_argument& e) {
@@ -422,13 +438,20 @@ private:
     fem::NodePatches patches_; ///< nodalPressure only
 };
 
-const bool registered = registerComponent<TetrahedronHyperelasticityFEMForceField>(
-    {.tag = "TetrahedronHyperelasticityFEMForceField",
-     .description = "Hyperelastic linear tetrahedra: NeoHookean, MooneyRivlin or StVenantKirchhoff with SOFA's "
-                    "ParameterSet, in displacement, mixed u/p or nodal-pressure form; exact energy, force and "
-                    "stiffness",
-     .templateName = "Vec3d",
-     .templateAliases = {"Vec3f"}});
+const bool registered =
+    registerComponent<TetrahedronHyperelasticityFEMForceField>(
+        {.tag = "TetrahedronHyperelasticityFEMForceField",
+         .description = "Hyperelastic linear tetrahedra: ArrudaBoyce, NeoHookean, MooneyRivlin or StVenantKirchhoff "
+                        "with SOFA's ParameterSet, in displacement, mixed u/p or nodal-pressure form; exact energy, "
+                        "force and stiffness",
+         .templateName = "Vec3d",
+         .templateAliases = {"Vec3f"}}) &&
+    registerComponent<TetrahedronHyperelasticityFEMForceField>(
+        {.tag = "StandardTetrahedralFEMForceField",
+         .description = "SOFA's StandardTetrahedralFEMForceField: TetrahedronHyperelasticityFEMForceField's element "
+                        "(same materials, ParameterSet and default ArrudaBoyce)",
+         .templateName = "Vec3d",
+         .templateAliases = {"Vec3f"}});
 
 } // namespace
 } // namespace flexgraph

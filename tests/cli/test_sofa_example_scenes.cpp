@@ -75,15 +75,10 @@ TEST(SofaExampleScenes, WhatFlexgraphLacksIsAClearError) {
     // The collision pipeline.
     EXPECT_NE(errorOf(R"(<Node name="root"><CollisionPipeline verbose="0"/></Node>)").find("CollisionPipeline"),
               std::string::npos);
-    // SOFA's ArrudaBoyce material, also SOFA's default when materialName is not written.
+    // SOFA's materials flexgraph lacks are refused, naming the ones it has.
     EXPECT_NE(errorOf(R"(<Node name="root"><MeshTopology position="0 0 0 1 0 0 0 1 0 0 0 1" tetrahedra="0 1 2 3"/>
-      <MechanicalObject/><TetrahedronHyperelasticityFEMForceField ParameterSet="3448.2759 31034.483"/></Node>)")
-                  .find("SOFA's default is ArrudaBoyce"),
-              std::string::npos);
-    EXPECT_NE(errorOf(R"(<Node name="root"><MeshTopology position="0 0 0 1 0 0 0 1 0 0 0 1" tetrahedra="0 1 2 3"/>
-      <MechanicalObject/><TetrahedronHyperelasticityFEMForceField materialName="ArrudaBoyce"
-      ParameterSet="3448.2759 31034.483"/></Node>)")
-                  .find("ArrudaBoyce"),
+      <MechanicalObject/><StandardTetrahedralFEMForceField materialName="Costa" ParameterSet="1 2 3 4 5 6 7 8"/></Node>)")
+                  .find("not one of: ArrudaBoyce NeoHookean MooneyRivlin StVenantKirchhoff"),
               std::string::npos);
 }
 

@@ -1,9 +1,10 @@
 // Hyperelastic materials of the tetrahedral FEM (NeoHookean, MooneyRivlin,
-// StVenantKirchhoff): the stress against central differences of the energy,
+// StVenantKirchhoff, ArrudaBoyce): the stress against central differences of the energy,
 // the tangent against central differences of the stress and its major
 // symmetry, frame indifference, the stress-free rest state and the isotropic
 // small-strain tangent, the closed-form uniaxial stretch of an incompressible
-// Mooney-Rivlin solid, inversion, and the ParameterSet validators.
+// Mooney-Rivlin solid, SOFA's Arruda-Boyce energy and second Piola-Kirchhoff
+// stress written out term by term, inversion, and the ParameterSet validators.
 
 #include <cmath>
 #include <limits>
@@ -23,7 +24,7 @@ namespace {
 std::vector<HyperelasticMaterial> materials() {
     return {NeoHookean{1.4e6, 6.8e6}, MooneyRivlin{4.1e5, 1.2e5, 2.0e7}, StVenantKirchhoff{1.5e6, 3.1e6},
             // Negative c2 (common in rubber fits) exercises the I2 terms with the other sign.
-            MooneyRivlin{6.0e5, -1.5e5, 5.0e6}};
+            MooneyRivlin{6.0e5, -1.5e5, 5.0e6}, ArrudaBoyce{1.3e6, 2.4e7}};
 }
 
 /// The material's name and its small-strain moduli, for the failure traces.
@@ -168,10 +169,15 @@ TEST(HyperelasticMaterial, RestStateIsStressFreeWithTheIsotropicTangent) {
         HyperelasticMaterial m;
         double mu, kappa;
     };
-    const std::vector<Expected> cases{{NeoHookean{1.4e6, 6.8e6}, 1.4e6, 6.8e6 + 2 * 1.4e6 / 3},
-                                      {MooneyRivlin{4.1e5, 1.2e5, 2.0e7}, 2 * (4.1e5 + 1.2e5), 2.0e7},
-                                      {MooneyRivlin{6.0e5, -1.5e5, 5.0e6}, 2 * (6.0e5 - 1.5e5), 5.0e6},
-                                      {StVenantKirchhoff{1.5e6, 3.1e6}, 1.5e6, 3.1e6 + 2 * 1.5e6 / 3}};
+    const std::vector<Expected> cases{
+        {NeoHookean{1.4e6, 6.8e6}, 1.4e6, 6.8e6 + 2 * 1.4e6 / 3},
+        {MooneyRivlin{4.1e5, 1.2e5, 2.0e7}, 2 * (4.1e5 + 1.2e5), 2.0e7},
+        {MooneyRivlin{6.0e5, -1.5e5, 5.0e6}, 2 * (6.0e5 - 1.5e5), 5.0e6},
+        {StVenantKirchhoff{1.5e6, 3.1e6}, 1.5e6, 3.1e6 + 2 * 1.5e6 / 3},
+        // The eight-chain model's small-strain shear modulus, N = 8 (Arruda and
+        // Boyce 1993): mu (1 + 3/(5N) + 99/(175N^2) + 513/(875N^3) + 42039/(67375N^4)).
+        {ArrudaBoyce{1.3e6, 2.4e7},
+         1.3e6 * (1 + 3.0 / 40 + 99.0 / (175 * 64) + 513.0 / (875 * 512) + 42039.0 / (67375 * 4096)), 2.4e7}};
     for (const auto& c : cases) {
         SCOPED_TRACE(nameOf(c.m));
         EXPECT_EQ(energy(c.m, I), 0.0);
@@ -194,6 +200,44 @@ TEST(HyperelasticMaterial, IncompressibleMooneyRivlinUniaxialStretch) {
     EXPECT_NEAR(sigma(0, 0) - sigma(1, 1), expected, 1e-12 * expected);
     EXPECT_NEAR(sigma(1, 1), sigma(2, 2), 1e-12 * expected);
     EXPECT_LT((sigma - Mat3(sigma.diagonal().asDiagonal())).norm(), 1e-12 * expected);
+}
+
+/// SOFA's BoyceAndArruda energy, each term as its header writes it (J^-2i/3 I1^i).
+double sofaArrudaBoyceEnergy(double mu, double k0, const Mat3& F) {
+    const double J = F.determinant(), I1 = F.squaredNorm();
+    return mu * (0.5 * (std::pow(J, -2.0 / 3) * I1 - 3) + (1.0 / 160) * (std::pow(J, -4.0 / 3) * I1 * I1 - 9) +
+                 (11.0 / (1050 * 64)) * (std::pow(J, -2.0) * I1 * I1 * I1 - 27) +
+                 (19.0 / (7000 * 512)) * (std::pow(J, -8.0 / 3) * std::pow(I1, 4) - 81) +
+                 (519.0 / (673750.0 * 4096)) * (std::pow(J, -10.0 / 3) * std::pow(I1, 5) - 243)) +
+           0.5 * k0 * std::log(J) * std::log(J);
+}
+
+/// SOFA's BoyceAndArruda second Piola-Kirchhoff stress, S = 2 dW/dC, term by term.
+Mat3 sofaArrudaBoyceStress(double mu, double k0, const Mat3& F) {
+    const double J = F.determinant();
+    const Mat3 C = F.transpose() * F, Ci = C.inverse(), I = Mat3::Identity();
+    const double I1 = C.trace();
+    const Mat3 series =
+        (Ci * (-1.0 / 3) * I1 + I) * 0.5 * std::pow(J, -2.0 / 3) +
+        (Ci * (-2.0 / 3) * I1 * I1 + I * 2 * I1) * (1.0 / 160) * std::pow(J, -4.0 / 3) +
+        (I * 3 * I1 * I1 - Ci * I1 * I1 * I1) * (11.0 / (1050 * 64)) * std::pow(J, -2.0) +
+        (Ci * (-4.0 / 3) * std::pow(I1, 4) + I * 4 * std::pow(I1, 3)) * (19.0 / (7000 * 512)) * std::pow(J, -8.0 / 3) +
+        (Ci * (-5.0 / 3) * std::pow(I1, 5) + I * 5 * std::pow(I1, 4)) * (519.0 / (673750.0 * 4096)) *
+            std::pow(J, -10.0 / 3);
+    return 2 * mu * series + k0 * std::log(J) * Ci;
+}
+
+TEST(HyperelasticMaterial, ArrudaBoyceIsSofasEnergyAndStress) {
+    const double mu = 3448.2759, k0 = 31034.483; // SOFA's StandardTetrahedralFEMForceField example
+    const ArrudaBoyce m{mu, k0};
+    for (const auto& d : deformations()) {
+        SCOPED_TRACE(d.label);
+        const double w = sofaArrudaBoyceEnergy(mu, k0, d.F);
+        EXPECT_NEAR(m.energy(d.F), w, 1e-12 * std::abs(w) + 1e-12 * mu);
+        const Mat3 S = d.F.inverse() * m.stress(d.F); // P = F S
+        const Mat3 expected = sofaArrudaBoyceStress(mu, k0, d.F);
+        EXPECT_LT((S - expected).norm(), 1e-12 * expected.norm() + 1e-12 * mu);
+    }
 }
 
 TEST(HyperelasticMaterial, InvertedOrFlatElementsHaveInfiniteEnergy) {
@@ -225,6 +269,7 @@ TEST(HyperelasticMaterial, ParameterSetsAreValidated) {
     EXPECT_EQ(validateHyperelasticParameters("NeoHookean", std::vector<double>{1e6, 0}), "");
     EXPECT_EQ(validateHyperelasticParameters("MooneyRivlin", std::vector<double>{6e5, -1e5, 1e6}), "");
     EXPECT_EQ(validateHyperelasticParameters("StVenantKirchhoff", std::vector<double>{3e6, -1.9e6}), "");
+    EXPECT_EQ(validateHyperelasticParameters("ArrudaBoyce", ok2), "");
 
     struct Bad {
         std::string material;
@@ -243,6 +288,9 @@ TEST(HyperelasticMaterial, ParameterSetsAreValidated) {
         {"MooneyRivlin", {1e5, 1e5, std::numeric_limits<double>::infinity()}, "value 2 is not a finite"},
         {"StVenantKirchhoff", {-1e6, 1e6}, "mu (ParameterSet[0], shear modulus) must be > 0"},
         {"StVenantKirchhoff", {3e6, -2e6}, "lambda + 2 mu / 3 (the bulk modulus) must be > 0"},
+        {"ArrudaBoyce", ok3, "ArrudaBoyce ParameterSet is [mu k0] (Pa): it needs 2 values, got 3"},
+        {"ArrudaBoyce", {0, 1e6}, "mu (ParameterSet[0], chain modulus) must be > 0"},
+        {"ArrudaBoyce", {1e6, 0}, "k0 (ParameterSet[1], bulk modulus) must be > 0"},
         {"NeoHokean", ok2, "did you mean 'NeoHookean'"},
         {"Ogden", ok3, "unknown hyperelastic material 'Ogden'"},
     };
@@ -266,6 +314,10 @@ TEST(HyperelasticMaterial, FactoryKeepsSofaParameterOrder) {
     const auto svk = std::get<StVenantKirchhoff>(makeHyperelasticMaterial("StVenantKirchhoff", two));
     EXPECT_EQ(svk.mu, 1.1e6);
     EXPECT_EQ(svk.lambda, 2.2e6);
+    // SOFA's BoyceAndArruda reads parameterArray[0] as mu, [1] as k0.
+    const auto ab = std::get<ArrudaBoyce>(makeHyperelasticMaterial("ArrudaBoyce", two));
+    EXPECT_EQ(ab.mu, 1.1e6);
+    EXPECT_EQ(ab.k0, 2.2e6);
 }
 
 } // namespace

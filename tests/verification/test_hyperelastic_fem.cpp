@@ -1,4 +1,5 @@
-// TetrahedronHyperelasticityFEMForceField for every material: the
+// TetrahedronHyperelasticityFEMForceField for every material (and SOFA's
+// StandardTetrahedralFEMForceField, the same element under its tag): the
 // derivative harness at large deformations, zero energy and force under
 // rigid motions, and the patch test: a homogeneous deformation x = F0 X gives
 // every element F = F0, the energy W(F0) times the volume, and no force on
@@ -6,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -28,7 +30,8 @@ struct Case {
 const std::vector<Case>& cases() {
     static const std::vector<Case> c = {{"NeoHookean", "1e5 4e5", {1e5, 4e5}},
                                         {"MooneyRivlin", "2e5 5e4 1e7", {2e5, 5e4, 1e7}},
-                                        {"StVenantKirchhoff", "1e5 4e5", {1e5, 4e5}}};
+                                        {"StVenantKirchhoff", "1e5 4e5", {1e5, 4e5}},
+                                        {"ArrudaBoyce", "1e5 4e5", {1e5, 4e5}}};
     return c;
 }
 
@@ -143,6 +146,45 @@ TEST(HyperelasticFEM, ProjectionMakesTheStiffnessPositiveSemiDefinite) {
             EXPECT_GT(eigenvalues.minCoeff(), -1e-10 * largest);
         else
             EXPECT_LT(eigenvalues.minCoeff(), -1e-3 * largest); // the case is a real test of the projection
+    }
+}
+
+// SOFA's StandardTetrahedralFEMForceField builds the same materials from the
+// same ParameterSet: under that tag the element is the same, bit for bit, and
+// without materialName both tags take SOFA's default, ArrudaBoyce.
+TEST(HyperelasticFEM, StandardTetrahedralTagIsTheSameElement) {
+    const auto evaluate = [](const std::string& xml) {
+        auto sim = test::makeSimulation(xml);
+        MechanicalSystem& system = test::firstSystem(*sim);
+        const Configuration q = testing::perturbed(
+            system, mapped(system, [](const Vec3& x) -> Vec3 { return Vec3(1.2 * x.x() + 0.1 * x.y(), x.y(), x.z()); }),
+            2e-4, 5);
+        const ForceField& fem = *system.forceFields.front();
+        DofVector f = DofVector::Zero(system.dofCount());
+        fem.addForce(q, f);
+        DenseAccumulator k(system.dofCount());
+        fem.addStiffness(q, k, 1.0);
+        return std::tuple(fem.energy(q), f, Eigen::MatrixXd(k.matrix), fem.tag());
+    };
+    const std::string hyper = "TetrahedronHyperelasticityFEMForceField", standard = "StandardTetrahedralFEMForceField";
+    for (const Case& c : cases()) {
+        SCOPED_TRACE(c.material);
+        std::string xml = torus(c);
+        const auto [e1, f1, k1, tag1] = evaluate(xml);
+        xml.replace(xml.find(hyper), hyper.size(), standard);
+        const auto [e2, f2, k2, tag2] = evaluate(xml);
+        EXPECT_EQ(tag1, hyper);
+        EXPECT_EQ(tag2, standard);
+        EXPECT_GT(e1, 0.0);
+        EXPECT_EQ(e1, e2);
+        EXPECT_EQ(f1, f2);
+        EXPECT_EQ(k1, k2);
+        if (std::string(c.material) == "ArrudaBoyce") {
+            xml.replace(xml.find("materialName=\"ArrudaBoyce\""), 26, "");
+            const auto [e3, f3, k3, tag3] = evaluate(xml);
+            EXPECT_EQ(e1, e3);
+            EXPECT_EQ(f1, f3);
+        }
     }
 }
 

@@ -25,6 +25,7 @@ bool withMaterialType(std::string_view materialName, Visitor&& f) {
     tryOne(NeoHookean{});
     tryOne(MooneyRivlin{});
     tryOne(StVenantKirchhoff{});
+    tryOne(ArrudaBoyce{});
     return found;
 }
 

@@ -10,7 +10,8 @@
 /// None allocates. A force field holds a HyperelasticMaterial and dispatches
 /// once per pass (std::visit around its element loop), not per element.
 /// Materials and ParameterSet meanings are SOFA's (see each header):
-///   NeoHookean [mu lambda], MooneyRivlin [c1 c2 k0], StVenantKirchhoff [mu lambda].
+///   ArrudaBoyce [mu k0], NeoHookean [mu lambda], MooneyRivlin [c1 c2 k0],
+///   StVenantKirchhoff [mu lambda].
 
 #include <array>
 #include <span>
@@ -18,17 +19,18 @@
 #include <string_view>
 #include <variant>
 
+#include "components/fem/material/ArrudaBoyce.h"
 #include "components/fem/material/MooneyRivlin.h"
 #include "components/fem/material/NeoHookean.h"
 #include "components/fem/material/StVenantKirchhoff.h"
 
 namespace flexgraph::fem {
 
-using HyperelasticMaterial = std::variant<NeoHookean, MooneyRivlin, StVenantKirchhoff>;
+using HyperelasticMaterial = std::variant<NeoHookean, MooneyRivlin, StVenantKirchhoff, ArrudaBoyce>;
 
 /// The accepted materialName values.
-inline constexpr std::array<std::string_view, 3> hyperelasticMaterialNames{NeoHookean::name, MooneyRivlin::name,
-                                                                           StVenantKirchhoff::name};
+inline constexpr std::array<std::string_view, 4> hyperelasticMaterialNames{NeoHookean::name, MooneyRivlin::name,
+                                                                           StVenantKirchhoff::name, ArrudaBoyce::name};
 
 /// "" if `materialName` is known and `parameters` is a valid ParameterSet for
 /// it, else a message saying what is wrong (with the closest known name for a

@@ -1,4 +1,4 @@
-<!-- expect: 'Ogden' is not one of: NeoHookean MooneyRivlin StVenantKirchhoff -->
+<!-- expect: 'Ogden' is not one of: ArrudaBoyce NeoHookean MooneyRivlin StVenantKirchhoff -->
 <Node name="root">
   <StaticSolver/>
   <SparseLDLSolver/>

@@ -1,8 +1,8 @@
-<!-- expect: set materialName: SOFA's default is ArrudaBoyce, which flexgraph does not have -->
+<!-- expect: 'VerondaWestman' is not one of: ArrudaBoyce NeoHookean MooneyRivlin StVenantKirchhoff -->
 <Node name="root">
   <StaticSolver/>
   <SparseLDLSolver/>
   <MeshTopology name="mesh" position="0 0 0  1 0 0  0 1 0  0 0 1" tetrahedra="0 1 2 3"/>
   <MechanicalObject name="dofs" position="@mesh.position"/>
-  <TetrahedronHyperelasticityFEMForceField name="fem" ParameterSet="3448.2759 31034.483"/>
+  <StandardTetrahedralFEMForceField name="fem" materialName="VerondaWestman" ParameterSet="1000 10 1e5"/>
 </Node>
