@@ -1,0 +1,12 @@
+<!-- expect: transverseAnisotropyArray[0] has length 2: give unit directions -->
+<Node name="root" gravity="0 0 0">
+  <MeshTopology name="mesh" tetrahedra="0 1 2 3"/>
+  <MechanicalObject name="geometry" tags="meca" position="0 0 0  1 0 0  0 1 0  0 0 1"/>
+  <Node name="heat">
+    <StaticSolver/>
+    <SparseLDLSolver/>
+    <MechanicalObject name="u" template="Vec1" position="0 0 0 1"/>
+    <TetrahedronDiffusionFEMForceField name="diffusion" topology="@../mesh" anisotropyRatio="3"
+                                       transverseAnisotropyArray="0 2 0"/>
+  </Node>
+</Node>

@@ -1,0 +1,11 @@
+<!-- expect: the field /root/heat/u has 3 points but the geometry /root/geometry has 4 -->
+<Node name="root" gravity="0 0 0">
+  <MeshTopology name="mesh" tetrahedra="0 1 2 3"/>
+  <MechanicalObject name="geometry" tags="meca" position="0 0 0  1 0 0  0 1 0  0 0 1"/>
+  <Node name="heat">
+    <StaticSolver/>
+    <SparseLDLSolver/>
+    <MechanicalObject name="u" template="Vec1" position="0 0 1"/>
+    <TetrahedronDiffusionFEMForceField name="diffusion" topology="@../mesh"/>
+  </Node>
+</Node>
