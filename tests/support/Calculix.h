@@ -1,8 +1,12 @@
 #pragma once
-/// Running CalculiX (Debian package calculix-ccx, program ccx) on a C3D4
-/// problem and reading its nodal displacements back: the external reference
-/// of the FEM comparisons. A test calls skipUnlessCalculix() first: without
-/// ccx it is SKIPPED and says why, or fails when FLEXGRAPH_REQUIRE_CCX=1 (.ci/run).
+/// Running CalculiX (Debian package calculix-ccx, program ccx) on an input
+/// deck from a test and reading its nodal displacements back: the external
+/// reference of the FEM comparisons (C3D4 tetrahedra, C3D8 hexahedra). The
+/// helpers: availability, number formatting, the *NODE / *ELEMENT cards of a
+/// tetrahedral mesh, the job in a fresh folder, the displacements of its
+/// *NODE PRINT block at step time 1, and the increments and iterations of
+/// job.sta. A test starts with FLEXGRAPH_SKIP_UNLESS_CALCULIX(): without ccx
+/// it is SKIPPED and says why, or fails when FLEXGRAPH_REQUIRE_CCX=1 (.ci/run).
 
 #include <cmath>
 #include <cstdio>
@@ -25,6 +29,12 @@ namespace flexgraph::test {
 
 inline bool calculixAvailable() {
     return std::system("command -v ccx > /dev/null 2>&1") == 0;
+}
+
+/// Whether a missing ccx must fail the test (FLEXGRAPH_REQUIRE_CCX=1, set by .ci/run) rather than skip it.
+inline bool calculixRequired() {
+    const char* require = std::getenv("FLEXGRAPH_REQUIRE_CCX");
+    return require != nullptr && std::string(require) == "1";
 }
 
 /// A number CalculiX reads exactly as written: its fields hold 20 characters.
@@ -89,7 +99,8 @@ struct CalculixResult {
     int increments = 0, iterations = 0; ///< from job.sta
 };
 
-/// Runs ccx on `input` (one thread) in a fresh folder, removed afterwards.
+/// Runs `ccx -i job` on `input` in a fresh folder, removed afterwards (one
+/// thread: the result must not depend on the machine).
 inline CalculixResult runCalculix(const std::string& input, std::size_t nodes) {
     const std::string dir = temporaryFolder("ccx");
     writeFile(dir + "/job.inp", input);
@@ -114,9 +125,8 @@ inline CalculixResult runCalculix(const std::string& input, std::size_t nodes) {
 #define FLEXGRAPH_SKIP_UNLESS_CALCULIX()                                                                               \
     do {                                                                                                               \
         if (!::flexgraph::test::calculixAvailable()) {                                                                 \
-            const char* require = std::getenv("FLEXGRAPH_REQUIRE_CCX");                                                \
-            if (require != nullptr && std::string(require) == "1")                                                     \
+            if (::flexgraph::test::calculixRequired())                                                                 \
                 FAIL() << "ccx (Debian package calculix-ccx) is not installed but FLEXGRAPH_REQUIRE_CCX=1";            \
-            GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed: the comparison did not run";          \
+            GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed: the CalculiX comparison did not run"; \
         }                                                                                                              \
     } while (false)

@@ -15,6 +15,8 @@
 
 #include "framework/math/Types.h"
 
+#include "support/MeshText.h"
+
 namespace flexgraph::test {
 
 struct HexBox {
@@ -24,32 +26,10 @@ struct HexBox {
 
     int node(int i, int j, int k) const { return i + (nx + 1) * (j + (ny + 1) * k); }
 
-    std::string positionText() const {
-        std::string s;
-        char buffer[96];
-        for (const Vec3& x : points) {
-            std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g  ", x.x(), x.y(), x.z());
-            s += buffer;
-        }
-        return s;
-    }
-    std::string hexahedraText() const {
-        std::string s;
-        for (const auto& h : hexahedra) {
-            for (int n : h)
-                s += std::to_string(n) + " ";
-            s += " ";
-        }
-        return s;
-    }
+    std::string positionText() const { return pointsText(points); }
+    std::string hexahedraText() const { return elementsText(hexahedra); }
     /// Indices of the points with coordinate `axis` equal to `value`.
-    std::vector<int> pointsOn(int axis, double value) const {
-        std::vector<int> out;
-        for (std::size_t i = 0; i < points.size(); ++i)
-            if (std::abs(points[i][axis] - value) < 1e-9)
-                out.push_back(static_cast<int>(i));
-        return out;
-    }
+    std::vector<int> pointsOn(int axis, double value) const { return test::pointsOn(points, axis, value); }
     /// Whether point p lies inside the box (on no face).
     bool interior(int p) const {
         const int i = p % (nx + 1), j = (p / (nx + 1)) % (ny + 1), k = p / ((nx + 1) * (ny + 1));

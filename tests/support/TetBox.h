@@ -13,6 +13,8 @@
 
 #include "framework/math/Types.h"
 
+#include "support/MeshText.h"
+
 namespace flexgraph::test {
 
 struct TetBox {
@@ -23,31 +25,11 @@ struct TetBox {
     int node(int i, int j, int k) const { return i + (nx + 1) * (j + (ny + 1) * k); }
 
     /// "x y z ..." with round-trip precision, for position="...".
-    static std::string text(const std::vector<Vec3>& p) {
-        std::string s;
-        char buffer[96];
-        for (const Vec3& x : p) {
-            std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g  ", x.x(), x.y(), x.z());
-            s += buffer;
-        }
-        return s;
-    }
-    std::string positionText() const { return text(points); }
-    std::string tetrahedraText() const {
-        std::string s;
-        for (const auto& t : tetrahedra)
-            s += std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + " " +
-                 std::to_string(t[3]) + "  ";
-        return s;
-    }
-    /// Indices of the points with coordinate `axis` equal to `value` (within 1e-12 of the size).
-    std::vector<int> pointsOn(int axis, double value) const {
-        std::vector<int> out;
-        for (std::size_t i = 0; i < points.size(); ++i)
-            if (std::abs(points[i][axis] - value) < 1e-9)
-                out.push_back(static_cast<int>(i));
-        return out;
-    }
+    static std::string text(const std::vector<Vec3>& p) { return pointsText(p); }
+    std::string positionText() const { return pointsText(points); }
+    std::string tetrahedraText() const { return elementsText(tetrahedra); }
+    /// Indices of the points with coordinate `axis` equal to `value`.
+    std::vector<int> pointsOn(int axis, double value) const { return test::pointsOn(points, axis, value); }
 };
 
 inline TetBox tetBox(int nx, int ny, int nz, const Vec3& size) {

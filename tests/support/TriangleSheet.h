@@ -14,6 +14,8 @@
 
 #include "framework/math/Types.h"
 
+#include "support/MeshText.h"
+
 namespace flexgraph::test {
 
 struct TriangleSheet {
@@ -23,22 +25,9 @@ struct TriangleSheet {
 
     int node(int i, int j) const { return i + (nx + 1) * j; }
 
-    static std::string text(const std::vector<Vec3>& p) {
-        std::string s;
-        char buffer[96];
-        for (const Vec3& x : p) {
-            std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g  ", x.x(), x.y(), x.z());
-            s += buffer;
-        }
-        return s;
-    }
-    std::string positionText() const { return text(points); }
-    std::string trianglesText() const {
-        std::string s;
-        for (const auto& t : triangles)
-            s += std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "  ";
-        return s;
-    }
+    static std::string text(const std::vector<Vec3>& p) { return pointsText(p); }
+    std::string positionText() const { return pointsText(points); }
+    std::string trianglesText() const { return elementsText(triangles); }
     /// The points mapped by x -> map(x).
     template <class Map>
     std::vector<Vec3> mapped(Map map) const {

@@ -26,7 +26,7 @@
 
 #include "components/state/MechanicalObject.h"
 
-#include "support/CalculixJob.h"
+#include "support/Calculix.h"
 #include "support/HexBox.h"
 #include "support/TestScene.h"
 
@@ -105,13 +105,9 @@ std::string flexgraphScene(const Problem& p, const std::string& method, double s
 }
 
 TEST(HexahedronCalculix, LinearC3D8CantileverMatches) {
-    if (!test::calculixAvailable()) {
-        if (test::calculixRequired())
-            FAIL() << "ccx (Debian package calculix-ccx) is not installed but FLEXGRAPH_REQUIRE_CCX=1";
-        GTEST_SKIP() << "ccx (Debian package calculix-ccx) is not installed: the CalculiX comparison did not run";
-    }
+    FLEXGRAPH_SKIP_UNLESS_CALCULIX();
     const Problem p;
-    const std::vector<Vec3> reference = test::runCalculix(calculixInput(p), p.mesh.points.size());
+    const std::vector<Vec3> reference = test::runCalculix(calculixInput(p), p.mesh.points.size()).displacements;
     double largest = 0;
     for (const Vec3& u : reference)
         largest = std::max(largest, u.norm());
