@@ -105,12 +105,12 @@ public:
     void init(InitContext& ctx) override {
         state_ = &resolveState<Vec1Types>(ctx, *this, l_state);
         const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
-        const MechanicalState* geometry = findTaggedPositions(*node(), d_tagMechanics.value());
+        MechanicalState* geometry = findTaggedPositions(*node(), d_tagMechanics.value());
         if (geometry == nullptr)
             throw ComponentError("no Vec3 state tagged '" + d_tagMechanics.value() + "' in node " + node()->path() +
                                  " or its ancestors: tag the state holding the mesh's positions (tags=\"" +
                                  d_tagMechanics.value() + "\") or set tagMechanics");
-        ctx.require(const_cast<MechanicalState&>(*geometry));
+        ctx.require(*geometry);
         const std::vector<Tetrahedron>& tetrahedra = topology.tetrahedra();
         if (tetrahedra.empty())
             throw ComponentError(topology.path() + " has no tetrahedra");

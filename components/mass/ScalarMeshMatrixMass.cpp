@@ -45,14 +45,14 @@ public:
     void init(InitContext& ctx) override {
         state_ = &resolveState<Vec1Types>(ctx, *this, l_state);
         const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
-        const MechanicalState* geometry = l_geometry.get();
+        MechanicalState* geometry = l_geometry.get();
         if (geometry == nullptr)
             throw ComponentError("a MeshMatrixMass on a Vec1 field needs geometryState (SOFA's template "
                                  "\"Vec1,Vec3\"): the Vec3 state whose positions give the tetrahedra's volumes");
         if (geometry->kind() != StateKind::Vec3)
             throw ComponentError("geometryState " + geometry->path() + " is " + geometry->templateName() +
                                  ", not Vec3d");
-        ctx.require(const_cast<MechanicalState&>(*geometry));
+        ctx.require(*geometry);
         if (geometry->size() != state_->size())
             throw ComponentError("the field " + state_->path() + " has " + std::to_string(state_->size()) +
                                  " points but geometryState " + geometry->path() + " has " +

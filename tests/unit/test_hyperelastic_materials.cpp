@@ -6,7 +6,9 @@
 // Mooney-Rivlin solid, SOFA's Arruda-Boyce energy and second Piola-Kirchhoff
 // stress written out term by term, inversion, and the ParameterSet validators.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -230,6 +232,7 @@ Mat3 sofaArrudaBoyceStress(double mu, double k0, const Mat3& F) {
 TEST(HyperelasticMaterial, ArrudaBoyceIsSofasEnergyAndStress) {
     const double mu = 3448.2759, k0 = 31034.483; // SOFA's StandardTetrahedralFEMForceField example
     const ArrudaBoyce m{mu, k0};
+    double worstEnergy = 0, worstStress = 0;
     for (const auto& d : deformations()) {
         SCOPED_TRACE(d.label);
         const double w = sofaArrudaBoyceEnergy(mu, k0, d.F);
@@ -237,7 +240,11 @@ TEST(HyperelasticMaterial, ArrudaBoyceIsSofasEnergyAndStress) {
         const Mat3 S = d.F.inverse() * m.stress(d.F); // P = F S
         const Mat3 expected = sofaArrudaBoyceStress(mu, k0, d.F);
         EXPECT_LT((S - expected).norm(), 1e-12 * expected.norm() + 1e-12 * mu);
+        worstEnergy = std::max(worstEnergy, std::abs(m.energy(d.F) - w) / (std::abs(w) + mu));
+        worstStress = std::max(worstStress, (S - expected).norm() / (expected.norm() + mu));
     }
+    std::printf("ArrudaBoyce against SOFA's formulas: energy %.2g, second Piola-Kirchhoff stress %.2g (relative)\n",
+                worstEnergy, worstStress);
 }
 
 TEST(HyperelasticMaterial, InvertedOrFlatElementsHaveInfiniteEnergy) {

@@ -3,7 +3,9 @@
 // tetrahedron's K against its closed form (isotropic and anisotropic), steady
 // conduction through a bar (the linear profile is exact: a patch test), and
 // the decay of the first mode sin(pi x / L) of the heat equation against
-// exp(-D pi^2 t / (rho L^2)), with the consistent P1 mass.
+// exp(-D pi^2 t / (rho L^2)), with the consistent P1 mass, and a step of the
+// scene's kind (an end heated by LinearMovementProjectiveConstraint<Vec1>)
+// that allocates nothing.
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +17,7 @@
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/AllocationCounter.h"
 #include "support/TestScene.h"
 #include "support/TetBox.h"
 
@@ -250,6 +253,28 @@ TEST(TetrahedronDiffusion, ScalarMeshMatrixMassHoldsTheCapacity) {
         EXPECT_NEAR(system.masses.front()->kineticEnergy(q, uniform), 0.5 * rho * volume * w * w,
                     1e-12 * rho * volume * w * w);
     }
+}
+
+// The SOFA scene's arrangement, a Vec1 field under EulerImplicitSolver with a
+// consistent capacity and one end's value driven in time, steps without
+// allocating, and heat flows in from the driven end.
+TEST(TetrahedronDiffusion, NoAllocationInATimeStep) {
+    const test::TetBox box = test::tetBox(6, 2, 2, Vec3(0.3, 0.1, 0.1));
+    std::string hot;
+    for (int i : box.pointsOn(0, 0.0))
+        hot += std::to_string(i) + " ";
+    auto sim = test::makeSimulation(
+        scene(box, valuesOf(box, [](const Vec3&) { return 0.0; }),
+              diffusion + std::string(" constantDiffusionCoefficient=\"1500\"/>") +
+                  R"(<MeshMatrixMass template="Vec1,Vec3" massDensity="1" topology="@../mesh"
+                     geometryState="@../geometry"/>
+                   <LinearMovementProjectiveConstraint template="Vec1" keyTimes="0 0.01" movements="0 1"
+                     indices=")" +
+                  hot + R"("/>)",
+              R"(<EulerImplicitSolver rayleighMass="0.1" rayleighStiffness="0.1"/> <CholmodSolver/>)"));
+    EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0);
+    const std::vector<Vec3> u = test::componentAt<MechanicalState>(*sim, "/root/heat/u").centers();
+    EXPECT_GT(u[box.node(1, 1, 1)].x(), 0.0);
 }
 
 } // namespace
