@@ -1,7 +1,9 @@
 /// MeshMatrixMass<Vec1d> (SOFA's MeshMatrixMass template="Vec1,Vec3"): the
 /// P1 mass matrix of a scalar field (one Vec1 point per mesh vertex) on a
-/// tetrahedral mesh whose geometry is a Vec3 state (`geometryState`), e.g. the
-/// heat capacity of a temperature field, rho c int N_a N_b dV.
+/// tetrahedral mesh whose geometry is a Vec3 state, e.g. the heat capacity of
+/// a temperature field, rho c int N_a N_b dV. The geometry is `geometryState`,
+/// else, as SOFA does, the state found from the topology's node (its own,
+/// then its ancestors'), which must then be a Vec3 state.
 ///
 /// Each tetrahedron of rest volume V (from the geometry state's rest
 /// positions, positively oriented, as MeshMatrixMass<Vec3d> requires) and
@@ -39,23 +41,27 @@ public:
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology", "the tetrahedra; default: the topology in this node or an ancestor",
                               "Topology"};
-    Link<MechanicalState> l_geometry{
-        this, "geometryState", "required: the Vec3 state whose rest positions (m) give the volumes", "MechanicalState"};
+    Link<MechanicalState> l_geometry{this, "geometryState",
+                                     "the Vec3 state whose rest positions (m) give the volumes; default: the state "
+                                     "in the topology's node or its ancestors",
+                                     "MechanicalState"};
 
     void init(InitContext& ctx) override {
         state_ = &resolveState<Vec1Types>(ctx, *this, l_state);
         const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
         MechanicalState* geometry = l_geometry.get();
         if (geometry == nullptr)
-            throw ComponentError("a MeshMatrixMass on a Vec1 field needs geometryState (SOFA's template "
-                                 "\"Vec1,Vec3\"): the Vec3 state whose positions give the tetrahedra's volumes");
-        if (geometry->kind() != StateKind::Vec3)
-            throw ComponentError("geometryState " + geometry->path() + " is " + geometry->templateName() +
-                                 ", not Vec3d");
+            geometry = findInContext<MechanicalState>(*topology.node(), "mechanical state");
+        if (geometry == nullptr || geometry->kind() != StateKind::Vec3)
+            throw ComponentError(
+                std::string("a MeshMatrixMass on a Vec1 field takes the tetrahedra's volumes from a Vec3 state: ") +
+                (geometry == nullptr ? "none found from " + topology.path()
+                                     : geometry->path() + " is " + geometry->templateName()) +
+                "; set geometryState (SOFA's template \"Vec1,Vec3\")");
         ctx.require(*geometry);
         if (geometry->size() != state_->size())
             throw ComponentError("the field " + state_->path() + " has " + std::to_string(state_->size()) +
-                                 " points but geometryState " + geometry->path() + " has " +
+                                 " points but the geometry " + geometry->path() + " has " +
                                  std::to_string(geometry->size()));
         if (d_massDensity.isSet() == d_totalMass.isSet())
             throw ComponentError("give exactly one of massDensity and totalMass");

@@ -231,6 +231,8 @@ TEST(TetrahedronDiffusion, FirstModeDecaysAsTheHeatEquation) {
 
 // The P1 mass of a Vec1 field: its entries sum to rho V, lumped or consistent,
 // and a uniform rate u' = w has kinetic energy 1/2 rho V w^2 either way.
+// Without geometryState the geometry is the state in the topology's context
+// (SOFA's default): the same matrix.
 TEST(TetrahedronDiffusion, ScalarMeshMatrixMassHoldsTheCapacity) {
     const Vec3 size(0.4, 0.2, 0.1);
     const double rho = 4.2e6, volume = size.prod(), w = 0.3;
@@ -252,6 +254,15 @@ TEST(TetrahedronDiffusion, ScalarMeshMatrixMassHoldsTheCapacity) {
         const DofVector uniform = DofVector::Constant(system.dofCount(), w);
         EXPECT_NEAR(system.masses.front()->kineticEnergy(q, uniform), 0.5 * rho * volume * w * w,
                     1e-12 * rho * volume * w * w);
+
+        auto fromContext = test::makeSimulation(
+            scene(box, valuesOf(box, [](const Vec3& x) { return x.y(); }),
+                  std::string(R"(<MeshMatrixMass template="Vec1,Vec3" massDensity="4.2e6" topology="@../mesh" )") +
+                      "lumping=\"" + lumping + "\"/>"));
+        MechanicalSystem& other = test::firstSystem(*fromContext);
+        DenseAccumulator m2(other.dofCount());
+        other.masses.front()->addMassMatrix(q, m2, 1.0);
+        EXPECT_EQ(m2.matrix, m.matrix);
     }
 }
 

@@ -1,7 +1,6 @@
-<!-- expect: a MeshMatrixMass on a Vec1 field needs geometryState -->
+<!-- expect: a MeshMatrixMass on a Vec1 field takes the tetrahedra's volumes from a Vec3 state: none found from /root/mesh; set geometryState -->
 <Node name="root" gravity="0 0 0">
   <MeshTopology name="mesh" tetrahedra="0 1 2 3"/>
-  <MechanicalObject name="geometry" tags="meca" position="0 0 0  1 0 0  0 1 0  0 0 1"/>
   <Node name="heat">
     <EulerImplicitSolver/>
     <SparseLDLSolver/>
