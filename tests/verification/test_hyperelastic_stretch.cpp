@@ -1,6 +1,7 @@
 // Uniaxial stretch of a tetrahedral cube, for every material of
-// TetrahedronHyperelasticityFEMForceField (compressible, displacement form),
-// against the closed form.
+// TetrahedronHyperelasticityFEMForceField (compressible, displacement form;
+// ArrudaBoyce under SOFA's StandardTetrahedralFEMForceField tag), against the
+// closed form.
 //
 // The cube [0, L]^3 lies on three symmetry planes (x = 0, y = 0, z = 0: each
 // fixes only its normal component, PartialFixedProjectiveConstraint); the face
@@ -42,6 +43,7 @@ struct Analytic {
     const char* parameterSet;
     std::function<double(const Stretches&)> energy;       ///< W (J/m^3)
     std::function<Stretches(const Stretches&)> kirchhoff; ///< tau_i = l_i dW/dl_i (Pa)
+    const char* tag = "TetrahedronHyperelasticityFEMForceField";
 };
 
 double jacobian(const Stretches& l) {
@@ -117,9 +119,40 @@ Analytic stVenantKirchhoff(double mu, double lambda) {
             }};
 }
 
+// ArrudaBoyce [mu k0] (SOFA's BoyceAndArruda, N = 8): W = mu sum_i a_i (Ib^i -
+// 3^i) + k0/2 ln^2 J, Ib = J^-2/3 I1, a_i = c_i / 8^(i-1) with c = 1/2, 1/20,
+// 11/1050, 19/7000, 519/673750; l_i dIb/dl_i = J^-2/3 (2 l_i^2 - 2/3 I1) gives
+// tau_i = mu sum_i i a_i Ib^(i-1) J^-2/3 (2 l_i^2 - 2/3 I1) + k0 ln J. Run
+// under SOFA's other tag, StandardTetrahedralFEMForceField.
+Analytic arrudaBoyce(double mu, double k0) {
+    static constexpr std::array<double, 5> c{0.5, 1.0 / 20, 11.0 / 1050, 19.0 / 7000, 519.0 / 673750};
+    const auto coefficient = [](int i) {
+        return c[i - 1] / std::pow(8.0, i - 1);
+    };
+    return {"ArrudaBoyce", "1e5 4e5",
+            [=](const Stretches& l) {
+                const double J = jacobian(l), lnJ = std::log(J), ib = std::pow(J, -2.0 / 3) * firstInvariant(l);
+                double w = 0;
+                for (int i = 1; i <= 5; ++i)
+                    w += coefficient(i) * (std::pow(ib, i) - std::pow(3.0, i));
+                return mu * w + 0.5 * k0 * lnJ * lnJ;
+            },
+            [=](const Stretches& l) {
+                const double J = jacobian(l), I1 = firstInvariant(l), ib = std::pow(J, -2.0 / 3) * I1;
+                double slope = 0; // dW/dIb / mu
+                for (int i = 1; i <= 5; ++i)
+                    slope += i * coefficient(i) * std::pow(ib, i - 1);
+                Stretches t;
+                for (int k = 0; k < 3; ++k)
+                    t[k] = mu * slope * std::pow(J, -2.0 / 3) * (2 * l[k] * l[k] - 2 * I1 / 3) + k0 * std::log(J);
+                return t;
+            },
+            "StandardTetrahedralFEMForceField"};
+}
+
 const std::vector<Analytic>& materials() {
     static const std::vector<Analytic> m = {neoHookean(1e5, 4e5), mooneyRivlin(4e4, 1e4, 1e6),
-                                            stVenantKirchhoff(1e5, 4e5)};
+                                            stVenantKirchhoff(1e5, 4e5), arrudaBoyce(1e5, 4e5)};
     return m;
 }
 
@@ -169,8 +202,8 @@ std::string cubeScene(const Analytic& m, const test::TetBox& block, double lambd
       << test::TetBox::text(block.points) << R"(" tetrahedra=")" << block.tetrahedraText() << R"("/>
   <MechanicalObject name="dofs" rest_position="@mesh.position" position=")"
       << test::TetBox::text(start) << R"("/>
-  <TetrahedronHyperelasticityFEMForceField name="fem" materialName=")"
-      << m.name << R"(" ParameterSet=")" << m.parameterSet << R"("/>
+  <)" << m.tag
+      << R"( name="fem" materialName=")" << m.name << R"(" ParameterSet=")" << m.parameterSet << R"("/>
   <PartialFixedProjectiveConstraint name="symmetryX" fixedDirections="1 0 0" indices=")"
       << faces[0].str() << R"("/>
   <PartialFixedProjectiveConstraint name="symmetryY" fixedDirections="0 1 0" indices=")"
