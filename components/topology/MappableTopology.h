@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "components/topology/SolidCells.h"
 #include "framework/core/Data.h"
 #include "framework/topology/Topology.h"
 
@@ -24,6 +25,7 @@ public:
         std::vector<Vec3> points;
         std::vector<Triangle> triangles;
         std::vector<Tetrahedron> tetrahedra;
+        std::vector<Prism> prisms; ///< only a container that is SolidCells (MeshTopology) takes these
     };
     /// Called by the mapping `from` (in this container's node) during its
     /// init. Throws ComponentError if the scene already wrote elements here

@@ -33,7 +33,8 @@ void MeshTopology::readFile() {
     for (const BaseData* field :
          {static_cast<const BaseData*>(&d_position), static_cast<const BaseData*>(&d_edges),
           static_cast<const BaseData*>(&d_triangles), static_cast<const BaseData*>(&d_quads),
-          static_cast<const BaseData*>(&d_tetrahedra), static_cast<const BaseData*>(&d_hexahedra)})
+          static_cast<const BaseData*>(&d_tetrahedra), static_cast<const BaseData*>(&d_hexahedra),
+          static_cast<const BaseData*>(&d_prisms), static_cast<const BaseData*>(&d_pyramids)})
         if (field->isSet())
             throw ComponentError("'" + field->name() + "' is given and filename too: the file gives the mesh");
     LoadedMesh mesh;
@@ -62,11 +63,15 @@ void MeshTopology::init(InitContext& ctx) {
     checkIndices(d_quads.value(), n, "quad");
     checkIndices(d_tetrahedra.value(), n, "tetrahedron");
     checkIndices(d_hexahedra.value(), n, "hexahedron");
+    checkIndices(d_prisms.value(), n, "prism");
+    checkIndices(d_pyramids.value(), n, "pyramid");
 }
 
 namespace {
 const bool registered = registerComponent<MeshTopology>(
-    {.tag = "MeshTopology", .description = "Points and elements (edges to hexahedra) of a mesh", .aliases = {"Mesh"}});
+    {.tag = "MeshTopology",
+     .description = "Points and elements (edges to hexahedra, prisms and pyramids) of a mesh",
+     .aliases = {"Mesh"}});
 } // namespace
 
 } // namespace flexgraph

@@ -10,7 +10,7 @@
 
 namespace flexgraph {
 
-class MeshTopology final : public MappableTopology {
+class MeshTopology final : public MappableTopology, public SolidCells {
 public:
     Data<std::vector<Vec3>> d_position{this, "position", {}, "point coordinates (m)"};
     Data<std::vector<Edge>> d_edges{this, "edges", {}, "edges (line elements), pairs of point indices"};
@@ -18,6 +18,13 @@ public:
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "quads, four point indices each"};
     Data<std::vector<Tetrahedron>> d_tetrahedra{this, "tetrahedra", {}, "tetrahedra, four point indices each"};
     Data<std::vector<Hexahedron>> d_hexahedra{this, "hexahedra", {}, "hexahedra, eight point indices each"};
+    Data<std::vector<Prism>> d_prisms{
+        this, "prisms", {}, "prisms (wedges), six point indices each: the triangle 0 1 2, then 3 4 5 above it"};
+    Data<std::vector<Pyramid>> d_pyramids{this,
+                                          "pyramids",
+                                          {},
+                                          "pyramids, five point indices each: the quadrilateral base 0 1 2 3, then the "
+                                          "apex"};
     Data<FilePath> d_filename{
         this, "filename", FilePath(),
         "a mesh file (.obj, .off, .stl, .msh, .vtk, .vtu, .vtp) to read the points and elements from, "
@@ -34,17 +41,20 @@ public:
     const std::vector<Quad>& quads() const override { return d_quads.value(); }
     const std::vector<Tetrahedron>& tetrahedra() const override { return d_tetrahedra.value(); }
     const std::vector<Hexahedron>& hexahedra() const override { return d_hexahedra.value(); }
+    const std::vector<Prism>& prisms() const override { return d_prisms.value(); }
+    const std::vector<Pyramid>& pyramids() const override { return d_pyramids.value(); }
 
     Level level() const override { return Level::Hexahedron; }
 
 protected:
     std::vector<const BaseData*> elementFields() const override {
-        return {&d_position, &d_edges, &d_triangles, &d_quads, &d_tetrahedra, &d_hexahedra};
+        return {&d_position, &d_edges, &d_triangles, &d_quads, &d_tetrahedra, &d_hexahedra, &d_prisms, &d_pyramids};
     }
     void store(Mapped mapped) override {
         d_position.setValue(std::move(mapped.points));
         d_triangles.setValue(std::move(mapped.triangles));
         d_tetrahedra.setValue(std::move(mapped.tetrahedra));
+        d_prisms.setValue(std::move(mapped.prisms));
     }
 
 private:

@@ -1,0 +1,199 @@
+#include "components/fem/element/ElementSet.h"
+
+#include <cctype>
+#include <cmath>
+
+#include "components/fem/element/CorotatedElement.h"
+#include "components/fem/element/IsoparametricElement.h"
+#include "components/fem/element/LinearPrismShape.h"
+#include "components/fem/element/LinearPyramidShape.h"
+#include "components/fem/element/LinearTetrahedronShape.h"
+#include "components/fem/element/TrilinearHexahedronShape.h"
+#include "components/topology/SolidCells.h"
+#include "framework/core/Error.h"
+#include "framework/core/Text.h"
+#include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/IndexCheck.h"
+
+namespace flexgraph::fem::element {
+
+namespace {
+
+template <class Shape>
+using Cell = std::array<Index, Shape::nodes>;
+
+template <class Shape>
+const std::vector<Cell<Shape>>& cellsOf(const Topology& t) {
+    if constexpr (Shape::nodes == 4)
+        return t.tetrahedra();
+    else if constexpr (Shape::nodes == 5)
+        return pyramidsOf(t);
+    else if constexpr (Shape::nodes == 6)
+        return prismsOf(t);
+    else
+        return t.hexahedra();
+}
+
+template <std::size_t N>
+std::string describe(const char* kind, std::size_t e, const std::array<Index, N>& nodes) {
+    std::string s = std::string(kind) + " " + std::to_string(e) + " (nodes";
+    for (Index n : nodes)
+        s += " " + std::to_string(n);
+    return s + ")";
+}
+
+std::string lowercase(std::string s) {
+    for (char& c : s)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+template <class Shape>
+class ElementSetOf final : public ElementSet {
+public:
+    static constexpr int N = Shape::nodes;
+    using Iso = IsoparametricElement<Shape>;
+    using Model = CorotatedElement<N>;
+    using Nodes = typename Model::Nodes;
+
+    ElementSetOf(const Topology& topology, const MechanicalState& state, const ElementMaterial& material,
+                 RotationFit fit)
+        : state_(&state) {
+        const std::vector<Cell<Shape>>& cells = cellsOf<Shape>(topology);
+        if (cells.empty())
+            throw ComponentError(topology.path() + " has no " + lowercase(Shape::name) + "s");
+        const std::vector<Vec3> rest = state.restCenters();
+        elements_.reserve(cells.size());
+        for (std::size_t e = 0; e < cells.size(); ++e)
+            elements_.push_back(build(e, cells[e], rest, material, fit));
+    }
+
+    std::size_t size() const override { return elements_.size(); }
+    double volume() const override { return volume_; }
+
+    double energy(const Configuration& q) const override {
+        double e = 0;
+        for (const Element& el : elements_)
+            e += el.model.energy(nodes(q, el));
+        return std::isnan(e) ? ForceField::invalidEnergy : e;
+    }
+
+    double energyAndForce(const Configuration& q, DofVector& f) const override {
+        double e = 0;
+        typename Model::Vec g;
+        for (const Element& el : elements_) {
+            e += el.model.energyAndGradient(nodes(q, el), g);
+            if (!std::isfinite(e))
+                return ForceField::invalidEnergy;
+            for (int a = 0; a < N; ++a)
+                f.segment<3>(dof(el.cell[a])) -= g.template segment<3>(3 * a);
+        }
+        return e;
+    }
+
+    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
+        typename Model::Mat h;
+        for (const Element& el : elements_) {
+            el.model.hessian(nodes(q, el), h);
+            for (int a = 0; a < N; ++a)
+                for (int b = 0; b < N; ++b)
+                    K.addBlock(dof(el.cell[a]), dof(el.cell[b]), scale * h.template block<3, 3>(3 * a, 3 * b));
+        }
+    }
+
+    std::string explainInvalid(const Configuration& q) const override {
+        for (std::size_t e = 0; e < elements_.size(); ++e) {
+            const Nodes x = nodes(q, elements_[e]);
+            if (!elements_[e].model.defined(x))
+                return describe(Shape::name, e, elements_[e].cell) +
+                       " has no polar rotation: its fit matrix H = sum (x - c)(X - c0)^T has det " +
+                       text::formatDouble(elements_[e].model.fitMatrix(x).determinant()) +
+                       " <= 0 (inverted or flattened)";
+        }
+        return {};
+    }
+
+private:
+    struct Element {
+        Cell<Shape> cell;
+        Model model;
+    };
+
+    Element build(std::size_t e, const Cell<Shape>& cell, const std::vector<Vec3>& rest,
+                  const ElementMaterial& material, RotationFit fit) {
+        Nodes x;
+        for (int a = 0; a < N; ++a) {
+            if (!indexBelow(cell[a], rest.size()))
+                throw ComponentError(describe(Shape::name, e, cell) + " uses point " + std::to_string(cell[a]) +
+                                     ", but " + state_->path() + " has " + std::to_string(rest.size()));
+            x.col(a) = rest[cell[a]];
+        }
+        if (const auto problem = Iso::invalidity(x))
+            throw ComponentError(describe(Shape::name, e, cell) + " in the rest shape: " + *problem);
+        const Iso iso(x);
+        volume_ += iso.volume();
+        const typename Model::Mat k = iso.stiffness(material.youngModulus(e), material.poissonRatio(e));
+        const ElementRotation rotation = fit == RotationFit::None ? ElementRotation::Identity : ElementRotation::Polar;
+        return {cell, Model(rotation, x, fit == RotationFit::Affine ? Model::affineFit(x) : Model::rigidFit(x), k)};
+    }
+
+    int dof(Index node) const { return dofIndex<Vec3Types>(state_->layout(), node); }
+
+    Nodes nodes(const Configuration& q, const Element& el) const {
+        Nodes x;
+        for (int a = 0; a < N; ++a)
+            x.col(a) = q.point(state_->layout(), el.cell[a]);
+        return x;
+    }
+
+    const MechanicalState* state_;
+    std::vector<Element> elements_;
+    double volume_ = 0;
+};
+
+} // namespace
+
+const char* kindName(ElementKind kind) {
+    switch (kind) {
+    case ElementKind::Tetrahedron:
+        return LinearTetrahedronShape::name;
+    case ElementKind::Pyramid:
+        return LinearPyramidShape::name;
+    case ElementKind::Prism:
+        return LinearPrismShape::name;
+    case ElementKind::Hexahedron:
+        return TrilinearHexahedronShape::name;
+    }
+    return "";
+}
+
+std::size_t elementCount(ElementKind kind, const Topology& topology) {
+    switch (kind) {
+    case ElementKind::Tetrahedron:
+        return topology.tetrahedra().size();
+    case ElementKind::Pyramid:
+        return pyramidsOf(topology).size();
+    case ElementKind::Prism:
+        return prismsOf(topology).size();
+    case ElementKind::Hexahedron:
+        return topology.hexahedra().size();
+    }
+    return 0;
+}
+
+std::unique_ptr<ElementSet> makeElementSet(ElementKind kind, const Topology& topology, const MechanicalState& state,
+                                           const ElementMaterial& material, RotationFit fit) {
+    switch (kind) {
+    case ElementKind::Tetrahedron:
+        return std::make_unique<ElementSetOf<LinearTetrahedronShape>>(topology, state, material, fit);
+    case ElementKind::Pyramid:
+        return std::make_unique<ElementSetOf<LinearPyramidShape>>(topology, state, material, fit);
+    case ElementKind::Prism:
+        return std::make_unique<ElementSetOf<LinearPrismShape>>(topology, state, material, fit);
+    case ElementKind::Hexahedron:
+        return std::make_unique<ElementSetOf<TrilinearHexahedronShape>>(topology, state, material, fit);
+    }
+    return nullptr;
+}
+
+} // namespace flexgraph::fem::element
