@@ -143,7 +143,7 @@ private:
         std::string present;
         for (ElementKind k : kinds)
             if (fem::element::elementCount(k, topology) > 0) {
-                present += std::string(present.empty() ? "" : ", ") + fem::element::kindName(k) + "s";
+                present += std::string(present.empty() ? "" : ", ") + fem::element::kindPlural(k);
                 if (found)
                     throw ComponentError(topology.path() + " holds " + present +
                                          ": write the element with template=\"Vec3," + fem::element::kindName(k) +

@@ -53,8 +53,8 @@ public:
                                  "that the static and implicit solvers see it");
         const ElementKind kind = kind_ ? *kind_ : deduceKind(topology);
         if (fem::element::elementCount(kind, topology) == 0)
-            throw ComponentError(topology.path() + " has no " + std::string(fem::element::kindName(kind)) +
-                                 " elements (template Vec3d," + fem::element::kindName(kind) + ")");
+            throw ComponentError(topology.path() + " has no " + std::string(fem::element::kindPlural(kind)) +
+                                 " (template Vec3d," + fem::element::kindName(kind) + ")");
         const std::vector<Vec3> rest = state_->restCenters();
         mass_ = fem::element::consistentMass(kind, topology, rest, density.perPoint(rest.size()), state_->path());
         points_.mass = mass_.rowSums;

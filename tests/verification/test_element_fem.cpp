@@ -22,6 +22,7 @@
 #include "components/fem/element/TrilinearHexahedronShape.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/AllocationCounter.h"
 #include "support/ElementMeshes.h"
 #include "support/TestScene.h"
 
@@ -290,6 +291,31 @@ TEST(ElementFEM, CorotatedForceDiffersFromSofasByASecondOrderTerm) {
             EXPECT_LT(exactPrism, 1e-12);
             EXPECT_LT(exactPyramid, 1e-12);
         }
+    }
+}
+
+// A dynamic run of each kind (CorotationalFEMForceField, FEMMass, a clamped
+// face) allocates nothing once warmed up (MuJoCo's discipline, test_no_allocation.cpp).
+TEST(ElementFEM, TimeStepsAllocateNothing) {
+    const test::HexBox box = test::hexBox(3, 1, 1, Vec3(0.06, 0.02, 0.02), 0.1);
+    for (const char* kind : kinds) {
+        const test::ElementMesh mesh = test::elementMesh(kind, box);
+        std::string fixed;
+        for (int p : box.pointsOn(0, 0))
+            fixed += std::to_string(p) + " ";
+        auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 -9.81 0">
+  <EulerImplicitSolver rayleighMass="0.1" rayleighStiffness="0.01"/> <CholmodSolver/>
+  )" + mesh.topologyText() + R"(
+  <MechanicalObject name="dofs" position="@mesh.position"/>
+  <NodalMassDensity property="1000"/>
+  <FEMMass template="Vec3,)" + std::string(kind) +
+                                        R"("/>
+  <CorotationalFEMForceField template="Vec3,)" +
+                                        kind + R"(" youngModulus="1e5" poissonRatio="0.3"/>
+  <FixedProjectiveConstraint indices=")" +
+                                        fixed + R"("/>
+</Node>)");
+        EXPECT_EQ(test::allocationsDuringSteps(*sim, 20), 0) << kind;
     }
 }
 

@@ -1,6 +1,5 @@
 #include "components/fem/element/ElementSet.h"
 
-#include <cctype>
 #include <cmath>
 
 #include "components/fem/element/CorotatedElement.h"
@@ -42,12 +41,6 @@ std::string describe(const char* kind, std::size_t e, const std::array<Index, N>
     return s + ")";
 }
 
-std::string lowercase(std::string s) {
-    for (char& c : s)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 template <class Shape>
 class ElementSetOf final : public ElementSet {
 public:
@@ -61,7 +54,7 @@ public:
         : state_(&state) {
         const std::vector<Cell<Shape>>& cells = cellsOf<Shape>(topology);
         if (cells.empty())
-            throw ComponentError(topology.path() + " has no " + lowercase(Shape::name) + "s");
+            throw ComponentError(topology.path() + " has no " + Shape::plural);
         const std::vector<Vec3> rest = state.restCenters();
         elements_.reserve(cells.size());
         for (std::size_t e = 0; e < cells.size(); ++e)
@@ -152,6 +145,20 @@ private:
 };
 
 } // namespace
+
+const char* kindPlural(ElementKind kind) {
+    switch (kind) {
+    case ElementKind::Tetrahedron:
+        return LinearTetrahedronShape::plural;
+    case ElementKind::Pyramid:
+        return LinearPyramidShape::plural;
+    case ElementKind::Prism:
+        return LinearPrismShape::plural;
+    case ElementKind::Hexahedron:
+        return TrilinearHexahedronShape::plural;
+    }
+    return "";
+}
 
 const char* kindName(ElementKind kind) {
     switch (kind) {

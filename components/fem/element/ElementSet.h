@@ -21,6 +21,8 @@ enum class ElementKind { Tetrahedron, Pyramid, Prism, Hexahedron };
 
 /// SOFA's template name of the kind ("Tetrahedron", ...).
 const char* kindName(ElementKind kind);
+/// Its plural in messages ("tetrahedra", ...).
+const char* kindPlural(ElementKind kind);
 
 /// How the rotation of an element is taken (SOFA's rotationMethod).
 enum class RotationFit { None, Rigid, Affine };

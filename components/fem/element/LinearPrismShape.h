@@ -25,6 +25,7 @@ namespace flexgraph::fem::element {
 struct LinearPrismShape {
     static constexpr int nodes = 6;
     static constexpr const char* name = "Prism";
+    static constexpr const char* plural = "prisms";
     using Values = Eigen::Matrix<double, nodes, 1>;
     using Gradients = Eigen::Matrix<double, nodes, 3>;
 

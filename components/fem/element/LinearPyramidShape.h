@@ -31,6 +31,7 @@ namespace flexgraph::fem::element {
 struct LinearPyramidShape {
     static constexpr int nodes = 5;
     static constexpr const char* name = "Pyramid";
+    static constexpr const char* plural = "pyramids";
     using Values = Eigen::Matrix<double, nodes, 1>;
     using Gradients = Eigen::Matrix<double, nodes, 3>;
 

@@ -23,6 +23,7 @@ namespace flexgraph::fem::element {
 struct LinearTetrahedronShape {
     static constexpr int nodes = 4;
     static constexpr const char* name = "Tetrahedron";
+    static constexpr const char* plural = "tetrahedra";
     using Values = Eigen::Matrix<double, nodes, 1>;
     using Gradients = Eigen::Matrix<double, nodes, 3>; ///< dN_a/dxi_k: row a, column k
 

@@ -19,6 +19,7 @@ namespace flexgraph::fem::element {
 struct TrilinearHexahedronShape {
     static constexpr int nodes = 8;
     static constexpr const char* name = "Hexahedron";
+    static constexpr const char* plural = "hexahedra";
     using Values = Eigen::Matrix<double, nodes, 1>;
     using Gradients = Eigen::Matrix<double, nodes, 3>;
 

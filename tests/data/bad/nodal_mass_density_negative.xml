@@ -1,0 +1,9 @@
+<!-- expect: every value must be a finite number > 0 (kg/m^3) -->
+<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <MeshTopology name="mesh" position="0 0 0  1 0 0  0 1 0  0 0 1  1 0 1  0 1 1" prisms="0 1 2 3 4 5"/>
+  <MechanicalObject position="@mesh.position"/>
+  <NodalMassDensity property="-3"/>
+  <FEMMass template="Vec3,Prism"/>
+</Node>
