@@ -181,6 +181,8 @@ TEST(ElementFEM, RigidMotionsCarryNoEnergyOrForce) {
             const double e = fem.energyAndForce(moved, f);
             EXPECT_LT(std::abs(e), 1e-12 * scaleEnergy);
             EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-9 * scaleForce);
+            std::printf("%s %s: rigid energy %.1e J (1 %% stretch %.1e J), force %.1e N (%.1e N)\n", kind, method, e,
+                        scaleEnergy, f.cwiseAbs().maxCoeff(), scaleForce);
             if (identity) { // linear elasticity: a quarter turn strains it far more than the stretch
                 const Mat3 quarter = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
                 EXPECT_GT(fem.energy(mapped(system, [&](const Vec3& x) -> Vec3 { return quarter * x; })),

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "components/state/MechanicalObject.h"
+#include "components/topology/MeshTopology.h"
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
@@ -262,6 +263,31 @@ TEST(ElementFEMMass, KineticEnergyGravityAndDensityInAnAncestor) {
             weight += f.segment<3>(3 * i);
         EXPECT_LT((weight - total * Vec3(0.5, -9.81, 1.5)).norm(), 1e-12 * total * 9.81);
     }
+}
+
+// SOFA's split: c0 c5 c1 | c3 c6 c2 and c0 c4 c5 | c3 c7 c6, volumes summing to the cell's.
+TEST(ElementFEMMass, Hexa2PrismSplitsEachCellIntoSofasTwoPrisms) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
+  <EulerImplicitSolver/> <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="3 2 2" min="0 0 0" max="0.2 0.1 0.05"/>
+  <MechanicalObject name="dofs"/>
+  <Node name="prisms">
+    <MeshTopology name="mesh"/>
+    <Hexa2PrismTopologicalMapping input="@../grid" output="@mesh"/>
+    <NodalMassDensity property="1000"/>
+    <FEMMass template="Vec3,Prism"/>
+  </Node>
+</Node>)");
+    const auto& prisms = test::componentAt<MeshTopology>(*sim, "/prisms/mesh").prisms();
+    ASSERT_EQ(prisms.size(), 4u);
+    // Cell 0 of the grid: corners 0 1 4 3 (z = 0), 6 7 10 9 (z = 0.05).
+    EXPECT_EQ(prisms[0], (Prism{0, 7, 1, 3, 10, 4}));
+    EXPECT_EQ(prisms[1], (Prism{0, 6, 7, 3, 9, 10}));
+    MechanicalSystem& system = test::firstSystem(*sim);
+    double total = 0;
+    Vec3 first;
+    moments(system, *system.masses.front(), total, first);
+    EXPECT_NEAR(total, 1000 * 0.2 * 0.1 * 0.05, 1e-15);
 }
 
 } // namespace
