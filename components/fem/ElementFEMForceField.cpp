@@ -87,6 +87,8 @@ public:
     Data<int> d_nbThreads{this, "nbThreads", 0, "SOFA's task-scheduler size; no effect here"};
     Data<std::string> d_taskSchedulerType{this, "taskSchedulerType", "_default",
                                           "SOFA's task-scheduler kind; no effect here"};
+    Data<double> d_elementSpace{this, "elementSpace", 0.125,
+                                "SOFA's drawing gap between elements; display only, accepted with a notice"};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology", "the elements; default: the topology in this node or an ancestor",
@@ -101,6 +103,8 @@ public:
         for (const Data<std::vector<double>>* d : {&d_youngModulus, &d_poissonRatio})
             if (!d->isSet())
                 throw ComponentError("set " + d->name() + ": flexgraph does not fall back to SOFA's default");
+        if (d_elementSpace.isSet())
+            ctx.diagnostics().notice(location(), path(), "elementSpace is display-only in SOFA; ignored");
         const ElementKind kind = kind_ ? *kind_ : deduceKind(topology);
         const std::size_t count = fem::element::elementCount(kind, topology);
         const std::vector<double> young = perElement(d_youngModulus, count);

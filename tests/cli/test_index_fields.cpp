@@ -45,6 +45,8 @@ const std::set<std::string> indexTypes = {
     "list of Quad/Tetra",
     "list of Hexa",
     "list of Spring (i j ks kd L)",
+    "list of Prism",
+    "list of Pyramid",
 };
 
 /// Type names that hold no index (numbers, words, coordinates, paths).

@@ -290,6 +290,28 @@ inline void addTopologyConsumers(std::vector<IndexFieldFixture>& out) {
     out.back().firstInvalid = 3;
 }
 
+/// MeshTopology's prisms and pyramids (components/topology/SolidCells.h):
+/// checked by the topology against its points, and by the element-FEM
+/// components against their state.
+inline void addSolidCellFields(std::vector<IndexFieldFixture>& out) {
+    const std::string points = std::string("  <MechanicalObject name=\"dofs\" position=\"") + cube + "\"/>\n";
+    const std::vector<std::pair<std::string, std::string>> cells = {{"prisms", "0 1 3 4 5 @VALUE@"},
+                                                                    {"pyramids", "0 1 2 3 @VALUE@"}};
+    for (const auto& [field, elements] : cells) {
+        out.push_back(
+            {"MeshTopology", "", field, "",
+             root("  <MeshTopology position=\"" + std::string(cube) + "\" " + field + "=\"" + elements + "\"/>\n"), "7",
+             "", 8});
+        const std::string kind = field == "prisms" ? "Prism" : "Pyramid";
+        out.push_back({"MeshTopology", "", field, "elementFem",
+                       root(points + "  <MeshTopology " + field + "=\"" + elements +
+                            "\"/>\n  <NodalMassDensity property=\"1000\"/>\n  <FEMMass template=\"Vec3," + kind +
+                            "\"/>\n  <CorotationalFEMForceField template=\"Vec3," + kind +
+                            "\" youngModulus=\"1e5\" poissonRatio=\"0.3\"/>\n"),
+                       "7", "", 8});
+    }
+}
+
 /// BoxROI's element inputs, against the eight points it tests.
 inline void addBoxRoiFields(std::vector<IndexFieldFixture>& out) {
     const std::vector<std::pair<std::string, std::string>> kinds = {{"edges", "0"},
@@ -376,6 +398,7 @@ inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
         fixtures::addModelFields(out);
         fixtures::addTopologyFields(out);
         fixtures::addTopologyConsumers(out);
+        fixtures::addSolidCellFields(out);
         fixtures::addMappingFields(out);
         fixtures::addBoxRoiFields(out);
         fixtures::addPressureFields(out);
