@@ -47,10 +47,14 @@ Mat24 rotatedBlocks(const Mat24& k, const Mat3& q) {
 
 CorotatedHexahedron::CorotatedHexahedron(HexahedronMethod method, const Nodes& rest, double youngModulus,
                                          double poissonRatio)
-    : method_(method) {
+    : CorotatedHexahedron(method, rest,
+                          [&](const Nodes& p0) { return linearStiffness(p0, youngModulus, poissonRatio); }) {
+}
+
+Nodes CorotatedHexahedron::restInFrame(HexahedronMethod method, const Nodes& rest) {
     const Nodes c = centred(rest);
-    rest_ = method == HexahedronMethod::Small ? c : Nodes(frame(frameMethod(), edgeMatrix(rest)).transpose() * c);
-    stiffness_ = linearStiffness(rest_, youngModulus, poissonRatio);
+    return method == HexahedronMethod::Small ? c
+                                             : Nodes(frame(frameMethodOf(method), edgeMatrix(rest)).transpose() * c);
 }
 
 bool CorotatedHexahedron::defined(const Nodes& x) const {

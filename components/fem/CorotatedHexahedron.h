@@ -34,6 +34,14 @@ public:
     /// The element at rest corners `rest` (m), Young's modulus (Pa) and
     /// Poisson's ratio. The rest shape must have a defined frame.
     CorotatedHexahedron(HexahedronMethod method, const Nodes& rest, double youngModulus, double poissonRatio);
+    /// The element whose stiffness K (N/m) is `stiffnessOn(p0)`, given p0,
+    /// the rest corners about their centroid in the rest frame: how SOFA's
+    /// non-uniform hexahedra take the stiffness of their finer cells.
+    template <class StiffnessOn>
+    CorotatedHexahedron(HexahedronMethod method, const Nodes& rest, StiffnessOn&& stiffnessOn)
+        : method_(method)
+        , rest_(restInFrame(method, rest))
+        , stiffness_(stiffnessOn(static_cast<const Nodes&>(rest_))) {}
 
     /// Whether the frame is defined at x (polar: det M > 0); where it is not,
     /// the energy is infinite.
@@ -54,10 +62,15 @@ public:
     /// Q at x (the identity for small).
     Mat3 rotation(const Nodes& x) const;
 
+    /// p0 (m).
+    const Nodes& centredRest() const { return rest_; }
+
 private:
-    FrameMethod frameMethod() const {
-        return method_ == HexahedronMethod::Polar ? FrameMethod::Polar : FrameMethod::Large;
+    static FrameMethod frameMethodOf(HexahedronMethod method) {
+        return method == HexahedronMethod::Polar ? FrameMethod::Polar : FrameMethod::Large;
     }
+    FrameMethod frameMethod() const { return frameMethodOf(method_); }
+    static Nodes restInFrame(HexahedronMethod method, const Nodes& rest);
 
     HexahedronMethod method_;
     Nodes rest_;      ///< p0: rest corners about their centroid, in the rest frame (m)

@@ -128,6 +128,11 @@ void SystemBuilder::addForceField(const ForceField& f) {
                             "no ODE solver in this node or its ancestors: the force field is inactive");
 }
 
+void SystemBuilder::addOwnedForceField(const ForceField& part) {
+    if (MechanicalSystem* s = systemFor(*current_))
+        s->forceFields.push_back(&part);
+}
+
 void SystemBuilder::addMass(const Mass& m) {
     if (MechanicalSystem* s = systemFor(m)) {
         s->forceFields.push_back(&m);

@@ -45,6 +45,11 @@ public:
     void addState(MechanicalState& state);
     void addForceField(const ForceField& forceField);
     void addMass(const Mass& mass);
+    /// Files `part`, a force field the current component owns and is not in
+    /// the graph itself, under the current component's system: the elastic
+    /// half of SOFA's *ForceFieldAndMass components, whose mass half (an
+    /// external load) is the component.
+    void addOwnedForceField(const ForceField& part);
     void addProjectiveConstraint(ProjectiveConstraint& constraint);
     void addMapping(Mapping& mapping);
     void addController(Controller& controller);
