@@ -1,0 +1,8 @@
+<!-- expect: set density (kg/m^3) -->
+<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="4 2 2" min="0 0 0" max="3 1 1"/>
+  <MechanicalObject name="dofs"/>
+  <HexahedronFEMForceFieldAndMass name="fem" youngModulus="1e5" poissonRatio="0.3"/>
+</Node>
