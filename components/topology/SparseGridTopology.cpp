@@ -174,10 +174,6 @@ void SparseGridTopology::listFacesAndEdges() {
 }
 
 void SparseGridTopology::init(InitContext&) {
-    if (d_nbVirtualFinerLevels.value() > 0)
-        throw ComponentError("nbVirtualFinerLevels = " + std::to_string(d_nbVirtualFinerLevels.value()) +
-                             ": SOFA's virtual finer grids (which its composite and non-uniform hexahedral elements "
-                             "use for finer mass and stiffness) are not implemented; only 0 is supported");
     if (!d_fileTopology.isSet() && !d_position.isSet() && l_src.empty())
         throw ComponentError("no surface: give fileTopology (alias filename), or position with triangles or quads "
                              "(e.g. src=\"@loader\")");
@@ -189,18 +185,71 @@ void SparseGridTopology::init(InitContext&) {
                              printValue(grid_.lo) + ") and max (" + printValue(grid_.hi) + ")" +
                              (d_onlyInsideCells.value() ? " or has none wholly inside (onlyInsideCells)" : ""));
     listFacesAndEdges();
+    voxelizeFinerLevels(surface);
     d_min.setValue(grid_.lo); // as SOFA does, so that @grid.min and @grid.max show the box used
     d_max.setValue(grid_.hi);
     d_n.setValue({grid_.n[0], grid_.n[1], grid_.n[2]});
 }
 
+/// Each finer level voxelised directly: a cell meeting the surface meets it
+/// in one of its closed sub-cells and conversely, and a cell is inside
+/// exactly when all its sub-cells are, so the levels nest as SOFA builds
+/// them from the finest one.
+void SparseGridTopology::voxelizeFinerLevels(const ClosedSurface& surface) {
+    finer_.clear();
+    for (int level = 1; level <= d_nbVirtualFinerLevels.value(); ++level) {
+        FinerLevel l;
+        l.grid = grid_;
+        double nodes = 1;
+        for (int a = 0; a < 3; ++a) {
+            l.grid.n[a] = (grid_.n[a] - 1) * (Index(1) << level) + 1;
+            nodes *= double(l.grid.n[a]);
+        }
+        if (!(nodes <= maxNodes))
+            throw ComponentError("nbVirtualFinerLevels = " + std::to_string(d_nbVirtualFinerLevels.value()) +
+                                 ": level " + std::to_string(level) + " has more than 10 million grid nodes");
+        l.kinds = voxelizeClosedSurface(l.grid, surface);
+        finer_.push_back(std::move(l));
+    }
+}
+
+double SparseGridTopology::weightOf(CellKind kind) const {
+    switch (kind) {
+    case CellKind::Outside:
+        return 0;
+    case CellKind::Boundary:
+        return d_fillWeighted.value() ? 0.5 : 1;
+    case CellKind::Inside:
+        break;
+    }
+    return 1;
+}
+
 std::vector<double> SparseGridTopology::cellWeights() const {
-    std::vector<double> w(kinds_.size(), 1.0);
-    if (d_fillWeighted.value())
-        for (std::size_t h = 0; h < kinds_.size(); ++h)
-            if (kinds_[h] == CellKind::Boundary)
-                w[h] = 0.5;
+    std::vector<double> w(kinds_.size());
+    for (std::size_t h = 0; h < kinds_.size(); ++h)
+        w[h] = weightOf(kinds_[h]);
     return w;
+}
+
+double SparseGridTopology::finerCellWeight(std::size_t h, int level, const std::array<int, 3>& sub) const {
+    if (level == 0)
+        return weightOf(kinds_.at(h));
+    if (level < 0 || level > virtualFinerLevels())
+        throw std::out_of_range("finerCellWeight: level " + std::to_string(level) + " of " +
+                                std::to_string(virtualFinerLevels()));
+    const std::array<Index, 3> c = grid_.cellsPerAxis();
+    const std::size_t cell = regularCells_.at(h);
+    const std::array<std::size_t, 3> coarse{cell % c[0], cell / c[0] % c[1], cell / (std::size_t(c[0]) * c[1])};
+    const std::size_t scale = std::size_t(1) << level;
+    std::array<Index, 3> fine{};
+    for (int a = 0; a < 3; ++a) {
+        if (sub[a] < 0 || std::size_t(sub[a]) >= scale)
+            throw std::out_of_range("finerCellWeight: sub-cell index " + std::to_string(sub[a]));
+        fine[a] = Index(coarse[a] * scale + std::size_t(sub[a]));
+    }
+    const FinerLevel& l = finer_[std::size_t(level - 1)];
+    return weightOf(l.kinds[l.grid.cell(fine[0], fine[1], fine[2])]);
 }
 
 namespace {

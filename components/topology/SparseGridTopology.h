@@ -43,11 +43,14 @@ public:
                              "if > 0, n is ceil((max - min) / cellWidth) + 1 on each axis (then do not set n)",
                              rules::nonNegative<double>()};
     Data<int> d_nbVirtualFinerLevels{this, "nbVirtualFinerLevels", 0,
-                                     "SOFA's virtual finer grids (for its composite hexahedra); only 0 is supported",
-                                     rules::nonNegative<int>()};
+                                     "SOFA's virtual finer grids: the surface is also voxelised on grids 2, 4, ... "
+                                     "2^levels times finer, whose cells NonUniformHexahedronFEMForceFieldAndMass "
+                                     "integrates; the hexahedra stay this grid's (at most 6 levels)",
+                                     rules::inRange<int>(0, 6)};
     Data<bool> d_fillWeighted{this, "fillWeighted", true,
-                              "cell weights (cellWeights()) are 0.5 on boundary cells and 1 inside; else all 1. "
-                              "SOFA's non-uniform hexahedral elements read them; no flexgraph component does yet"};
+                              "cell weights (cellWeights(), finerCellWeight()) are 0.5 on boundary cells and 1 "
+                              "inside; else all 1. SOFA's *FEMForceFieldAndMass hexahedra scale their cells' "
+                              "stiffness and mass by them"};
     Data<bool> d_onlyInsideCells{this, "onlyInsideCells", false, "keep the inside cells only, not the boundary ones"};
     Data<std::vector<Vec3>> d_position{this,
                                        "position",
@@ -80,13 +83,29 @@ public:
     /// Per hexahedron: SOFA's mass and stiffness coefficient (fillWeighted).
     std::vector<double> cellWeights() const;
 
+    /// The number of virtual finer levels voxelised at init.
+    int virtualFinerLevels() const { return int(finer_.size()); }
+    /// The weight of sub-cell `sub` (each index in [0, 2^level)) of hexahedron
+    /// h at `level` (1 .. virtualFinerLevels()) below this grid, sub-cell axes
+    /// along the grid's x, y, z: 0 outside the surface, 1 inside, on the
+    /// boundary 0.5 if fillWeighted, else 1. Level 0 is cellWeights()[h].
+    double finerCellWeight(std::size_t h, int level, const std::array<int, 3>& sub) const;
+
 private:
     ClosedSurface readSurface();
     void chooseGrid(const ClosedSurface& surface);
     void keepCells(const std::vector<CellKind>& kinds);
     void listFacesAndEdges();
+    void voxelizeFinerLevels(const ClosedSurface& surface);
+    double weightOf(CellKind kind) const;
+
+    struct FinerLevel {
+        GridBox grid;
+        std::vector<CellKind> kinds; ///< per cell of the whole finer grid (GridBox::cell)
+    };
 
     GridBox grid_;
+    std::vector<FinerLevel> finer_; ///< levels 1 .. nbVirtualFinerLevels
     std::vector<CellKind> kinds_;
     std::vector<std::size_t> regularCells_;
     std::vector<Tetrahedron> noTetrahedra_;

@@ -1,5 +1,5 @@
-<!-- expect: nbVirtualFinerLevels = 2: SOFA's virtual finer grids -->
+<!-- expect: must be in [0, 6] -->
 <Node name="root">
-  <SparseGridTopology name="grid" n="4 4 4" fileTopology="../meshes/closed_cube.obj" nbVirtualFinerLevels="2"/>
+  <SparseGridTopology name="grid" n="4 4 4" fileTopology="../meshes/closed_cube.obj" nbVirtualFinerLevels="7"/>
   <MechanicalObject name="dofs"/>
 </Node>

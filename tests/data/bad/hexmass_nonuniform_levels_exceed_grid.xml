@@ -1,0 +1,8 @@
+<!-- expect: nbVirtualFinerLevels = 2, but /root/grid voxelises 1 finer levels -->
+<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <SparseGridTopology name="grid" n="3 3 3" fileTopology="../meshes/closed_cube.obj" nbVirtualFinerLevels="1"/>
+  <MechanicalObject name="dofs"/>
+  <NonUniformHexahedronFEMForceFieldAndMass name="fem" nbVirtualFinerLevels="2" youngModulus="1e5" poissonRatio="0.3" density="1000"/>
+</Node>

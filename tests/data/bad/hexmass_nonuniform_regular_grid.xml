@@ -1,0 +1,8 @@
+<!-- expect: needs a SparseGridTopology -->
+<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="4 2 2" min="0 0 0" max="3 1 1"/>
+  <MechanicalObject name="dofs"/>
+  <NonUniformHexahedronFEMForceFieldAndMass name="fem" nbVirtualFinerLevels="1" youngModulus="1e5" poissonRatio="0.3" density="1000"/>
+</Node>
