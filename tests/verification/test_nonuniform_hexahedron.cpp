@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -174,6 +175,62 @@ TEST(NonUniformHexahedron, MassIsDensityTimesTheVoxelisedVolume) {
                         levels, weighted.c_str(), insideCells, boundaryCells, width, volume, total, density * volume);
             EXPECT_NEAR(total, density * volume, 1e-12 * density * volume);
         }
+}
+
+/// The coarse trilinear field of the coarse state's nodal values `u` at X, on the grid [0, 1]^3 of 2 x 2 x 2 cells.
+Vec3 coarseField(const std::vector<Vec3>& coarseNodes, const DofVector& u, const Vec3& x) {
+    const Vec3 cell = (2 * x).array().floor().min(1).matrix();
+    const Vec3 xi = 4 * x - 2 * cell - Vec3::Ones(); // natural coordinates in that cell
+    Vec3 value = Vec3::Zero();
+    for (std::size_t n = 0; n < coarseNodes.size(); ++n) {
+        const Vec3 corner = 2 * coarseNodes[n] - cell; // 0 or 1 per axis at the cell's corners
+        if ((corner.array() < -1e-9).any() || (corner.array() > 1 + 1e-9).any())
+            continue;
+        const Vec3 sign = 2 * corner - Vec3::Ones();
+        value += (Vec3::Ones() + sign.cwiseProduct(xi)).prod() / 8 * u.segment<3>(3 * Index(n));
+    }
+    return value;
+}
+
+/// Linear elasticity (small) is a quadratic form, so the condensed element is
+/// exact in this sense: its energy at coarse displacements u equals the fine
+/// grid's (HexahedronFEMForceFieldAndMass on the sparse grid one level finer,
+/// same surface, same weights) at the interpolated displacements P u, and so
+/// does the kinetic energy of the consistent masses.
+TEST(NonUniformHexahedron, EnergiesEqualTheFineGridsAtInterpolatedDisplacements) {
+    auto coarse = test::makeSimulation(scene(cutBox(1), nonUniform(1, "method=\"small\"")));
+    const std::string fineGrid =
+        boxSurface(Vec3::Constant(0.2), Vec3::Constant(0.8)) + " n=\"5 5 5\" min=\"0 0 0\" max=\"1 1 1\"";
+    auto fine = test::makeSimulation(scene(fineGrid, "<HexahedronFEMForceFieldAndMass name=\"fem\" method=\"small\" "
+                                                     "youngModulus=\"3e4\" poissonRatio=\"0.3\" density=\"900\"/>"));
+    MechanicalSystem& c = test::firstSystem(*coarse);
+    MechanicalSystem& f = test::firstSystem(*fine);
+    const std::vector<Vec3> coarseNodes = test::componentAt<MechanicalObject3>(*coarse, "/dofs").d_position.value();
+    const std::vector<Vec3> fineNodes = test::componentAt<MechanicalObject3>(*fine, "/dofs").d_position.value();
+    ASSERT_EQ(coarseNodes.size(), 27u);
+    std::mt19937 random(4);
+    std::uniform_real_distribution<double> draw(-0.05, 0.05);
+    DofVector u(c.dofCount());
+    for (int i = 0; i < u.size(); ++i)
+        u[i] = draw(random);
+    Configuration qc, qf;
+    c.restConfiguration(qc);
+    f.restConfiguration(qf);
+    DofVector uf(f.dofCount());
+    for (std::size_t n = 0; n < coarseNodes.size(); ++n)
+        for (int k = 0; k < 3; ++k)
+            qc.q[3 * n + k] += u[3 * Index(n) + k];
+    for (std::size_t n = 0; n < fineNodes.size(); ++n) {
+        uf.segment<3>(3 * Index(n)) = coarseField(coarseNodes, u, fineNodes[n]);
+        for (int k = 0; k < 3; ++k)
+            qf.q[3 * n + k] += uf[3 * Index(n) + k];
+    }
+    const double coarseEnergy = c.forceFields[1]->energy(qc), fineEnergy = f.forceFields[1]->energy(qf);
+    const double coarseKinetic = c.kineticEnergy(qc, u), fineKinetic = f.kineticEnergy(qf, uf);
+    std::printf("one level, small: elastic energy %.15g J (fine grid %.15g J), kinetic %.15g J (fine grid %.15g J)\n",
+                coarseEnergy, fineEnergy, coarseKinetic, fineKinetic);
+    EXPECT_NEAR(coarseEnergy, fineEnergy, 1e-12 * fineEnergy);
+    EXPECT_NEAR(coarseKinetic, fineKinetic, 1e-12 * fineKinetic);
 }
 
 TEST(NonUniformHexahedron, DerivativesMatchFiniteDifferences) {
