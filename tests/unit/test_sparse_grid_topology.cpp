@@ -1,7 +1,8 @@
 // SparseGridTopology as a component: a cube surface fills the whole grid with
 // RegularGridTopology's cells and corner order, SOFA's numbering (nodes by
 // position, boundary cells first), the surface from a file or a loader by src,
-// onlyInsideCells, fillWeighted, cellWidth, determinism, and a free fall of
+// onlyInsideCells, fillWeighted, cellWidth, determinism, virtual finer levels
+// that nest, and a free fall of
 // springs on the grid carrying a mass and a barycentrically mapped surface.
 
 #include <gtest/gtest.h>
@@ -130,6 +131,39 @@ TEST(SparseGrid, OnlyInsideCellsFillWeightedAndCellWidth) {
     EXPECT_EQ(bw.grid().n, (std::array<Index, 3>{5, 5, 5}));
     EXPECT_EQ(bw.d_n.value(), (std::vector<Index>{5, 5, 5}));
     EXPECT_EQ(bw.hexahedra().size(), 64u);
+}
+
+/// The virtual finer levels nest: a cell is inside exactly when its 8 sub-cells
+/// one level finer are, outside when they are, and on the surface when one is.
+TEST(SparseGrid, VirtualFinerLevelsNest) {
+    auto sim = sparseGrid("fileTopology=\"" + cubeFile +
+                          "\" n=\"4 4 4\" min=\"-0.3 -0.3 -0.3\" max=\"1.3 1.3 1.3\" "
+                          "nbVirtualFinerLevels=\"2\"");
+    const auto& g = test::componentAt<SparseGridTopology>(*sim, "/grid");
+    ASSERT_EQ(g.virtualFinerLevels(), 2);
+    int inside = 0, boundary = 0, outside = 0; // at the finest level
+    for (std::size_t h = 0; h < g.hexahedra().size(); ++h)
+        for (int level = 0; level < 2; ++level) {
+            const int side = 1 << level;
+            for (int i = 0; i < side * side * side; ++i) {
+                const std::array<int, 3> cell{i % side, i / side % side, i / (side * side)};
+                double lowest = 1, highest = 0;
+                for (int c = 0; c < 8; ++c) {
+                    const std::array<int, 3> sub{2 * cell[0] + (c & 1), 2 * cell[1] + (c >> 1 & 1),
+                                                 2 * cell[2] + (c >> 2)};
+                    const double w = g.finerCellWeight(h, level + 1, sub);
+                    lowest = std::min(lowest, w), highest = std::max(highest, w);
+                    if (level == 1)
+                        (w == 1 ? inside : w == 0 ? outside : boundary) += 1;
+                }
+                const double parent = g.finerCellWeight(h, level, cell);
+                EXPECT_EQ(parent == 1, lowest == 1) << "hexahedron " << h << " level " << level;
+                EXPECT_EQ(parent == 0, highest == 0) << "hexahedron " << h << " level " << level;
+            }
+        }
+    EXPECT_GT(inside, 0);
+    EXPECT_GT(boundary, 0);
+    EXPECT_GT(outside, 0); // the grid reaches 0.3 beyond the cube
 }
 
 const std::string fallingScene = R"(<Node name="root" gravity="0 -9.81 0" dt="0.01">
