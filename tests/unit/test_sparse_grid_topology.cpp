@@ -2,8 +2,8 @@
 // RegularGridTopology's cells and corner order, SOFA's numbering (nodes by
 // position, boundary cells first), the surface from a file or a loader by src,
 // onlyInsideCells, fillWeighted, cellWidth, determinism, virtual finer levels
-// that nest, and a free fall of
-// springs on the grid carrying a mass and a barycentrically mapped surface.
+// that nest, and a free fall of springs on the grid carrying a mass and a
+// barycentrically mapped surface.
 
 #include <gtest/gtest.h>
 
