@@ -12,6 +12,9 @@
 /// After init `position` holds those nodes (as in SOFA, the field is input and
 /// output), `quads` the cells' faces and `edges` their grid lines, each once;
 /// `triangles` is emptied. A MechanicalObject in the node takes the nodes.
+/// With nbVirtualFinerLevels L the surface is also voxelised on the grids
+/// 2, 4, ..., 2^L times finer (finerCellWeight), whose cells SOFA's
+/// non-uniform hexahedra integrate; the hexahedra stay this grid's.
 
 #include <array>
 
