@@ -13,6 +13,7 @@
 #include "framework/core/Text.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/IndexCheck.h"
+#include "framework/mechanics/OrderedElementLoop.h"
 
 namespace flexgraph::fem::element {
 
@@ -48,6 +49,11 @@ public:
     using Iso = IsoparametricElement<Shape>;
     using Model = CorotatedElement<N>;
     using Nodes = typename Model::Nodes;
+    /// One element's contribution to energyAndForce.
+    struct EnergyAndGradient {
+        double energy;
+        typename Model::Vec gradient;
+    };
 
     ElementSetOf(const Topology& topology, const MechanicalState& state, const ElementMaterial& material,
                  RotationFit fit)
@@ -64,34 +70,44 @@ public:
     std::size_t size() const override { return elements_.size(); }
     double volume() const override { return volume_; }
 
+    // Elements are evaluated on the worker threads and summed here in
+    // element order: the same numbers for any thread count (OrderedElementLoop.h).
+
     double energy(const Configuration& q) const override {
         double e = 0;
-        for (const Element& el : elements_)
-            e += el.model.energy(nodes(q, el));
+        forEachElementInOrder<double>(
+            elements_.size(), [&](std::size_t k, double& w) { w = elements_[k].model.energy(nodes(q, elements_[k])); },
+            [&](std::size_t, double w) { e += w; });
         return std::isnan(e) ? ForceField::invalidEnergy : e;
     }
 
     double energyAndForce(const Configuration& q, DofVector& f) const override {
         double e = 0;
-        typename Model::Vec g;
-        for (const Element& el : elements_) {
-            e += el.model.energyAndGradient(nodes(q, el), g);
-            if (!std::isfinite(e))
-                return ForceField::invalidEnergy;
-            for (int a = 0; a < N; ++a)
-                f.segment<3>(dof(el.cell[a])) -= g.template segment<3>(3 * a);
-        }
-        return e;
+        forEachElementInOrder<EnergyAndGradient>(
+            elements_.size(),
+            [&](std::size_t k, EnergyAndGradient& r) {
+                r.energy = elements_[k].model.energyAndGradient(nodes(q, elements_[k]), r.gradient);
+            },
+            [&](std::size_t k, const EnergyAndGradient& r) {
+                e += r.energy;
+                if (!std::isfinite(e))
+                    return; // the configuration is rejected: f no longer matters
+                for (int a = 0; a < N; ++a)
+                    f.segment<3>(dof(elements_[k].cell[a])) -= r.gradient.template segment<3>(3 * a);
+            });
+        return std::isfinite(e) ? e : ForceField::invalidEnergy;
     }
 
     void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override {
-        typename Model::Mat h;
-        for (const Element& el : elements_) {
-            el.model.hessian(nodes(q, el), h);
-            for (int a = 0; a < N; ++a)
-                for (int b = 0; b < N; ++b)
-                    K.addBlock(dof(el.cell[a]), dof(el.cell[b]), scale * h.template block<3, 3>(3 * a, 3 * b));
-        }
+        forEachElementInOrder<typename Model::Mat>(
+            elements_.size(),
+            [&](std::size_t k, typename Model::Mat& h) { elements_[k].model.hessian(nodes(q, elements_[k]), h); },
+            [&](std::size_t k, const typename Model::Mat& h) {
+                const Element& el = elements_[k];
+                for (int a = 0; a < N; ++a)
+                    for (int b = 0; b < N; ++b)
+                        K.addBlock(dof(el.cell[a]), dof(el.cell[b]), scale * h.template block<3, 3>(3 * a, 3 * b));
+            });
     }
 
     std::string explainInvalid(const Configuration& q) const override {
