@@ -108,7 +108,11 @@ INSTANTIATE_TEST_SUITE_P(
         std::pair{R"(<TetrahedronFEMForceField method="svd" youngModulus="2e6" poissonRatio="0.45"/>)", true},
         std::pair{R"(<TetrahedronHyperelasticityFEMForceField topology="@tetras" materialName="MooneyRivlin" ParameterSet="2e5 5e4 1e7"/>)",
                   true},
-        std::pair{R"(<HexahedronFEMForceField method="polar" youngModulus="2e6" poissonRatio="0.45"/>)", false}));
+        std::pair{R"(<HexahedronFEMForceField method="polar" youngModulus="2e6" poissonRatio="0.45"/>)", false},
+        std::pair{R"(<CorotationalFEMForceField template="Vec3,Tetrahedron" youngModulus="2e6" poissonRatio="0.45" topology="@tetras"/>)",
+                  true},
+        std::pair{R"(<CorotationalFEMForceField template="Vec3,Hexahedron" youngModulus="2e6" poissonRatio="0.45"/>)",
+                  false}));
 
 /// The final positions and velocities after `steps` steps with `threads` threads.
 std::vector<double> finalState(const std::string& xml, unsigned threads, int steps) {
