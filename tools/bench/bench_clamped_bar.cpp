@@ -15,6 +15,15 @@
 //             converged: Newton to flexgraph's default tolerances
 //     threads the WorkerPool's threads (the numbers do not depend on them)
 //
+//   SofaBenchmarkBar/<newton>/threads:<n>
+//     the beam of SOFA's own benchmark suite (alxbilger/SofaBenchmark,
+//     TetrahedronFEMForceField.cpp: 5 x 5 x 20 nodes over 10 x 10 x 40,
+//     E = 1000, nu = 0.4, DiagonalMass 0.2, Rayleigh 0.1 / 0.1, CG with
+//     25 iterations, dt = 10 ms, method large) with
+//     FastTetrahedralCorotationalForceField, whose per-step time SOFA
+//     published (sofa-framework/sofa pull request 2877: 2.55 to 2.62 ms per
+//     frame, on the authors' machine)
+//
 //   Factorize/<nodes>
 //     CHOLMOD's numeric factorisation alone (symbolic analysis reused) of
 //     the first step's matrix M/h^2 + K(x0): the yardstick for how a step's
@@ -94,6 +103,28 @@ std::string barScene(const Grid& g, const std::string& solver, const std::string
 )";
 }
 
+/// SOFA's benchmark beam (see the file comment), written from its parameters.
+std::string sofaBenchmarkBar(const std::string& newton) {
+    return R"(<Node name="root" dt="0.01" gravity="0 -9 0">
+    <DefaultAnimationLoop/>
+    <Node name="beam">
+        <EulerImplicitSolver rayleighStiffness="0.1" rayleighMass="0.1"/>
+        <CGLinearSolver iterations="25" tolerance="1e-9" threshold="1e-9"/>
+        )" + std::string(newtonXml(newton)) +
+           R"(
+        <RegularGridTopology name="grid" min="-5 -5 0" max="5 5 40" n="5 5 20"/>
+        <MechanicalObject template="Vec3d"/>
+        <TetrahedronSetTopologyContainer name="tetras"/>
+        <Hexa2TetraTopologicalMapping input="@grid" output="@tetras"/>
+        <DiagonalMass massDensity="0.2" topology="@tetras"/>
+        <FastTetrahedralCorotationalForceField youngModulus="1000" poissonRatio="0.4" method="large" topology="@tetras"/>
+        <BoxROI name="clamp" box="-6 -6 -1 50 6 0.1"/>
+        <FixedProjectiveConstraint indices="@clamp.indices"/>
+    </Node>
+</Node>
+)";
+}
+
 /// Resets the peak resident set size to the current one (Linux >= 4.0).
 void resetPeakMemory() {
     std::ofstream clear("/proc/self/clear_refs");
@@ -114,12 +145,13 @@ int newtonIterations(const fg::Simulation& sim) {
     return summary.at("newtonIterations").at("total").get<int>();
 }
 
-void BM_Bar(benchmark::State& state, Grid grid, std::string solver, std::string newton, unsigned threads) {
+/// Steps the scene `xml` (one step per benchmark iteration) with `threads` threads.
+void stepScene(benchmark::State& state, const std::string& xml, const std::string& label, unsigned threads) {
     fg::WorkerPool::shared().setThreadCount(threads);
-    const fs::path scene = fs::temp_directory_path() / ("flexgraph-bench-bar-" + grid.label() + ".xml");
+    const fs::path scene = fs::temp_directory_path() / ("flexgraph-bench-bar-" + label + ".xml");
     {
         std::ofstream out(scene);
-        out << barScene(grid, solver, newton);
+        out << xml;
     }
     resetPeakMemory();
     fg::Diagnostics notices;
@@ -133,10 +165,19 @@ void BM_Bar(benchmark::State& state, Grid grid, std::string solver, std::string 
     const double steps = static_cast<double>(state.iterations());
     state.counters["newton/step"] = (newtonIterations(*sim) - newtonBefore) / steps;
     state.counters["peak_MiB"] = peakMemoryMiB();
-    state.counters["tetrahedra"] = grid.tetrahedra();
     sim.reset();
     fs::remove(scene);
     fg::WorkerPool::shared().setThreadCount(1);
+}
+
+void BM_Bar(benchmark::State& state, Grid grid, std::string solver, std::string newton, unsigned threads) {
+    stepScene(state, barScene(grid, solver, newton), grid.label(), threads);
+    state.counters["tetrahedra"] = grid.tetrahedra();
+}
+
+void BM_SofaBenchmarkBar(benchmark::State& state, std::string newton, unsigned threads) {
+    stepScene(state, sofaBenchmarkBar(newton), "sofa-benchmark", threads);
+    state.counters["tetrahedra"] = Grid{5, 5, 20}.tetrahedra();
 }
 
 void BM_Factorize(benchmark::State& state, Grid grid) {
@@ -183,6 +224,14 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_clamped_bar: built-in components are not registered\n");
         return 1;
     }
+    for (const char* newton : {"one", "converged"})
+        for (const unsigned threads : {1u, 2u})
+            benchmark::RegisterBenchmark(
+                ("SofaBenchmarkBar/" + std::string(newton) + "/threads:" + std::to_string(threads)).c_str(),
+                BM_SofaBenchmarkBar, newton, threads)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime()
+                ->Iterations(200);
     for (const Grid grid : {Grid{6, 6, 20}, Grid{12, 12, 44}, Grid{20, 20, 80}})
         benchmark::RegisterBenchmark(("Factorize/" + grid.label()).c_str(), BM_Factorize, grid)
             ->Unit(benchmark::kMillisecond)
