@@ -7,6 +7,7 @@
 #include "framework/core/Text.h"
 #include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
+#include "framework/mechanics/OrderedElementLoop.h"
 
 namespace flexgraph::fem::hex {
 
@@ -27,34 +28,51 @@ Nodes HexahedronElementSet::corners(const Configuration& q, const Element& el) c
     return x;
 }
 
+// The loops evaluate elements on the worker threads and sum here, in
+// element order: the same numbers for any thread count (OrderedElementLoop.h).
+
 double HexahedronElementSet::energy(const Configuration& q) const {
     double e = 0;
-    for (const Element& el : elements_)
-        e += el.model.energy(corners(q, el));
+    forEachElementInOrder<double>(
+        elements_.size(), [&](std::size_t k, double& w) { w = elements_[k].model.energy(corners(q, elements_[k])); },
+        [&](std::size_t, double w) { e += w; });
     return std::isnan(e) ? std::numeric_limits<double>::infinity() : e;
 }
 
+namespace {
+/// One element's contribution to energyAndForce.
+struct EnergyAndGradient {
+    double energy;
+    Vec24 gradient;
+};
+} // namespace
+
 double HexahedronElementSet::energyAndForce(const Configuration& q, DofVector& f) const {
     double e = 0;
-    Vec24 g;
-    for (const Element& el : elements_) {
-        e += el.model.energyAndGradient(corners(q, el), g);
-        if (!std::isfinite(e))
-            return std::numeric_limits<double>::infinity();
-        for (int a = 0; a < 8; ++a)
-            f.segment<3>(dof(el.nodes[a])) -= g.segment<3>(3 * a);
-    }
-    return e;
+    forEachElementInOrder<EnergyAndGradient>(
+        elements_.size(),
+        [&](std::size_t k, EnergyAndGradient& r) {
+            r.energy = elements_[k].model.energyAndGradient(corners(q, elements_[k]), r.gradient);
+        },
+        [&](std::size_t k, const EnergyAndGradient& r) {
+            e += r.energy;
+            if (!std::isfinite(e))
+                return; // the configuration is rejected: f no longer matters
+            for (int a = 0; a < 8; ++a)
+                f.segment<3>(dof(elements_[k].nodes[a])) -= r.gradient.segment<3>(3 * a);
+        });
+    return std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
 }
 
 void HexahedronElementSet::addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const {
-    Mat24 h;
-    for (const Element& el : elements_) {
-        el.model.hessian(corners(q, el), h);
-        for (int a = 0; a < 8; ++a)
-            for (int b = 0; b < 8; ++b)
-                K.addBlock(dof(el.nodes[a]), dof(el.nodes[b]), scale * h.block<3, 3>(3 * a, 3 * b));
-    }
+    forEachElementInOrder<Mat24>(
+        elements_.size(), [&](std::size_t k, Mat24& h) { elements_[k].model.hessian(corners(q, elements_[k]), h); },
+        [&](std::size_t k, const Mat24& h) {
+            for (int a = 0; a < 8; ++a)
+                for (int b = 0; b < 8; ++b)
+                    K.addBlock(dof(elements_[k].nodes[a]), dof(elements_[k].nodes[b]),
+                               scale * h.block<3, 3>(3 * a, 3 * b));
+        });
 }
 
 long HexahedronElementSet::firstUndefined(const Configuration& q) const {
