@@ -24,6 +24,7 @@
 
 #include "support/AllocationCounter.h"
 #include "support/ElementMeshes.h"
+#include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -120,17 +121,7 @@ std::string scene(const test::ElementMesh& mesh, const std::string& forceField, 
 </Node>)";
 }
 
-template <class Map>
-Configuration mapped(const MechanicalSystem& system, Map map) {
-    Configuration q;
-    system.restConfiguration(q);
-    for (std::size_t i = 0; i < q.q.size(); i += 3) {
-        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
-        for (int k = 0; k < 3; ++k)
-            q.q[i + k] = x[k];
-    }
-    return q;
-}
+using test::mapped;
 
 TEST(ElementFEM, DerivativesMatchFiniteDifferences) {
     const Mat3 turn = Eigen::AngleAxisd(1.1, Vec3(0.3, -1, 0.4).normalized()).toRotationMatrix();

@@ -24,77 +24,32 @@
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/CantileverBar.h"
 #include "support/ElementMeshes.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
 namespace {
 
-constexpr double length = 1.0, side = 0.1;                 // m
-constexpr double youngModulus = 1e7, poissonRatio = 0.3;   // Pa, -
-constexpr double smallLoad = 0.025;                        // N: delta ~ 1e-4 m
-constexpr double inertia = side * side * side * side / 12; // m^4
-
-double timoshenko(double load) {
-    const double shearModulus = youngModulus / (2 * (1 + poissonRatio));
-    const double kappa = 10 * (1 + poissonRatio) / (12 + 11 * poissonRatio);
-    return load * length * length * length / (3 * youngModulus * inertia) +
-           load * length / (kappa * shearModulus * side * side);
-}
-
-struct Result {
-    double tipDeflection = 0; ///< mean -u_y of the tip face (m)
-    long newtonIterations = 0;
-};
+using test::cantilever::inertia;
+using test::cantilever::length;
+using test::cantilever::poissonRatio;
+using test::cantilever::Result;
+using test::cantilever::side;
+using test::cantilever::smallLoad;
+using test::cantilever::timoshenko;
+using test::cantilever::youngModulus;
 
 /// `forceField` is the tag and its attributes; `prisms` splits the grid's cells with Hexa2PrismTopologicalMapping.
 Result solve(int cellsX, int cellsYZ, const std::string& forceField, bool prisms, double load) {
-    const int nx = cellsX + 1, n = cellsYZ + 1;
-    const auto node = [&](int i, int j, int k) {
-        return i + nx * (j + n * k);
-    };
-    std::ostringstream clamped, tip, forces;
-    forces.precision(17);
-    std::vector<int> tipNodes;
-    for (int k = 0; k < n; ++k)
-        for (int j = 0; j < n; ++j) {
-            clamped << node(0, j, k) << ' ';
-            tip << node(cellsX, j, k) << ' ';
-            tipNodes.push_back(node(cellsX, j, k));
-            const auto weight = [&](int s) {
-                return s == 0 || s == cellsYZ ? 0.5 : 1.0;
-            };
-            forces << "0 " << -load * weight(j) * weight(k) / (cellsYZ * cellsYZ) << " 0  ";
-        }
-    std::ostringstream s;
-    s << R"(<Node name="root" gravity="0 0 0">
-  <NewtonRaphsonSolver name="newton" maxNbIterationsNewton="50" absoluteResidualStoppingThreshold="1e-12"
-                       relativeInitialStoppingThreshold="1e-11"/>
-  <StaticSolver newtonSolver="@newton"/>
-  <SparseLDLSolver/>
-  <RegularGridTopology name="grid" n=")"
-      << nx << ' ' << n << ' ' << n << R"(" min="0 0 0" max="1 0.1 0.1"/>
-  <MechanicalObject name="dofs"/>
-  <Node name="elements">
-    )"
-      << (prisms ? R"(<MeshTopology name="prisms"/> <Hexa2PrismTopologicalMapping input="@../grid" output="@prisms"/>)"
-                 : "")
-      << "\n    <" << forceField << R"( youngModulus="1e7" poissonRatio="0.3"/>
-  </Node>
-  <FixedProjectiveConstraint indices=")"
-      << clamped.str() << R"("/>
-  <ConstantForceField indices=")"
-      << tip.str() << R"(" forces=")" << forces.str() << R"("/>
-</Node>)";
-    auto sim = test::makeSimulation(s.str());
-    const std::vector<Vec3> x0 = test::componentAt<MechanicalObject3>(*sim, "/dofs").d_position.value();
-    sim->step();
-    const auto& x = test::componentAt<MechanicalObject3>(*sim, "/dofs").d_position.value();
-    Result r;
-    for (int p : tipNodes)
-        r.tipDeflection += (x0[p].y() - x[p].y()) / static_cast<double>(tipNodes.size());
-    r.newtonIterations = sim->statistics().newtonIterations;
-    return r;
+    const std::string split =
+        prisms ? R"(<MeshTopology name="prisms"/> <Hexa2PrismTopologicalMapping input="@../grid" output="@prisms"/>)"
+               : "";
+    return test::cantilever::solve(cellsX, cellsYZ,
+                                   "<Node name=\"elements\">\n    " + split + "\n    <" + forceField +
+                                       R"( youngModulus="1e7" poissonRatio="0.3"/>
+  </Node>)",
+                                   load);
 }
 
 TEST(ElementFEMCantilever, SmallLoadConvergesToTimoshenko) {

@@ -19,6 +19,7 @@
 
 #include "support/AllocationCounter.h"
 #include "support/HexBox.h"
+#include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -48,17 +49,7 @@ std::string scene(const test::HexBox& mesh, const std::string& method) {
 }
 
 /// q with every point moved to map(rest point).
-template <class Map>
-Configuration mapped(const MechanicalSystem& system, Map map) {
-    Configuration q;
-    system.restConfiguration(q);
-    for (std::size_t i = 0; i < q.q.size(); i += 3) {
-        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
-        for (int k = 0; k < 3; ++k)
-            q.q[i + k] = x[k];
-    }
-    return q;
-}
+using test::mapped;
 
 Nodes cellCorners(const test::HexBox& mesh, std::size_t e) {
     Nodes x;

@@ -16,6 +16,7 @@
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -49,17 +50,7 @@ std::string torus(const Case& c) {
 }
 
 /// q with every point moved to map(rest point).
-template <class Map>
-Configuration mapped(const MechanicalSystem& system, Map map) {
-    Configuration q;
-    system.restConfiguration(q);
-    for (std::size_t i = 0; i < q.q.size(); i += 3) {
-        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
-        for (int k = 0; k < 3; ++k)
-            q.q[i + k] = x[k];
-    }
-    return q;
-}
+using test::mapped;
 
 TEST(HyperelasticFEM, DerivativesMatchFiniteDifferences) {
     for (const Case& c : cases()) {

@@ -19,6 +19,7 @@
 #include "framework/core/Error.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 #include "support/TetBox.h"
 
@@ -41,17 +42,7 @@ std::string scene(const std::string& method, const std::string& extra = "") {
 </Node>)";
 }
 
-template <class Map>
-Configuration mapped(const MechanicalSystem& system, Map map) {
-    Configuration q;
-    system.restConfiguration(q);
-    for (std::size_t i = 0; i < q.q.size(); i += 3) {
-        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
-        for (int k = 0; k < 3; ++k)
-            q.q[i + k] = x[k];
-    }
-    return q;
-}
+using test::mapped;
 
 double boxVolume() {
     return 0.03 * 0.03 * 0.03;

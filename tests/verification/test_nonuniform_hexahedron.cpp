@@ -19,6 +19,7 @@
 #include "framework/testing/ForceFieldChecker.h"
 
 #include "support/AllocationCounter.h"
+#include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -82,17 +83,7 @@ double totalMass(const Eigen::MatrixXd& m) {
     return total;
 }
 
-template <class Map>
-Configuration mapped(const MechanicalSystem& system, Map map) {
-    Configuration q;
-    system.restConfiguration(q);
-    for (std::size_t i = 0; i < q.q.size(); i += 3) {
-        const Vec3 x = map(Vec3(q.q[i], q.q[i + 1], q.q[i + 2]));
-        for (int k = 0; k < 3; ++k)
-            q.q[i + k] = x[k];
-    }
-    return q;
-}
+using test::mapped;
 
 /// A bar of 3 x 1 x 1 unit cells, the inside cells of a larger box surface:
 /// every sub-cell of every level is inside.

@@ -4,16 +4,17 @@
 // a whole simulation, are bit-identical for 1, 2, 3 and 4 threads, and a
 // warmed-up step with worker threads allocates nothing.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "framework/core/WorkerPool.h"
 #include "framework/linalg/SparseAssembler.h"
+
 #include "support/AllocationCounter.h"
 #include "support/TestScene.h"
 
@@ -39,11 +40,14 @@ std::string barScene(const std::string& forceField, bool tetrahedra) {
   <BoxROI name="clamp" box="-0.001 -0.001 -0.001 0.061 0.061 0.0001"/>
   <FixedProjectiveConstraint indices="@clamp.indices"/>
 </Node>)";
-    const auto put = [&](const std::string& key, const std::string& text) { xml.replace(xml.find(key), key.size(), text); };
+    const auto put = [&](const std::string& key, const std::string& text) {
+        xml.replace(xml.find(key), key.size(), text);
+    };
     put("TOPOLOGY", tetrahedra ? R"(<TetrahedronSetTopologyContainer name="tetras"/>
   <Hexa2TetraTopologicalMapping input="@grid" output="@tetras"/>)"
                                : "");
-    put("MASS", tetrahedra ? R"(<DiagonalMass massDensity="1000" topology="@tetras"/>)" : R"(<UniformMass totalMass="1.2"/>)");
+    put("MASS",
+        tetrahedra ? R"(<DiagonalMass massDensity="1000" topology="@tetras"/>)" : R"(<UniformMass totalMass="1.2"/>)");
     put("FORCEFIELD", forceField);
     return xml;
 }
@@ -106,11 +110,13 @@ INSTANTIATE_TEST_SUITE_P(
         std::pair{R"(<TetrahedronFEMForceField method="large" youngModulus="2e6" poissonRatio="0.45"/>)", true},
         std::pair{R"(<TetrahedronFEMForceField method="small" youngModulus="2e6" poissonRatio="0.45"/>)", true},
         std::pair{R"(<TetrahedronFEMForceField method="svd" youngModulus="2e6" poissonRatio="0.45"/>)", true},
-        std::pair{R"(<TetrahedronHyperelasticityFEMForceField topology="@tetras" materialName="MooneyRivlin" ParameterSet="2e5 5e4 1e7"/>)",
-                  true},
+        std::pair{
+            R"(<TetrahedronHyperelasticityFEMForceField topology="@tetras" materialName="MooneyRivlin" ParameterSet="2e5 5e4 1e7"/>)",
+            true},
         std::pair{R"(<HexahedronFEMForceField method="polar" youngModulus="2e6" poissonRatio="0.45"/>)", false},
-        std::pair{R"(<CorotationalFEMForceField template="Vec3,Tetrahedron" youngModulus="2e6" poissonRatio="0.45" topology="@tetras"/>)",
-                  true},
+        std::pair{
+            R"(<CorotationalFEMForceField template="Vec3,Tetrahedron" youngModulus="2e6" poissonRatio="0.45" topology="@tetras"/>)",
+            true},
         std::pair{R"(<CorotationalFEMForceField template="Vec3,Hexahedron" youngModulus="2e6" poissonRatio="0.45"/>)",
                   false}));
 
