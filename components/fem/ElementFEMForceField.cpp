@@ -106,6 +106,7 @@ public:
         if (d_elementSpace.isSet())
             ctx.diagnostics().notice(location(), path(), "elementSpace is display-only in SOFA; ignored");
         const ElementKind kind = kind_ ? *kind_ : deduceKind(topology);
+        checkKind(kind);
         const std::size_t count = fem::element::elementCount(kind, topology);
         const std::vector<double> young = perElement(d_youngModulus, count);
         const std::vector<double> poisson = perElement(d_poissonRatio, count);
@@ -129,6 +130,8 @@ public:
 
 protected:
     virtual RotationFit rotationFit() const = 0;
+    /// Throws ComponentError when the fields do not apply to elements of `kind`.
+    virtual void checkKind(ElementKind kind) const { (void)kind; }
 
 private:
     static Rule<std::string> strategyRule() { return rules::oneOf({"parallel", "sequenced"}); }
@@ -181,9 +184,11 @@ public:
         "the element's rotation: polar or stable_polar (the polar rotation of the rigid fit H = sum (x - c)(X - "
         "c0)^T, SOFA's default; the two agree wherever det H > 0, and an element with det H <= 0 has infinite "
         "energy here, where SOFA's stable variant still gives a rotation), polar_affine or stable_polar_affine "
-        "(of the affine fit H (M0 / tr M0)^-1), identity (linear elasticity); SOFA's hexahedron and triangle "
-        "(frames of chosen edges) are not provided",
-        rules::oneOf({"stable_polar", "polar", "stable_polar_affine", "polar_affine", "identity"})};
+        "(of the affine fit H (M0 / tr M0)^-1), hexahedron (hexahedra: the Gram-Schmidt frame of the averaged x "
+        "and y edges), triangle (tetrahedra: the Gram-Schmidt frame of edges 0-1 and 0-2), identity (linear "
+        "elasticity)",
+        rules::oneOf(
+            {"stable_polar", "polar", "stable_polar_affine", "polar_affine", "hexahedron", "triangle", "identity"})};
 
     using ElementFEMForceField::ElementFEMForceField;
 
@@ -192,7 +197,23 @@ protected:
         const std::string& m = d_rotationMethod.value();
         if (m == "identity")
             return RotationFit::None;
+        if (m == "hexahedron" || m == "triangle")
+            return RotationFit::Edges;
         return m.ends_with("affine") ? RotationFit::Affine : RotationFit::Rigid;
+    }
+
+    void checkKind(ElementKind kind) const override {
+        const std::string& m = d_rotationMethod.value();
+        if (m == "hexahedron" && kind != ElementKind::Hexahedron)
+            throw ComponentError("rotationMethod=\"hexahedron\" (the frame of a hexahedron's averaged edges) "
+                                 "applies to hexahedra, not " +
+                                 std::string(fem::element::kindPlural(kind)) +
+                                 "; SOFA offers it for Vec3,Hexahedron only");
+        if (m == "triangle" && kind != ElementKind::Tetrahedron)
+            throw ComponentError("rotationMethod=\"triangle\" (the frame of edges 0-1 and 0-2) applies to "
+                                 "tetrahedra here, not " +
+                                 std::string(fem::element::kindPlural(kind)) +
+                                 "; SOFA offers it for Vec3,Tetrahedron and its triangles");
     }
 };
 

@@ -10,6 +10,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -136,9 +139,12 @@ TEST(ElementFEM, DerivativesMatchFiniteDifferences) {
     const Mat3 turn = Eigen::AngleAxisd(1.1, Vec3(0.3, -1, 0.4).normalized()).toRotationMatrix();
     for (const char* kind : kinds) {
         const test::ElementMesh mesh = test::elementMesh(kind, distortedBox());
-        for (const char* method : {"linear", "polar", "polar_affine"}) {
+        std::vector<std::string> methods = {"linear", "polar", "polar_affine"};
+        if (std::string(kind) == "Hexahedron" || std::string(kind) == "Tetrahedron")
+            methods.push_back(std::string(kind) == "Hexahedron" ? "hexahedron" : "triangle");
+        for (const std::string& method : methods) {
             SCOPED_TRACE(std::string(kind) + " " + method);
-            const bool linear = std::string(method) == "linear";
+            const bool linear = method == "linear";
             auto sim = test::makeSimulation(
                 scene(mesh, linear ? "LinearSmallStrainFEMForceField" : "CorotationalFEMForceField",
                       linear ? "" : std::string("rotationMethod=\"") + method + "\""));
@@ -152,7 +158,7 @@ TEST(ElementFEM, DerivativesMatchFiniteDifferences) {
                 testing::checkForceField(*system.forceFields.front(), system, q, {.step = 1e-8, .tolerance = 1e-5});
             EXPECT_TRUE(r.passed) << "force " << r.forceError << ", stiffness " << r.stiffnessError << ", asymmetry "
                                   << r.symmetryError << ", combined " << r.combinedError << " at " << r.worst;
-            std::printf("%s %s: force %.2e, stiffness %.2e, asymmetry %.2e\n", kind, method, r.forceError,
+            std::printf("%s %s: force %.2e, stiffness %.2e, asymmetry %.2e\n", kind, method.c_str(), r.forceError,
                         r.stiffnessError, r.symmetryError);
         }
     }
@@ -163,7 +169,10 @@ TEST(ElementFEM, RigidMotionsCarryNoEnergyOrForce) {
     const Vec3 shift(0.4, -1.3, 2.2);
     for (const char* kind : kinds) {
         const test::ElementMesh mesh = test::elementMesh(kind, distortedBox());
-        for (const char* method : rotationMethods) {
+        std::vector<std::string> methods(std::begin(rotationMethods), std::end(rotationMethods));
+        if (std::string(kind) == "Hexahedron" || std::string(kind) == "Tetrahedron")
+            methods.push_back(std::string(kind) == "Hexahedron" ? "hexahedron" : "triangle");
+        for (const std::string& method : methods) {
             SCOPED_TRACE(std::string(kind) + " " + method);
             auto sim = test::makeSimulation(
                 scene(mesh, "CorotationalFEMForceField", std::string("rotationMethod=\"") + method + "\""));
@@ -174,15 +183,15 @@ TEST(ElementFEM, RigidMotionsCarryNoEnergyOrForce) {
             DofVector f = DofVector::Zero(system.dofCount());
             const double scaleEnergy = fem.energyAndForce(stretched, f);
             const double scaleForce = f.cwiseAbs().maxCoeff();
-            const bool identity = std::string(method) == "identity";
+            const bool identity = method == "identity";
             const Configuration moved = mapped(
                 system, [&](const Vec3& x) -> Vec3 { return identity ? Vec3(x + shift) : Vec3(rotation * x + shift); });
             f.setZero();
             const double e = fem.energyAndForce(moved, f);
             EXPECT_LT(std::abs(e), 1e-12 * scaleEnergy);
             EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-9 * scaleForce);
-            std::printf("%s %s: rigid energy %.1e J (1 %% stretch %.1e J), force %.1e N (%.1e N)\n", kind, method, e,
-                        scaleEnergy, f.cwiseAbs().maxCoeff(), scaleForce);
+            std::printf("%s %s: rigid energy %.1e J (1 %% stretch %.1e J), force %.1e N (%.1e N)\n", kind,
+                        method.c_str(), e, scaleEnergy, f.cwiseAbs().maxCoeff(), scaleForce);
             if (identity) { // linear elasticity: a quarter turn strains it far more than the stretch
                 const Mat3 quarter = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
                 EXPECT_GT(fem.energy(mapped(system, [&](const Vec3& x) -> Vec3 { return quarter * x; })),
@@ -190,6 +199,34 @@ TEST(ElementFEM, RigidMotionsCarryNoEnergyOrForce) {
             }
         }
     }
+}
+
+/// rotationMethod="hexahedron" is HexahedronFEMForceField's large element
+/// (the same K, the same frame): equal energy and force at a large
+/// deformation of a distorted mesh.
+TEST(ElementFEM, HexahedronFrameIsHexahedronFEMForceFieldLarge) {
+    const test::ElementMesh mesh = test::elementMesh("Hexahedron", distortedBox());
+    auto ours = test::makeSimulation(scene(mesh, "CorotationalFEMForceField", "rotationMethod=\"hexahedron\""));
+    auto theirs = test::makeSimulation(R"(<Node name="root" gravity="0 0 0">
+  <StaticSolver/> <SparseLDLSolver/>
+  )" + mesh.topologyText() + R"(
+  <MechanicalObject name="dofs" position="@mesh.position"/>
+  <HexahedronFEMForceField method="large" youngModulus="1e5" poissonRatio="0.3"/>
+</Node>)");
+    MechanicalSystem& a = test::firstSystem(*ours);
+    MechanicalSystem& b = test::firstSystem(*theirs);
+    const Mat3 turn = Eigen::AngleAxisd(0.9, Vec3(0.3, -1, 0.4).normalized()).toRotationMatrix();
+    const Configuration q = testing::perturbed(
+        a,
+        mapped(a, [&](const Vec3& x) -> Vec3 { return turn * Vec3(1.1 * x.x() + 0.1 * x.z(), 0.95 * x.y(), x.z()); }),
+        2e-4, 3);
+    DofVector fa = DofVector::Zero(a.dofCount()), fb = DofVector::Zero(b.dofCount());
+    const double ea = a.forceFields.front()->energyAndForce(q, fa), eb = b.forceFields.front()->energyAndForce(q, fb);
+    const double force = (fa - fb).cwiseAbs().maxCoeff() / fb.cwiseAbs().maxCoeff();
+    std::printf("hexahedron frame against HexahedronFEMForceField large: energy %.3e / %.3e J, force difference %.1e\n",
+                ea, eb, force);
+    EXPECT_NEAR(ea / eb, 1, 1e-12);
+    EXPECT_LT(force, 1e-11);
 }
 
 /// The patch test of one kind: x = X + A X. Returns the largest deviation of

@@ -21,9 +21,16 @@
 /// rest and under rigid motions, and differs from it by a relative O(strain)
 /// elsewhere (tests/verification/test_element_fem.cpp measures it). The
 /// Hessian is exact (second derivatives of Q included) and symmetric.
+/// Edges (SOFA's "hexahedron" and "triangle") takes Q instead as the
+/// Gram-Schmidt frame of H's first two columns, chosen edges of the element
+/// (the averaged x and y edges of a hexahedron, edges 0-1 and 0-2 of a
+/// tetrahedron): H = x W again, and Q(rest) is the rest frame Q0, so u is
+/// taken in it, u = Q^T (x - c) - Q0^T (X - c0), with K rotated to match
+/// (SOFA's rotation relative to the initial one).
 /// Identity (SOFA's "identity") is linear elasticity, E = 1/2 (x - X)^T K (x - X).
-/// Where det H <= 0 the polar rotation is not defined: the energy is
-/// infinite, so that line searches back off.
+/// Where det H <= 0 the polar rotation is not defined (the edge frame: where
+/// the edges are parallel or zero): the energy is infinite, so that line
+/// searches back off.
 
 #include <limits>
 
@@ -33,7 +40,7 @@
 
 namespace flexgraph::fem::element {
 
-enum class ElementRotation { Identity, Polar };
+enum class ElementRotation { Identity, Polar, Edges };
 
 template <int N>
 class CorotatedElement {
@@ -46,6 +53,13 @@ public:
 
     /// The rigid fit's W: H = x W = sum_j x_j (X_j - c0)^T.
     static FitWeights rigidFit(const Nodes& rest) { return centred(rest).transpose(); }
+    /// The edge matrix of SOFA's "triangle" frame: H = [x1 - x0, x2 - x0, 0].
+    static FitWeights firstEdges() {
+        FitWeights w = FitWeights::Zero();
+        w(0, 0) = w(0, 1) = -1;
+        w(1, 0) = w(2, 1) = 1;
+        return w;
+    }
     /// The affine fit's W: H (M0 / tr M0)^-1.
     static FitWeights affineFit(const Nodes& rest) {
         const Nodes p = centred(rest);
@@ -55,13 +69,15 @@ public:
 
     CorotatedElement(ElementRotation rotation, const Nodes& rest, const FitWeights& fit, const Mat& stiffness)
         : rotation_(rotation)
+        , frame_(rotation == ElementRotation::Edges ? hex::FrameMethod::Large : hex::FrameMethod::Polar)
         , fit_(fit)
         , rest_(centred(rest))
         , stiffness_(stiffness) {
         if (rotation_ == ElementRotation::Identity)
             return;
-        // Q(rest) is the identity up to round-off; expressing the rest shape in it keeps u = 0 exactly at rest.
-        const Mat3 q0 = hex::frame(hex::FrameMethod::Polar, fitMatrix(rest));
+        // Q0 = Q(rest): the identity up to round-off for the polar fits, the rest frame for the edge
+        // frames. Expressing the rest shape in it keeps u = 0 exactly at rest.
+        const Mat3 q0 = hex::frame(frame_, fitMatrix(rest));
         rest_ = q0.transpose() * rest_;
         for (int a = 0; a < N; ++a)
             for (int b = 0; b < N; ++b)
@@ -69,14 +85,13 @@ public:
                     q0.transpose() * stiffness.template block<3, 3>(3 * a, 3 * b) * q0;
     }
 
-    /// Whether the rotation is defined at x (det H > 0).
+    /// Whether the rotation is defined at x (polar: det H > 0; edges: not parallel, not zero).
     bool defined(const Nodes& x) const {
-        return rotation_ == ElementRotation::Identity || hex::frameDefined(hex::FrameMethod::Polar, fitMatrix(x));
+        return rotation_ == ElementRotation::Identity || hex::frameDefined(frame_, fitMatrix(x));
     }
     Mat3 fitMatrix(const Nodes& x) const { return x * fit_; }
     Mat3 rotation(const Nodes& x) const {
-        return rotation_ == ElementRotation::Identity ? Mat3::Identity()
-                                                      : hex::frame(hex::FrameMethod::Polar, fitMatrix(x));
+        return rotation_ == ElementRotation::Identity ? Mat3::Identity() : hex::frame(frame_, fitMatrix(x));
     }
 
     double energy(const Nodes& x) const {
@@ -96,7 +111,7 @@ public:
             return 0.5 * flat(Nodes(xc - rest_)).dot(gradient);
         }
         hex::FrameDerivatives q;
-        hex::frame(hex::FrameMethod::Polar, fitMatrix(x), q);
+        hex::frame(frame_, fitMatrix(x), q);
         const Nodes u = q.q.transpose() * xc - rest_;
         const Vec ku = stiffness_ * flat(u);
         const Nodes g = unflat(ku);
@@ -123,9 +138,10 @@ public:
 
 private:
     ElementRotation rotation_;
-    FitWeights fit_; ///< W: H = x W
-    Nodes rest_;     ///< rest nodes about their centroid, in the rest rotation (m)
-    Mat stiffness_;  ///< K on rest_ (N/m)
+    hex::FrameMethod frame_; ///< Polar, or Large for the edge frames
+    FitWeights fit_;         ///< W: H = x W
+    Nodes rest_;             ///< rest nodes about their centroid, in the rest rotation (m)
+    Mat stiffness_;          ///< K on rest_ (N/m)
 };
 
 // H = dQb K Qb^T (x fixed H) + Hxm L + L^T Hxm^T + L^T Hmm L, L = dH/dx, with
@@ -145,7 +161,7 @@ void CorotatedElement<N>::hessian(const Nodes& x, Mat& out) const {
     using MatD9 = Eigen::Matrix<double, D, 9>;
     const Nodes xc = centred(x);
     hex::FrameSecondDerivatives q;
-    hex::frame(hex::FrameMethod::Polar, fitMatrix(x), q);
+    hex::frame(frame_, fitMatrix(x), q);
     const Nodes g = unflat(stiffness_ * flat(Nodes(q.q.transpose() * xc - rest_)));
     MatD9 w, hxm, l;
     for (int m = 0; m < 9; ++m)

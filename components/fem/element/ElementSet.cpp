@@ -51,7 +51,8 @@ public:
 
     ElementSetOf(const Topology& topology, const MechanicalState& state, const ElementMaterial& material,
                  RotationFit fit)
-        : state_(&state) {
+        : state_(&state)
+        , fit_(fit) {
         const std::vector<Cell<Shape>>& cells = cellsOf<Shape>(topology);
         if (cells.empty())
             throw ComponentError(topology.path() + " has no " + Shape::plural);
@@ -99,9 +100,11 @@ public:
             const Nodes x = nodes(q, elements_[e]);
             if (!elements_[e].model.defined(x))
                 return describe(Shape::name, e, elements_[e].cell) +
-                       " has no polar rotation: its fit matrix H = sum (x - c)(X - c0)^T has det " +
-                       text::formatDouble(elements_[e].model.fitMatrix(x).determinant()) +
-                       " <= 0 (inverted or flattened)";
+                       (fit_ == RotationFit::Edges
+                            ? std::string(" has no edge frame: its frame's edges are parallel or zero")
+                            : " has no polar rotation: its fit matrix H has det " +
+                                  text::formatDouble(elements_[e].model.fitMatrix(x).determinant()) +
+                                  " <= 0 (inverted or flattened)");
         }
         return {};
     }
@@ -126,8 +129,25 @@ private:
         const Iso iso(x);
         volume_ += iso.volume();
         const typename Model::Mat k = iso.stiffness(material.youngModulus(e), material.poissonRatio(e));
-        const ElementRotation rotation = fit == RotationFit::None ? ElementRotation::Identity : ElementRotation::Polar;
-        return {cell, Model(rotation, x, fit == RotationFit::Affine ? Model::affineFit(x) : Model::rigidFit(x), k)};
+        const ElementRotation rotation = fit == RotationFit::None    ? ElementRotation::Identity
+                                         : fit == RotationFit::Edges ? ElementRotation::Edges
+                                                                     : ElementRotation::Polar;
+        const Model model(rotation, x, fitWeights(fit, x), k);
+        if (!model.defined(x))
+            throw ComponentError(describe(Shape::name, e, cell) + " in the rest shape: its rotation is undefined");
+        return {cell, model};
+    }
+
+    static typename Model::FitWeights fitWeights(RotationFit fit, const Nodes& rest) {
+        if (fit == RotationFit::Affine)
+            return Model::affineFit(rest);
+        if (fit != RotationFit::Edges)
+            return Model::rigidFit(rest);
+        if constexpr (N == 8)
+            return hex::edgeWeights();
+        else if constexpr (N == 4)
+            return Model::firstEdges();
+        throw ComponentError(std::string("no edge frame is defined for ") + Shape::plural);
     }
 
     int dof(Index node) const { return dofIndex<Vec3Types>(state_->layout(), node); }
@@ -140,6 +160,7 @@ private:
     }
 
     const MechanicalState* state_;
+    RotationFit fit_;
     std::vector<Element> elements_;
     double volume_ = 0;
 };

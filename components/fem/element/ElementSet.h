@@ -25,7 +25,9 @@ const char* kindName(ElementKind kind);
 const char* kindPlural(ElementKind kind);
 
 /// How the rotation of an element is taken (SOFA's rotationMethod).
-enum class RotationFit { None, Rigid, Affine };
+/// Edges: SOFA's "hexahedron" (hexahedra: the averaged x and y edges) and
+/// "triangle" (tetrahedra: edges 0-1 and 0-2), Gram-Schmidt frames.
+enum class RotationFit { None, Rigid, Affine, Edges };
 
 struct ElementMaterial {
     /// Young's modulus (Pa) and Poisson's ratio of element e.

@@ -1,8 +1,8 @@
-<!-- expect: rotationMethod -->
+<!-- expect: rotationMethod="hexahedron" (the frame of a hexahedron's averaged edges) applies to hexahedra, not prisms -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
-  <RegularGridTopology name="grid" n="2 2 2"/>
-  <MechanicalObject/>
-  <CorotationalFEMForceField template="Vec3,Hexahedron" rotationMethod="hexahedron" youngModulus="1e5" poissonRatio="0.3"/>
+  <MeshTopology name="mesh" position="0 0 0  1 0 0  0 1 0  0 0 1  1 0 1  0 1 1" prisms="0 1 2 3 4 5"/>
+  <MechanicalObject position="@mesh.position"/>
+  <CorotationalFEMForceField template="Vec3,Prism" rotationMethod="hexahedron" youngModulus="1e5" poissonRatio="0.3"/>
 </Node>
