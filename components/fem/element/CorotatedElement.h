@@ -132,6 +132,9 @@ public:
         return -flat(Nodes(q * unflat(stiffness_ * flat(u))));
     }
 
+    /// K in the rest rotation (N/m): SOFA's stiffness at x is its blocks turned by Q(x).
+    const Mat& stiffness() const { return stiffness_; }
+
     static Nodes centred(const Nodes& x) { return x.colwise() - x.rowwise().mean(); }
     static Eigen::Map<const Vec> flat(const Nodes& n) { return Eigen::Map<const Vec>(n.data()); }
     static Nodes unflat(const Vec& v) { return Eigen::Map<const Nodes>(v.data()); }
