@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Core>
@@ -62,6 +63,9 @@ public:
     /// The element at rest nodes `rest` (m); must be valid (invalidity()).
     explicit IsoparametricElement(const Nodes& rest) {
         const auto rule = Shape::quadrature();
+        if (rule.size() > maxPoints)
+            throw std::logic_error(std::string(Shape::name) +
+                                   "'s rule has more points than IsoparametricElement holds");
         count_ = rule.size();
         for (std::size_t q = 0; q < rule.size(); ++q) {
             const Gradients natural = Shape::gradients(rule[q].xi);
