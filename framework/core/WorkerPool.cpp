@@ -16,7 +16,9 @@ WorkerPool& WorkerPool::shared() {
     return pool;
 }
 
-WorkerPool::~WorkerPool() { stopWorkers(); }
+WorkerPool::~WorkerPool() {
+    stopWorkers();
+}
 
 void WorkerPool::setThreadCount(unsigned count) {
     stopWorkers();
@@ -49,7 +51,9 @@ bool WorkerPool::tryAcquire() {
     return !workers_.empty() && !onPoolThread && !busy_.test_and_set(std::memory_order_acquire);
 }
 
-void WorkerPool::release() { busy_.clear(std::memory_order_release); }
+void WorkerPool::release() {
+    busy_.clear(std::memory_order_release);
+}
 
 void WorkerPool::post(PartFunction function, void* task, std::size_t parts) {
     {

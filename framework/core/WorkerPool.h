@@ -91,7 +91,11 @@ class WorkerPool::Job {
 public:
     template <class Task>
     Job(WorkerPool& pool, std::size_t parts, Task& task)
-        : pool_(pool), function_(&call<Task>), task_(&task), parts_(parts), pooled_(parts > 0 && pool.tryAcquire()) {
+        : pool_(pool)
+        , function_(&call<Task>)
+        , task_(&task)
+        , parts_(parts)
+        , pooled_(parts > 0 && pool.tryAcquire()) {
         if (pooled_)
             pool_.post(function_, task_, parts_);
     }

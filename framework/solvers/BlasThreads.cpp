@@ -1,7 +1,6 @@
 #include "framework/solvers/BlasThreads.h"
 
 #include <dlfcn.h>
-
 #include <mutex>
 
 namespace flexgraph {

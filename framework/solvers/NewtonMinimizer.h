@@ -76,7 +76,7 @@ struct NewtonReport {
     int iterations = 0;
     int linearSolves = 0;
     int regularizedSteps = 0;
-    int chordSteps = 0; ///< iterations that reused the last factorisation
+    int chordSteps = 0;           ///< iterations that reused the last factorisation
     bool acceptedAtLimit = false; ///< converged only by acceptAtIterationLimit
     double initialResidual = 0;
     double finalResidual = 0;

@@ -4,12 +4,11 @@
 // det F, on random, inverted, nearly flat, repeated-singular-value and
 // exactly diagonal matrices.
 
-#include <gtest/gtest.h>
-
 #include <random>
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 #include "components/fem/material/SignedSvd.h"
 
@@ -26,9 +25,9 @@ std::vector<Mat3> samples() {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
     std::vector<Mat3> out;
-    const std::vector<Vec3> spectra = {
-        {1, 1, 1},      {1, 1, -1},      {2, 1, 0.5},  {1.2, 1.2, 0.7}, {3, 1e-3, 1e-3}, {1, 0.9, 1e-9},
-        {1, 1e-12, 0},  {1e6, 1, -1e-6}, {1, 1, 1e-8}, {0.5, 0.5, 0.5}, {2, 2, -2},      {1 + 1e-12, 1, 1 - 1e-12}};
+    const std::vector<Vec3> spectra = {{1, 1, 1},       {1, 1, -1},      {2, 1, 0.5},   {1.2, 1.2, 0.7},
+                                       {3, 1e-3, 1e-3}, {1, 0.9, 1e-9},  {1, 1e-12, 0}, {1e6, 1, -1e-6},
+                                       {1, 1, 1e-8},    {0.5, 0.5, 0.5}, {2, 2, -2},    {1 + 1e-12, 1, 1 - 1e-12}};
     for (const Vec3& s : spectra)
         for (int k = 0; k < 20; ++k)
             out.push_back(rotation(rng) * s.asDiagonal() * rotation(rng).transpose());

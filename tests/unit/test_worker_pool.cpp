@@ -2,14 +2,14 @@
 // reach the caller, a busy pool or a call from a worker runs inline, and the
 // ordered loop consumes every element once, in order, for any thread count.
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "framework/core/WorkerPool.h"
 #include "framework/mechanics/OrderedElementLoop.h"
@@ -30,7 +30,9 @@ TEST(WorkerPool, RunsEveryPartOnce) {
         EXPECT_EQ(pool.threadCount(), threads);
         for (std::size_t parts : {0u, 1u, 7u, 1000u}) {
             std::vector<std::atomic<int>> calls(parts);
-            auto task = [&](std::size_t j) { calls[j].fetch_add(1); };
+            auto task = [&](std::size_t j) {
+                calls[j].fetch_add(1);
+            };
             pool.run(parts, task);
             for (std::size_t j = 0; j < parts; ++j)
                 ASSERT_EQ(calls[j].load(), 1) << "threads " << threads << " part " << j;
@@ -62,7 +64,9 @@ TEST(WorkerPool, RethrowsATasksException) {
     EXPECT_THROW(pool.run(64, task), std::runtime_error);
     // The pool is usable afterwards.
     std::atomic<int> count{0};
-    auto counting = [&](std::size_t) { count.fetch_add(1); };
+    auto counting = [&](std::size_t) {
+        count.fetch_add(1);
+    };
     pool.run(64, counting);
     EXPECT_EQ(count.load(), 64);
 }
@@ -73,14 +77,18 @@ TEST(WorkerPool, NestedAndConcurrentJobsRunInline) {
     std::atomic<int> inner{0};
     // A job started from inside a part (the pool is busy) runs inline.
     auto outer = [&](std::size_t) {
-        auto nested = [&](std::size_t) { inner.fetch_add(1); };
+        auto nested = [&](std::size_t) {
+            inner.fetch_add(1);
+        };
         pool.run(10, nested);
     };
     pool.run(4, outer);
     EXPECT_EQ(inner.load(), 40);
     // Two threads starting jobs at once: both complete.
     std::atomic<int> total{0};
-    auto add = [&](std::size_t) { total.fetch_add(1); };
+    auto add = [&](std::size_t) {
+        total.fetch_add(1);
+    };
     std::thread other([&] {
         for (int k = 0; k < 50; ++k)
             pool.run(20, add);
@@ -112,7 +120,9 @@ TEST(OrderedElementLoop, ConsumesEveryElementInOrder) {
 
 TEST(OrderedElementLoop, SumsAreBitIdenticalForAnyThreadCount) {
     // Terms of very different sizes: any change of summation order shows.
-    const auto term = [](std::size_t e) { return (e % 7 == 0 ? 1e16 : 1.0) / static_cast<double>(e + 1); };
+    const auto term = [](std::size_t e) {
+        return (e % 7 == 0 ? 1e16 : 1.0) / static_cast<double>(e + 1);
+    };
     std::vector<double> sums;
     for (unsigned threads : {1u, 2u, 3u, 4u}) {
         PoolThreads pool(threads);

@@ -5,14 +5,15 @@
 // bar it takes one iteration per step and stays close to the converged run;
 // without the field the same settings are a located error.
 
-#include <gtest/gtest.h>
-
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "framework/core/Error.h"
+
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -20,9 +21,11 @@ namespace {
 
 std::string barScene(const std::string& method, const std::string& newton, const std::string& solver = "") {
     return R"(<Node name="root" dt="0.01" gravity="0 -9.81 0">
-  <EulerImplicitSolver )" + solver + R"(/>
+  <EulerImplicitSolver )" +
+           solver + R"(/>
   <CholmodSolver/>
-  )" + newton + R"(
+  )" + newton +
+           R"(
   <RegularGridTopology name="grid" min="0 0 0" max="0.05 0.05 0.4" n="3 3 12"/>
   <MechanicalObject name="state"/>
   <TetrahedronSetTopologyContainer name="tetras"/>

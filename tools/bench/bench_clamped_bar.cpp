@@ -51,13 +51,14 @@
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
 
-#include "BenchSupport.h"
 #include "components/BuiltinComponents.h"
 #include "framework/core/WorkerPool.h"
-#include "framework/linalg/SparseAssembler.h"
 #include "framework/io/RunSummary.h"
 #include "framework/io/SceneLoader.h"
+#include "framework/linalg/SparseAssembler.h"
 #include "framework/simulation/Simulation.h"
+
+#include "BenchSupport.h"
 
 namespace fg = flexgraph;
 namespace fs = std::filesystem;
@@ -87,8 +88,8 @@ std::string barScene(const Grid& g, const std::string& solver, const std::string
     <DefaultAnimationLoop/>
     <Node name="bar">
         <EulerImplicitSolver/>
-        )" + std::string(linearSolverXml(solver)) +
-           newtonXml(newton) + R"(
+        )" +
+           std::string(linearSolverXml(solver)) + newtonXml(newton) + R"(
         <RegularGridTopology name="grid" min="0 0 0" max="0.1 0.1 0.38" n=")" +
            std::to_string(g.nx) + " " + std::to_string(g.ny) + " " + std::to_string(g.nz) + R"("/>
         <MechanicalObject template="Vec3d" name="state"/>
@@ -110,7 +111,8 @@ std::string sofaBenchmarkBar(const std::string& newton) {
     <Node name="beam">
         <EulerImplicitSolver rayleighStiffness="0.1" rayleighMass="0.1"/>
         <CGLinearSolver iterations="25" tolerance="1e-9" threshold="1e-9"/>
-        )" + std::string(newtonXml(newton)) +
+        )" +
+           std::string(newtonXml(newton)) +
            R"(
         <RegularGridTopology name="grid" min="-5 -5 0" max="5 5 40" n="5 5 20"/>
         <MechanicalObject template="Vec3d"/>
@@ -240,8 +242,8 @@ int main(int argc, char** argv) {
         for (const char* solver : {"cholmod", "cg"})
             for (const char* newton : {"one", "converged"})
                 for (const unsigned threads : {1u, 2u}) {
-                    const std::string name = "Bar/" + grid.label() + "/" + solver + "/" + newton +
-                                             "/threads:" + std::to_string(threads);
+                    const std::string name =
+                        "Bar/" + grid.label() + "/" + solver + "/" + newton + "/threads:" + std::to_string(threads);
                     // Steps per timing: about a second of work at each size.
                     const int steps = grid.nz <= 20 ? 40 : grid.nz <= 44 ? 8 : 3;
                     benchmark::RegisterBenchmark(name.c_str(), BM_Bar, grid, solver, newton, threads)
