@@ -56,8 +56,9 @@ TEST(SignedSvd, ReconstructsWithRotationsAndOrderedSignedValues) {
         EXPECT_GE(d.sigma[0], d.sigma[1] - 1e-15 * scale);
         EXPECT_GE(d.sigma[1], std::abs(d.sigma[2]) - 1e-15 * scale);
         EXPECT_GE(d.sigma[1], -1e-15 * scale);
-        if (std::abs(F.determinant()) > 1e-12 * scale * scale * scale)
+        if (std::abs(F.determinant()) > 1e-12 * scale * scale * scale) {
             EXPECT_EQ(d.sigma[2] < 0, F.determinant() < 0) << F;
+        }
     }
 }
 
