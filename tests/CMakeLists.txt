@@ -67,7 +67,8 @@ add_subdirectory(install)
 # set-up alone checks every solver on a 30k-DOF lattice (minutes).
 if(FLEXGRAPH_BUILD_BENCHMARKS)
   foreach(smoke "bench_oring;OringSuccess/physics" "bench_fem_torus;Fem/energy"
-                "bench_trajopt;NewtonIteration/5/1" "bench_render;BM_Gather/0" "bench_beam;Beam/energy")
+                "bench_trajopt;NewtonIteration/5/1" "bench_render;BM_Gather/0" "bench_beam;Beam/energy"
+                "bench_clamped_bar;Bar/6x6x20/cholmod/one/threads:2")
     list(GET smoke 0 program)
     list(GET smoke 1 filter)
     add_test(NAME bench.${program}.Runs

@@ -38,16 +38,28 @@ public:
                                  "a step whose Newton solve fails is halved until it converges, up to this "
                                  "many pieces, at most 2^20 (flexgraph)",
                                  rules::inRange(1u, maxSubStepsBound)};
-    Data<bool> d_firstOrder{this, "firstOrder", false, "SOFA's first-order scheme (not supported)",
-                            unsupported("firstOrder")};
+    Data<bool> d_firstOrder{this, "firstOrder", false,
+                            "SOFA's first-order scheme M q' = f(q) (heat, diffusion): each step minimises "
+                            "1/(2h) |q - q0|_M^2 + the potential; Rayleigh damping has no effect in it, as in SOFA"};
     Data<bool> d_trapezoidal{this, "trapezoidalScheme", false, "SOFA's trapezoidal variant (not supported)",
                              unsupported("trapezoidalScheme")};
     Data<bool> d_solveConstraint{this, "solveConstraint", false, "SOFA's constraint correction (not supported)",
                                  unsupported("solveConstraint")};
 
+    void init(InitContext& ctx) override {
+        NewtonSolverBase::init(ctx);
+        if (d_firstOrder.value())
+            for (const Data<double>* d : {&d_rayleighMass, &d_rayleighStiffness, &d_vdamping})
+                if (d->value() != 0)
+                    ctx.diagnostics().notice(location(), path(),
+                                             d->name() + " has no effect with firstOrder (SOFA's first-order "
+                                                         "system is M - h K)");
+    }
+
     void setup(MechanicalSystem& system) override {
         NewtonSolverBase::setup(system);
         objective_ = std::make_unique<IncrementalPotential>(system);
+        objective_->setFirstOrder(d_firstOrder.value());
     }
 
     StepReport solve(double t, double dt) override {

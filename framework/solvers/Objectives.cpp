@@ -70,6 +70,11 @@ void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v
     v0_ = v0;
     h_ = h;
     damping_ = damping;
+    if (firstOrder_) {
+        // 1/(2h) |d|_M^2 = 1/(2h^2) |d - h 0|_(hM)^2: no velocity, no damping.
+        v0_.setZero();
+        damping_ = {};
+    }
     system_.beginStep(q0_, h); // lagged terms (friction) anchor at the step start
     const int n = system_.dofCount();
     // The mass and damping operators keep fixed DOFs (no mask): the
@@ -77,27 +82,28 @@ void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v
     noneFixed_.assign(n, 0);
     mass_.configure(n, noneFixed_);
     mass_.begin();
-    system_.addMassMatrix(q0_, mass_, 1.0);
+    system_.addMassMatrix(q0_, mass_, firstOrder_ ? h : 1.0);
     mass_.finish();
 
     // C = alpha M + C', with C' = beta K(q0) + the force fields' damping:
     // the alpha M part goes through the products by M.
-    hasDampingMatrix_ = damping.rayleighStiffness != 0 || system_.hasDamping();
+    hasDampingMatrix_ = !firstOrder_ && (damping_.rayleighStiffness != 0 || system_.hasDamping());
     if (hasDampingMatrix_) {
         damping_matrix_.configure(n, noneFixed_);
         damping_matrix_.begin();
-        if (damping.rayleighStiffness != 0)
-            system_.addStiffness(q0_, damping_matrix_, damping.rayleighStiffness);
+        if (damping_.rayleighStiffness != 0)
+            system_.addStiffness(q0_, damping_matrix_, damping_.rayleighStiffness);
         system_.addDamping(q0_, damping_matrix_, 1.0);
         damping_matrix_.finish();
     }
     inertialForce_.setZero(n);
-    system_.addInertialForce(q0_, v0_, inertialForce_);
+    if (!firstOrder_)
+        system_.addInertialForce(q0_, v0_, inertialForce_);
     mass_.multiply(v0_, mv0_);
 
     // The Hessian's constant part M / h^2 + C / h, replayed each iteration;
     // without C' it is M scaled, replayed from M itself (the same values).
-    massScale_ = 1.0 / (h * h) + damping.rayleighMass / h;
+    massScale_ = 1.0 / (h * h) + damping_.rayleighMass / h;
     if (!hasDampingMatrix_)
         return;
     stepMatrix_.configure(n, noneFixed_);
@@ -197,7 +203,8 @@ void IncrementalPotential::gradientAndHessian(const Configuration& q, DofVector&
 
 std::string IncrementalPotential::explainResidual(const Configuration& q, int dof) {
     updateDifference(q);
-    return "inertia " + text::formatDouble(my_[dof] / (h_ * h_)) + "; " + explainForces(system_, q, dof, 1.0);
+    return (firstOrder_ ? "capacity " : "inertia ") + text::formatDouble(my_[dof] / (h_ * h_)) + "; " +
+           explainForces(system_, q, dof, 1.0);
 }
 
 } // namespace flexgraph

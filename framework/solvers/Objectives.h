@@ -48,6 +48,12 @@ public:
     explicit IncrementalPotential(const MechanicalSystem& system)
         : system_(system) {}
 
+    /// The first-order scheme (SOFA's EulerImplicitSolver firstOrder): M q' =
+    /// f(q), whose backward-Euler step minimises 1/(2h) |d|_M^2 + Pi(q). It is
+    /// the second-order potential with M replaced by h M and v0 by 0, and no
+    /// damping (SOFA's first-order system is M - h K, without Rayleigh terms).
+    void setFirstOrder(bool firstOrder) { firstOrder_ = firstOrder; }
+
     /// Freezes the step's start, mass and damping matrices.
     void beginStep(const Configuration& q0, const DofVector& v0, double h, Damping damping);
     /// v1 = (q (-) q0) / h, zero on fixed DOFs.
@@ -81,6 +87,7 @@ private:
     SparseAssembler stepMatrix_;            ///< M / h^2 + C / h: the Hessian's part that is constant in a step
     bool hasDampingMatrix_ = false;         ///< whether C' is assembled (else stepMatrix_ is not: M is scaled)
     double massScale_ = 0;                  ///< 1 / h^2 + alpha / h
+    bool firstOrder_ = false;
     DofVector d_, y_, md_, my_, cd_, mv0_, product_, a_, forces_;
     std::vector<Mat3> jacobians_;
     std::vector<std::uint8_t> noneFixed_;

@@ -229,6 +229,67 @@ TEST(TetrahedronDiffusion, FirstModeDecaysAsTheHeatEquation) {
     EXPECT_NEAR(amplitude / exact, 1.0, 1e-3);
 }
 
+// EulerImplicitSolver firstOrder="1" on the same mode: each step minimises
+// 1/(2h) |u - u0|_M^2 + 1/2 u.K u, that is (M + h K) u = M u0, the dense
+// backward Euler above, to the Newton tolerance. The Rayleigh fields SOFA's
+// scene sets have no effect in the first-order scheme (a notice says so).
+TEST(TetrahedronDiffusion, EulerImplicitFirstOrderIsBackwardEulerOfTheHeatEquation) {
+    const double L = 1.0, pi = std::acos(-1.0), h = 1e-4;
+    const int steps = 200;
+    const test::TetBox box = test::tetBox(40, 1, 1, Vec3(L, 0.05, 0.05));
+    const auto mode = [&](const Vec3& x) {
+        return std::sin(pi * x.x() / L);
+    };
+    std::string ends;
+    std::vector<int> free;
+    for (std::size_t i = 0; i < box.points.size(); ++i) {
+        if (box.points[i].x() > 1e-12 && box.points[i].x() < L - 1e-12)
+            free.push_back(static_cast<int>(i));
+        else
+            ends += std::to_string(i) + " ";
+    }
+    const std::string components =
+        diffusion + std::string(" constantDiffusionCoefficient=\"2\"/>") +
+        R"(<MeshMatrixMass name="capacity" template="Vec1,Vec3" massDensity="3" topology="@../mesh"
+                     geometryState="@../geometry"/>
+           <FixedProjectiveConstraint template="Vec1" indices=")" +
+        ends + R"("/>)";
+    std::string xml = scene(box, valuesOf(box, mode), components,
+                            R"(<EulerImplicitSolver firstOrder="1" rayleighMass="0.1" rayleighStiffness="0.1"/>
+                               <SparseLDLSolver/>)");
+    xml.replace(xml.find(R"(gravity="0 0 0")"), 15, R"(gravity="0 0 0" dt="1e-4")");
+    auto sim = test::makeSimulation(xml);
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    const Eigen::MatrixXd K = stiffnessOf(diffusionOf(system), system, q);
+    DenseAccumulator m(system.dofCount());
+    system.masses.front()->addMassMatrix(q, m, 1.0);
+    const int n = static_cast<int>(free.size());
+    Eigen::MatrixXd Kf(n, n), Mf(n, n);
+    Eigen::VectorXd u0(n);
+    for (int a = 0; a < n; ++a) {
+        u0[a] = mode(box.points[free[a]]);
+        for (int b = 0; b < n; ++b) {
+            Kf(a, b) = K(free[a], free[b]);
+            Mf(a, b) = m.matrix(free[a], free[b]);
+        }
+    }
+    const Eigen::VectorXd expected = implicitEuler(Mf, Kf, u0, h, steps);
+    for (int k = 0; k < steps; ++k)
+        sim->step();
+    const std::vector<Vec3> u = test::componentAt<MechanicalState>(*sim, "/root/heat/u").centers();
+    double worst = 0;
+    for (int a = 0; a < n; ++a)
+        worst = std::max(worst, std::abs(u[free[a]].x() - expected[a]));
+    std::printf("first order, %d steps: largest |u - backward Euler| = %.3g (amplitude %.6g); %ld Newton "
+                "iterations\n",
+                steps, worst, expected.maxCoeff(), sim->statistics().newtonIterations);
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT(expected.maxCoeff(), 0.99); // the mode has decayed
+}
+
 // The P1 mass of a Vec1 field: its entries sum to rho V, lumped or consistent,
 // and a uniform rate u' = w has kinetic energy 1/2 rho V w^2 either way.
 // Without geometryState the geometry is the state in the topology's context
