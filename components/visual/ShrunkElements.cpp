@@ -4,6 +4,7 @@
 #include <set>
 #include <span>
 
+#include "components/topology/SolidCells.h"
 #include "framework/core/Error.h"
 
 namespace flexgraph {
@@ -17,6 +18,9 @@ constexpr std::array<Face, 4> tetrahedronFaces{{{0, 1, 2, -1}, {0, 1, 3, -1}, {0
 // SOFA's hexahedron: bottom 0 1 2 3, top 4 5 6 7 above them.
 constexpr std::array<Face, 6> hexahedronFaces{
     {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}};
+// SOFA's pyramid: base 0 1 2 3, apex 4; prism: triangle 0 1 2, triangle 3 4 5 above it.
+constexpr std::array<Face, 5> pyramidFaces{{{0, 3, 2, 1}, {0, 1, 4, -1}, {1, 2, 4, -1}, {2, 3, 4, -1}, {3, 0, 4, -1}}};
+constexpr std::array<Face, 5> prismFaces{{{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}};
 constexpr std::array<Face, 1> triangleFace{{{0, 1, 2, -1}}};
 constexpr std::array<Face, 1> quadFace{{{0, 1, 2, 3}}};
 
@@ -25,6 +29,10 @@ int cornerCount(ShrunkElements::Kind kind) {
     case ShrunkElements::Kind::Tetrahedron:
     case ShrunkElements::Kind::Quad:
         return 4;
+    case ShrunkElements::Kind::Pyramid:
+        return 5;
+    case ShrunkElements::Kind::Prism:
+        return 6;
     case ShrunkElements::Kind::Hexahedron:
         return 8;
     case ShrunkElements::Kind::Triangle:
@@ -39,6 +47,10 @@ std::span<const Face> facesOf(ShrunkElements::Kind kind) {
     switch (kind) {
     case ShrunkElements::Kind::Tetrahedron:
         return tetrahedronFaces;
+    case ShrunkElements::Kind::Pyramid:
+        return pyramidFaces;
+    case ShrunkElements::Kind::Prism:
+        return prismFaces;
     case ShrunkElements::Kind::Hexahedron:
         return hexahedronFaces;
     case ShrunkElements::Kind::Triangle:
@@ -56,6 +68,10 @@ RenderColor kindColor(ShrunkElements::Kind kind) {
     switch (kind) {
     case ShrunkElements::Kind::Tetrahedron:
         return {0.2f, 0.45f, 0.85f};
+    case ShrunkElements::Kind::Pyramid:
+        return {0.55f, 0.35f, 0.8f};
+    case ShrunkElements::Kind::Prism:
+        return {0.15f, 0.6f, 0.65f};
     case ShrunkElements::Kind::Hexahedron:
         return {0.25f, 0.65f, 0.35f};
     case ShrunkElements::Kind::Triangle:
@@ -69,7 +85,8 @@ RenderColor kindColor(ShrunkElements::Kind kind) {
 }
 
 bool isVolume(ShrunkElements::Kind kind) {
-    return kind == ShrunkElements::Kind::Tetrahedron || kind == ShrunkElements::Kind::Hexahedron;
+    using K = ShrunkElements::Kind;
+    return kind == K::Tetrahedron || kind == K::Pyramid || kind == K::Prism || kind == K::Hexahedron;
 }
 
 Triangle sorted(Triangle t) {
@@ -104,12 +121,18 @@ void ShrunkElements::add(Kind kind, const Index* corners, int count) {
 void ShrunkElements::build(const Topology& topology) {
     elements_.clear();
     vertexCountNeeded_ = 0;
-    if (!topology.tetrahedra().empty() || !topology.hexahedra().empty()) {
+    const std::vector<Pyramid>& pyramids = pyramidsOf(topology);
+    const std::vector<Prism>& prisms = prismsOf(topology);
+    if (!topology.tetrahedra().empty() || !pyramids.empty() || !prisms.empty() || !topology.hexahedra().empty()) {
         for (const Tetrahedron& t : topology.tetrahedra())
             add(Kind::Tetrahedron, t.data(), 4);
+        for (const Pyramid& p : pyramids)
+            add(Kind::Pyramid, p.data(), 5);
+        for (const Prism& p : prisms)
+            add(Kind::Prism, p.data(), 6);
         for (const Hexahedron& h : topology.hexahedra())
             add(Kind::Hexahedron, h.data(), 8);
-        drawn_ = "tetrahedra and hexahedra";
+        drawn_ = "volume elements";
     } else if (!topology.triangles().empty() || !topology.quads().empty()) {
         // A grid lists its quads and their halves as triangles: draw each surface once.
         const std::set<Triangle> halves = quadHalves(topology.quads());
@@ -125,8 +148,9 @@ void ShrunkElements::build(const Topology& topology) {
         drawn_ = "edges";
     }
     if (elements_.empty())
-        throw ComponentError("the topology '" + topology.path() +
-                             "' has no elements to draw (tetrahedra, hexahedra, triangles, quads or edges)");
+        throw ComponentError(
+            "the topology '" + topology.path() +
+            "' has no elements to draw (tetrahedra, pyramids, prisms, hexahedra, triangles, quads or edges)");
 }
 
 void ShrunkElements::drawFaces(const Element& e, const std::vector<Vec3>& points, double space,

@@ -3,7 +3,8 @@
 /// them: each element's faces with vertices of their own, pulled toward the
 /// element's centre c by a fraction s of the way (p' = c + (1 - s)(p - c)), so
 /// the gaps show the mesh. Only the elements of the highest dimension the
-/// topology has are drawn: tetrahedra and hexahedra, else triangles and
+/// topology has are drawn: tetrahedra, pyramids, prisms and hexahedra (the
+/// last three of SOFA's element-FEM API, SolidCells.h), else triangles and
 /// quads (a triangle that is half of a listed quad, as a grid lists them, is
 /// not drawn again), else edges (as thin tubes). A volume element's faces are turned to
 /// face away from its centre, whatever the node order.
@@ -25,7 +26,7 @@ public:
 
     /// One past the largest vertex index the elements use.
     std::size_t vertexCountNeeded() const { return vertexCountNeeded_; }
-    /// "tetrahedra and hexahedra", "triangles" ... for messages.
+    /// "volume elements", "triangles and quads" ... for messages.
     const std::string& drawn() const { return drawn_; }
     std::size_t elementCount() const { return elements_.size(); }
 
@@ -34,7 +35,7 @@ public:
     void draw(const std::vector<Vec3>& points, double space, const std::vector<RenderColor>& vertexColors, bool lit,
               RenderScene& scene) const;
 
-    enum class Kind : std::uint8_t { Tetrahedron, Hexahedron, Triangle, Quad, Edge };
+    enum class Kind : std::uint8_t { Tetrahedron, Pyramid, Prism, Hexahedron, Triangle, Quad, Edge };
 
 private:
     struct Element {

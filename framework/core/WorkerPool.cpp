@@ -47,6 +47,10 @@ void WorkerPool::stopWorkers() {
     stopping_ = false;
 }
 
+bool WorkerPool::wouldRunInline() const {
+    return workers_.empty() || onPoolThread || busy_.test(std::memory_order_relaxed);
+}
+
 bool WorkerPool::tryAcquire() {
     return !workers_.empty() && !onPoolThread && !busy_.test_and_set(std::memory_order_acquire);
 }

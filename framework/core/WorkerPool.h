@@ -42,6 +42,10 @@ public:
     /// (the pool is then left with the caller alone).
     void setThreadCount(unsigned count);
     unsigned threadCount() const { return static_cast<unsigned>(workers_.size()) + 1; }
+    /// Whether a job started from this thread now would run inline: a single
+    /// thread, a call from a worker, or another caller's job running. (It
+    /// may change the next moment; a Job checks again.)
+    bool wouldRunInline() const;
 
     /// A job started by the caller: its parts are claimed by the workers at
     /// once, and by the caller in `finish`. Between start and finish the

@@ -56,7 +56,9 @@ template <class Result, class Evaluate, class Consume>
 void forEachElementInOrder(std::size_t count, const Evaluate& evaluate, const Consume& consume) {
     using namespace element_loop;
     WorkerPool& pool = WorkerPool::shared();
-    if (pool.threadCount() == 1 || count <= partSize) {
+    // The plain loop when no other thread can help: then no buffer is needed
+    // (a planner's sample thread that finds the pool busy allocates none).
+    if (count <= partSize || pool.wouldRunInline()) {
         Result result;
         for (std::size_t e = 0; e < count; ++e) {
             evaluate(e, result);

@@ -78,6 +78,28 @@ TEST(VisualMesh, HexahedraAndQuadsOfAGrid) {
     }
 }
 
+// SOFA's element-FEM cells: a prism (5 faces: 2 triangles, 3 quads = 8
+// triangles) and a pyramid (a quad and 4 triangles = 6), each shrunk toward
+// its own centre with its faces turned outward, whatever the node order
+// (the pyramid is listed clockwise from above, as SOFA's example lists some).
+TEST(VisualMesh, PrismsAndPyramidsOfTheElementFemApi) {
+    auto sim = test::makeSimulation(R"(<Node name="root">
+  <MeshTopology name="cells" prisms="0 1 2 3 4 5" pyramids="6 9 8 7 10"
+      position="0 0 0  1 0 0  0 1 0  0 0 1  1 0 1  0 1 1   3 0 0  4 0 0  4 1 0  3 1 0  3.5 0.5 1"/>
+  <MechanicalObject name="dofs"/>
+  <VisualMesh position="@dofs.position" topology="@cells" elementSpace="0.2"/>
+</Node>)");
+    const RenderScene scene = gather(*sim);
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    const SurfaceMesh& m = scene.meshes[0];
+    EXPECT_EQ(m.triangleCount(), 8u + 6u);
+    const Eigen::Vector3f prismCentre(1.0f / 3, 1.0f / 3, 0.5f), pyramidCentre(3.5f, 0.5f, 0.2f);
+    for (std::size_t i = 0; i < m.positions.size(); ++i) {
+        const Eigen::Vector3f c = m.positions[i].x() < 2 ? prismCentre : pyramidCentre;
+        EXPECT_GT(m.normals[i].dot(m.positions[i] - c), 0.0f) << "vertex " << i;
+    }
+}
+
 TEST(VisualMesh, VertexValuesGoThroughTheColorMapFromMinimumToMaximum) {
     // Values 0, 1, 2, 3 at the corners, from a Vec1 state; map red to blue.
     auto colored = test::makeSimulation(R"(<Node name="root">

@@ -1,4 +1,4 @@
-<!-- expect: the tetrahedra and hexahedra of '/root/mesh' use vertex 4 but position has 4 vertices -->
+<!-- expect: the volume elements of '/root/mesh' use vertex 4 but position has 4 vertices -->
 <Node name="root">
   <MechanicalObject name="dofs" position="0 0 0  1 0 0  0 1 0  0 0 1"/>
   <MeshTopology name="mesh" tetrahedra="0 1 2 4"/>
