@@ -116,16 +116,7 @@ private:
         objective_->beginStep(q_, v_, h, {d_rayleighMass.value(), d_rayleighStiffness.value()});
         predict(h);
         system_->enforceConstraints(guess_);
-        // With factorisation reuse Newton starts without a Hessian, and
-        // the guess' gradient comes in the same pass as its value.
-        const bool withGradient = settings_.reuseFactorization > 0;
-        const double guessValue =
-            withGradient ? objective_->valueAndGradient(guess_, guessGradient_) : objective_->value(guess_);
-        const bool useGuess = std::isfinite(guessValue);
-        if (useGuess)
-            q_.q.swap(guess_.q);
-        const NewtonReport r = runNewton(*objective_, q_, useGuess ? &guessValue : nullptr,
-                                         useGuess && withGradient ? &guessGradient_ : nullptr);
+        const NewtonReport r = runNewtonFromGuess(*objective_, q_, guess_, guessGradient_);
         report.newtonIterations += r.iterations;
         report.linearSolves += r.linearSolves;
         report.residual = r.finalResidual;

@@ -1,5 +1,7 @@
 #include "framework/solvers/NewtonSolverBase.h"
 
+#include <cmath>
+
 #include "framework/core/Messages.h"
 #include "framework/solvers/LinearSolverLookup.h"
 
@@ -35,6 +37,17 @@ NewtonReport NewtonSolverBase::runNewton(Objective& objective, Configuration& q,
                         "Newton needed " + std::to_string(r.regularizedSteps) +
                             " regularised retries (line search failed or matrix indefinite)"});
     return r;
+}
+
+NewtonReport NewtonSolverBase::runNewtonFromGuess(Objective& objective, Configuration& q, Configuration& guess,
+                                                  DofVector& guessGradient) {
+    const bool withGradient = settings_.reuseFactorization > 0;
+    const double guessValue = withGradient ? objective.valueAndGradient(guess, guessGradient) : objective.value(guess);
+    const bool useGuess = std::isfinite(guessValue);
+    if (useGuess)
+        q.q.swap(guess.q);
+    return runNewton(objective, q, useGuess ? &guessValue : nullptr,
+                     useGuess && withGradient ? &guessGradient : nullptr);
 }
 
 } // namespace flexgraph

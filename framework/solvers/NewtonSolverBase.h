@@ -33,6 +33,12 @@ protected:
     /// given, is the objective at q (already evaluated by the caller).
     NewtonReport runNewton(Objective& objective, Configuration& q, const double* value = nullptr,
                            const DofVector* gradient = nullptr);
+    /// runNewton from `guess` (constraints enforced by the caller) when the
+    /// objective is finite there, swapping it into q, else from q. With
+    /// factorisation reuse Newton starts without a Hessian, so the guess'
+    /// gradient comes in the same pass as its value (into guessGradient).
+    NewtonReport runNewtonFromGuess(Objective& objective, Configuration& q, Configuration& guess,
+                                    DofVector& guessGradient);
 
     MechanicalSystem* system_ = nullptr;
     LinearSolver* linearSolver_ = nullptr;

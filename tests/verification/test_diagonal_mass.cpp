@@ -13,6 +13,7 @@
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/DenseMass.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -30,21 +31,7 @@ std::string torus(const std::string& mass, const std::string& gravity = "0 0 -9.
 }
 
 Eigen::MatrixXd massMatrix(Simulation& sim) {
-    MechanicalSystem& system = test::firstSystem(sim);
-    Configuration q;
-    DofVector v;
-    system.gather(q, v);
-    DenseAccumulator m(system.dofCount());
-    system.addMassMatrix(q, m, 1.0);
-    return m.matrix;
-}
-
-double totalOf(const Eigen::MatrixXd& m) {
-    double total = 0;
-    for (int i = 0; i < m.rows(); i += 3)
-        for (int j = 0; j < m.rows(); j += 3)
-            total += m(i, j);
-    return total;
+    return test::denseMassMatrix(test::firstSystem(sim));
 }
 
 double meshVolume(Simulation& sim) {
@@ -60,17 +47,17 @@ TEST(DiagonalMass, TotalMassAndLumpedMeshMatrixMass) {
     auto sim = test::makeSimulation(torus(R"(<DiagonalMass name="mass" massDensity="1150"/>)"));
     const Eigen::MatrixXd m = massMatrix(*sim);
     const double volume = meshVolume(*sim);
-    EXPECT_NEAR(totalOf(m), 1150 * volume, 1e-15);
+    EXPECT_NEAR(test::totalMass(m), 1150 * volume, 1e-15);
     // Diagonal.
     EXPECT_EQ((m - Eigen::MatrixXd(m.diagonal().asDiagonal())).norm(), 0.0);
     auto lumped = test::makeSimulation(torus(R"(<MeshMatrixMass name="mass" massDensity="1150" lumping="true"/>)"));
     const Eigen::MatrixXd ml = massMatrix(*lumped);
     EXPECT_LT((m - ml).cwiseAbs().maxCoeff(), 1e-18);
     std::printf("torus: DiagonalMass total %.12g kg = 1150 x %.12g m^3; max |M - lumped MeshMatrixMass| = %.3g\n",
-                totalOf(m), volume, (m - ml).cwiseAbs().maxCoeff());
+                test::totalMass(m), volume, (m - ml).cwiseAbs().maxCoeff());
 
     auto byTotal = test::makeSimulation(torus(R"(<DiagonalMass name="mass" totalMass="0.002"/>)"));
-    EXPECT_NEAR(totalOf(massMatrix(*byTotal)), 0.002, 1e-15);
+    EXPECT_NEAR(test::totalMass(massMatrix(*byTotal)), 0.002, 1e-15);
 
     // Kinetic energy is 1/2 v^T M v.
     MechanicalSystem& system = test::firstSystem(*sim);
@@ -104,7 +91,7 @@ TEST(DiagonalMass, VertexMassTrianglesAndEdges) {
   <DiagonalMass massDensity="0.5"/>
 </Node>)");
     const Eigen::MatrixXd mc = massMatrix(*chain);
-    EXPECT_NEAR(totalOf(mc), 1.5, 1e-15);
+    EXPECT_NEAR(test::totalMass(mc), 1.5, 1e-15);
     EXPECT_NEAR(mc(3, 3), 0.25 + 0.5, 1e-15);
     // A flat grid (a cloth): 2 x 1.5 m at 0.2 kg/m^2; the centre node carries a third of its 6 triangles.
     auto cloth = test::makeSimulation(R"(<Node name="root">
@@ -115,7 +102,7 @@ TEST(DiagonalMass, VertexMassTrianglesAndEdges) {
   <DiagonalMass massDensity="0.2"/>
 </Node>)");
     const Eigen::MatrixXd mt = massMatrix(*cloth);
-    EXPECT_NEAR(totalOf(mt), 0.2 * 3, 1e-15);
+    EXPECT_NEAR(test::totalMass(mt), 0.2 * 3, 1e-15);
     EXPECT_NEAR(mt(3 * 4, 3 * 4), 0.2 * 6 * (0.5 * 1 * 0.75) / 3, 1e-15);
 }
 

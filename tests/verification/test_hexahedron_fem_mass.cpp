@@ -19,6 +19,7 @@
 #include "framework/testing/ForceFieldChecker.h"
 
 #include "support/AllocationCounter.h"
+#include "support/DenseMass.h"
 #include "support/HexBox.h"
 #include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
@@ -65,22 +66,9 @@ std::string meshScene(const test::HexBox& mesh, const std::string& method) {
 }
 
 Eigen::MatrixXd massMatrix(MechanicalSystem& system) {
-    Configuration q;
-    DofVector v;
-    system.gather(q, v);
-    DenseAccumulator m(system.dofCount());
-    system.addMassMatrix(q, m, 1.0);
-    return m.matrix;
+    return test::denseMassMatrix(system);
 }
-
-/// The x-x entries of M summed: the total mass (kg).
-double totalMass(const Eigen::MatrixXd& m) {
-    double total = 0;
-    for (int i = 0; i < m.rows(); i += 3)
-        for (int j = 0; j < m.rows(); j += 3)
-            total += m(i, j);
-    return total;
-}
+using test::totalMass;
 
 using test::mapped;
 

@@ -19,6 +19,7 @@
 #include "framework/testing/ForceFieldChecker.h"
 
 #include "support/AllocationCounter.h"
+#include "support/DenseMass.h"
 #include "support/MappedConfiguration.h"
 #include "support/TestScene.h"
 
@@ -75,13 +76,7 @@ Eigen::MatrixXd assembled(MechanicalSystem& system, bool mass, const Configurati
     return m.matrix;
 }
 
-double totalMass(const Eigen::MatrixXd& m) {
-    double total = 0;
-    for (int i = 0; i < m.rows(); i += 3)
-        for (int j = 0; j < m.rows(); j += 3)
-            total += m(i, j);
-    return total;
-}
+using test::totalMass;
 
 using test::mapped;
 

@@ -178,6 +178,43 @@ Eigen::VectorXd implicitEuler(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K
     return u;
 }
 
+/// The heat problem restricted to the nodes `free`: K and M (the assembled
+/// diffusion and capacity at the start) and the start values mode(x).
+struct FreeProblem {
+    Eigen::MatrixXd K, M;
+    Eigen::VectorXd u0;
+};
+
+template <class Mode>
+FreeProblem freeProblem(Simulation& sim, const test::TetBox& box, const std::vector<int>& free, Mode mode) {
+    MechanicalSystem& system = test::firstSystem(sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    const Eigen::MatrixXd K = stiffnessOf(diffusionOf(system), system, q);
+    DenseAccumulator m(system.dofCount());
+    system.masses.front()->addMassMatrix(q, m, 1.0);
+    const int n = static_cast<int>(free.size());
+    FreeProblem p{Eigen::MatrixXd(n, n), Eigen::MatrixXd(n, n), Eigen::VectorXd(n)};
+    for (int a = 0; a < n; ++a) {
+        p.u0[a] = mode(box.points[free[a]]);
+        for (int b = 0; b < n; ++b) {
+            p.K(a, b) = K(free[a], free[b]);
+            p.M(a, b) = m.matrix(free[a], free[b]);
+        }
+    }
+    return p;
+}
+
+/// The nodes with 0 < x < L (the ends x = 0 and x = L stay at 0).
+std::vector<int> interiorNodes(const test::TetBox& box, double L) {
+    std::vector<int> free;
+    for (std::size_t i = 0; i < box.points.size(); ++i)
+        if (box.points[i].x() > 1e-12 && box.points[i].x() < L - 1e-12)
+            free.push_back(static_cast<int>(i));
+    return free;
+}
+
 // The first mode of the heat equation rho du/dt = D u'' on [0, L], u(0) =
 // u(L) = 0, decays as exp(-lambda t), lambda = D pi^2 / (rho L^2). Errors: P1
 // in space (the Rayleigh quotient with the consistent mass overestimates
@@ -194,28 +231,9 @@ TEST(TetrahedronDiffusion, FirstModeDecaysAsTheHeatEquation) {
               diffusion + std::string(" constantDiffusionCoefficient=\"2\"/>") +
                   R"(<MeshMatrixMass name="capacity" template="Vec1,Vec3" massDensity="3" topology="@../mesh"
                      geometryState="@../geometry"/>)"));
-    MechanicalSystem& system = test::firstSystem(*sim);
-    Configuration q;
-    DofVector v;
-    system.gather(q, v);
-    const Eigen::MatrixXd K = stiffnessOf(diffusionOf(system), system, q);
-    DenseAccumulator m(system.dofCount());
-    system.masses.front()->addMassMatrix(q, m, 1.0);
-    // The interior nodes (0 < x < L) are free; the ends stay 0.
-    std::vector<int> free;
-    for (std::size_t i = 0; i < box.points.size(); ++i)
-        if (box.points[i].x() > 1e-12 && box.points[i].x() < L - 1e-12)
-            free.push_back(static_cast<int>(i));
-    const int n = static_cast<int>(free.size());
-    Eigen::MatrixXd Kf(n, n), Mf(n, n);
-    Eigen::VectorXd u0(n);
-    for (int a = 0; a < n; ++a) {
-        u0[a] = mode(box.points[free[a]]);
-        for (int b = 0; b < n; ++b) {
-            Kf(a, b) = K(free[a], free[b]);
-            Mf(a, b) = m.matrix(free[a], free[b]);
-        }
-    }
+    const FreeProblem p = freeProblem(*sim, box, interiorNodes(box, L), mode);
+    const Eigen::MatrixXd &Kf = p.K, &Mf = p.M;
+    const Eigen::VectorXd& u0 = p.u0;
     const double rayleigh = u0.dot(Kf * u0) / u0.dot(Mf * u0);
     const double t = 0.1, h = 1e-4;
     const int steps = static_cast<int>(std::lround(t / h));
@@ -240,11 +258,11 @@ TEST(TetrahedronDiffusion, EulerImplicitFirstOrderIsBackwardEulerOfTheHeatEquati
     const auto mode = [&](const Vec3& x) {
         return std::sin(pi * x.x() / L);
     };
+    const std::vector<int> free = interiorNodes(box, L);
     std::string ends;
-    std::vector<int> free;
-    for (std::size_t i = 0; i < box.points.size(); ++i) {
-        if (box.points[i].x() > 1e-12 && box.points[i].x() < L - 1e-12)
-            free.push_back(static_cast<int>(i));
+    for (std::size_t i = 0, k = 0; i < box.points.size(); ++i) {
+        if (k < free.size() && free[k] == static_cast<int>(i))
+            ++k;
         else
             ends += std::to_string(i) + " ";
     }
@@ -259,24 +277,9 @@ TEST(TetrahedronDiffusion, EulerImplicitFirstOrderIsBackwardEulerOfTheHeatEquati
                                <SparseLDLSolver/>)");
     xml.replace(xml.find(R"(gravity="0 0 0")"), 15, R"(gravity="0 0 0" dt="1e-4")");
     auto sim = test::makeSimulation(xml);
-    MechanicalSystem& system = test::firstSystem(*sim);
-    Configuration q;
-    DofVector v;
-    system.gather(q, v);
-    const Eigen::MatrixXd K = stiffnessOf(diffusionOf(system), system, q);
-    DenseAccumulator m(system.dofCount());
-    system.masses.front()->addMassMatrix(q, m, 1.0);
+    const FreeProblem p = freeProblem(*sim, box, free, mode);
+    const Eigen::VectorXd expected = implicitEuler(p.M, p.K, p.u0, h, steps);
     const int n = static_cast<int>(free.size());
-    Eigen::MatrixXd Kf(n, n), Mf(n, n);
-    Eigen::VectorXd u0(n);
-    for (int a = 0; a < n; ++a) {
-        u0[a] = mode(box.points[free[a]]);
-        for (int b = 0; b < n; ++b) {
-            Kf(a, b) = K(free[a], free[b]);
-            Mf(a, b) = m.matrix(free[a], free[b]);
-        }
-    }
-    const Eigen::VectorXd expected = implicitEuler(Mf, Kf, u0, h, steps);
     for (int k = 0; k < steps; ++k)
         sim->step();
     const std::vector<Vec3> u = test::componentAt<MechanicalState>(*sim, "/root/heat/u").centers();
