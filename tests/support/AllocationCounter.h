@@ -1,7 +1,9 @@
 #pragma once
 /// Counts heap allocations while a simulation steps: MuJoCo's discipline that
 /// a warmed-up time step allocates nothing. Linking this (by calling it)
-/// replaces the global operator new of the test program with a counting one.
+/// replaces the global operator new of the test program with a counting one
+/// (under ThreadSanitizer, whose runtime owns operator new, it counts through
+/// the sanitizer allocator's malloc hook instead).
 
 #include "framework/simulation/Simulation.h"
 
