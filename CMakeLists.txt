@@ -17,11 +17,20 @@ option(FLEXGRAPH_BUILD_TESTS "Build the test suite" ON)
 option(FLEXGRAPH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FLEXGRAPH_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 set(FLEXGRAPH_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(FLEXGRAPH_PRECOMPILE_HEADERS "Precompile the standard, Eigen and GoogleTest headers once per target" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  # GCC 12 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105651).
+  # GCC 12 reports a false -Wrestrict inside std::string's operator+ (GCC bug
+  # 105651). With a precompiled header the same false positive also comes out
+  # as -Wstringop-overflow and -Warray-bounds: code restored from a PCH loses
+  # its system-header mark, so libstdc++'s inlined memcpy is diagnosed. The
+  # clang builds (asan, tsan) keep their own bounds checks, and
+  # -DFLEXGRAPH_PRECOMPILE_HEADERS=OFF brings GCC's back.
   add_compile_options(-Wno-restrict)
+  if(FLEXGRAPH_PRECOMPILE_HEADERS)
+    add_compile_options(-Wno-stringop-overflow -Wno-array-bounds)
+  endif()
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # The libraries are shared: without this, every call between two functions
@@ -57,6 +66,7 @@ find_package(Freetype REQUIRED)
 set(FLEXGRAPH_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf CACHE FILEPATH "the colour bars' font")
 
 set(FLEXGRAPH_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+include(FlexgraphPrecompiledHeaders) # flexgraph_precompile_headers(): the build's front-end time
 include(GNUInstallDirs)
 
 add_subdirectory(framework)

@@ -2,6 +2,7 @@
 file(GLOB_RECURSE COMPONENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flexgraph_components SHARED ${COMPONENT_SOURCES})
 add_library(flexgraph::components ALIAS flexgraph_components)
+flexgraph_precompile_headers(flexgraph_components)
 target_link_libraries(flexgraph_components PUBLIC flexgraph_framework)
 target_link_libraries(flexgraph_components PRIVATE nlohmann_json::nlohmann_json)
 # VTK XML meshes: tinyxml2 for the XML, zlib for vtkZLibDataCompressor blocks.

@@ -3,6 +3,7 @@
 file(GLOB_RECURSE FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(flexgraph_framework SHARED ${FRAMEWORK_SOURCES})
 add_library(flexgraph::framework ALIAS flexgraph_framework)
+flexgraph_precompile_headers(flexgraph_framework)
 target_include_directories(flexgraph_framework PUBLIC $<BUILD_INTERFACE:${FLEXGRAPH_ROOT}>)
 target_link_libraries(flexgraph_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json # ResultReporter.h

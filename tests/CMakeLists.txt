@@ -3,13 +3,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# AllocationCounter.cpp replaces operator new in the programs that call it.
+# AllocationCounter.cpp replaces operator new in the programs that call it
+# (under ThreadSanitizer it hooks the sanitizer allocator instead).
 add_library(flexgraph_test_support STATIC support/TestScene.cpp support/AllocationCounter.cpp)
 target_include_directories(flexgraph_test_support PUBLIC ${FLEXGRAPH_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexgraph_test_support PUBLIC flexgraph_components GTest::gtest)
 target_compile_definitions(flexgraph_test_support PUBLIC
   FLEXGRAPH_SOURCE_DIR="${FLEXGRAPH_ROOT}"
   FLEXGRAPH_BINARY="$<TARGET_FILE:flexgraph>")
+# The test programs compile with this library's PCH (REUSE_FROM below), which
+# GCC accepts only if built with their -fPIE, not a library's -fPIC.
+set_target_properties(flexgraph_test_support PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_compile_options(flexgraph_test_support PRIVATE -fPIE)
+flexgraph_precompile_headers(flexgraph_test_support TESTS)
 
 # Programs whose tests take over 20 s on the 2-core machine: ctest label "slow"
 # (ctest -LE slow leaves them out).
@@ -21,6 +27,7 @@ foreach(area unit verification cli planner render)
     get_filename_component(name ${source} NAME_WE)
     add_executable(${area}_${name} ${source})
     target_link_libraries(${area}_${name} PRIVATE flexgraph_test_support GTest::gtest_main)
+    flexgraph_reuse_precompiled_headers(${area}_${name} flexgraph_test_support)
     add_dependencies(${area}_${name} flexgraph)
     set(labels "")
     if(${area}_${name} IN_LIST FLEXGRAPH_SLOW_TESTS)
