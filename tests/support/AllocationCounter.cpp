@@ -31,7 +31,8 @@ namespace {
 void onMalloc(const volatile void*, std::size_t) {
     countAllocation();
 }
-void onFree(const volatile void*) {}
+void onFree(const volatile void*) {
+}
 
 // Installed before main: the hooks must be in place before any thread starts.
 const bool hooksInstalled = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree) > 0;
@@ -47,7 +48,8 @@ void installHooks() {
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
 namespace {
-void installHooks() {}
+void installHooks() {
+}
 } // namespace
 
 void* operator new(std::size_t n) {
