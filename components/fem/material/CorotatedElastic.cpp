@@ -3,11 +3,52 @@
 #include <cmath>
 #include <limits>
 
+#include "components/fem/material/PolarRotation.h"
+
 namespace flexgraph::fem {
 
 namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+/// The 3 x 9 map T with T vec(dF) = axial(R^T dF - dF^T R); its transpose
+/// maps w to vec(R [w]x). Row k holds R's column k+2 at F's column k+1 and
+/// minus R's column k+1 at F's column k+2 (indices mod 3).
+Eigen::Matrix<double, 3, 9> twistMap(const Mat3& R) {
+    Eigen::Matrix<double, 3, 9> T = Eigen::Matrix<double, 3, 9>::Zero();
+    for (int k = 0; k < 3; ++k) {
+        const int next = (k + 1) % 3, last = (k + 2) % 3;
+        for (int m = 0; m < 3; ++m) {
+            T(k, vecIndex(m, next)) = R(m, last);
+            T(k, vecIndex(m, last)) = -R(m, next);
+        }
+    }
+    return T;
+}
 } // namespace
+
+bool CorotatedElastic::evaluateByPolarIteration(const Mat3& F, bool withTangent, Evaluation& e) const {
+    Mat3 R;
+    if (!polarRotation(F, R))
+        return false;
+    const Mat3 S = R.transpose() * F; // symmetric to round-off
+    const double strainTrace = S.trace() - 3;
+    e.energy = mu * (F - R).squaredNorm() + 0.5 * lambda * strainTrace * strainTrace;
+    e.stress = 2 * mu * (F - R) + lambda * strainTrace * R;
+    if (withTangent) {
+        // dP = 2 mu dF + (lambda tr(S - I) - 2 mu) dR + lambda tr(R^T dF) R,
+        // with dR = R [w]x: the skew part of R^T dF = [w]x S + dS gives
+        // (tr S I - S) w = axial(R^T dF - dF^T R) = T vec(dF), so
+        // vec(dR) = T^T (tr S I - S)^-1 T vec(dF): symmetric, rank 3.
+        const Mat3 symmetric = 0.5 * (S + S.transpose());
+        const Mat3 twistInverse = (symmetric.trace() * Mat3::Identity() - symmetric).inverse();
+        const Eigen::Matrix<double, 3, 9> T = twistMap(R);
+        const Eigen::Matrix<double, 3, 9> GT = twistInverse * T;
+        e.tangent.noalias() = (lambda * strainTrace - 2 * mu) * T.transpose().lazyProduct(GT);
+        e.tangent.noalias() += lambda * vec(R) * vec(R).transpose();
+        e.tangent.diagonal().array() += 2 * mu;
+    }
+    return true;
+}
 
 double CorotatedElastic::energyOf(const Vec3& s) const {
     const double trace = s.sum() - 3;
@@ -51,15 +92,28 @@ Mat9 CorotatedElastic::tangentOf(const SignedSvd& svd) const {
     return k.lazyProduct(W);
 }
 
-CorotatedElastic::Evaluation CorotatedElastic::evaluate(const Mat3& F, bool withTangent) const {
+CorotatedElastic::Evaluation CorotatedElastic::outOfRangeEvaluation(bool withTangent) {
     Evaluation e;
-    if (outOfRange(F)) {
-        e.energy = std::numeric_limits<double>::infinity();
-        e.stress = Mat3::Constant(nan);
-        if (withTangent)
-            e.tangent = Mat9::Constant(nan);
-        return e;
-    }
+    e.energy = std::numeric_limits<double>::infinity();
+    e.stress = Mat3::Constant(nan);
+    if (withTangent)
+        e.tangent = Mat9::Constant(nan);
+    return e;
+}
+
+CorotatedElastic::Evaluation CorotatedElastic::evaluate(const Mat3& F, bool withTangent) const {
+    if (outOfRange(F))
+        return outOfRangeEvaluation(withTangent);
+    Evaluation e;
+    if (!evaluateByPolarIteration(F, withTangent, e))
+        e = evaluateBySvd(F, withTangent);
+    return e;
+}
+
+CorotatedElastic::Evaluation CorotatedElastic::evaluateBySvd(const Mat3& F, bool withTangent) const {
+    if (outOfRange(F))
+        return outOfRangeEvaluation(withTangent);
+    Evaluation e;
     const SignedSvd svd = signedSvd(F);
     e.energy = energyOf(svd.sigma);
     e.stress = svd.U * principalStress(svd.sigma).asDiagonal() * svd.V.transpose();
@@ -69,9 +123,7 @@ CorotatedElastic::Evaluation CorotatedElastic::evaluate(const Mat3& F, bool with
 }
 
 double CorotatedElastic::energy(const Mat3& F) const {
-    if (outOfRange(F))
-        return std::numeric_limits<double>::infinity();
-    return energyOf(signedSvd(F).sigma);
+    return evaluate(F, false).energy;
 }
 
 Mat3 CorotatedElastic::stress(const Mat3& F) const {
@@ -79,9 +131,7 @@ Mat3 CorotatedElastic::stress(const Mat3& F) const {
 }
 
 Mat9 CorotatedElastic::tangent(const Mat3& F) const {
-    if (outOfRange(F))
-        return Mat9::Constant(nan);
-    return tangentOf(signedSvd(F));
+    return evaluate(F, true).tangent;
 }
 
 Mat3 CorotatedElastic::corotatedStrain(const Mat3& F) {

@@ -23,6 +23,15 @@
 /// too (s_3 < 0 pushes the element back); R then jumps where s_2 = -s_3, and
 /// the twist eigenvalue's denominator is kept away from 0 there by
 /// minimumTwistDenominator.
+///
+/// Evaluation: R by the polar Newton iteration (PolarRotation.h) where F is
+/// well conditioned, and the tangent in closed form from R and S = R^T F,
+///   dP/dF = 2 mu I + lambda vec(R) vec(R)^T
+///           + (lambda tr(S - I) - 2 mu) T^T (tr(S) I - S)^-1 T,
+/// T vec(dF) = axial(R^T dF - dF^T R) (the same twist eigenvalues as above,
+/// in F's own basis); elsewhere (inverted, nearly flat) by the signed SVD.
+/// The two agree to round-off (tests/unit/test_corotated_elastic.cpp); the
+/// iteration is several times cheaper than Eigen's 3 x 3 JacobiSVD.
 
 #include "components/fem/material/HyperelasticTensor.h"
 #include "components/fem/material/SignedSvd.h"
@@ -46,8 +55,11 @@ struct CorotatedElastic {
     double energy(const Mat3& F) const;
     Mat3 stress(const Mat3& F) const;
     Mat9 tangent(const Mat3& F) const;
-    /// All three from one SVD; the tangent only when withTangent.
+    /// All three from one rotation; the tangent only when withTangent.
     Evaluation evaluate(const Mat3& F, bool withTangent) const;
+    /// The same from the signed SVD, whatever F: the path of inverted and
+    /// nearly flat elements, and the reference the iteration is tested against.
+    Evaluation evaluateBySvd(const Mat3& F, bool withTangent) const;
 
     /// R (the rotation of the signed SVD) and the corotated strain R^T F - I (symmetric).
     static Mat3 corotatedStrain(const Mat3& F);
@@ -57,6 +69,9 @@ private:
     double energyOf(const Vec3& s) const;
     Vec3 principalStress(const Vec3& s) const;
     Mat9 tangentOf(const SignedSvd& svd) const;
+    /// evaluate() through polarRotation; false when F is left to the SVD.
+    static Evaluation outOfRangeEvaluation(bool withTangent);
+    bool evaluateByPolarIteration(const Mat3& F, bool withTangent, Evaluation& e) const;
 };
 
 } // namespace flexgraph::fem
