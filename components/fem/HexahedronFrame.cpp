@@ -27,6 +27,8 @@
 #include <Eigen/Core>
 #include <Eigen/SVD>
 
+#include "components/fem/material/PolarRotation.h"
+
 namespace flexgraph::fem::hex {
 
 namespace {
@@ -66,8 +68,14 @@ Vec3 skewPart(const Mat3& a) {
     return Vec3(a(2, 1) - a(1, 2), a(0, 2) - a(2, 0), a(1, 0) - a(0, 1));
 }
 
-/// The polar decomposition M = Q S of a matrix with det M > 0.
+/// The polar decomposition M = Q S of a matrix with det M > 0: by Newton's
+/// iteration where it is well conditioned, else by the SVD.
 void polarDecomposition(const Mat3& m, Mat3& rotation, Mat3& stretch) {
+    if (polarRotation(m, rotation)) {
+        const Mat3 s = rotation.transpose() * m;
+        stretch = 0.5 * (s + s.transpose());
+        return;
+    }
     const Eigen::JacobiSVD<Mat3> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
     rotation = svd.matrixU() * svd.matrixV().transpose();
     stretch = svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose();

@@ -3,8 +3,9 @@
 /// symmetric positive definite) of a 3 x 3 matrix with det F > 0, by the
 /// scaled Newton iteration (Higham 1986, "Computing the polar decomposition,
 /// with applications"):
-///   X_0 = F,  X_{k+1} = (g_k X_k + X_k^-T / g_k) / 2,  g_k = |det X_k|^(-1/3),
-/// which converges quadratically to R. It is what the corotated element
+///   X_0 = F,  X_{k+1} = (g_k X_k + X_k^-T / g_k) / 2,  g_k = (det X_k)^(-1/3)
+/// (g_k = 1 once det X_k is within 1e-2 of 1), which converges quadratically
+/// to R. It is what the corotated element
 /// needs of the SVD (R, and S = R^T F for the tangent) at a fraction of the
 /// cost of Eigen's 3 x 3 JacobiSVD: about four iterations of a cofactor
 /// inverse near the rest shape.
@@ -29,16 +30,11 @@ inline constexpr double polarIterationMinimumConditioning = 1e-4;
 /// when F is not well conditioned enough for the iteration (see above).
 inline bool polarRotation(const Mat3& F, Mat3& R) {
     const double size = F.norm();
-    const double det = F.determinant();
-    if (!(det > polarIterationMinimumConditioning * size * size * size))
-        return false;
     // Each iteration squares the relative error; once the step is below
     // 1e-9, the iterate is within about 1e-18 of R, under round-off.
     constexpr double converged = 1e-9;
     constexpr int maxIterations = 30;
     Mat3 X = F;
-    double detX = det;
-    double step = 1;
     for (int k = 0; k < maxIterations; ++k) {
         // X^-T = cofactor(X) / det X; the cofactor of a 3 x 3 matrix is the
         // matrix of cross products of its columns.
@@ -46,19 +42,20 @@ inline bool polarRotation(const Mat3& F, Mat3& R) {
         cofactor.col(0) = X.col(1).cross(X.col(2));
         cofactor.col(1) = X.col(2).cross(X.col(0));
         cofactor.col(2) = X.col(0).cross(X.col(1));
+        const double det = X.col(0).dot(cofactor.col(0));
+        if (k == 0 ? !(det > polarIterationMinimumConditioning * size * size * size) : !(det > 0))
+            return false;
         // The scaling speeds up the first iterations of a strongly stretched
-        // F; near convergence (g ~ 1) it is dropped, as it only adds round-off.
-        const double g = step > 1e-2 ? std::cbrt(1 / detX) : 1.0;
-        const Mat3 next = 0.5 * (g * X + cofactor / (g * detX));
-        step = (next - X).norm();
+        // or compressed X; near det X = 1 (most elements, from the start) it
+        // is left out, as it only costs a cube root.
+        const double g = std::abs(det - 1) > 1e-2 ? std::cbrt(1 / det) : 1.0;
+        const Mat3 next = 0.5 * (g * X + cofactor / (g * det));
+        const double step = (next - X).squaredNorm();
         X = next;
-        if (step < converged * std::sqrt(3.0)) {
+        if (step < 3 * converged * converged) {
             R = X;
             return true;
         }
-        detX = X.determinant();
-        if (!(detX > 0))
-            return false;
     }
     return false;
 }
