@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # AllocationCounter.cpp replaces operator new in the programs that call it
-# (under ThreadSanitizer it hooks the sanitizer allocator instead).
+# (not under ThreadSanitizer, which owns operator new: no count there).
 add_library(flexgraph_test_support STATIC support/TestScene.cpp support/AllocationCounter.cpp)
 target_include_directories(flexgraph_test_support PUBLIC ${FLEXGRAPH_ROOT} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(flexgraph_test_support PUBLIC flexgraph_components GTest::gtest)

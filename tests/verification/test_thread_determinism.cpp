@@ -143,6 +143,8 @@ TEST(ThreadDeterminism, ASimulationIsBitIdentical) {
 }
 
 TEST(ThreadDeterminism, AStepWithWorkerThreadsAllocatesNothing) {
+    if (!test::countsAllocations())
+        GTEST_SKIP() << "no allocation count under ThreadSanitizer (the release and asan runs check it)";
     PoolThreads pool(2);
     auto sim = test::makeSimulation(
         barScene(R"(<TetrahedronFEMForceField method="large" youngModulus="2e6" poissonRatio="0.45"/>)", true));
