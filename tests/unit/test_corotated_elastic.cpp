@@ -18,15 +18,14 @@
 #include "components/fem/material/CorotatedElastic.h"
 #include "components/fem/material/PolarRotation.h"
 
+#include "support/RandomRotation.h"
+
 namespace flexgraph::fem {
 namespace {
 
 constexpr double mu = 3.4e5, lambda = 3.1e6; // Pa: E = 1 MPa, nu = 0.45
 
-Mat3 rotation(std::mt19937& rng) {
-    std::normal_distribution<double> n(0, 1);
-    return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-}
+using test::randomRotation;
 
 /// R1 diag(s) R2 with det > 0: near rest, stretched, strongly anisotropic.
 std::vector<Mat3> wellConditioned() {
@@ -37,12 +36,12 @@ std::vector<Mat3> wellConditioned() {
                                        {5, 0.3, 0.2}, {1 + 1e-12, 1, 1 - 1e-12}, {0.05, 0.05, 0.05}, {10, 1, 0.1}};
     for (const Vec3& s : spectra)
         for (int k = 0; k < 20; ++k)
-            out.push_back(rotation(rng) * s.asDiagonal() * rotation(rng).transpose());
+            out.push_back(randomRotation(rng) * s.asDiagonal() * randomRotation(rng).transpose());
     for (int k = 0; k < 200; ++k) {
         Mat3 h;
         for (int i = 0; i < 9; ++i)
             h.data()[i] = u(rng);
-        out.push_back(rotation(rng) * (Mat3::Identity() + 0.2 * h));
+        out.push_back(randomRotation(rng) * (Mat3::Identity() + 0.2 * h));
     }
     out.push_back(Mat3::Identity());
     return out;
@@ -114,7 +113,7 @@ TEST(CorotatedElastic, StressAndTangentAreTheEnergysDerivatives) {
     const CorotatedElastic polar{mu, lambda, false}, svd{mu, lambda, true};
     std::vector<Mat3> samples = {Mat3::Identity(), Mat3(Vec3(1.3, 0.9, 0.7).asDiagonal())};
     for (int k = 0; k < 10; ++k)
-        samples.push_back(rotation(rng) * Vec3(1.4, 0.8, 0.6).asDiagonal() * rotation(rng).transpose());
+        samples.push_back(randomRotation(rng) * Vec3(1.4, 0.8, 0.6).asDiagonal() * randomRotation(rng).transpose());
     for (const Mat3& F : samples) {
         Mat3 R;
         ASSERT_TRUE(polarRotation(F, R)); // these take the iteration
@@ -122,7 +121,7 @@ TEST(CorotatedElastic, StressAndTangentAreTheEnergysDerivatives) {
     }
     // Inverted elements (svd only) take the SVD path.
     for (int k = 0; k < 10; ++k) {
-        const Mat3 F = rotation(rng) * Vec3(1.2, 0.9, -0.3).asDiagonal() * rotation(rng).transpose();
+        const Mat3 F = randomRotation(rng) * Vec3(1.2, 0.9, -0.3).asDiagonal() * randomRotation(rng).transpose();
         expectDerivativesOfEnergy(svd, F);
     }
 }

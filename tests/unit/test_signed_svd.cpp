@@ -12,13 +12,12 @@
 
 #include "components/fem/material/SignedSvd.h"
 
+#include "support/RandomRotation.h"
+
 namespace flexgraph::fem {
 namespace {
 
-Mat3 rotation(std::mt19937& rng) {
-    std::normal_distribution<double> n(0, 1);
-    return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-}
+using test::randomRotation;
 
 /// Matrices R1 diag(s) R2 with chosen singular values, and random ones.
 std::vector<Mat3> samples() {
@@ -30,7 +29,7 @@ std::vector<Mat3> samples() {
                                        {1, 1, 1e-8},    {0.5, 0.5, 0.5}, {2, 2, -2},    {1 + 1e-12, 1, 1 - 1e-12}};
     for (const Vec3& s : spectra)
         for (int k = 0; k < 20; ++k)
-            out.push_back(rotation(rng) * s.asDiagonal() * rotation(rng).transpose());
+            out.push_back(randomRotation(rng) * s.asDiagonal() * randomRotation(rng).transpose());
     for (int k = 0; k < 500; ++k) {
         Mat3 F;
         for (int i = 0; i < 9; ++i)
