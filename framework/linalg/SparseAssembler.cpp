@@ -1,6 +1,7 @@
 #include "framework/linalg/SparseAssembler.h"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace flexgraph {
@@ -30,27 +31,37 @@ void SparseAssembler::configure(int size, const std::vector<std::uint8_t>& fixed
 
 void SparseAssembler::begin() {
     cursor_ = 0;
+    sourceAdds_.clear();
     matchesPattern_ = patternValid_;
     assembling_ = true;
 }
 
-void SparseAssembler::add(int row, int col, double value) {
+namespace {
+
+/// Pattern versions are unique over all assemblers, so that a solver or a
+/// plan that remembers one cannot confuse two assemblers.
+std::uint64_t nextPatternVersion() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
+
+} // namespace
+
+template <class Emit>
+void SparseAssembler::forEachTarget(int row, int col, Emit&& emit) const {
     const DofMap::Role rr = map_->role(row), rc = map_->role(col);
     if (rr == DofMap::Role::Free && rc == DofMap::Role::Free) {
         if (row >= col) // the upper triangle is stored by symmetry
-            record(row, col, value);
+            emit(row, col, nullptr, nullptr);
         return;
     }
-    if (rr != DofMap::Role::Fixed && rc != DofMap::Role::Fixed)
-        addThroughMap(row, col, value);
-}
-
-void SparseAssembler::addThroughMap(int row, int col, double value) {
+    if (rr == DofMap::Role::Fixed || rc == DofMap::Role::Fixed)
+        return;
     // Both (row, col) and (col, row) arrive; each lands where it maps, and the
     // lower triangle of P^T H P keeps what falls on or below the diagonal.
     const DofMap::Term self[2] = {{row, 1.0}, {col, 1.0}};
-    const bool rowSlave = map_->role(row) == DofMap::Role::Slave;
-    const bool colSlave = map_->role(col) == DofMap::Role::Slave;
+    const bool rowSlave = rr == DofMap::Role::Slave;
+    const bool colSlave = rc == DofMap::Role::Slave;
     const DofMap::Term* rb = rowSlave ? map_->termsBegin(row) : &self[0];
     const DofMap::Term* re = rowSlave ? map_->termsEnd(row) : &self[0] + 1;
     const DofMap::Term* cb = colSlave ? map_->termsBegin(col) : &self[1];
@@ -60,7 +71,70 @@ void SparseAssembler::addThroughMap(int row, int col, double value) {
             continue;
         for (const DofMap::Term* c = cb; c != ce; ++c)
             if (map_->isFree(c->master) && r->master >= c->master)
-                record(r->master, c->master, r->coefficient * c->coefficient * value);
+                emit(r->master, c->master, rowSlave ? r : nullptr, colSlave ? c : nullptr);
+    }
+}
+
+void SparseAssembler::add(int row, int col, double value) {
+    forEachTarget(row, col, [&](int r, int c, const DofMap::Term* rowTerm, const DofMap::Term* colTerm) {
+        if (rowTerm == nullptr && colTerm == nullptr) {
+            record(r, c, value);
+            return;
+        }
+        const double a = rowTerm != nullptr ? rowTerm->coefficient : 1.0;
+        const double b = colTerm != nullptr ? colTerm->coefficient : 1.0;
+        record(r, c, a * b * value);
+    });
+}
+
+void SparseAssembler::addLowerTriangle(const SparseAssembler& source, double scale) {
+    if (!assembling_ || source.assembling_ || !source.patternValid_ || source.size_ != size_ || &source == this)
+        throw std::logic_error("SparseAssembler::addLowerTriangle: the source must be another finished assembler of "
+                               "the same size, added between begin() and finish()");
+    sourceAdds_.push_back({&source, source.patternVersion_, scale});
+}
+
+template <class Visit>
+void SparseAssembler::forEachSourceTarget(const SparseMatrix& lower, Visit&& visit) const {
+    const int* outer = lower.outerIndexPtr();
+    const int* inner = lower.innerIndexPtr();
+    for (int col = 0; col < lower.cols(); ++col)
+        for (int k = outer[col]; k < outer[col + 1]; ++k) {
+            const int row = inner[k];
+            const auto emit = [&](int r, int c, const DofMap::Term* rowTerm, const DofMap::Term* colTerm) {
+                visit(k, r, c, rowTerm, colTerm);
+            };
+            forEachTarget(row, col, emit);
+            if (row != col)
+                forEachTarget(col, row, emit);
+        }
+}
+
+bool SparseAssembler::sourcesMatchPattern() const {
+    if (sourceAdds_.size() != patternSources_.size())
+        return false;
+    for (std::size_t j = 0; j < sourceAdds_.size(); ++j)
+        if (sourceAdds_[j].source != patternSources_[j].source || sourceAdds_[j].version != patternSources_[j].version)
+            return false;
+    return true;
+}
+
+void SparseAssembler::addSources(double* values) const {
+    for (std::size_t j = 0; j < sourceAdds_.size(); ++j) {
+        const double scale = sourceAdds_[j].scale;
+        const double* source = sourceAdds_[j].source->matrix_.valuePtr();
+        for (std::size_t t = planBegin_[j]; t < planBegin_[j + 1]; ++t) {
+            const PlanTerm& p = plan_[t];
+            const double value = scale * source[p.sourceEntry];
+            if (p.rowTerm < 0 && p.colTerm < 0) {
+                values[p.slot] += value;
+                continue;
+            }
+            // The coefficients as add() applies them: a b (scale A_ij).
+            const double a = p.rowTerm >= 0 ? map_->coefficient(p.rowTerm) : 1.0;
+            const double b = p.colTerm >= 0 ? map_->coefficient(p.colTerm) : 1.0;
+            values[p.slot] += a * b * value;
+        }
     }
 }
 
@@ -124,15 +198,18 @@ void SparseAssembler::addBlock(int row, int col, const Mat3& block) {
 }
 
 void SparseAssembler::finish() {
-    if (matchesPattern_ && cursor_ != patternKeys_.size()) {
-        // A shorter pass that matched so far: its keys are the pattern's prefix.
-        keys_.assign(patternKeys_.begin(), patternKeys_.begin() + static_cast<long>(cursor_));
+    const bool sequenceMatches = matchesPattern_ && cursor_ == patternKeys_.size();
+    if (!sequenceMatches || !sourcesMatchPattern()) {
+        // A pass that matched so far (shorter, or with other sources): its
+        // keys are the pattern's prefix, which the replay did not store.
+        if (matchesPattern_)
+            keys_.assign(patternKeys_.begin(), patternKeys_.begin() + static_cast<long>(cursor_));
         matchesPattern_ = false;
-    }
-    if (!matchesPattern_)
         rebuildPattern();
+    }
     double* values = matrix_.valuePtr();
     std::fill(values, values + matrix_.nonZeros(), 0.0);
+    addSources(values);
     for (std::size_t i = 0; i < cursor_; ++i)
         values[slots_[i]] += values_[i];
     for (int d = 0; d < size_; ++d)
@@ -149,10 +226,15 @@ void SparseAssembler::addToDiagonal(const DofVector& shift) {
 }
 
 void SparseAssembler::rebuildPattern() {
-    // Unique keys of this pass plus every diagonal entry, sorted column-major.
+    // Unique keys of this pass, of its sources and every diagonal entry,
+    // sorted column-major.
     std::vector<std::uint64_t> unique(keys_.begin(), keys_.begin() + static_cast<long>(cursor_));
     for (int d = 0; d < size_; ++d)
         unique.push_back(key(d, d));
+    for (const SourceAdd& s : sourceAdds_)
+        forEachSourceTarget(s.source->matrix_, [&](int, int r, int c, const DofMap::Term*, const DofMap::Term*) {
+            unique.push_back(key(r, c));
+        });
     std::sort(unique.begin(), unique.end());
     unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
 
@@ -180,8 +262,22 @@ void SparseAssembler::rebuildPattern() {
     for (int d = 0; d < size_; ++d)
         diagonalSlots_[d] = slotOf(key(d, d));
 
+    plan_.clear();
+    planBegin_.assign(1, 0);
+    const auto termIndex = [&](const DofMap::Term* t) {
+        return t != nullptr ? map_->termIndex(t) : -1;
+    };
+    for (const SourceAdd& s : sourceAdds_) {
+        forEachSourceTarget(s.source->matrix_,
+                            [&](int k, int r, int c, const DofMap::Term* rowTerm, const DofMap::Term* colTerm) {
+                                plan_.push_back({k, slotOf(key(r, c)), termIndex(rowTerm), termIndex(colTerm)});
+                            });
+        planBegin_.push_back(plan_.size());
+    }
+    patternSources_ = sourceAdds_;
+
     patternValid_ = true;
-    ++patternVersion_;
+    patternVersion_ = nextPatternVersion();
 }
 
 void SparseAssembler::multiply(const DofVector& x, DofVector& y) const {

@@ -15,6 +15,10 @@
 /// rows and columns are dropped, and each entry at a slave DOF is redirected
 /// to its masters with the slave terms' coefficients, so the matrix built is
 /// P^T H P. Eliminated DOFs keep a unit diagonal.
+///
+/// A whole assembled matrix (a step's mass and damping, constant over its
+/// Newton iterations) is added by addLowerTriangle: through a slot plan kept
+/// with the pattern, a product per entry, with no key to record or compare.
 
 #include <cstdint>
 #include <vector>
@@ -47,6 +51,13 @@ public:
     /// Adds `value` to every diagonal entry of a free DOF (a regularising shift).
     /// Call between begin() and finish() or after finish().
     void addToDiagonal(const DofVector& values);
+    /// Adds scale * A for the symmetric A that `source` assembled (finished,
+    /// of this size), as add() would add its entries one by one: through the
+    /// DOF map, with the coefficients current at finish(). The values are
+    /// read at finish(), before this pass's own entries are summed, so
+    /// `source` must stay alive and unchanged until then. Call between
+    /// begin() and finish(); the sources, in order, are part of the pattern.
+    void addLowerTriangle(const SparseAssembler& source, double scale);
     void finish();
 
     /// The lower triangle (with the diagonal) of the assembled matrix.
@@ -75,7 +86,18 @@ private:
         recordNew(i, k, value);
     }
     void recordNew(std::size_t i, std::uint64_t k, double value);
-    void addThroughMap(int row, int col, double value);
+    /// Calls emit(row', col', rowTerm, colTerm) for each lower-triangle entry
+    /// of P^T H P that H(row, col) lands on; a term is null where the DOF is
+    /// free (coefficient 1), else the slave term whose coefficient scales it.
+    template <class Emit>
+    void forEachTarget(int row, int col, Emit&& emit) const;
+    /// Calls visit(k, row', col', rowTerm, colTerm) for the targets of each
+    /// entry k of a source's lower triangle and of its mirror.
+    template <class Visit>
+    void forEachSourceTarget(const SparseMatrix& lower, Visit&& visit) const;
+    bool sourcesMatchPattern() const;
+    /// values += each source's planned share, in the order they were added.
+    void addSources(double* values) const;
 
     int size_ = 0;
     const DofMap* map_ = nullptr;
@@ -97,6 +119,23 @@ private:
     std::vector<std::uint64_t> patternKeys_;
     std::vector<int> slots_;
     std::vector<int> diagonalSlots_;
+
+    // Whole matrices added by addLowerTriangle: this pass's, the pattern's
+    // (with the scale unused), and the pattern's plan, per source a range.
+    struct SourceAdd {
+        const SparseAssembler* source;
+        std::uint64_t version; ///< the source's patternVersion()
+        double scale;
+    };
+    struct PlanTerm {
+        int sourceEntry; ///< index into the source matrix's values
+        int slot;        ///< index into matrix_'s values
+        int rowTerm;     ///< the DofMap term scaling it, or -1
+        int colTerm;
+    };
+    std::vector<SourceAdd> sourceAdds_, patternSources_;
+    std::vector<PlanTerm> plan_;
+    std::vector<std::size_t> planBegin_; ///< source j's plan: [planBegin_[j], planBegin_[j + 1])
 };
 
 } // namespace flexgraph

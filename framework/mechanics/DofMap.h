@@ -43,6 +43,9 @@ public:
     void seal();
 
     void setCoefficient(int term, double c) { terms_[static_cast<std::size_t>(term)].coefficient = c; }
+    double coefficient(int term) const { return terms_[static_cast<std::size_t>(term)].coefficient; }
+    /// The index of a term from termsBegin / termsEnd, for coefficient().
+    int termIndex(const Term* t) const { return static_cast<int>(t - terms_.data()); }
 
     int size() const { return static_cast<int>(roles_.size()); }
     Role role(int dof) const { return roles_[static_cast<std::size_t>(dof)]; }
