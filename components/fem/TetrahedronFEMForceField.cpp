@@ -69,8 +69,10 @@ struct EnergyAndForces {
     Mat3 forces;
 };
 
-/// What one element adds in a Newton assembly: its forces and scaled stiffness.
+/// What one element adds in a Newton assembly: its forces and scaled
+/// stiffness, and V W where the energy is asked for too.
 struct ForcesAndStiffness {
+    double energy;
     Mat3 forces;
     Mat12 stiffness;
 };
@@ -244,18 +246,13 @@ public:
     }
 
     void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const override {
-        forEachElementInOrder<ForcesAndStiffness>(
-            elements_.size(),
-            [&](std::size_t k, ForcesAndStiffness& r) {
-                const LinearTetElement& el = elements_[k];
-                const ElementState s = evaluate(el, deformation(q, el), true);
-                r.forces = nodalForces(el, s.stress);
-                r.stiffness = scale * elementStiffness(el, s.tangent);
-            },
-            [&](std::size_t k, const ForcesAndStiffness& r) {
-                scatterForces(elements_[k], r.forces, f);
-                addElementStiffness(elements_[k], r.stiffness, K);
-            });
+        forcesAndStiffness(q, f, K, scale);
+    }
+
+    double energyForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K,
+                                   double scale) const override {
+        const double e = forcesAndStiffness(q, f, K, scale);
+        return std::isnan(e) ? invalidEnergy : e;
     }
 
     void published(const Configuration& q) override {
@@ -355,6 +352,26 @@ private:
             return std::vector<double>(count, v[0]);
         throw ComponentError(field.name() + " has " + std::to_string(v.size()) +
                              " values: give one, or one per tetrahedron (" + std::to_string(count) + ")");
+    }
+
+    /// Adds the forces and scale K; returns the energy (NaN where an element's is).
+    double forcesAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const {
+        double e = 0;
+        forEachElementInOrder<ForcesAndStiffness>(
+            elements_.size(),
+            [&](std::size_t k, ForcesAndStiffness& r) {
+                const LinearTetElement& el = elements_[k];
+                const ElementState s = evaluate(el, deformation(q, el), true);
+                r.energy = el.volume * s.energy;
+                r.forces = nodalForces(el, s.stress);
+                r.stiffness = scale * elementStiffness(el, s.tangent);
+            },
+            [&](std::size_t k, const ForcesAndStiffness& r) {
+                e += r.energy;
+                scatterForces(elements_[k], r.forces, f);
+                addElementStiffness(elements_[k], r.stiffness, K);
+            });
+        return e;
     }
 
     ElementState evaluate(const LinearTetElement& el, const Mat3& F, bool withTangent) const {

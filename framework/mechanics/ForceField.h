@@ -58,6 +58,15 @@ public:
         addForce(q, f);
         addStiffness(q, K, scale);
     }
+    /// energy(q) with addForceAndStiffness(q, f, K, scale) in one pass: a
+    /// Newton solve's first evaluation. The result must equal the separate
+    /// calls (the harness checks it); f and K are unspecified when the energy
+    /// is invalidEnergy.
+    virtual double energyForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K,
+                                           double scale) const {
+        addForceAndStiffness(q, f, K, scale);
+        return energy(q);
+    }
 
     /// Linear viscous damping C (N s/m) at q, added as K += scale * C: the
     /// dissipation potential 1/2 v^T C v. Most force fields have none.

@@ -246,6 +246,14 @@ void MechanicalSystem::addForceAndStiffness(const Configuration& q, DofVector& f
         ff->addForceAndStiffness(q, f, K, scale);
 }
 
+double MechanicalSystem::energyForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K,
+                                                 double scale) const {
+    double e = 0;
+    for (const ForceField* ff : forceFields)
+        e += ff->energyForceAndStiffness(q, f, K, scale);
+    return e;
+}
+
 void MechanicalSystem::addStiffness(const Configuration& q, MatrixAccumulator& K, double scale,
                                     double loadFactor) const {
     for (const ForceField* f : forceFields) {

@@ -92,6 +92,9 @@ public:
     /// addForce(q, f) and addStiffness(q, K, scale) in one pass over the force
     /// fields (ForceField::addForceAndStiffness), load factor 1.
     void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const;
+    /// energyAndForce(q, f) and the stiffness in one pass over the force
+    /// fields (ForceField::energyForceAndStiffness), load factor 1.
+    double energyForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const;
     void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale, double loadFactor = 1.0) const;
     void addDamping(const Configuration& q, MatrixAccumulator& C, double scale) const;
     bool hasDamping() const;

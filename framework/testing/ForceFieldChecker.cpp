@@ -62,6 +62,12 @@ DerivativeCheck checkForceField(const ForceField& ff, const MechanicalSystem& sy
     ff.addForceAndStiffness(q, combinedForce, combinedStiffness, 1.0);
     r.combinedError = std::max({r.combinedError, n ? (combinedForce - f).cwiseAbs().maxCoeff() / fScale : 0.0,
                                 maxAbs(combinedStiffness.matrix - k) / kScale});
+    combinedForce.setZero();
+    DenseAccumulator allStiffness(n);
+    const double allEnergy = ff.energyForceAndStiffness(q, combinedForce, allStiffness, 1.0);
+    r.combinedError = std::max(
+        {r.combinedError, std::abs(allEnergy - energy) / std::max(std::abs(energy), o.absoluteFloor),
+         n ? (combinedForce - f).cwiseAbs().maxCoeff() / fScale : 0.0, maxAbs(allStiffness.matrix - k) / kScale});
     r.worst = "force at " + system.describeDof(static_cast<int>(fi)) + " (" + text::formatDouble(f[fi]) + " vs " +
               text::formatDouble(forceFd[fi]) + "); stiffness at (" + system.describeDof(static_cast<int>(ki)) + ", " +
               system.describeDof(static_cast<int>(kj)) + ") (" + text::formatDouble(k(ki, kj)) + " vs " +

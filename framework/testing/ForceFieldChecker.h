@@ -2,7 +2,8 @@
 /// The finite-difference harness every force field must pass (SOFA's
 /// ForceField test, Drake's constitutive-model checks): at a configuration q,
 ///   force      f = -dE/dq         against central differences of energy()
-///   combined   energyAndForce(), addForceAndStiffness()   equal to the separate calls
+///   combined   energyAndForce(), addForceAndStiffness(), energyForceAndStiffness()
+///              equal to the separate calls
 ///   stiffness  K =  d2E/dq2       against central differences of addForce()
 /// and K is symmetric. Differences are taken along the DOF increments of
 /// StateTypes.h (world-frame rotation vectors on rigid frames). On rotations
@@ -28,7 +29,7 @@ struct DerivativeCheck {
     double forceError = 0;     ///< max |f - f_fd| / max(|f|, floor)
     double stiffnessError = 0; ///< max |K - K_fd| / max(|K|, floor)
     double symmetryError = 0;  ///< max |K - K^T| / max(|K|, floor)
-    double combinedError = 0;  ///< energyAndForce, addForceAndStiffness against the separate calls, relative
+    double combinedError = 0;  ///< the one-pass calls (energyAndForce, ...) against the separate ones, relative
     std::string worst;         ///< where the largest error is
     bool passed = false;
 };
