@@ -41,6 +41,12 @@ public:
     Data<bool> d_firstOrder{this, "firstOrder", false,
                             "SOFA's first-order scheme M q' = f(q) (heat, diffusion): each step minimises "
                             "1/(2h) |q - q0|_M^2 + the potential; Rayleigh damping has no effect in it, as in SOFA"};
+    Data<std::string> d_newtonGuess{
+        this, "newtonGuess", "extrapolated",
+        "where each step's Newton solve starts (flexgraph): 'extrapolated', q0 + h v1 with v1 extrapolated "
+        "from the last two steps' velocities (fewer iterations), or 'current', q0 itself: one iteration is then "
+        "SOFA's linearised step, and the Rayleigh damping shares the first Hessian's K(q0)",
+        rules::oneOf({"extrapolated", "current"})};
     Data<bool> d_trapezoidal{this, "trapezoidalScheme", false, "SOFA's trapezoidal variant (not supported)",
                              unsupported("trapezoidalScheme")};
     Data<bool> d_solveConstraint{this, "solveConstraint", false, "SOFA's constraint correction (not supported)",
@@ -133,11 +139,16 @@ private:
         return true;
     }
 
-    /// The Newton start guess_: q1 = q0 + h v1 with v1 = v0 + h a1, and a1
+    /// The Newton start guess_ (newtonGuess "extrapolated"; else q0):
+    /// q1 = q0 + h v1 with v1 = v0 + h a1, and a1
     /// predicted by the last step's acceleration (v0 - v_prev) / h_prev, an
     /// error O(h^3) instead of the O(h^2) of q0 + h v0. Newton then ends
     /// after one iteration more often; its solution does not depend on the guess.
     void predict(double h) {
+        if (d_newtonGuess.value() == "current") {
+            guess_.q = q_.q; // no allocation once sized
+            return;
+        }
         if (previousStep_ > 0 && previousVelocity_.size() == v_.size()) {
             predicted_ = v_ + (h / previousStep_) * (v_ - previousVelocity_);
             system_->zeroFixed(predicted_);

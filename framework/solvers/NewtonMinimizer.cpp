@@ -72,17 +72,28 @@ NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, c
                                        const double* startValue, const DofVector* startGradient) {
     NewtonReport report;
     prepare(q, settings);
-    double value = startValue != nullptr ? *startValue : objective.value(q);
-    if (!std::isfinite(value)) {
-        const std::string why = system_.explainInvalidEnergy(q);
-        return fail(report, objective, q, settings,
-                    "the starting configuration is invalid (infinite energy)" + (why.empty() ? why : ": " + why));
-    }
     reuseRatio_ = settings.reuseFactorization;
     decrementTolerance_ = settings.decrementTolerance;
     correctionTolerance_ = settings.correctionTolerance;
     const bool reuse = reuseRatio_ > 0 && factorReusable();
-    const double residual = this->startGradient(objective, q, reuse, startValue != nullptr ? startGradient : nullptr);
+    double value = 0, residual = 0;
+    if (startValue == nullptr && !reuse) {
+        // The value, gradient and first Hessian in one pass.
+        value = startWithHessian(objective, q);
+        if (std::isfinite(value))
+            residual = reducedStartGradient(q);
+    } else {
+        value = startValue != nullptr ? *startValue : objective.value(q);
+        if (std::isfinite(value))
+            residual = this->startGradient(objective, q, reuse, startValue != nullptr ? startGradient : nullptr);
+    }
+    if (!std::isfinite(value)) {
+        hessianAssembled_ = false;
+        report.invalidStart = true;
+        const std::string why = system_.explainInvalidEnergy(q);
+        return fail(report, objective, q, settings,
+                    "the starting configuration is invalid (infinite energy)" + (why.empty() ? why : ": " + why));
+    }
     report.initialResidual = report.finalResidual = residual;
     residualHistory_.push_back(residual);
     if (residual <= settings.absoluteResidual) {
@@ -159,6 +170,17 @@ double NewtonMinimizer::startGradient(Objective& objective, const Configuration&
         objective.gradientAndHessian(q, fullGradient_, hessian_);
         hessianAssembled_ = true;
     }
+    return reducedStartGradient(q);
+}
+
+double NewtonMinimizer::startWithHessian(Objective& objective, const Configuration& q) {
+    system_.linearizeConstraints(q); // the assembler maps slave entries with it
+    hessian_.begin();
+    hessianAssembled_ = true;
+    return objective.valueGradientAndHessian(q, fullGradient_, hessian_);
+}
+
+double NewtonMinimizer::reducedStartGradient(const Configuration& q) {
     gradient_ = fullGradient_;
     system_.reduce(q, gradient_);
     return freeNorm(gradient_);

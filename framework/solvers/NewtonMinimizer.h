@@ -78,6 +78,7 @@ struct NewtonReport {
     int regularizedSteps = 0;
     int chordSteps = 0;           ///< iterations that reused the last factorisation
     bool acceptedAtLimit = false; ///< converged only by acceptAtIterationLimit
+    bool invalidStart = false;    ///< failed because the objective is infinite at the start
     double initialResidual = 0;
     double finalResidual = 0;
     std::string failure; ///< empty when converged
@@ -137,6 +138,11 @@ private:
     /// assembled in the same pass unless `reuse` (the old factor is tried
     /// first); returns |gradient_|.
     double startGradient(Objective& objective, const Configuration& q, bool reuse, const DofVector* given);
+    /// The objective at q, with fullGradient_ and H assembled in the same
+    /// pass (Objective::valueGradientAndHessian).
+    double startWithHessian(Objective& objective, const Configuration& q);
+    /// gradient_ = P^T fullGradient_; returns its norm over the free DOFs.
+    double reducedStartGradient(const Configuration& q);
     /// Whether the linear solver still holds this minimiser's last factor,
     /// unregularised, for the current unknowns.
     bool factorReusable() const;

@@ -41,13 +41,23 @@ NewtonReport NewtonSolverBase::runNewton(Objective& objective, Configuration& q,
 
 NewtonReport NewtonSolverBase::runNewtonFromGuess(Objective& objective, Configuration& q, Configuration& guess,
                                                   DofVector& guessGradient) {
-    const bool withGradient = settings_.reuseFactorization > 0;
-    const double guessValue = withGradient ? objective.valueAndGradient(guess, guessGradient) : objective.value(guess);
-    const bool useGuess = std::isfinite(guessValue);
-    if (useGuess)
-        q.q.swap(guess.q);
-    return runNewton(objective, q, useGuess ? &guessValue : nullptr,
-                     useGuess && withGradient ? &guessGradient : nullptr);
+    if (settings_.reuseFactorization > 0) {
+        // The first iteration may reuse the old factor: the guess's value
+        // and gradient, without a Hessian.
+        const double guessValue = objective.valueAndGradient(guess, guessGradient);
+        const bool useGuess = std::isfinite(guessValue);
+        if (useGuess)
+            q.q.swap(guess.q);
+        return runNewton(objective, q, useGuess ? &guessValue : nullptr, useGuess ? &guessGradient : nullptr);
+    }
+    // The guess's value, gradient and Hessian in one pass; from q itself
+    // where the guess is invalid (an element inverted).
+    q.q.swap(guess.q);
+    NewtonReport r = runNewton(objective, q, nullptr, nullptr);
+    if (!r.invalidStart)
+        return r;
+    q.q.swap(guess.q);
+    return runNewton(objective, q, nullptr, nullptr);
 }
 
 } // namespace flexgraph

@@ -36,7 +36,8 @@ protected:
     /// runNewton from `guess` (constraints enforced by the caller) when the
     /// objective is finite there, swapping it into q, else from q. With
     /// factorisation reuse Newton starts without a Hessian, so the guess'
-    /// gradient comes in the same pass as its value (into guessGradient).
+    /// gradient comes in the same pass as its value (into guessGradient);
+    /// without, the first Hessian comes in that pass too.
     NewtonReport runNewtonFromGuess(Objective& objective, Configuration& q, Configuration& guess,
                                     DofVector& guessGradient);
 

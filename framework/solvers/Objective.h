@@ -33,6 +33,14 @@ public:
         gradient(q, g);
         hessian(q, H);
     }
+    /// value(q) and, when it is finite, gradientAndHessian(q, g, H), in one
+    /// evaluation where the objective can share the work (a Newton start).
+    virtual double valueGradientAndHessian(const Configuration& q, DofVector& g, SparseAssembler& H) {
+        const double v = value(q);
+        if (std::isfinite(v))
+            gradientAndHessian(q, g, H);
+        return v;
+    }
     /// Which terms make up the residual at one DOF, for failure reports.
     virtual std::string explainResidual(const Configuration& q, int dof) = 0;
 };

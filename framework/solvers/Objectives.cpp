@@ -29,21 +29,28 @@ std::string explainForces(const MechanicalSystem& system, const Configuration& q
 
 namespace {
 
-/// H += scale * A for a symmetric A stored as its lower triangle, entry by
-/// entry and both triangles, as force fields write (the assembler keeps the
-/// triangle it stores and maps slave entries).
-void addSymmetricLower(const SparseMatrix& a, double scale, MatrixAccumulator& h) {
-    const int* outer = a.outerIndexPtr();
-    const int* inner = a.innerIndexPtr();
-    const double* values = a.valuePtr();
-    for (int col = 0; col < a.cols(); ++col)
-        for (int k = outer[col]; k < outer[col + 1]; ++k) {
-            const int row = inner[k];
-            h.add(row, col, scale * values[k]);
-            if (row != col)
-                h.add(col, row, scale * values[k]);
-        }
-}
+/// Forwards each entry to two accumulators, the second scaled: one element
+/// pass that writes K to the Hessian and beta K to the damping matrix.
+class TeeAccumulator final : public MatrixAccumulator {
+public:
+    TeeAccumulator(MatrixAccumulator& first, MatrixAccumulator& second, double secondScale)
+        : first_(first)
+        , second_(second)
+        , secondScale_(secondScale) {}
+    void add(int row, int col, double value) override {
+        first_.add(row, col, value);
+        second_.add(row, col, secondScale_ * value);
+    }
+    void addBlock(int row, int col, const Mat3& block) override {
+        first_.addBlock(row, col, block);
+        second_.addBlock(row, col, secondScale_ * block);
+    }
+
+private:
+    MatrixAccumulator& first_;
+    MatrixAccumulator& second_;
+    double secondScale_;
+};
 
 } // namespace
 
@@ -86,34 +93,32 @@ void IncrementalPotential::beginStep(const Configuration& q0, const DofVector& v
     mass_.finish();
 
     // C = alpha M + C', with C' = beta K(q0) + the force fields' damping:
-    // the alpha M part goes through the products by M.
+    // the alpha M part goes through the products by M. C' is assembled on
+    // first use: when that is the Hessian at q0 itself, K(q0) comes from
+    // the same element pass (linearizeAtStart).
     hasDampingMatrix_ = !firstOrder_ && (damping_.rayleighStiffness != 0 || system_.hasDamping());
-    if (hasDampingMatrix_) {
-        damping_matrix_.configure(n, noneFixed_);
-        damping_matrix_.begin();
-        if (damping_.rayleighStiffness != 0)
-            system_.addStiffness(q0_, damping_matrix_, damping_.rayleighStiffness);
-        system_.addDamping(q0_, damping_matrix_, 1.0);
-        damping_matrix_.finish();
-    }
+    dampingPending_ = hasDampingMatrix_;
     inertialForce_.setZero(n);
     if (!firstOrder_)
         system_.addInertialForce(q0_, v0_, inertialForce_);
     mass_.multiply(v0_, mv0_);
-
-    // The Hessian's constant part M / h^2 + C / h, replayed each iteration;
-    // without C' it is M scaled, replayed from M itself (the same values).
     massScale_ = 1.0 / (h * h) + damping_.rayleighMass / h;
-    if (!hasDampingMatrix_)
+}
+
+void IncrementalPotential::assembleDampingMatrix() {
+    if (!dampingPending_)
         return;
-    stepMatrix_.configure(n, noneFixed_);
-    stepMatrix_.begin();
-    addSymmetricLower(mass_.matrix(), massScale_, stepMatrix_);
-    addSymmetricLower(damping_matrix_.matrix(), 1.0 / h, stepMatrix_);
-    stepMatrix_.finish();
+    damping_matrix_.configure(system_.dofCount(), noneFixed_);
+    damping_matrix_.begin();
+    if (damping_.rayleighStiffness != 0)
+        system_.addStiffness(q0_, damping_matrix_, damping_.rayleighStiffness);
+    system_.addDamping(q0_, damping_matrix_, 1.0);
+    damping_matrix_.finish();
+    dampingPending_ = false;
 }
 
 void IncrementalPotential::updateDifference(const Configuration& q) {
+    assembleDampingMatrix();
     system_.difference(q, q0_, d_, &jacobians_);
     y_ = d_ - h_ * v0_;
     // One product by M: M y = M d - h M v0, and C d = alpha M d + C' d.
@@ -179,12 +184,12 @@ double IncrementalPotential::valueAndGradient(const Configuration& q, DofVector&
     return phi;
 }
 
-void IncrementalPotential::addStepMatrix(SparseAssembler& H) const {
+void IncrementalPotential::addStepMatrix(SparseAssembler& H) {
     // M / h^2 + C / h, frozen at q0
+    assembleDampingMatrix();
+    H.addLowerTriangle(mass_, massScale_);
     if (hasDampingMatrix_)
-        addSymmetricLower(stepMatrix_.matrix(), 1.0, H);
-    else
-        addSymmetricLower(mass_.matrix(), massScale_, H);
+        H.addLowerTriangle(damping_matrix_, 1.0 / h_);
 }
 
 void IncrementalPotential::hessian(const Configuration& q, SparseAssembler& H) {
@@ -199,6 +204,39 @@ void IncrementalPotential::gradientAndHessian(const Configuration& q, DofVector&
     forces_.setZero(a_.size());
     system_.addForceAndStiffness(q, forces_, H, 1.0);
     g = a_ - forces_;
+}
+
+double IncrementalPotential::valueGradientAndHessian(const Configuration& q, DofVector& g, SparseAssembler& H) {
+    forces_.setZero(system_.dofCount());
+    double potential;
+    if (dampingPending_ && damping_.rayleighStiffness != 0 && q.q == q0_.q) {
+        potential = linearizeAtStart(q, H);
+    } else {
+        addStepMatrix(H);
+        potential = system_.energyForceAndStiffness(q, forces_, H, 1.0);
+    }
+    if (!std::isfinite(potential))
+        return potential;
+    updateDifference(q);
+    const double phi = stepEnergy() + potential;
+    stepGradient();
+    g = a_ - forces_;
+    return phi;
+}
+
+double IncrementalPotential::linearizeAtStart(const Configuration& q, SparseAssembler& H) {
+    // The same matrices, sums and order as assembleDampingMatrix and
+    // addStepMatrix, with K(q0) evaluated once for both.
+    H.addLowerTriangle(mass_, massScale_);
+    damping_matrix_.configure(system_.dofCount(), noneFixed_);
+    damping_matrix_.begin();
+    TeeAccumulator both(H, damping_matrix_, damping_.rayleighStiffness);
+    const double potential = system_.energyForceAndStiffness(q, forces_, both, 1.0);
+    system_.addDamping(q0_, damping_matrix_, 1.0);
+    damping_matrix_.finish();
+    dampingPending_ = false;
+    H.addLowerTriangle(damping_matrix_, 1.0 / h_);
+    return potential;
 }
 
 std::string IncrementalPotential::explainResidual(const Configuration& q, int dof) {

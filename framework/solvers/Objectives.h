@@ -64,6 +64,7 @@ public:
     double valueAndGradient(const Configuration& q, DofVector& g) override;
     void hessian(const Configuration& q, SparseAssembler& H) override;
     void gradientAndHessian(const Configuration& q, DofVector& g, SparseAssembler& H) override;
+    double valueGradientAndHessian(const Configuration& q, DofVector& g, SparseAssembler& H) override;
     std::string explainResidual(const Configuration& q, int dof) override;
 
 private:
@@ -76,7 +77,14 @@ private:
     /// 1/(2 h^2) y.My - d.f_in + 1/(2 h) d.Cd.
     double stepEnergy() const;
     /// H += M / h^2 + C / h.
-    void addStepMatrix(SparseAssembler& H) const;
+    void addStepMatrix(SparseAssembler& H);
+    /// C' = beta K(q0) + C_ff(q0), if beginStep left it to assemble.
+    void assembleDampingMatrix();
+    /// valueGradientAndHessian's pass at q = q0 with C' still to assemble:
+    /// K(q0) goes to H and, scaled by beta, to C' (the Rayleigh damping and
+    /// the first Hessian share their stiffness, as in SOFA's step). Returns
+    /// the potential energy; the forces are in forces_.
+    double linearizeAtStart(const Configuration& q, SparseAssembler& H);
 
     const MechanicalSystem& system_;
     Configuration q0_;
@@ -84,8 +92,8 @@ private:
     double h_ = 0;
     Damping damping_;
     SparseAssembler mass_, damping_matrix_; ///< M and C' = beta K + C_ff at q0 (C = alpha M + C')
-    SparseAssembler stepMatrix_;            ///< M / h^2 + C / h: the Hessian's part that is constant in a step
-    bool hasDampingMatrix_ = false;         ///< whether C' is assembled (else stepMatrix_ is not: M is scaled)
+    bool hasDampingMatrix_ = false;         ///< whether the step has a C'
+    bool dampingPending_ = false;           ///< C' is still to assemble for this step
     double massScale_ = 0;                  ///< 1 / h^2 + alpha / h
     bool firstOrder_ = false;
     DofVector d_, y_, md_, my_, cd_, mv0_, product_, a_, forces_;

@@ -11,7 +11,11 @@
 //             cg:      CGLinearSolver, Jacobi, |r|/|b| < 1e-8, at most 2000 iterations
 //     newton  one:       one Newton iteration per step, accepted (SOFA's one
 //                        linearisation per step: NewtonRaphsonSolver
-//                        maxNbIterationsNewton=1 acceptAtIterationLimit=true)
+//                        maxNbIterationsNewton=1 acceptAtIterationLimit=true),
+//                        from the extrapolated guess
+//             linearized (SofaBenchmarkBar only): the same iteration from q0
+//                        (newtonGuess="current"): SOFA's linearised step,
+//                        whose K(q0) the Rayleigh damping shares
 //             converged: Newton to flexgraph's default tolerances
 //     threads the WorkerPool's threads (the numbers do not depend on them)
 //
@@ -78,7 +82,7 @@ const char* linearSolverXml(const std::string& solver) {
 }
 
 const char* newtonXml(const std::string& newton) {
-    if (newton == "one")
+    if (newton == "one" || newton == "linearized")
         return R"(<NewtonRaphsonSolver maxNbIterationsNewton="1" acceptAtIterationLimit="true"/>)";
     return "";
 }
@@ -109,7 +113,8 @@ std::string sofaBenchmarkBar(const std::string& newton) {
     return R"(<Node name="root" dt="0.01" gravity="0 -9 0">
     <DefaultAnimationLoop/>
     <Node name="beam">
-        <EulerImplicitSolver rayleighStiffness="0.1" rayleighMass="0.1"/>
+        <EulerImplicitSolver rayleighStiffness="0.1" rayleighMass="0.1" newtonGuess=")" +
+           std::string(newton == "linearized" ? "current" : "extrapolated") + R"("/>
         <CGLinearSolver iterations="25" tolerance="1e-9" threshold="1e-9"/>
         )" +
            std::string(newtonXml(newton)) +
@@ -226,7 +231,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench_clamped_bar: built-in components are not registered\n");
         return 1;
     }
-    for (const char* newton : {"one", "converged"})
+    for (const char* newton : {"linearized", "one", "converged"})
         for (const unsigned threads : {1u, 2u})
             benchmark::RegisterBenchmark(
                 ("SofaBenchmarkBar/" + std::string(newton) + "/threads:" + std::to_string(threads)).c_str(),
