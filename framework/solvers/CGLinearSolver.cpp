@@ -9,6 +9,7 @@
 
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
+#include "framework/linalg/SymmetricBlockProduct.h"
 #include "framework/solvers/LinearSolver.h"
 
 namespace flexgraph {
@@ -36,9 +37,9 @@ public:
     /// DOF where it is, as SOFA's CG does, and fails to converge only if a
     /// force acts there. A zero diagonal with off-diagonal entries, or a
     /// negative one, makes it indefinite.
-    Status factorize(const SparseMatrix& a, std::uint64_t) override {
+    Status factorize(const SparseMatrix& a, std::uint64_t patternVersion) override {
         ++factorizationCount_;
-        matrix_ = &a;
+        product_.update(a, patternVersion);
         inverseDiagonal_ = a.diagonal();
         markCoupledRows(a);
         const bool jacobi = d_preconditioner.value() == "jacobi";
@@ -69,7 +70,7 @@ public:
             x.setZero(b.size());
             return Status::Ok;
         }
-        multiplySymmetricLower(*matrix_, x, ap_);
+        product_.multiply(x, ap_);
         r_ = b - ap_;
         z_ = inverseDiagonal_.cwiseProduct(r_);
         p_ = z_;
@@ -80,7 +81,7 @@ public:
                 status = Status::Ok;
                 break;
             }
-            multiplySymmetricLower(*matrix_, p_, ap_);
+            product_.multiply(p_, ap_);
             const double curvature = p_.dot(ap_);
             if (curvature <= 0) {
                 lastMessage_ = "negative curvature: matrix not positive definite";
@@ -121,7 +122,7 @@ private:
                     coupled_[static_cast<std::size_t>(it.row())] = coupled_[static_cast<std::size_t>(it.col())] = 1;
     }
 
-    const SparseMatrix* matrix_ = nullptr;
+    SymmetricBlockProduct product_; ///< A as factorised: its products
     std::vector<std::uint8_t> coupled_;
     DofVector inverseDiagonal_, r_, z_, p_, ap_, previous_;
     unsigned lastIterations_ = 0;

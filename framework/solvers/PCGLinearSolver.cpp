@@ -70,7 +70,7 @@ LinearSolver::Status PCGLinearSolver::refreshPreconditioner(const SparseMatrix& 
 
 LinearSolver::Status PCGLinearSolver::factorize(const SparseMatrix& a, std::uint64_t patternVersion) {
     ++factorizationCount_;
-    matrix_ = &a;
+    product_.update(a, patternVersion);
     lastMessage_.clear();
     if (!usePreconditioner_)
         return Status::Ok;
@@ -119,7 +119,7 @@ LinearSolver::Status PCGLinearSolver::solve(const DofVector& b, DofVector& x) {
     const double target = d_tolerance.value() * reference;
     p_ = z_;
     while (lastIterations_ < d_iterations.value() && rz > target) {
-        multiplySymmetricLower(*matrix_, p_, ap_);
+        product_.multiply(p_, ap_);
         const double curvature = p_.dot(ap_);
         if (!(curvature > 0)) {
             lastMessage_ =

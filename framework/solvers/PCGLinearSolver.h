@@ -15,6 +15,7 @@
 
 #include <cstdint>
 
+#include "framework/linalg/SymmetricBlockProduct.h"
 #include "framework/solvers/LinearSolver.h"
 #include "framework/solvers/PreconditionedMatrixFreeSystem.h"
 
@@ -68,8 +69,8 @@ private:
     /// updateStep_ from update_step or from the PreconditionedMatrixFreeSystem.
     void chooseUpdateStep(InitContext& ctx);
 
-    const SparseMatrix* matrix_ = nullptr;
-    unsigned updateStep_ = 1; ///< update_step, or the linked system's assemblingRate
+    SymmetricBlockProduct product_; ///< A as factorised: its products
+    unsigned updateStep_ = 1;       ///< update_step, or the linked system's assemblingRate
     bool usePreconditioner_ = false;
     bool factorised_ = false;         ///< the preconditioner holds a factor
     std::uint64_t factorPattern_ = 0; ///< pattern version of that factor
