@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "framework/core/ObjectFactory.h"
 #include "framework/solvers/NewtonSolverBase.h"
@@ -47,6 +48,15 @@ public:
         "from the last two steps' velocities (fewer iterations), or 'current', q0 itself: one iteration is then "
         "SOFA's linearised step, and the Rayleigh damping shares the first Hessian's K(q0)",
         rules::oneOf({"extrapolated", "current"})};
+    Data<bool> d_computeResidual{this, "computeResidual", false,
+                                 "publish each step's final residual in 'residual' (SOFA's field)"};
+    Data<double> d_residual{this,
+                            "residual",
+                            std::numeric_limits<double>::max(),
+                            "with computeResidual: |g| over the free DOFs where the last step's Newton solve ended, "
+                            "the backward-Euler equations' residual (N, N m; SOFA's is its linear system's)",
+                            {},
+                            BaseData::Kind::Output};
     Data<bool> d_trapezoidal{this, "trapezoidalScheme", false, "SOFA's trapezoidal variant (not supported)",
                              unsupported("trapezoidalScheme")};
     Data<bool> d_solveConstraint{this, "solveConstraint", false, "SOFA's constraint correction (not supported)",
@@ -74,6 +84,8 @@ public:
         report.subSteps = 0;
         report.converged = advance(t, dt, report);
         system_->publish(q_, v_);
+        if (d_computeResidual.value())
+            d_residual.setValue(report.residual);
         return report;
     }
 

@@ -5,8 +5,11 @@
 //  - one Newton iteration from q0 (newtonGuess="current") is SOFA's
 //    EulerImplicitSolver step, (M + h (alpha M + beta K) + h^2 K) dv =
 //    h (f0 - (h + beta) K v0 - alpha M v0), solved here densely from the
-//    assembled M, K and f (K = -df/dx).
+//    assembled M, K and f (K = -df/dx);
+//  - computeResidual publishes the step's final residual: the incremental
+//    potential's gradient at the new state, reduced to the free DOFs.
 
+#include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -23,10 +26,11 @@ constexpr double alpha = 0.1, beta = 0.05, dt = 0.01;
 
 /// A 3 x 3 x 4-node bar of corotated tetrahedra, clamped at z = 0, sagging
 /// under gravity from a velocity field; `newton` sets the Newton solve.
-std::string bar(const std::string& newton) {
+std::string bar(const std::string& newton, const std::string& solverFields = "") {
     return R"(<Node name="root" gravity="0 -9.81 0" dt=")" + std::to_string(dt) + R"(">
-  <EulerImplicitSolver rayleighMass=")" +
-           std::to_string(alpha) + R"(" rayleighStiffness=")" + std::to_string(beta) + R"(" newtonGuess="current"/>
+  <EulerImplicitSolver name="solver" rayleighMass=")" +
+           std::to_string(alpha) + R"(" rayleighStiffness=")" + std::to_string(beta) + R"(" newtonGuess="current" )" +
+           solverFields + R"(/>
   )" + newton +
            R"(
   <SparseLDLSolver/>
@@ -153,6 +157,44 @@ TEST(LinearizedStep, OneIterationFromQ0IsSofasEulerImplicitStep) {
     // of the step's size.
     EXPECT_LT(worst, 1e-10 * largest) << "largest displacement " << largest;
     EXPECT_LT((v1Simulated - v1).lpNorm<Eigen::Infinity>(), 1e-8 * v1.lpNorm<Eigen::Infinity>());
+}
+
+/// |P^T g| at q1 for the step from (q0, v0): the residual Newton ends with.
+double stepResidual(MechanicalSystem& system, const Configuration& q0, const DofVector& v0, const Configuration& q1) {
+    IncrementalPotential phi(system);
+    phi.beginStep(q0, v0, dt, {alpha, beta});
+    DofVector g;
+    phi.gradient(q1, g);
+    system.reduce(q1, g);
+    double sum = 0;
+    for (int d = 0; d < g.size(); ++d)
+        if (!system.fixedDofs()[static_cast<std::size_t>(d)])
+            sum += g[d] * g[d];
+    return std::sqrt(sum);
+}
+
+TEST(LinearizedStep, ComputeResidualPublishesTheStepsFinalResidual) {
+    double residuals[2] = {0, 0}; // one iteration, converged
+    for (const bool oneIteration : {true, false}) {
+        auto sim = test::makeSimulation(
+            bar(oneIteration ? R"(<NewtonRaphsonSolver maxNbIterationsNewton="1" acceptAtIterationLimit="true"/>)" : "",
+                R"(computeResidual="true")"));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        const BaseData* residual = test::componentAt<Component>(*sim, "/solver").findField("residual");
+        ASSERT_NE(residual, nullptr);
+        Configuration q0, q1;
+        DofVector v0, v1;
+        sim->step(); // a step with a velocity to start from
+        system.gather(q0, v0);
+        sim->step();
+        system.gather(q1, v1);
+        const double expected = stepResidual(system, q0, v0, q1);
+        const double published = std::stod(residual->text());
+        EXPECT_NEAR(published, expected, 1e-6 * expected) << (oneIteration ? "one iteration" : "converged");
+        residuals[oneIteration ? 0 : 1] = published;
+    }
+    EXPECT_GT(residuals[0], 1e-6); // N: what one linearisation leaves
+    EXPECT_LT(residuals[1], 1e-3 * residuals[0]);
 }
 
 } // namespace
