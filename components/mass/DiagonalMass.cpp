@@ -4,6 +4,8 @@
 ///     tetrahedron  rho V / 4 to each of its 4 vertices   (rho in kg/m^3)
 ///     triangle     rho A / 3 to each of its 3 vertices   (rho in kg/m^2)
 ///     edge         rho L / 2 to each of its 2 vertices   (rho in kg/m)
+///     hexahedron   rho V / 8 to each of its 8 vertices   (rho in kg/m^3; V of
+///                  the trilinear element, as SOFA splits it)
 /// using the topology's highest elements. On tetrahedra this is
 /// MeshMatrixMass with lumping="true". The mass is set by exactly one of
 /// massDensity, totalMass (spread by measure) or vertexMass (one value per
@@ -11,13 +13,12 @@
 
 #include <cmath>
 
-#include "components/fem/RestTetrahedron.h"
+#include "components/mass/ElementMassMatrices.h"
 #include "components/mass/LumpedPointMass.h"
 #include "components/topology/TopologyChoice.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/ForceField.h"
-#include "framework/mechanics/IndexCheck.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/mechanics/StateComponent.h"
 #include "framework/topology/Topology.h"
@@ -44,7 +45,8 @@ public:
                                            "totalMass",
                                            allPositive()};
     Data<double> d_massDensity{this, "massDensity", 0.0,
-                               "density: kg/m^3 on tetrahedra, kg/m^2 on triangles, kg/m on edges; or give "
+                               "density: kg/m^3 on tetrahedra and hexahedra, kg/m^2 on triangles, kg/m on edges; or "
+                               "give "
                                "totalMass or vertexMass",
                                rules::positive<double>()};
     Data<double> d_totalMass{this, "totalMass", 0.0,
@@ -92,43 +94,14 @@ private:
     /// Each element's measure (m^3, m^2 or m) spread equally to its vertices, then scaled by the density.
     void lumpElements(const Topology& topology, std::size_t n) {
         const std::vector<Vec3> x = d_computeMassOnRest.value() ? state_->restCenters() : state_->centers();
+        const mass::ElementMassMatrices elements = mass::elementMassMatrices(topology, x, state_->path());
         points_.mass.assign(n, 0.0);
         double total = 0;
-        const auto spread = [&](const auto& element, double measure, std::size_t index, const char* what) {
-            if (!(measure > 0))
-                throw ComponentError(std::string(what) + " " + std::to_string(index) + " has a zero measure");
-            for (Index v : element)
-                points_.mass[v] += measure / double(element.size());
-            total += measure;
-        };
-        const auto checked = [&](const auto& element, std::size_t index, const char* what) {
-            for (Index v : element)
-                if (!indexBelow(v, n))
-                    throw ComponentError(std::string(what) + " " + std::to_string(index) + " uses point " +
-                                         std::to_string(v) + ", but " + state_->path() + " has " + std::to_string(n));
-        };
-        if (!topology.tetrahedra().empty()) {
-            const auto& tets = topology.tetrahedra();
-            for (std::size_t e = 0; e < tets.size(); ++e)
-                spread(tets[e], fem::restEdges(tets[e], e, x, state_->path()).determinant() / 6, e, "tetrahedron");
-        } else if (!topology.hexahedra().empty()) {
-            throw ComponentError(topology.path() + " has hexahedra but no tetrahedra: split them with a "
-                                                   "Hexa2TetraTopologicalMapping");
-        } else if (!topology.triangles().empty()) {
-            const auto& tris = topology.triangles();
-            for (std::size_t e = 0; e < tris.size(); ++e) {
-                checked(tris[e], e, "triangle");
-                const Triangle& t = tris[e];
-                spread(t, 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm(), e, "triangle");
-            }
-        } else if (!topology.edges().empty()) {
-            const auto& edges = topology.edges();
-            for (std::size_t e = 0; e < edges.size(); ++e) {
-                checked(edges[e], e, "edge");
-                spread(edges[e], (x[edges[e][1]] - x[edges[e][0]]).norm(), e, "edge");
-            }
-        } else {
-            throw ComponentError(topology.path() + " has no tetrahedra, triangles or edges to weigh");
+        const int perElement = elements.nodesPerElement;
+        for (std::size_t e = 0; e < elements.size(); ++e) {
+            for (int a = 0; a < perElement; ++a)
+                points_.mass[elements.elementNodes(e)[a]] += elements.measures[e] / perElement;
+            total += elements.measures[e];
         }
         const double density = d_massDensity.isSet() ? d_massDensity.value() : d_totalMass.value() / total;
         for (double& m : points_.mass)
@@ -141,7 +114,8 @@ private:
 
 const bool registered = registerComponent<DiagonalMass>(
     {.tag = "DiagonalMass",
-     .description = "Lumped mass of a mesh: each tetrahedron (triangle, edge) gives its mass equally to its vertices",
+     .description = "Lumped mass of a mesh: each tetrahedron (hexahedron, triangle, edge) gives its mass equally to "
+                    "its vertices",
      .templateName = "Vec3d",
      .templateAliases = {"Vec3d,double", "Vec3f"}});
 

@@ -313,6 +313,23 @@ TEST(SofaSyntax, TopologicalMappingsWriteIntoAMeshTopology) {
                   .find("/root/tetra/Container sets 'tetrahedra', but as the mapping's output its elements come from "
                         "the mapping"),
               std::string::npos);
+    // SOFA's scenes link the output's points to the grid's: the same points are accepted, others are not.
+    auto linked = test::makeSimulation(R"(<Node name="root">
+  <RegularGridTopology name="grid" n="2 2 2" min="0 0 0" max="1 2 3"/>
+  <MechanicalObject/>
+  <TetrahedronSetTopologyContainer name="tetras" position="@grid.position"/>
+  <Hexa2TetraTopologicalMapping input="@grid" output="@tetras"/>
+</Node>)");
+    EXPECT_EQ(test::componentAt<Topology>(*linked, "tetras").tetrahedra().size(), 6u);
+    EXPECT_NE(errorOf(R"(<Node name="root">
+  <RegularGridTopology name="grid" n="2 2 2"/>
+  <MechanicalObject/>
+  <TetrahedronSetTopologyContainer name="tetras" position="0 0 0  1 0 0  0 1 0  1 1 0  0 0 1  1 0 1  0 1 1  1 1 2"/>
+  <Hexa2TetraTopologicalMapping input="@grid" output="@tetras"/>
+</Node>)")
+                  .find("/root/tetras sets 'position' to other points than the mapping's input, but as the mapping's "
+                        "output its elements come from the mapping"),
+              std::string::npos);
 }
 
 } // namespace

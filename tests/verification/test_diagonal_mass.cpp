@@ -1,8 +1,9 @@
 // DiagonalMass: the total mass is the density times the mesh volume (or the
 // totalMass given, or the sum of vertexMass), its matrix equals
 // MeshMatrixMass with lumping, a 1-D chain weighs density x length, gravity
-// passes the derivative harness, a free mesh falls at exactly g, and a free
-// elastic body keeps its momentum.
+// passes the derivative harness, a free mesh falls at exactly g, a free
+// elastic body keeps its momentum, and hexahedra give an eighth of their
+// volume (the trilinear element's, a frustum's in closed form) to each corner.
 
 #include <cmath>
 #include <random>
@@ -104,6 +105,35 @@ TEST(DiagonalMass, VertexMassTrianglesAndEdges) {
     const Eigen::MatrixXd mt = massMatrix(*cloth);
     EXPECT_NEAR(test::totalMass(mt), 0.2 * 3, 1e-15);
     EXPECT_NEAR(mt(3 * 4, 3 * 4), 0.2 * 6 * (0.5 * 1 * 0.75) / 3, 1e-15);
+}
+
+TEST(DiagonalMass, HexahedraGiveAnEighthOfTheirVolumeToEachCorner) {
+    // A 3 x 3 x 3-node grid of 2 x 2 x 2 cells of 1 x 0.5 x 1.5 m at 10 kg/m^3.
+    auto grid = test::makeSimulation(R"(<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="3 3 3" min="0 0 0" max="2 1 3"/>
+  <MechanicalObject name="dofs"/>
+  <DiagonalMass massDensity="10"/>
+</Node>)");
+    const Eigen::MatrixXd m = massMatrix(*grid);
+    const double cell = 10 * 1 * 0.5 * 1.5;
+    EXPECT_NEAR(test::totalMass(m), 8 * cell, 1e-13);
+    EXPECT_NEAR(m(0, 0), cell / 8, 1e-15);       // a corner of the grid: one cell
+    EXPECT_NEAR(m(3 * 13, 3 * 13), cell, 1e-14); // the centre node: eight cells
+    // A square frustum (sides 2 and 1 m, height 1.5 m): V = h (a^2 + a b + b^2) / 3.
+    auto frustum = test::makeSimulation(R"(<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <MeshTopology name="mesh" hexahedra="0 1 2 3 4 5 6 7"
+                position="-1 -1 0  1 -1 0  1 1 0  -1 1 0  -0.5 -0.5 1.5  0.5 -0.5 1.5  0.5 0.5 1.5  -0.5 0.5 1.5"/>
+  <MechanicalObject name="dofs"/>
+  <DiagonalMass massDensity="3"/>
+</Node>)");
+    const Eigen::MatrixXd mf = massMatrix(*frustum);
+    const double volume = 1.5 * (4 + 2 + 1) / 3.0;
+    EXPECT_NEAR(test::totalMass(mf), 3 * volume, 1e-13);
+    EXPECT_NEAR(mf(0, 0), 3 * volume / 8, 1e-14); // SOFA's equal split, not the row sums
 }
 
 TEST(DiagonalMass, GravityPassesTheDerivativeHarness) {

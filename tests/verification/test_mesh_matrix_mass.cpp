@@ -2,7 +2,9 @@
 // density times the mesh volume (or the totalMass given), the kinetic energy
 // is 1/2 v^T M v of its own matrix, consistent and lumped matrices weigh the
 // same, gravity passes the derivative harness, and a falling mesh accelerates
-// at exactly g under backward Euler.
+// at exactly g under backward Euler; on triangles and hexahedra the matrix
+// is the closed form (rho A / 12 (1 + delta_ij); a box's rho V / 216 (A (x) A
+// (x) A)) and weighs rho times the area or volume.
 
 #include <cmath>
 #include <random>
@@ -13,6 +15,7 @@
 #include "framework/linalg/MatrixAccumulator.h"
 #include "framework/testing/ForceFieldChecker.h"
 
+#include "support/DenseMass.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -80,6 +83,59 @@ TEST(MeshMatrixMass, TotalMassAndKineticEnergyOfBothForms) {
         for (int j = 0; j < m.rows(); j += 3)
             total += m(i, j);
     EXPECT_NEAR(total, 0.002, 1e-15);
+}
+
+double kineticEnergyError(Simulation& sim, const Eigen::MatrixXd& m) {
+    MechanicalSystem& system = test::firstSystem(sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    v = DofVector::LinSpaced(v.size(), -1, 2);
+    return std::abs(system.kineticEnergy(q, v) - 0.5 * v.dot(m * v)) / (0.5 * v.dot(m * v));
+}
+
+TEST(MeshMatrixMass, TrianglesAndHexahedraHaveTheirClosedForms) {
+    // One triangle of area 1.5 m^2 at 2 kg/m^2: M_ii = rho A / 6, M_ij = rho A / 12.
+    auto triangle = test::makeSimulation(R"(<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <MeshTopology name="mesh" position="0 0 0  3 0 0  0 1 0" triangles="0 1 2"/>
+  <MechanicalObject name="dofs"/>
+  <MeshMatrixMass massDensity="2"/>
+</Node>)");
+    const Eigen::MatrixXd mt = massMatrix(*triangle);
+    EXPECT_NEAR(mt(0, 0), 2 * 1.5 / 6, 1e-15);
+    EXPECT_NEAR(mt(0, 3), 2 * 1.5 / 12, 1e-15);
+    EXPECT_NEAR(mt(4, 7), 2 * 1.5 / 12, 1e-15);
+    EXPECT_EQ(mt(0, 1), 0.0); // x does not couple with y
+    EXPECT_LT(kineticEnergyError(*triangle, mt), 1e-14);
+
+    // A flat grid of 2 x 1.5 m with totalMass 3 kg: the matrix weighs 3 kg.
+    auto cloth = test::makeSimulation(R"(<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="3 1 3" min="0 0 0" max="2 0 1.5"/>
+  <MechanicalObject name="dofs"/>
+  <MeshMatrixMass totalMass="3"/>
+</Node>)");
+    EXPECT_NEAR(test::totalMass(massMatrix(*cloth)), 3, 1e-14);
+
+    // One 2 x 1 x 0.5 m box at 8 kg/m^3: rho V / 27 on the diagonal, the
+    // corner farthest away rho V / 216, and rho V in all.
+    auto box = test::makeSimulation(R"(<Node name="root">
+  <EulerImplicitSolver/>
+  <SparseLDLSolver/>
+  <RegularGridTopology name="grid" n="2 2 2" min="0 0 0" max="2 1 0.5"/>
+  <MechanicalObject name="dofs"/>
+  <MeshMatrixMass massDensity="8"/>
+</Node>)");
+    const Eigen::MatrixXd mb = massMatrix(*box);
+    const double mass = 8 * 2 * 1 * 0.5;
+    EXPECT_NEAR(test::totalMass(mb), mass, 1e-14);
+    for (int a = 0; a < 8; ++a)
+        EXPECT_NEAR(mb(3 * a, 3 * a), mass / 27, 1e-15) << a;
+    EXPECT_NEAR(mb(0, 3 * 7), mass / 216, 1e-15); // corners 0 and 7 of the grid are opposite
+    EXPECT_LT(kineticEnergyError(*box, mb), 1e-14);
 }
 
 TEST(MeshMatrixMass, GravityPassesTheDerivativeHarness) {

@@ -1,8 +1,8 @@
-<!-- expect: /root/mesh has no tetrahedra -->
+<!-- expect: /root/mesh has no tetrahedra, hexahedra, triangles or edges to weigh -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
-  <MeshTopology name="mesh" position="0 0 0  1 0 0  0 1 0" triangles="0 1 2"/>
+  <MeshTopology name="mesh" position="0 0 0  1 0 0  0 1 0"/>
   <MechanicalObject name="dofs" position="@mesh.position"/>
   <MeshMatrixMass name="mass" massDensity="1000"/>
 </Node>
