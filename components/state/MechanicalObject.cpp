@@ -162,9 +162,10 @@ void MechanicalObject<Types>::checkSofaStepVectors(InitContext& ctx) const {
     const auto check = [&](const BaseData& field, std::size_t size) {
         if (!field.isSet())
             return;
-        if (size != 0 && size != n)
+        // One value stands for every point, as for velocity (SOFA's scenes write force="0 0 0").
+        if (size != 0 && size != 1 && size != n)
             throw ComponentError(field.name() + " has " + std::to_string(size) + " values but position has " +
-                                 std::to_string(n));
+                                 std::to_string(n) + " (give none, one for every point, or one per point)");
         ignored += (ignored.empty() ? "'" : ", '") + field.name() + "'";
     };
     check(d_force, d_force.value().size());

@@ -51,11 +51,12 @@ public:
     // SOFA's exporter writes every vector of a state. Those SOFA recomputes at
     // each step are accepted (sizes checked, with a notice); those that would
     // change the motion are accepted only at their neutral value.
-    Data<std::vector<Deriv>> d_force{this,
-                                     "force",
-                                     {},
-                                     "SOFA's force accumulator, recomputed from the force fields at every step: "
-                                     "the values written are ignored (0 or one per point; a notice says so)"};
+    Data<std::vector<Deriv>> d_force{
+        this,
+        "force",
+        {},
+        "SOFA's force accumulator, recomputed from the force fields at every step: "
+        "the values written are ignored (none, one for all or one per point; a notice says so)"};
     Data<std::vector<Deriv>> d_externalForce{
         this,
         "externalForce",
@@ -66,12 +67,13 @@ public:
                                       "derivX",
                                       {},
                                       "SOFA's solver increment (dx), recomputed at every step: the values written "
-                                      "are ignored (0 or one per point; a notice says so)"};
-    Data<std::vector<Coord>> d_freePosition{this,
-                                            "free_position",
-                                            {},
-                                            "SOFA's free-motion positions (FreeMotionAnimationLoop), recomputed at "
-                                            "every step: ignored (0 or one per point; a notice says so)"};
+                                      "are ignored (none, one for all or one per point; a notice says so)"};
+    Data<std::vector<Coord>> d_freePosition{
+        this,
+        "free_position",
+        {},
+        "SOFA's free-motion positions (FreeMotionAnimationLoop), recomputed at "
+        "every step: ignored (none, one for all or one per point; a notice says so)"};
     Data<std::vector<Deriv>> d_freeVelocity{this,
                                             "free_velocity",
                                             {},

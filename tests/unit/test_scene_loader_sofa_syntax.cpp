@@ -176,8 +176,11 @@ TEST(SofaSyntax, ExporterVectorsOfAMechanicalObject) {
                        "per-step vectors (recomputed at every step); the values written are ignored"),
               std::string::npos)
         << all;
-    EXPECT_NE(errorOf("<Node name=\"root\"><MechanicalObject position=\"0 0 0  1 0 0\" force=\"0 0 0\"/></Node>")
-                  .find("force has 1 values but position has 2"),
+    // One value stands for every point (SOFA's scenes write force="0 0 0"); other counts are refused.
+    EXPECT_EQ(errorOf("<Node name=\"root\"><MechanicalObject position=\"0 0 0  1 0 0\" force=\"0 0 0\"/></Node>"), "");
+    EXPECT_NE(errorOf("<Node name=\"root\"><MechanicalObject position=\"0 0 0  1 0 0  2 0 0\" force=\"0 0 0  0 0 "
+                      "0\"/></Node>")
+                  .find("force has 2 values but position has 3 (give none, one for every point, or one per point)"),
               std::string::npos);
     EXPECT_NE(errorOf("<Node name=\"root\"><MechanicalObject position=\"0 0 0\" externalForce=\"0 1 0\"/></Node>")
                   .find("externalForce 0 is not zero: flexgraph's states take no external force"),
