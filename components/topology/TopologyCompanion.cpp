@@ -4,10 +4,10 @@
 /// and answer geometric queries for it. flexgraph topologies are static and
 /// its components compute their own geometry, so these have no work to do;
 /// they are accepted so that SOFA scenes load, but they must sit next to a
-/// container of their level (as SOFA requires), and a notice says that they
-/// are inert.
+/// container of their level or a MeshTopology (as SOFA requires), and a
+/// notice says that they are inert.
 
-#include "components/topology/TopologyContainer.h"
+#include "components/topology/MappableTopology.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 
@@ -15,13 +15,15 @@ namespace flexgraph {
 
 namespace {
 
-template <TopologyContainer::Level L>
+template <MappableTopology::Level L>
 class TopologyCompanion final : public Component {
 public:
     void init(InitContext& ctx) override {
-        const TopologyContainer* container = nullptr;
+        // A container of this level or above, or a MeshTopology (which holds
+        // every level), as SOFA's companions work on either.
+        const MappableTopology* container = nullptr;
         for (const auto& c : node()->components())
-            if (auto* t = dynamic_cast<const TopologyContainer*>(c.get()); t && t->level() >= L)
+            if (auto* t = dynamic_cast<const MappableTopology*>(c.get()); t && t->level() >= L)
                 container = t;
         if (container == nullptr)
             throw ComponentError("<" + tag() + "> needs a topology container of its kind in its node " +
@@ -34,7 +36,7 @@ public:
     }
 };
 
-template <TopologyContainer::Level L>
+template <MappableTopology::Level L>
 bool registerPair(const std::string& element) {
     const std::string what = " for a " + element +
                              "SetTopologyContainer: accepted for SOFA scenes, inert "
@@ -47,7 +49,7 @@ bool registerPair(const std::string& element) {
                                                     .templateAliases = {"Vec3f", "Rigid3d"}});
 }
 
-using L = TopologyContainer::Level;
+using L = MappableTopology::Level;
 const bool registered = registerPair<L::Point>("Point") && registerPair<L::Edge>("Edge") &&
                         registerPair<L::Triangle>("Triangle") && registerPair<L::Quad>("Quad") &&
                         registerPair<L::Tetrahedron>("Tetrahedron") && registerPair<L::Hexahedron>("Hexahedron");

@@ -213,6 +213,14 @@ TEST(Hexa2Tetra, BadMappingsAreErrors) {
     EXPECT_NE(errorOfScene(R"(<Node name="root"><TetrahedronSetTopologyModifier/></Node>)")
                   .find("needs a topology container"),
               std::string::npos);
+    // Below a container of a lower level, refused; beside a MeshTopology (any level), accepted, as in SOFA.
+    EXPECT_NE(errorOfScene(R"(<Node name="root"><TriangleSetTopologyContainer triangles="0 1 2"/>
+      <TetrahedronSetGeometryAlgorithms/></Node>)")
+                  .find("needs a topology container of its kind"),
+              std::string::npos);
+    EXPECT_EQ(errorOfScene(R"(<Node name="root"><MeshTopology position="0 0 0  1 0 0  0 1 0" triangles="0 1 2"/>
+      <EdgeSetGeometryAlgorithms/></Node>)"),
+              "no error");
 }
 
 } // namespace
