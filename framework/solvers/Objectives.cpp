@@ -174,7 +174,10 @@ void IncrementalPotential::gradient(const Configuration& q, DofVector& g) {
 
 double IncrementalPotential::valueAndGradient(const Configuration& q, DofVector& g) {
     forces_.setZero(system_.dofCount());
-    const double potential = system_.energyAndForce(q, forces_);
+    return addStepTerms(q, system_.energyAndForce(q, forces_), g);
+}
+
+double IncrementalPotential::addStepTerms(const Configuration& q, double potential, DofVector& g) {
     if (!std::isfinite(potential))
         return potential;
     updateDifference(q);
@@ -215,13 +218,7 @@ double IncrementalPotential::valueGradientAndHessian(const Configuration& q, Dof
         addStepMatrix(H);
         potential = system_.energyForceAndStiffness(q, forces_, H, 1.0);
     }
-    if (!std::isfinite(potential))
-        return potential;
-    updateDifference(q);
-    const double phi = stepEnergy() + potential;
-    stepGradient();
-    g = a_ - forces_;
-    return phi;
+    return addStepTerms(q, potential, g);
 }
 
 double IncrementalPotential::linearizeAtStart(const Configuration& q, SparseAssembler& H) {

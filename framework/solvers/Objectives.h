@@ -76,6 +76,9 @@ private:
     void updateDifference(const Configuration& q);
     /// 1/(2 h^2) y.My - d.f_in + 1/(2 h) d.Cd.
     double stepEnergy() const;
+    /// Phi = the step terms + `potential`, and g = a_ - forces_ (the forces
+    /// at q already in forces_); an infinite potential is returned as is.
+    double addStepTerms(const Configuration& q, double potential, DofVector& g);
     /// H += M / h^2 + C / h.
     void addStepMatrix(SparseAssembler& H);
     /// C' = beta K(q0) + C_ff(q0), if beginStep left it to assemble.
