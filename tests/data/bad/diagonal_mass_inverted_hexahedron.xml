@@ -1,4 +1,4 @@
-<!-- expect: /root/mass: hexahedron 0 is inverted or flat in the rest shape: reorder its vertices -->
+<!-- expect: /root/mass: DiagonalMass: hexahedron 0 is inverted or flat in the rest shape: reorder its vertices -->
 <Node name="root">
   <EulerImplicitSolver/>
   <CGLinearSolver/>
