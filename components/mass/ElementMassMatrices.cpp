@@ -19,17 +19,13 @@ void checkIndices(const Element& element, std::size_t e, const char* kind, std::
                                  ", but " + statePath + " has " + std::to_string(points));
 }
 
-/// Appends a linear simplex of measure V: V (1 + delta_ab) / (n (n + 1)).
+/// Appends a linear simplex of measure V (its matrix: ElementMassMatrices::entry).
 template <class Element>
 void addSimplex(ElementMassMatrices& out, const Element& element, double measure, std::size_t e) {
     if (!(measure > 0))
         throw ComponentError(std::string(out.kind) + " " + std::to_string(e) + " has no " +
                              (out.nodesPerElement == 2 ? "length" : "area") + " (" + text::formatDouble(measure) + ")");
-    const int n = out.nodesPerElement;
     out.nodes.insert(out.nodes.end(), element.begin(), element.end());
-    for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b)
-            out.matrices.push_back(measure * (a == b ? 2.0 : 1.0) / (n * (n + 1)));
     out.measures.push_back(measure);
 }
 
@@ -47,7 +43,7 @@ void addHexahedra(ElementMassMatrices& out, const std::vector<Hexahedron>& hexah
         out.nodes.insert(out.nodes.end(), hexahedra[e].begin(), hexahedra[e].end());
         for (int a = 0; a < 8; ++a)
             for (int b = 0; b < 8; ++b)
-                out.matrices.push_back(m(a, b));
+                out.hexahedronMatrices.push_back(m(a, b));
         out.measures.push_back(m.sum());
     }
 }

@@ -22,13 +22,18 @@ struct ElementMassMatrices {
     const char* kind = "";        ///< "tetrahedron", "hexahedron", "triangle" or "edge"
     int nodesPerElement = 0;      ///< 4, 8, 3 or 2
     std::vector<Index> nodes;     ///< nodesPerElement per element
-    std::vector<double> matrices; ///< nodesPerElement^2 per element, symmetric (m^3, m^2 or m)
     std::vector<double> measures; ///< each element's volume, area or length
+    /// Hexahedra only, 64 per element: a simplex's matrix follows from its measure.
+    std::vector<double> hexahedronMatrices;
 
     std::size_t size() const { return measures.size(); }
     const Index* elementNodes(std::size_t e) const { return nodes.data() + e * nodesPerElement; }
-    const double* elementMatrix(std::size_t e) const {
-        return matrices.data() + e * static_cast<std::size_t>(nodesPerElement * nodesPerElement);
+    /// M_ab of element e per unit density (m^3, m^2 or m).
+    double entry(std::size_t e, int a, int b) const {
+        if (!hexahedronMatrices.empty())
+            return hexahedronMatrices[64 * e + static_cast<std::size_t>(8 * a + b)];
+        const int n = nodesPerElement;
+        return measures[e] * (a == b ? 2.0 : 1.0) / (n * (n + 1));
     }
 };
 

@@ -55,15 +55,13 @@ public:
         double total = 0;
         for (double measure : elements_.measures)
             total += measure;
-        const double density = d_massDensity.isSet() ? d_massDensity.value() : d_totalMass.value() / total;
-        for (double& m : elements_.matrices)
-            m *= density; // from here on: kg
+        density_ = d_massDensity.isSet() ? d_massDensity.value() : d_totalMass.value() / total;
         const int n = elements_.nodesPerElement;
         points_.mass.assign(static_cast<std::size_t>(state_->size()), 0.0);
         for (std::size_t e = 0; e < elements_.size(); ++e)
             for (int a = 0; a < n; ++a)
                 for (int b = 0; b < n; ++b)
-                    points_.mass[elements_.elementNodes(e)[a]] += elements_.elementMatrix(e)[a * n + b];
+                    points_.mass[elements_.elementNodes(e)[a]] += density_ * elements_.entry(e, a, b);
         points_.gravity = node()->gravity();
         lumping_ = d_lumping.value();
     }
@@ -81,11 +79,10 @@ public:
         const int n = elements_.nodesPerElement;
         for (std::size_t e = 0; e < elements_.size(); ++e) {
             const Index* nodes = elements_.elementNodes(e);
-            const double* m = elements_.elementMatrix(e);
             for (int a = 0; a < n; ++a)
                 for (int b = 0; b < n; ++b)
                     M.addBlock(dofIndex<Vec3Types>(l, nodes[a]), dofIndex<Vec3Types>(l, nodes[b]),
-                               scale * m[a * n + b] * Mat3::Identity());
+                               scale * density_ * elements_.entry(e, a, b) * Mat3::Identity());
         }
     }
 
@@ -101,10 +98,9 @@ public:
         double e = 0;
         for (std::size_t k = 0; k < elements_.size(); ++k) {
             const Index* nodes = elements_.elementNodes(k);
-            const double* m = elements_.elementMatrix(k);
             for (int a = 0; a < n; ++a)
                 for (int b = 0; b < n; ++b)
-                    e += 0.5 * m[a * n + b] * velocity(nodes[a]).dot(velocity(nodes[b]));
+                    e += 0.5 * density_ * elements_.entry(k, a, b) * velocity(nodes[a]).dot(velocity(nodes[b]));
         }
         return e;
     }
@@ -113,7 +109,8 @@ public:
 
 private:
     const MechanicalState* state_ = nullptr;
-    mass::ElementMassMatrices elements_; ///< the elements and their mass matrices (kg) after init
+    mass::ElementMassMatrices elements_; ///< the elements and their mass matrices per unit density
+    double density_ = 0;                 ///< rho (kg/m^3, kg/m^2 or kg/m)
     LumpedPointMass points_;             ///< the lumped (row-sum) mass per point, and gravity
     bool lumping_ = false;               ///< lumping, copied in init: evaluation reads no Data (ForceField.h)
 };

@@ -64,6 +64,7 @@ public:
 
     void init(InitContext& ctx) override {
         NewtonSolverBase::init(ctx);
+        startAtCurrent_ = d_newtonGuess.value() == "current";
         if (d_firstOrder.value())
             for (const Data<double>* d : {&d_rayleighMass, &d_rayleighStiffness, &d_vdamping})
                 if (d->value() != 0)
@@ -157,7 +158,7 @@ private:
     /// error O(h^3) instead of the O(h^2) of q0 + h v0. Newton then ends
     /// after one iteration more often; its solution does not depend on the guess.
     void predict(double h) {
-        if (d_newtonGuess.value() == "current") {
+        if (startAtCurrent_) {
             guess_.q = q_.q; // no allocation once sized
             return;
         }
@@ -173,9 +174,10 @@ private:
     std::unique_ptr<IncrementalPotential> objective_;
     Configuration q_, qStart_, guess_;
     DofVector v_, vStart_, predicted_;
-    DofVector guessGradient_;    ///< the objective's gradient at the guess (with reuseFactorization)
-    DofVector previousVelocity_; ///< v0 of the last converged (sub)step
-    double previousStep_ = 0;    ///< its h (s); 0 before the first
+    DofVector guessGradient_;     ///< the objective's gradient at the guess (with reuseFactorization)
+    DofVector previousVelocity_;  ///< v0 of the last converged (sub)step
+    double previousStep_ = 0;     ///< its h (s); 0 before the first
+    bool startAtCurrent_ = false; ///< newtonGuess is "current", read once in init
 };
 
 const bool registered = registerComponent<EulerImplicitSolver>(
