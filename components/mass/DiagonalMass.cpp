@@ -3,6 +3,7 @@
 /// mass equally to its vertices:
 ///     tetrahedron  rho V / 4 to each of its 4 vertices   (rho in kg/m^3)
 ///     triangle     rho A / 3 to each of its 3 vertices   (rho in kg/m^2)
+///     quad         rho A / 4 to each of its 4 vertices   (rho in kg/m^2)
 ///     edge         rho L / 2 to each of its 2 vertices   (rho in kg/m)
 ///     hexahedron   rho V / 8 to each of its 8 vertices   (rho in kg/m^3; V of
 ///                  the trilinear element, as SOFA splits it)
@@ -44,11 +45,12 @@ public:
                                            "mass of each point (kg), one value per point; or give massDensity or "
                                            "totalMass",
                                            allPositive()};
-    Data<double> d_massDensity{this, "massDensity", 0.0,
-                               "density: kg/m^3 on tetrahedra and hexahedra, kg/m^2 on triangles, kg/m on edges; or "
-                               "give "
-                               "totalMass or vertexMass",
-                               rules::positive<double>()};
+    Data<double> d_massDensity{
+        this, "massDensity", 0.0,
+        "density: kg/m^3 on tetrahedra and hexahedra, kg/m^2 on triangles and quads, kg/m on edges; or "
+        "give "
+        "totalMass or vertexMass",
+        rules::positive<double>()};
     Data<double> d_totalMass{this, "totalMass", 0.0,
                              "mass of the whole mesh (kg), spread by element volume (area, length); or give "
                              "massDensity or vertexMass",
@@ -114,8 +116,9 @@ private:
 
 const bool registered = registerComponent<DiagonalMass>(
     {.tag = "DiagonalMass",
-     .description = "Lumped mass of a mesh: each tetrahedron (hexahedron, triangle, edge) gives its mass equally to "
-                    "its vertices",
+     .description =
+         "Lumped mass of a mesh: each tetrahedron (hexahedron, triangle, quad, edge) gives its mass equally to "
+         "its vertices",
      .templateName = "Vec3d",
      .templateAliases = {"Vec3d,double", "Vec3f"}});
 

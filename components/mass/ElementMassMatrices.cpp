@@ -2,6 +2,7 @@
 
 #include "components/fem/HexahedronMass.h"
 #include "components/fem/RestTetrahedron.h"
+#include "components/shell/BilinearQuad.h"
 #include "framework/core/Error.h"
 #include "framework/core/Text.h"
 #include "framework/mechanics/IndexCheck.h"
@@ -43,7 +44,23 @@ void addHexahedra(ElementMassMatrices& out, const std::vector<Hexahedron>& hexah
         out.nodes.insert(out.nodes.end(), hexahedra[e].begin(), hexahedra[e].end());
         for (int a = 0; a < 8; ++a)
             for (int b = 0; b < 8; ++b)
-                out.hexahedronMatrices.push_back(m(a, b));
+                out.fullMatrices.push_back(m(a, b));
+        out.measures.push_back(m.sum());
+    }
+}
+
+void addQuads(ElementMassMatrices& out, const std::vector<Quad>& quads, const std::vector<Vec3>& x,
+              const std::string& statePath) {
+    for (std::size_t e = 0; e < quads.size(); ++e) {
+        shell::quad::makeRestQuad(quads[e], e, x, statePath); // refuses a degenerate or folded quad
+        std::array<Vec3, 4> corners;
+        for (int a = 0; a < 4; ++a)
+            corners[a] = x[quads[e][a]];
+        const shell::quad::Mat4 m = shell::quad::consistentMass(corners);
+        out.nodes.insert(out.nodes.end(), quads[e].begin(), quads[e].end());
+        for (int a = 0; a < 4; ++a)
+            for (int b = 0; b < 4; ++b)
+                out.fullMatrices.push_back(m(a, b));
         out.measures.push_back(m.sum());
     }
 }
@@ -72,6 +89,10 @@ ElementMassMatrices elementMassMatrices(const Topology& topology, const std::vec
             const Triangle& t = tris[e];
             addSimplex(out, t, 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm(), e);
         }
+    } else if (!topology.quads().empty()) {
+        out.kind = "quad";
+        out.nodesPerElement = 4;
+        addQuads(out, topology.quads(), x, statePath);
     } else if (!topology.edges().empty()) {
         out.kind = "edge";
         out.nodesPerElement = 2;
@@ -81,7 +102,7 @@ ElementMassMatrices elementMassMatrices(const Topology& topology, const std::vec
             addSimplex(out, edges[e], (x[edges[e][1]] - x[edges[e][0]]).norm(), e);
         }
     } else {
-        throw ComponentError(topology.path() + " has no tetrahedra, hexahedra, triangles or edges to weigh");
+        throw ComponentError(topology.path() + " has no tetrahedra, hexahedra, triangles, quads or edges to weigh");
     }
     return out;
 }

@@ -6,9 +6,11 @@
 ///       M_ab = V (1 + delta_ab) / (n (n + 1)),
 ///   the integral of N_a N_b over the element, each row summing to V / n;
 ///   trilinear hexahedron: M_ab = integral of N_a N_b dV by 2 x 2 x 2 Gauss
-///   points (fem/HexahedronMass.h), its entries summing to V exactly.
+///   points (fem/HexahedronMass.h), its entries summing to V exactly;
+///   bilinear quad: M_ab = integral of N_a N_b dA by 2 x 2 Gauss points
+///   (shell/BilinearQuad.h), its entries summing to the area A.
 /// Densities are then kg/m^3, kg/m^2 or kg/m. Elements come from the first
-/// of tetrahedra, hexahedra, triangles and edges that the topology has.
+/// of tetrahedra, hexahedra, triangles, quads and edges that the topology has.
 
 #include <string>
 #include <vector>
@@ -19,20 +21,21 @@
 namespace flexgraph::mass {
 
 struct ElementMassMatrices {
-    const char* kind = "";        ///< "tetrahedron", "hexahedron", "triangle" or "edge"
-    int nodesPerElement = 0;      ///< 4, 8, 3 or 2
+    const char* kind = "";        ///< "tetrahedron", "hexahedron", "triangle", "quad" or "edge"
+    int nodesPerElement = 0;      ///< 4, 8, 3, 4 or 2
     std::vector<Index> nodes;     ///< nodesPerElement per element
     std::vector<double> measures; ///< each element's volume, area or length
-    /// Hexahedra only, 64 per element: a simplex's matrix follows from its measure.
-    std::vector<double> hexahedronMatrices;
+    /// Hexahedra and quads only, nodesPerElement^2 per element, row-major: a
+    /// simplex's matrix follows from its measure.
+    std::vector<double> fullMatrices;
 
     std::size_t size() const { return measures.size(); }
     const Index* elementNodes(std::size_t e) const { return nodes.data() + e * nodesPerElement; }
     /// M_ab of element e per unit density (m^3, m^2 or m).
     double entry(std::size_t e, int a, int b) const {
-        if (!hexahedronMatrices.empty())
-            return hexahedronMatrices[64 * e + static_cast<std::size_t>(8 * a + b)];
         const int n = nodesPerElement;
+        if (!fullMatrices.empty())
+            return fullMatrices[static_cast<std::size_t>(n * n) * e + static_cast<std::size_t>(n * a + b)];
         return measures[e] * (a == b ? 2.0 : 1.0) / (n * (n + 1));
     }
 };

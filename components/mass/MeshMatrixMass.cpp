@@ -42,7 +42,7 @@ public:
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology",
-                              "the elements (tetrahedra, hexahedra, triangles or edges, the first it has); "
+                              "the elements (tetrahedra, hexahedra, triangles, quads or edges, the first it has); "
                               "default: the topology in this node or an ancestor",
                               "Topology"};
 
@@ -117,8 +117,9 @@ private:
 
 const bool registered = registerComponent<MeshMatrixMass>(
     {.tag = "MeshMatrixMass",
-     .description = "Consistent (or lumped) mass matrix of a mesh (tetrahedra, hexahedra, triangles or edges) from a "
-                    "density or a total mass",
+     .description =
+         "Consistent (or lumped) mass matrix of a mesh (tetrahedra, hexahedra, triangles, quads or edges) from a "
+         "density or a total mass",
      .templateName = "Vec3d",
      .templateAliases = {"Vec3d,double", "Vec3f"}});
 

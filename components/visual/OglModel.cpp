@@ -230,7 +230,8 @@ private:
         Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
         mappedSurface_ = OglModelFaces::stateSurface(topology);
         if (mappedSurface_.empty())
-            throw ComponentError("the topology '" + topology.path() + "' has no triangles or tetrahedra to draw");
+            throw ComponentError("the topology '" + topology.path() +
+                                 "' has no triangles, quads or tetrahedra to draw");
         for (const Triangle& t : mappedSurface_)
             for (Index i : t)
                 requireIndexBelow(i, points.size(), path(), "triangle vertex", "vertices its mapping gives");
@@ -336,7 +337,8 @@ private:
             // A volume's container also lists its inner faces (as SOFA's do): draw only the boundary.
             triangles_ = OglModelFaces::stateSurface(topology);
             if (triangles_.empty())
-                throw ComponentError("the topology '" + topology.path() + "' has no triangles or tetrahedra to draw");
+                throw ComponentError("the topology '" + topology.path() +
+                                     "' has no triangles, quads or tetrahedra to draw");
             for (const Triangle& t : triangles_)
                 requireIndicesIn(t, *state_, "triangle vertex");
             initColoring(topology);

@@ -21,8 +21,17 @@ OglModelFaces OglModelFaces::fromTopology(const Topology& topology) {
 }
 
 std::vector<Triangle> OglModelFaces::stateSurface(const Topology& topology) {
-    return topology.tetrahedra().empty() ? topology.triangles()
-                                         : extractBoundarySurface(topology.tetrahedra()).triangles;
+    if (!topology.tetrahedra().empty())
+        return extractBoundarySurface(topology.tetrahedra()).triangles;
+    if (!topology.triangles().empty()) // a grid lists both: its triangles split its quads
+        return topology.triangles();
+    std::vector<Triangle> split; // a surface of quads (SOFA's QuadSetTopologyContainer), as SOFA splits them
+    split.reserve(2 * topology.quads().size());
+    for (const Quad& q : topology.quads()) {
+        split.push_back({q[0], q[1], q[2]});
+        split.push_back({q[0], q[2], q[3]});
+    }
+    return split;
 }
 
 std::vector<Triangle> OglModelFaces::drawnTriangles(std::size_t vertexCount, const std::string& owner,

@@ -24,7 +24,8 @@ struct OglModelFaces {
     /// The boundary of its tetrahedra if it has any, else its triangles, else its quads.
     static OglModelFaces fromTopology(const Topology& topology);
     /// What an OglModel without vertices of its own draws of its topology: the
-    /// boundary of the tetrahedra, else the triangles (quads are not drawn, as before).
+    /// boundary of the tetrahedra, else the triangles, else the quads split
+    /// (q0 q1 q2), (q0 q2 q3).
     static std::vector<Triangle> stateSurface(const Topology& topology);
 
     /// The triangles to draw, quads split; throws ComponentError when there is

@@ -145,8 +145,9 @@ TEST(ForceDerivatives, MembraneAndBendingForceFields) {
   <TriangularBendingSprings stiffness="300" damping="1"/>
   <QuadularBendingSprings stiffness="300" damping="1"/>
   <FastTriangularBendingSprings bendingStiffness="2"/>
+  <QuadBendingFEMForceField youngModulus="500" poissonRatio="0.3" thickness="0.02"/>
 </Node>)",
-                                   0.05, 5);
+                                   0.05, 6);
 }
 
 } // namespace

@@ -1,4 +1,4 @@
-<!-- expect: /root/mesh has no tetrahedra, hexahedra, triangles or edges to weigh -->
+<!-- expect: /root/mesh has no tetrahedra, hexahedra, triangles, quads or edges to weigh -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
