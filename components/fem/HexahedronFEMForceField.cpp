@@ -10,7 +10,10 @@
 /// (Gram-Schmidt of the averaged x and y edges), polar (the polar
 /// decomposition of the averaged edges). The force is -dE/dx exactly, which
 /// is SOFA's corotated force plus a term quadratic in u (zero at rest and
-/// under rigid motions); the stiffness is the exact Hessian.
+/// under rigid motions); the stiffness is the exact Hessian. On a
+/// SparseGridTopology each cell's K is scaled by its stiffness coefficient,
+/// as SOFA scales it (SparseGridTopology.h: 0.5 on boundary cells with
+/// fillWeighted; a region's on SparseGridMultipleTopology).
 ///
 /// HexahedralFEMForceField (SOFA's other hexahedron, for dynamic
 /// topologies) is the same element where SOFA computes the same stiffness:
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "components/fem/HexahedronFEMFields.h"
+#include "components/topology/SparseGridTopology.h"
 #include "framework/core/ObjectFactory.h"
 
 namespace flexgraph {
@@ -36,8 +40,12 @@ public:
     void init(InitContext& ctx) override {
         const Topology& topology = initFields(ctx);
         const std::size_t count = topology.hexahedra().size();
-        buildElements(topology, [&](std::size_t e, const Nodes& p0) {
-            return linearStiffness(p0, perElement(d_youngModulus, e, count), perElement(d_poissonRatio, e, count));
+        const auto* grid = dynamic_cast<const SparseGridTopology*>(&topology);
+        const std::vector<double> coefficients =
+            grid != nullptr ? grid->stiffnessCoefficients() : std::vector<double>(count, 1.0);
+        buildElements(topology, [&](std::size_t e, const Nodes& p0) -> fem::hex::Mat24 {
+            return coefficients[e] *
+                   linearStiffness(p0, perElement(d_youngModulus, e, count), perElement(d_poissonRatio, e, count));
         });
     }
 

@@ -18,7 +18,8 @@ void HexahedronFEMForceFieldAndMass::init(InitContext& ctx) {
     lumped_ = d_lumpedMass.value();
     elementCount_ = topology.hexahedra().size();
     const auto* grid = dynamic_cast<const SparseGridTopology*>(&topology);
-    weights_ = grid != nullptr ? grid->cellWeights() : std::vector<double>{};
+    stiffness_ = grid != nullptr ? grid->stiffnessCoefficients() : std::vector<double>{};
+    mass_ = grid != nullptr ? grid->massCoefficients() : std::vector<double>{};
     prepare(ctx, topology);
     masses_.assign(elementCount_, Mat8::Zero());
     buildElements(topology, [&](std::size_t e, const Nodes& p0) {
@@ -35,9 +36,8 @@ void HexahedronFEMForceFieldAndMass::prepare(InitContext&, const Topology&) {
 
 void HexahedronFEMForceFieldAndMass::elementMatrices(std::size_t e, const Nodes& p0, Mat24& stiffness,
                                                      Mat8& mass) const {
-    const double w = cellWeight(e);
-    stiffness = w * fem::hex::linearStiffness(p0, youngModulus(e), poissonRatio(e));
-    mass = w * fem::hex::consistentMass(p0, density_);
+    stiffness = stiffnessCoefficient(e) * fem::hex::linearStiffness(p0, youngModulus(e), poissonRatio(e));
+    mass = massCoefficient(e) * fem::hex::consistentMass(p0, density_);
 }
 
 /// The row sums per point: gravity's weights, and the lumped diagonal.

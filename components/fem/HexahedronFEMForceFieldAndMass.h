@@ -5,9 +5,10 @@
 ///
 /// Per hexahedron: the stiffness K (N/m) of HexahedronFEMForceField and the
 /// consistent mass M_ab = rho * integral of N_a N_b dV (kg, HexahedronMass.h;
-/// `density` rho in kg/m^3). On a SparseGridTopology both are scaled by the
-/// cell's weight (0.5 on boundary cells with fillWeighted, as SOFA scales
-/// them). The mass matrix is M (x) I3, or with lumpedMass its row sums
+/// `density` rho in kg/m^3). On a SparseGridTopology K is scaled by the
+/// cell's stiffness coefficient and M by its mass coefficient, as SOFA scales
+/// them (SparseGridTopology.h: 0.5 on boundary cells with fillWeighted; a
+/// region's coefficients on SparseGridMultipleTopology). The mass matrix is M (x) I3, or with lumpedMass its row sums
 /// m_a = rho * integral of N_a dV on the diagonal; the kinetic energy is
 /// 1/2 v^T M v of the matrix in use. Gravity g (the node's) has the potential
 /// E = -g . sum_a m_a x_a, which is the weight M (1 (x) g) of either form.
@@ -65,8 +66,10 @@ protected:
     double youngModulus(std::size_t e) const { return perElement(d_youngModulus, e, elementCount_); }
     double poissonRatio(std::size_t e) const { return perElement(d_poissonRatio, e, elementCount_); }
     double density() const { return density_; }
-    /// The sparse grid's weight of hexahedron e (1 on other topologies).
-    double cellWeight(std::size_t e) const { return weights_.empty() ? 1.0 : weights_[e]; }
+    /// The sparse grid's stiffness coefficient of hexahedron e (1 on other topologies).
+    double stiffnessCoefficient(std::size_t e) const { return stiffness_.empty() ? 1.0 : stiffness_[e]; }
+    /// The sparse grid's mass coefficient of hexahedron e (1 on other topologies).
+    double massCoefficient(std::size_t e) const { return mass_.empty() ? 1.0 : mass_[e]; }
 
 private:
     /// The elastic energy of the elements: the internal force field this component files.
@@ -94,9 +97,9 @@ private:
 
     Elasticity elasticity_{*this};
     std::size_t elementCount_ = 0;
-    std::vector<double> weights_;        ///< per hexahedron, on a sparse grid
-    std::vector<fem::hex::Mat8> masses_; ///< per hexahedron, consistent (kg)
-    LumpedPointMass points_;             ///< row sums per point, and gravity
+    std::vector<double> stiffness_, mass_; ///< per hexahedron, on a sparse grid: its coefficients
+    std::vector<fem::hex::Mat8> masses_;   ///< per hexahedron, consistent (kg)
+    LumpedPointMass points_;               ///< row sums per point, and gravity
     double density_ = 0;
     bool lumped_ = false; ///< lumpedMass, copied: evaluation reads no Data
 };

@@ -3,17 +3,19 @@
 /// hexahedra of a SparseGridTopology whose stiffness and mass come from
 /// `nbVirtualFinerLevels` L virtual finer levels of the grid.
 ///
-/// Each coarse hexahedron is cut into 8^L sub-cells (HexahedronSubcells.h);
-/// the sparse grid says which of them are inside the voxelised surface
-/// (weight 1), on it (0.5 with fillWeighted, else 1) or outside (0). Then
-///   K = sum over sub-cells of w P^T K_fine P,  M = sum of w P^T M_fine P,
+/// Each coarse hexahedron is cut into 8^L sub-cells (HexahedronSubcells.h),
+/// each with the sparse grid's stiffness and mass coefficients ws, wm at
+/// that level (SparseGridTopology.h: 1 inside the voxelised surface, 0.5 on
+/// it with fillWeighted, 0 outside; a region's on SparseGridMultipleTopology;
+/// means of the finer cells' when the grid has more levels than L). Then
+///   K = sum over sub-cells of ws P^T K_fine P,  M = sum of wm P^T M_fine P,
 /// K_fine and M_fine the trilinear sub-cell's stiffness and consistent mass
 /// (2 x 2 x 2 Gauss), P the coarse trilinear interpolation onto its corners.
 /// SOFA condenses level by level with its fine-to-coarse tables; the product
 /// of those is the direct interpolation used here. K acts in the coarse
 /// element's corotated frame (CorotatedHexahedron.h), so the energy
 /// 1/2 u^T K u is exact and zero under rigid motions (P reproduces them).
-/// With L = 0 each coarse cell is its own sub-cell (its sparse-grid weight).
+/// With L = 0 each coarse cell is its own sub-cell (its coefficients).
 ///
 /// What differs from SOFA: gravity weighs the row sums of this M (the
 /// integral of rho N_a over the inside), where SOFA uses rho V / 8 per corner
@@ -75,14 +77,15 @@ protected:
         for (int k = 0; k < side; ++k)
             for (int j = 0; j < side; ++j)
                 for (int i = 0; i < side; ++i) {
-                    const double w = grid_->finerCellWeight(e, levels_, {i, j, k});
-                    if (w == 0)
+                    const double ws = grid_->finerStiffnessCoefficient(e, levels_, {i, j, k});
+                    const double wm = grid_->finerMassCoefficient(e, levels_, {i, j, k});
+                    if (ws == 0 && wm == 0)
                         continue;
                     const Mat8 p = fem::hex::subCellInterpolation(levels_, {i, j, k});
                     const Nodes corners = fem::hex::subCellCorners(p0, p);
-                    fem::hex::addCondensed(fem::hex::linearStiffness(corners, youngModulus(e), poissonRatio(e)), p, w,
+                    fem::hex::addCondensed(fem::hex::linearStiffness(corners, youngModulus(e), poissonRatio(e)), p, ws,
                                            stiffness);
-                    fem::hex::addCondensed(fem::hex::consistentMass(corners, density()), p, w, mass);
+                    fem::hex::addCondensed(fem::hex::consistentMass(corners, density()), p, wm, mass);
                 }
         stiffness = 0.5 * (stiffness + stiffness.transpose()).eval(); // exactly symmetric, as linearStiffness
         mass = 0.5 * (mass + mass.transpose()).eval();

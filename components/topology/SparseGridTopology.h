@@ -12,11 +12,20 @@
 /// After init `position` holds those nodes (as in SOFA, the field is input and
 /// output), `quads` the cells' faces and `edges` their grid lines, each once;
 /// `triangles` is emptied. A MechanicalObject in the node takes the nodes.
-/// With nbVirtualFinerLevels L the surface is also voxelised on the grids
-/// 2, 4, ..., 2^L times finer (finerCellWeight), whose cells SOFA's
-/// non-uniform hexahedra integrate; the hexahedra stay this grid's.
+///
+/// Coefficients (SOFA's stiffness and mass coefficients of a cell): with
+/// nbVirtualFinerLevels L the surface is voxelised on the grid 2^L times
+/// finer, and the levels above are built from it, as SOFA builds them: a
+/// cell is inside when its 8 sub-cells are, outside when they are, else on
+/// the boundary, and its coefficients are the mean of its sub-cells'. A cell
+/// of the finest level weighs 1 inside, 0 outside and, on the boundary, 0.5
+/// with fillWeighted, else 1 (SparseGridMultipleTopology weighs its regions
+/// instead). SOFA's hexahedra scale their cells' stiffness and mass by these;
+/// its non-uniform hexahedra integrate the finer levels' cells. The
+/// hexahedra stay this grid's.
 
 #include <array>
+#include <vector>
 
 #include "components/topology/SurfaceVoxelizer.h"
 #include "framework/core/Data.h"
@@ -25,7 +34,7 @@
 
 namespace flexgraph {
 
-class SparseGridTopology final : public Topology {
+class SparseGridTopology : public Topology {
 public:
     Data<std::vector<Index>> d_n{this,
                                  "n",
@@ -51,9 +60,8 @@ public:
                                      "integrates; the hexahedra stay this grid's (at most 6 levels)",
                                      rules::inRange<int>(0, 6)};
     Data<bool> d_fillWeighted{this, "fillWeighted", true,
-                              "cell weights (cellWeights(), finerCellWeight()) are 0.5 on boundary cells and 1 "
-                              "inside; else all 1. SOFA's *FEMForceFieldAndMass hexahedra scale their cells' "
-                              "stiffness and mass by them"};
+                              "the finest cells' coefficients are 0.5 on the boundary and 1 inside; else all 1. "
+                              "SOFA's hexahedra scale their cells' stiffness and mass by the coefficients"};
     Data<bool> d_onlyInsideCells{this, "onlyInsideCells", false, "keep the inside cells only, not the boundary ones"};
     Data<std::vector<Vec3>> d_position{this,
                                        "position",
@@ -78,37 +86,65 @@ public:
     const std::vector<Hexahedron>& hexahedra() const override { return d_hexahedra.value(); }
 
     /// The regular grid the cells come from, after init.
-    const GridBox& grid() const { return grid_; }
+    const GridBox& grid() const { return levels_.front().grid; }
     /// Per hexahedron: Boundary or Inside.
     const std::vector<CellKind>& cellKinds() const { return kinds_; }
     /// Per hexahedron: its cell number in the regular grid (GridBox::cell).
     const std::vector<std::size_t>& regularCells() const { return regularCells_; }
-    /// Per hexahedron: SOFA's mass and stiffness coefficient (fillWeighted).
-    std::vector<double> cellWeights() const;
+    /// Per hexahedron: SOFA's stiffness coefficient (see the top).
+    std::vector<double> stiffnessCoefficients() const { return keptCoefficients(Coefficient::Stiffness); }
+    /// Per hexahedron: SOFA's mass coefficient (see the top).
+    std::vector<double> massCoefficients() const { return keptCoefficients(Coefficient::Mass); }
 
     /// The number of virtual finer levels voxelised at init.
-    int virtualFinerLevels() const { return int(finer_.size()); }
-    /// The weight of sub-cell `sub` (each index in [0, 2^level)) of hexahedron
-    /// h at `level` (1 .. virtualFinerLevels()) below this grid, sub-cell axes
-    /// along the grid's x, y, z: 0 outside the surface, 1 inside, on the
-    /// boundary 0.5 if fillWeighted, else 1. Level 0 is cellWeights()[h].
-    double finerCellWeight(std::size_t h, int level, const std::array<int, 3>& sub) const;
+    int virtualFinerLevels() const { return int(levels_.size()) - 1; }
+    /// The stiffness coefficient of sub-cell `sub` (each index in
+    /// [0, 2^level)) of hexahedron h at `level` (0 .. virtualFinerLevels())
+    /// below this grid, sub-cell axes along the grid's x, y, z; 0 outside the
+    /// surface. Level 0 is stiffnessCoefficients()[h].
+    double finerStiffnessCoefficient(std::size_t h, int level, const std::array<int, 3>& sub) const {
+        return finerCoefficient(Coefficient::Stiffness, h, level, sub);
+    }
+    /// The same for the mass coefficient.
+    double finerMassCoefficient(std::size_t h, int level, const std::array<int, 3>& sub) const {
+        return finerCoefficient(Coefficient::Mass, h, level, sub);
+    }
 
-private:
-    ClosedSurface readSurface();
-    void chooseGrid(const ClosedSurface& surface);
-    void keepCells(const std::vector<CellKind>& kinds);
-    void listFacesAndEdges();
-    void voxelizeFinerLevels(const ClosedSurface& surface);
-    double weightOf(CellKind kind) const;
-
-    struct FinerLevel {
-        GridBox grid;
-        std::vector<CellKind> kinds; ///< per cell of the whole finer grid (GridBox::cell)
+protected:
+    /// The cells of one level of the grid: per cell (GridBox::cell) its kind and coefficients.
+    struct Voxels {
+        std::vector<CellKind> kinds;
+        std::vector<double> stiffness, mass;
     };
 
-    GridBox grid_;
-    std::vector<FinerLevel> finer_; ///< levels 1 .. nbVirtualFinerLevels
+    /// The surfaces to voxelise; their bounding box is the grid's default box.
+    virtual std::vector<ClosedSurface> readSurfaces();
+    /// The closed surface of a mesh file (resolved as the scene's files are).
+    ClosedSurface readSurfaceFile(const FilePath& file) const;
+    /// The finest level's cells: each surface's voxels (here the one
+    /// surface's, weighed by fillWeighted).
+    virtual Voxels finestVoxels(const GridBox& finest, const std::vector<ClosedSurface>& surfaces) const;
+    /// The finest level's cells, after init.
+    const Voxels& finest() const { return levels_.back().voxels; }
+    const GridBox& finestGrid() const { return levels_.back().grid; }
+
+private:
+    enum class Coefficient { Stiffness, Mass };
+    struct Level {
+        GridBox grid;
+        Voxels voxels;
+    };
+
+    ClosedSurface readSurface();
+    GridBox chooseGrid(const std::vector<ClosedSurface>& surfaces);
+    void buildLevels(const GridBox& grid, const std::vector<ClosedSurface>& surfaces);
+    void keepCells(const std::vector<CellKind>& kinds);
+    void listFacesAndEdges();
+    static Voxels coarsened(const GridBox& coarse, const GridBox& fine, const Voxels& sub);
+    std::vector<double> keptCoefficients(Coefficient which) const;
+    double finerCoefficient(Coefficient which, std::size_t h, int level, const std::array<int, 3>& sub) const;
+
+    std::vector<Level> levels_; ///< 0: this grid, ..., nbVirtualFinerLevels: the finest
     std::vector<CellKind> kinds_;
     std::vector<std::size_t> regularCells_;
     std::vector<Tetrahedron> noTetrahedra_;

@@ -119,11 +119,12 @@ TEST(SparseGrid, OnlyInsideCellsFillWeightedAndCellWidth) {
 
     auto weighted = sparseGrid("fileTopology=\"" + cubeFile + "\" n=\"5 5 5\"");
     const auto& w = test::componentAt<SparseGridTopology>(*weighted, "/grid");
-    const std::vector<double> weights = w.cellWeights();
+    const std::vector<double> weights = w.stiffnessCoefficients();
+    EXPECT_EQ(w.massCoefficients(), weights);
     for (std::size_t h = 0; h < weights.size(); ++h)
         EXPECT_EQ(weights[h], w.cellKinds()[h] == CellKind::Boundary ? 0.5 : 1.0);
     auto plain = sparseGrid("fileTopology=\"" + cubeFile + "\" n=\"5 5 5\" fillWeighted=\"false\"");
-    for (double x : test::componentAt<SparseGridTopology>(*plain, "/grid").cellWeights())
+    for (double x : test::componentAt<SparseGridTopology>(*plain, "/grid").stiffnessCoefficients())
         EXPECT_EQ(x, 1.0);
 
     auto byWidth = sparseGrid("fileTopology=\"" + cubeFile + "\" cellWidth=\"0.25\" min=\"0 0 0\" max=\"1 1 1\"");
@@ -133,8 +134,9 @@ TEST(SparseGrid, OnlyInsideCellsFillWeightedAndCellWidth) {
     EXPECT_EQ(bw.hexahedra().size(), 64u);
 }
 
-/// The virtual finer levels nest: a cell is inside exactly when its 8 sub-cells
-/// one level finer are, outside when they are, and on the surface when one is.
+/// The virtual finer levels nest, as SOFA builds them from the finest: a cell
+/// is inside exactly when its 8 sub-cells one level finer are, outside when
+/// they are, and its coefficient is the mean of theirs.
 TEST(SparseGrid, VirtualFinerLevelsNest) {
     auto sim = sparseGrid("fileTopology=\"" + cubeFile +
                           "\" n=\"4 4 4\" min=\"-0.3 -0.3 -0.3\" max=\"1.3 1.3 1.3\" "
@@ -147,18 +149,21 @@ TEST(SparseGrid, VirtualFinerLevelsNest) {
             const int side = 1 << level;
             for (int i = 0; i < side * side * side; ++i) {
                 const std::array<int, 3> cell{i % side, i / side % side, i / (side * side)};
-                double lowest = 1, highest = 0;
+                double lowest = 1, highest = 0, sum = 0;
                 for (int c = 0; c < 8; ++c) {
                     const std::array<int, 3> sub{2 * cell[0] + (c & 1), 2 * cell[1] + (c >> 1 & 1),
                                                  2 * cell[2] + (c >> 2)};
-                    const double w = g.finerCellWeight(h, level + 1, sub);
+                    const double w = g.finerStiffnessCoefficient(h, level + 1, sub);
+                    EXPECT_EQ(w, g.finerMassCoefficient(h, level + 1, sub));
                     lowest = std::min(lowest, w), highest = std::max(highest, w);
+                    sum += w;
                     if (level == 1)
                         (w == 1 ? inside : w == 0 ? outside : boundary) += 1;
                 }
-                const double parent = g.finerCellWeight(h, level, cell);
+                const double parent = g.finerStiffnessCoefficient(h, level, cell);
                 EXPECT_EQ(parent == 1, lowest == 1) << "hexahedron " << h << " level " << level;
                 EXPECT_EQ(parent == 0, highest == 0) << "hexahedron " << h << " level " << level;
+                EXPECT_EQ(parent, sum / 8) << "hexahedron " << h << " level " << level;
             }
         }
     EXPECT_GT(inside, 0);
