@@ -197,6 +197,16 @@ inline void addModelFields(std::vector<IndexFieldFixture>& out) {
                    root("  <SparseGridTopology n=\"3 3 3\" " + cubePoints +
                         " quads=\"0 3 2 1  4 5 6 7  0 1 5 4  3 7 6 2  0 4 7 3  1 2 6 @VALUE@\"/>\n"),
                    "5", "", 8});
+    // SparseGridMultipleTopology: its regions come from files; triangles and quads are refused as inputs.
+    const std::string regions = "finestConnectivity=\"false\" fileTopologies=\"" + std::string(FLEXGRAPH_SOURCE_DIR) +
+                                "/tests/data/meshes/closed_cube.obj\" stiffnessCoefs=\"1\" massCoefs=\"1\"";
+    out.push_back({"SparseGridMultipleTopology", "", "n", "",
+                   root("  <SparseGridMultipleTopology n=\"@VALUE@ 2 2\" " + regions + "/>\n"), "2", "", 2'500'001});
+    for (const auto& [field, elements] : {std::pair{"triangles", "0 1 @VALUE@"}, std::pair{"quads", "0 1 2 @VALUE@"}})
+        out.push_back(
+            {"SparseGridMultipleTopology", "", field, "",
+             root("  <SparseGridMultipleTopology n=\"3 3 3\" " + regions + " " + field + "=\"" + elements + "\"/>\n"),
+             "", "is not an input here", 3});
 }
 
 /// An element list with @VALUE@ as its last index, and the points it needs.

@@ -1,0 +1,42 @@
+#include "components/fem/VirtualFinerLevelsHexahedra.h"
+
+#include "components/fem/HexahedronSubcells.h"
+
+namespace flexgraph {
+
+void VirtualFinerLevelsHexahedra::prepare(InitContext&, const Topology& topology) {
+    if (!d_useMass.value())
+        throw ComponentError("useMass=\"false\" is not supported: SOFA then weighs totalMass spread over the "
+                             "elements without an inertia of its own; use HexahedronFEMForceField and a mass "
+                             "component");
+    if (d_totalMass.isSet())
+        throw ComponentError("totalMass has no meaning here: the mass is density times the voxelised volume");
+    grid_ = dynamic_cast<const SparseGridTopology*>(&topology);
+    levels_ = d_nbVirtualFinerLevels.value();
+    if (grid_ == nullptr)
+        throw ComponentError("needs a SparseGridTopology (its voxelisation tells which sub-cells are inside), "
+                             "not " +
+                             topology.path() + "; on other hexahedra use HexahedronFEMForceFieldAndMass");
+    if (grid_->virtualFinerLevels() < levels_)
+        throw ComponentError("nbVirtualFinerLevels = " + std::to_string(levels_) + ", but " + grid_->path() +
+                             " voxelises " + std::to_string(grid_->virtualFinerLevels()) +
+                             " finer levels: set its nbVirtualFinerLevels to at least " + std::to_string(levels_));
+}
+
+fem::hex::Mat8 VirtualFinerLevelsHexahedra::subCellMass(std::size_t e, const fem::hex::Nodes& p0) const {
+    fem::hex::Mat8 mass = fem::hex::Mat8::Zero();
+    const int side = 1 << levels_;
+    for (int k = 0; k < side; ++k)
+        for (int j = 0; j < side; ++j)
+            for (int i = 0; i < side; ++i) {
+                const double w = grid_->finerMassCoefficient(e, levels_, {i, j, k});
+                if (w == 0)
+                    continue;
+                const fem::hex::Mat8 p = fem::hex::subCellInterpolation(levels_, {i, j, k});
+                fem::hex::addCondensed(fem::hex::consistentMass(fem::hex::subCellCorners(p0, p), density()), p, w,
+                                       mass);
+            }
+    return 0.5 * (mass + mass.transpose());
+}
+
+} // namespace flexgraph
