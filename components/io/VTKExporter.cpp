@@ -23,6 +23,7 @@
 #include <functional>
 #include <set>
 
+#include "components/topology/TopologyChoice.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/PathResolver.h"
@@ -312,17 +313,17 @@ public:
 
 private:
     void resolveSources(InitContext& ctx) {
-        topology_ = l_topology.get();
-        if (topology_ == nullptr)
-            topology_ = findInContext<Topology>(*node(), "topology");
-        if (topology_ != nullptr)
-            ctx.require(*topology_);
         usePosition_ = d_position.isSet(); // written or linked
         state_ = l_state.get();
         if (state_ == nullptr && !usePosition_)
             state_ = findInContext<MechanicalState>(*node(), "mechanical state");
         if (state_ != nullptr)
             ctx.require(*state_);
+        topology_ = l_topology.get();
+        if (topology_ != nullptr)
+            ctx.require(*topology_);
+        else
+            topology_ = topologyInContext(ctx);
         if (!usePosition_ && state_ == nullptr && (topology_ == nullptr || topology_->points().empty()))
             throw ComponentError("no points to write: set position, or put the exporter beside a "
                                  "MechanicalObject or a topology with points");
@@ -332,6 +333,35 @@ private:
         if (topology_ == nullptr && anyCells)
             ctx.diagnostics().notice(location(), path(),
                                      "no topology in this node or its ancestors: writing points only");
+    }
+
+    /// The topology of the nearest node holding any. When it holds several
+    /// (SOFA takes the first), they must agree on what this exporter writes:
+    /// the chosen cells, and the points when they come from the topology.
+    Topology* topologyInContext(InitContext& ctx) const {
+        const std::vector<Topology*> all = topologiesOfNearestNode(ctx, *node(), false);
+        if (all.empty())
+            return nullptr;
+        const bool pointsFromTopology = !usePosition_ && state_ == nullptr;
+        for (const Topology* other : all) {
+            std::string differ;
+            const auto check = [&](bool written, bool same, const char* what) {
+                if (written && !same)
+                    differ += (differ.empty() ? "" : ", ") + std::string(what);
+            };
+            const Topology& first = *all.front();
+            check(pointsFromTopology, other->points() == first.points(), "points");
+            check(d_edges.value(), other->edges() == first.edges(), "edges");
+            check(d_triangles.value(), other->triangles() == first.triangles(), "triangles");
+            check(d_quads.value(), other->quads() == first.quads(), "quads");
+            check(d_tetras.value(), other->tetrahedra() == first.tetrahedra(), "tetrahedra");
+            check(d_hexas.value(), other->hexahedra() == first.hexahedra(), "hexahedra");
+            if (!differ.empty())
+                throw ComponentError("node " + all.front()->node()->path() + " has more than one topology (" +
+                                     componentNames(all) + ") and they differ in what this exporter writes (" + differ +
+                                     "); choose one with a link");
+        }
+        return all.front();
     }
 
     std::vector<Vec3> currentPoints() const {

@@ -344,6 +344,40 @@ TEST(vtkExporter, ElementBeyondThePointsIsAnError) {
               "");
 }
 
+// Beside several topologies (SOFA takes the first), the exporter needs them
+// to agree on what it writes: the chosen cells (and the points, when no state
+// gives them).
+TEST(vtkExporter, SeveralTopologiesMustAgreeOnWhatIsWritten) {
+    const auto twoTopologies = [](const std::string& second, const std::string& exporter) {
+        return R"(
+<Node name="root">
+  <MechanicalObject name="dofs" position="0 0 0  1 0 0  0 1 0  0 0 1"/>
+  <MeshTopology name="mesh" triangles="0 1 2  0 2 3" edges="0 1"/>
+  <MeshTopology name="other" )" +
+               second + R"(/>
+  )" + exporter +
+               R"(
+</Node>)";
+    };
+    const Folder folder;
+    run(twoTopologies(R"(triangles="0 1 2  0 2 3" edges="2 3")",
+                      R"(<VTKExporter name="vtk" filename="out" edges="0" triangles="1" exportAtEnd="1"/>)"),
+        folder.path, 1);
+    EXPECT_TRUE(fs::exists(folder.path + "/out0.vtu")); // the edges differ, but are not written
+    const std::string edges = initError(twoTopologies(R"(triangles="0 1 2  0 2 3" edges="2 3")",
+                                                      R"(<VTKExporter name="vtk" edges="1" triangles="1"/>)"));
+    EXPECT_NE(edges.find("has more than one topology (mesh, other) and they differ in what this exporter writes "
+                         "(edges); choose one with a link"),
+              std::string::npos)
+        << edges;
+    const std::string triangles =
+        initError(twoTopologies(R"(triangles="0 1 2")", R"(<VTKExporter name="vtk" edges="0" triangles="1"/>)"));
+    EXPECT_NE(triangles.find("(triangles)"), std::string::npos) << triangles;
+    EXPECT_EQ(initError(twoTopologies(R"(triangles="0 1 2")",
+                                      R"(<VTKExporter name="vtk" topology="@other" edges="0" triangles="1"/>)")),
+              "");
+}
+
 TEST(vtkExporter, UnwritableOutputFolderIsAnError) {
     const Folder folder;
     const std::string& dir = folder.path;
