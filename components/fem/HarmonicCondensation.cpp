@@ -118,8 +118,18 @@ std::vector<Interpolation> harmonicInterpolation(const Lattice& lattice, const s
 
 } // namespace
 
-Mat24 harmonicStiffness(const Nodes& corners, int level,
-                        const std::function<double(const std::array<int, 3>&)>& coefficient, double youngModulus,
+int LatticeInterpolation::corner(const std::array<int, 3>& s, int b) const {
+    return Lattice{side}.corner(s, b);
+}
+
+LatticeInterpolation harmonicInterpolation(const Nodes& corners, int level, const SubCellCoefficient& coefficient,
+                                           double youngModulus, double poissonRatio) {
+    const Lattice lattice{1 << level};
+    const std::vector<SubCell> cells = subCells(corners, level, lattice, coefficient, youngModulus, poissonRatio);
+    return {lattice.side, harmonicInterpolation(lattice, cells)};
+}
+
+Mat24 harmonicStiffness(const Nodes& corners, int level, const SubCellCoefficient& coefficient, double youngModulus,
                         double poissonRatio) {
     const Lattice lattice{1 << level};
     const std::vector<SubCell> cells = subCells(corners, level, lattice, coefficient, youngModulus, poissonRatio);

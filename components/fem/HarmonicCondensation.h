@@ -28,16 +28,33 @@
 
 #include <array>
 #include <functional>
+#include <vector>
 
 #include "components/fem/HexahedronShape.h"
 
 namespace flexgraph::fem::hex {
 
+using SubCellCoefficient = std::function<double(const std::array<int, 3>&)>;
+
+/// P of a hexahedron cut `level` times: the rows of its (2^level + 1)^3
+/// lattice nodes, node (i, j, k) at i + (n + 1) (j + (n + 1) k), n = 2^level.
+struct LatticeInterpolation {
+    int side = 1; ///< n, sub-cells per axis
+    std::vector<Eigen::Matrix<double, 3, 24>> rows;
+
+    /// The lattice node at corner b (HexahedronShape.h's order) of sub-cell s.
+    int corner(const std::array<int, 3>& s, int b) const;
+};
+
+/// P for the hexahedron with rest corners `corners` (in its rest frame),
+/// sub-cell s of modulus coefficient(s) * youngModulus.
+LatticeInterpolation harmonicInterpolation(const Nodes& corners, int level, const SubCellCoefficient& coefficient,
+                                           double youngModulus, double poissonRatio);
+
 /// K (N/m, node-major on the corners) of the hexahedron with rest corners
 /// `corners`, cut `level` times (0: the hexahedron itself, scaled by its
 /// coefficient), sub-cell s of modulus coefficient(s) * youngModulus.
-Mat24 harmonicStiffness(const Nodes& corners, int level,
-                        const std::function<double(const std::array<int, 3>&)>& coefficient, double youngModulus,
+Mat24 harmonicStiffness(const Nodes& corners, int level, const SubCellCoefficient& coefficient, double youngModulus,
                         double poissonRatio);
 
 } // namespace flexgraph::fem::hex

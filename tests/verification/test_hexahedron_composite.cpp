@@ -14,6 +14,10 @@
 //   derivatives     force and stiffness against finite differences of the
 //                   energy, rigid motions free of energy, no allocation in a
 //                   step, on two cells holding a stiff inclusion;
+//   the mapping     HexahedronCompositeFEMMapping: forces and stiffnesses on
+//                   mapped points against finite differences of their energy
+//                   through it (J and the geometric stiffness), exact rigid
+//                   motion of the mapped points;
 //   bars            four coarse cells of layered material under an end load,
 //                   and a homogeneous cantilever under a tip load, against
 //                   the fully resolved fine model (and the closed form): a
@@ -32,6 +36,7 @@
 #include "components/fem/HarmonicCondensation.h"
 #include "components/fem/HexahedronSubcells.h"
 #include "components/state/MechanicalObject.h"
+#include "framework/mechanics/MappedForceField.h"
 #include "framework/testing/ForceFieldChecker.h"
 
 #include "support/AllocationCounter.h"
@@ -367,6 +372,66 @@ TEST(HexahedronComposite, DerivativesRigidMotionsAndNoAllocation) {
     fixedScene.replace(fixedScene.find("<SparseLDLSolver/>"), 18, "<CholmodSolver/>");
     auto sim = test::makeSimulation(fixedScene);
     EXPECT_EQ(test::allocationsDuringSteps(*sim, 10), 0);
+}
+
+// ---- HexahedronCompositeFEMMapping -------------------------------------------------
+
+std::string mappedScene(const std::string& folder, const std::string& method) {
+    return inclusionScene(folder, "method=\"" + method + "\"", R"(
+  <Node name="surface">
+    <MechanicalObject name="points" position="0.3 0.4 0.5  1.2 0.7 0.2  1.8 0.1 0.9  0.95 0.5 0.5  1.0 0.45 0.55"/>
+    <HexahedronCompositeFEMMapping/>
+    <UniformMass vertexMass="0.2"/>
+    <RestShapeSpringsForceField stiffness="300"/>
+    <ConstantForceField indices="0 2" forces="1 -2 0.5  -0.3 0.4 2"/>
+  </Node>)");
+}
+
+TEST(HexahedronComposite, TheMappingCarriesEnergiesAndRigidMotionsExactly) {
+    const std::string folder = test::temporaryFolder("composite-mapping");
+    const Mat3 rotation = Eigen::AngleAxisd(1.3, Vec3(0.2, -1, 0.6).normalized()).toRotationMatrix();
+    for (const char* method : {"small", "large", "polar"}) {
+        SCOPED_TRACE(method);
+        auto sim = test::makeSimulation(mappedScene(folder, method));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        ASSERT_FALSE(system.mappedSpace().empty());
+        // about a turned and stretched state, so that the frames move
+        const Configuration base = test::mapped(system, [&](const Vec3& x) -> Vec3 {
+            return rotation * Vec3(1.1 * x.x() + 0.05 * x.z(), 0.97 * x.y(), x.z()) + Vec3(0.2, -0.1, 0.3);
+        });
+        int mapped = 0;
+        for (const ForceField* ff : system.forceFields) {
+            mapped +=
+                dynamic_cast<const MappedForceField*>(ff) != nullptr || dynamic_cast<const MappedMass*>(ff) != nullptr;
+            for (unsigned seed = 1; seed <= 2; ++seed) {
+                const Configuration q = testing::perturbed(system, base, 1e-2, seed);
+                const testing::DerivativeCheck r =
+                    testing::checkForceField(*ff, system, q, {.step = 1e-6, .tolerance = 2e-6});
+                EXPECT_TRUE(r.passed) << ff->path() << " seed " << seed << ": force " << r.forceError << ", stiffness "
+                                      << r.stiffnessError << ", asymmetry " << r.symmetryError << ", combined "
+                                      << r.combinedError << " at " << r.worst;
+            }
+        }
+        EXPECT_EQ(mapped, 3) << "the mass and the two force fields on the mapped points";
+        if (std::string(method) == "small")
+            continue;
+        // a rigid motion of the grid carries the mapped points rigidly
+        Configuration q;
+        DofVector v;
+        system.gather(q, v);
+        const MechanicalState& grid = *system.states.front();
+        for (int i = 0; i < grid.size(); ++i)
+            q.set<Vec3Types>(grid.layout(), static_cast<Index>(i),
+                             rotation * q.point(grid.layout(), static_cast<Index>(i)) + Vec3(1, -2, 3));
+        system.publishMapped(q, v);
+        const auto& points = test::componentAt<MechanicalState>(*sim, "/root/surface/points");
+        const std::vector<Vec3> rest = points.restCenters(), now = points.centers();
+        double worst = 0;
+        for (std::size_t k = 0; k < rest.size(); ++k)
+            worst = std::max(worst, (now[k] - (rotation * rest[k] + Vec3(1, -2, 3))).norm());
+        std::printf("%s: mapped points under a rigid motion off by %.1e m at most\n", method, worst);
+        EXPECT_LT(worst, 1e-13);
+    }
 }
 
 } // namespace
