@@ -30,7 +30,7 @@ fem::hex::SubCellCoefficient HexahedronCompositeFEMForceFieldAndMass::coefficien
 void HexahedronCompositeFEMForceFieldAndMass::elementMatrices(std::size_t e, const Nodes& p0, Mat24& stiffness,
                                                               Mat8& mass) const {
     stiffness = fem::hex::harmonicStiffness(p0, levels(), coefficientsOf(e), youngModulus(e), poissonRatio(e));
-    mass = subCellMass(e, p0);
+    mass = elementMass(e, p0);
 }
 
 fem::hex::LatticeInterpolation HexahedronCompositeFEMForceFieldAndMass::interpolation(std::size_t e) const {

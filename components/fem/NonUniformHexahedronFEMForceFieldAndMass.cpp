@@ -50,7 +50,7 @@ protected:
                                            stiffness);
                 }
         stiffness = 0.5 * (stiffness + stiffness.transpose()).eval(); // exactly symmetric, as linearStiffness
-        mass = subCellMass(e, p0);
+        mass = elementMass(e, p0);
     }
 };
 

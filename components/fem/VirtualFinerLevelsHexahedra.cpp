@@ -5,12 +5,12 @@
 namespace flexgraph {
 
 void VirtualFinerLevelsHexahedra::prepare(InitContext&, const Topology& topology) {
-    if (!d_useMass.value())
-        throw ComponentError("useMass=\"false\" is not supported: SOFA then weighs totalMass spread over the "
-                             "elements without an inertia of its own; use HexahedronFEMForceField and a mass "
-                             "component");
-    if (d_totalMass.isSet())
-        throw ComponentError("totalMass has no meaning here: the mass is density times the voxelised volume");
+    if (d_useMass.value() && d_totalMass.isSet())
+        throw ComponentError("totalMass is the mass with useMass=\"false\" only; with useMass=\"true\" the mass is "
+                             "density times the voxelised volume");
+    if (!d_useMass.value() && !d_totalMass.isSet())
+        throw ComponentError("useMass=\"false\" needs totalMass (kg), the mass it lumps on the corners");
+    cornerMass_ = d_totalMass.value() / (8.0 * static_cast<double>(topology.hexahedra().size()));
     grid_ = dynamic_cast<const SparseGridTopology*>(&topology);
     levels_ = d_nbVirtualFinerLevels.value();
     if (grid_ == nullptr)
@@ -23,7 +23,9 @@ void VirtualFinerLevelsHexahedra::prepare(InitContext&, const Topology& topology
                              " finer levels: set its nbVirtualFinerLevels to at least " + std::to_string(levels_));
 }
 
-fem::hex::Mat8 VirtualFinerLevelsHexahedra::subCellMass(std::size_t e, const fem::hex::Nodes& p0) const {
+fem::hex::Mat8 VirtualFinerLevelsHexahedra::elementMass(std::size_t e, const fem::hex::Nodes& p0) const {
+    if (!d_useMass.value())
+        return cornerMass_ * fem::hex::Mat8::Identity();
     fem::hex::Mat8 mass = fem::hex::Mat8::Zero();
     const int side = 1 << levels_;
     for (int k = 0; k < side; ++k)

@@ -368,6 +368,18 @@ TEST(HexahedronComposite, DerivativesRigidMotionsAndNoAllocation) {
         EXPECT_LT(std::abs(rigid), 1e-12 * stretch);
         EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-9 * stretchForce);
     }
+    // useMass="false": totalMass lumped on the corners, totalMass / 16 at each of each hexahedron's
+    auto lumped = test::makeSimulation(inclusionScene(folder, "useMass=\"false\" totalMass=\"3\""));
+    MechanicalSystem& lumpedSystem = test::firstSystem(*lumped);
+    Configuration q0;
+    DofVector unit;
+    lumpedSystem.gather(q0, unit);
+    for (Eigen::Index n = 0; n < unit.size() / 3; ++n)
+        unit.segment<3>(3 * n) = Vec3(0, 0, 1);
+    EXPECT_NEAR(lumpedSystem.masses.front()->kineticEnergy(q0, unit), 0.5 * 3, 1e-12);
+    DofVector single = DofVector::Zero(lumpedSystem.dofCount());
+    single[0] = 1; // node 0: a corner of the first hexahedron only
+    EXPECT_NEAR(2 * lumpedSystem.masses.front()->kineticEnergy(q0, single), 3.0 / 16, 1e-14);
     std::string fixedScene = inclusionScene(folder, "", "<FixedProjectiveConstraint indices=\"0 1 2 3\"/>");
     fixedScene.replace(fixedScene.find("<SparseLDLSolver/>"), 18, "<CholmodSolver/>");
     auto sim = test::makeSimulation(fixedScene);

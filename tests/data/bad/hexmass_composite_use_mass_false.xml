@@ -1,4 +1,4 @@
-<!-- expect: /root/fem: HexahedronCompositeFEMForceFieldAndMass: useMass="false" is not supported -->
+<!-- expect: /root/fem: HexahedronCompositeFEMForceFieldAndMass: useMass="false" needs totalMass (kg) -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>

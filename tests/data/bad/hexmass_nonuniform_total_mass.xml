@@ -1,4 +1,4 @@
-<!-- expect: totalMass has no meaning here -->
+<!-- expect: totalMass is the mass with useMass="false" only -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>

@@ -1,4 +1,4 @@
-<!-- expect: useMass="false" is not supported -->
+<!-- expect: useMass="false" needs totalMass (kg) -->
 <Node name="root">
   <EulerImplicitSolver/>
   <SparseLDLSolver/>
