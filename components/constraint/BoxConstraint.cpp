@@ -26,6 +26,10 @@ template <class Types>
 class BoxConstraint final : public ProjectiveConstraint {
 public:
     Data<std::vector<Box>> d_box{this, "box", {}, "boxes 'xmin ymin zmin xmax ymax zmax' (m): their points are fixed"};
+    Data<bool> d_fixAll{this, "fixAll", false, "fix every point (the macro's FixedConstraint field)"};
+    Data<std::string> d_boxRoi{this, "box_roi", "",
+                               "the macro's name for its BoxROI; no effect here (noted): this component selects the "
+                               "points itself"};
     Data<std::vector<Index>> d_indices{this, "indices", {}, "the points fixed", {}, BaseData::Kind::Output};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
@@ -50,7 +54,11 @@ public:
                     break;
                 }
             }
-        if (inside.empty())
+        if (d_boxRoi.isSet())
+            ctx.diagnostics().notice(location(), path(),
+                                     "box_roi has no effect: it names the macro's BoxROI, which this component "
+                                     "replaces");
+        if (inside.empty() && !d_fixAll.value())
             ctx.diagnostics().notice(location(), path(),
                                      "no point of " + state_->path() + " lies in the box: nothing is fixed");
         d_indices.setValue(std::move(inside));
@@ -63,7 +71,7 @@ public:
                 offsets[k] = k;
             return offsets;
         }();
-        fixPoints<Types>(map, *state_, d_indices.value(), false, all);
+        fixPoints<Types>(map, *state_, d_indices.value(), d_fixAll.value(), all);
     }
 
     std::vector<const MechanicalState*> states() const override { return {state_}; }

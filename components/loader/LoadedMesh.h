@@ -15,6 +15,9 @@ struct LoadedMesh {
     std::vector<Vec3> points;
     std::vector<Vec3> normals;   ///< per point, or empty
     std::vector<Vec2> texcoords; ///< per point, or empty
+    /// Per point, the index of the file position it copies (OBJ with
+    /// handleSeams: SOFA's vertPosIdx); empty when the points are the positions.
+    std::vector<Index> positionIndices;
     std::vector<Edge> edges;
     std::vector<Triangle> triangles;
     std::vector<Quad> quads;

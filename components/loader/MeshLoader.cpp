@@ -71,6 +71,7 @@ void MeshLoader::init(InitContext& ctx) {
     d_position.setValue(std::move(mesh.points));
     d_normals.setValue(std::move(mesh.normals));
     d_texcoords.setValue(std::move(mesh.texcoords));
+    d_vertPosIdx.setValue(std::move(mesh.positionIndices));
     d_edges.setValue(std::move(mesh.edges));
     d_triangles.setValue(std::move(mesh.triangles));
     d_quads.setValue(std::move(mesh.quads));

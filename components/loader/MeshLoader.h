@@ -54,6 +54,13 @@ public:
     Data<std::vector<Vec2>> d_texcoords{this, "texcoords",
                                         {},   "per-point texture coordinates (u, v), when the file gives them",
                                         {},   BaseData::Kind::Output};
+    Data<std::vector<Index>> d_vertPosIdx{this,
+                                          "vertPosIdx",
+                                          {},
+                                          "with handleSeams: per point, the index of the file position it copies "
+                                          "(SOFA's field); empty otherwise",
+                                          {},
+                                          BaseData::Kind::Output};
     Data<std::vector<Edge>> d_edges{this, "edges", {}, "the line elements", {}, BaseData::Kind::Output};
     Data<std::vector<Triangle>> d_triangles{this, "triangles", {}, "the triangles", {}, BaseData::Kind::Output};
     Data<std::vector<Quad>> d_quads{this, "quads", {}, "the quads", {}, BaseData::Kind::Output};

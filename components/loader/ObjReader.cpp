@@ -274,6 +274,7 @@ private:
             for (auto& [c, index] : variants[p]) {
                 index = static_cast<Index>(mesh_.points.size());
                 mesh_.points.push_back(obj_.positions[p]);
+                mesh_.positionIndices.push_back(static_cast<Index>(p));
                 if (normals)
                     mesh_.normals.push_back(
                         c.normal >= 0 ? obj_.normals[static_cast<std::size_t>(c.normal)].normalized() : Vec3::Zero());

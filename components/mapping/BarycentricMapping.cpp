@@ -1,6 +1,9 @@
 /// BarycentricMapping: output points embedded in the input's mesh (SOFA's
 /// tag): x_k = sum_j w_kj x_in(n_kj), with the element and weights of each
-/// output point found at rest (BarycentricLocator.h). The mesh is the
+/// output point found at rest (BarycentricLocator.h): in a grid's own
+/// geometry (RegularGridTopology, SparseGridTopology), as SOFA, so that the
+/// state's dx, dy, dz carries the points; in a mesh, at the input's rest
+/// positions. The mesh is the
 /// topology in the input state's context: its hexahedra (a RegularGridTopology
 /// gives its cells), else its tetrahedra, else its quads and triangles.
 /// Linear in the input, so J is the weights and there is no geometric
@@ -9,6 +12,8 @@
 
 #include "components/mapping/BarycentricLocator.h"
 #include "components/mapping/SofaMappingFlags.h"
+#include "components/topology/RegularGridTopology.h"
+#include "components/topology/SparseGridTopology.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/IndexCheck.h"
@@ -78,7 +83,14 @@ protected:
             throw ComponentError("no topology in the context of the input " + input().path() +
                                  " to embed the output in; add one or set topology=\"@...\"");
         ctx.require(*topology);
-        const std::vector<Vec3> rest = input().restCenters();
+        // SOFA embeds the output in a grid's own geometry, so that a
+        // MechanicalObject's dx, dy, dz moves the embedded points with the
+        // grid; in a mesh, at the input's rest positions.
+        const bool grid = dynamic_cast<const RegularGridTopology*>(topology) != nullptr ||
+                          dynamic_cast<const SparseGridTopology*>(topology) != nullptr;
+        const std::vector<Vec3> rest = grid && topology->points().size() == static_cast<std::size_t>(input().size())
+                                           ? topology->points()
+                                           : input().restCenters();
         const BarycentricLocator locator = makeLocator(*topology, rest);
         const std::vector<double> out = outputRest();
         weights_.resize(out.size() / 3);

@@ -21,7 +21,9 @@
 /// color nor material is written). `lighting="false"` draws the colours
 /// unshaded, exactly as given.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -102,6 +104,12 @@ public:
     Data<bool> d_updateNormals{this, "updateNormals", true,
                                "recompute the normals from the current vertices every frame; false: draw 'normal'"};
     Data<std::vector<Vec2>> d_texcoords{this, "texcoords", {}, "texture coordinates (u, v), one per vertex"};
+    Data<std::vector<Index>> d_vertPosIdx{this,
+                                          "vertPosIdx",
+                                          {},
+                                          "per vertex, the position it shows (SOFA's field, from a loader with "
+                                          "handleSeams): a mapping then gives the positions, one per index, and the "
+                                          "vertices that share one follow it together"};
     Data<Vec2> d_scaleTex{this, "scaleTex", Vec2(1, 1), "scale of the texture coordinates (before translationTex)"};
     Data<Vec2> d_translationTex{this, "translationTex", Vec2(0, 0), "translation of the texture coordinates"};
     VisualPlacement placement_{this};
@@ -182,17 +190,23 @@ public:
     StateKind mappedKind() const override { return StateKind::Vec3; }
     int mappedSize() const override {
         requireOwnVertices();
-        return static_cast<int>(rest_.size());
+        return static_cast<int>(positionVertex_.empty() ? rest_.size() : positionVertex_.size());
     }
     void writeMappedRest(double* coords) const override {
         requireOwnVertices();
-        for (std::size_t i = 0; i < rest_.size(); ++i)
-            Vec3Types::write(rest_[i], coords + 3 * i);
+        if (positionVertex_.empty()) {
+            for (std::size_t i = 0; i < rest_.size(); ++i)
+                Vec3Types::write(rest_[i], coords + 3 * i);
+            return;
+        }
+        for (std::size_t p = 0; p < positionVertex_.size(); ++p)
+            Vec3Types::write(rest_[positionVertex_[p]], coords + 3 * p);
     }
     void readMapped(const double* coords) override {
         requireOwnVertices();
+        const std::vector<Index>& position = d_vertPosIdx.value();
         for (std::size_t i = 0; i < current_.size(); ++i)
-            current_[i] = Vec3Types::read(coords + 3 * i);
+            current_[i] = Vec3Types::read(coords + 3 * (position.empty() ? i : std::size_t(position[i])));
     }
     const Component& mappedComponent() const override { return *this; }
 
@@ -265,6 +279,36 @@ private:
         current_ = rest_;
         coloring_.init(vertexCount_, {}, 3, {});
         initTexcoords();
+        initPositionIndices();
+    }
+
+    /// With vertPosIdx, the first vertex of each position: every position
+    /// from 0 to the largest index must be shown by a vertex.
+    void initPositionIndices() {
+        positionVertex_.clear();
+        const std::vector<Index>& position = d_vertPosIdx.value();
+        if (position.empty())
+            return;
+        if (position.size() != rest_.size())
+            throw ComponentError("vertPosIdx has " + std::to_string(position.size()) + " entries for " +
+                                 std::to_string(rest_.size()) + " vertices: give one per vertex");
+        // Each position is shown by a vertex: the largest index is below the vertex count.
+        const Index largest = *std::max_element(position.begin(), position.end());
+        if (largest >= position.size())
+            throw ComponentError("vertPosIdx names position " + std::to_string(largest) + ", but " +
+                                 std::to_string(position.size()) + " vertices can show positions 0 to " +
+                                 std::to_string(position.size() - 1) + " only");
+        const Index count = largest + 1;
+        constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+        std::vector<std::size_t> first(count, none);
+        for (std::size_t v = 0; v < position.size(); ++v)
+            if (first[position[v]] == none)
+                first[position[v]] = v;
+        for (Index p = 0; p < count; ++p)
+            if (first[p] == none)
+                throw ComponentError("vertPosIdx shows no vertex of position " + std::to_string(p) + " (of 0 to " +
+                                     std::to_string(count - 1) + "): a mapping could not place it");
+        positionVertex_ = std::move(first);
     }
 
     /// Where the faces come from, for messages: src's when neither field is written.
@@ -421,6 +465,7 @@ private:
     std::vector<Triangle> triangles_;
     std::vector<Edge> edges_;
     std::vector<Vec3> rest_, current_, normals_;
+    std::vector<std::size_t> positionVertex_; ///< with vertPosIdx: per position, its first vertex
     std::vector<Eigen::Vector2f> texcoords_;
     std::shared_ptr<const Image> texture_;
     RenderColor color_;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -246,6 +247,49 @@ TEST(OglModelSofa, WithoutVerticesOfItsOwnItCannotBeAMappingsOutput) {
         FAIL() << "expected an error";
     } catch (const ComponentError& e) {
         EXPECT_NE(std::string(e.what()).find("has no vertices of its own"), std::string::npos) << e.what();
+    }
+}
+
+// A loader with handleSeams splits each position into one vertex per
+// (position, normal) its faces use; SOFA's vertPosIdx says which position each
+// shows, so that an IdentityMapping from the unsplit points drives them all.
+TEST(OglModelSofa, SplitVerticesFollowTheirPositionThroughVertPosIdx) {
+    const std::string dir = test::temporaryFolder("oglmodel-seams");
+    test::writeFile(dir + "/cube.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                       "vn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 0 1 0\nvn -1 0 0\nvn 1 0 0\n"
+                                       "f 1//1 4//1 3//1 2//1\nf 5//2 6//2 7//2 8//2\nf 1//3 2//3 6//3 5//3\n"
+                                       "f 4//4 8//4 7//4 3//4\nf 1//5 5//5 8//5 4//5\nf 2//6 3//6 7//6 6//6\n");
+    auto sim = test::makeSimulation(R"(<Node name="root">
+  <MeshOBJLoader name="points" filename=")" +
+                                    dir + R"(/cube.obj"/>
+  <MechanicalObject name="dofs" src="@points"/>
+  <Node name="visual">
+    <MeshOBJLoader name="split" filename=")" +
+                                    dir + R"(/cube.obj" handleSeams="1"/>
+    <OglModel name="model" src="@split"/>
+    <IdentityMapping input="@../dofs" output="@model"/>
+  </Node>
+</Node>)");
+    sim->init();
+    MappingOutput& out = outputAt(*sim, "/root/visual/model");
+    EXPECT_EQ(out.mappedSize(), 8); // the positions, not the 24 split vertices
+    const std::vector<Vec3> rest = restOf(*sim, "/root/visual/model");
+    for (int p = 0; p < 8; ++p) // the mapped rest positions are the file's
+        EXPECT_EQ(rest[std::size_t(p)],
+                  Vec3(p == 1 || p == 2 || p == 5 || p == 6, p == 2 || p == 3 || p == 6 || p == 7, p >= 4));
+    std::vector<double> moved(24);
+    for (int i = 0; i < 24; ++i)
+        moved[std::size_t(i)] = 10 * i;
+    out.readMapped(moved.data());
+    const SurfaceMesh m = gather(*sim).meshes.at(0);
+    ASSERT_EQ(m.positions.size(), 24u);
+    const auto* split = test::componentAt<Component>(*sim, "/root/visual/split").findField("vertPosIdx");
+    ASSERT_NE(split, nullptr);
+    std::istringstream indices(split->text());
+    for (std::size_t v = 0; v < 24; ++v) {
+        int p = -1;
+        indices >> p;
+        EXPECT_EQ(m.positions[v], Eigen::Vector3f(30 * p, 30 * p + 10, 30 * p + 20)) << "vertex " << v;
     }
 }
 

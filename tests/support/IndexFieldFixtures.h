@@ -168,6 +168,9 @@ inline void addModelFields(std::vector<IndexFieldFixture>& out) {
         out.push_back({"OglModel", "Vec3d", field, "state",
                        root(state("Vec3d") + "  <OglModel " + field + "=\"" + value + "\"/>\n"), "1", "", 3});
     }
+    // vertPosIdx: the positions its three vertices show, every one from 0 to the largest (three: 0 1 2 at most).
+    out.push_back({"OglModel", "Vec3d", "vertPosIdx", "",
+                   root(own + "triangles=\"0 1 2\" vertPosIdx=\"0 1 @VALUE@\"/>\n"), "2", "", 3});
     out.push_back(onState("GraspPointsModel", "", "indices", "<GraspPointsModel indices=\"0 @VALUE@\"/>"));
     out.push_back(onState("HandModel", "", "handIndex", "<HandModel handIndex=\"@VALUE@\"/>"));
     out.push_back({"BeamFEMForceField", "Rigid3d", "listSegment", "",

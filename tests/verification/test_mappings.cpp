@@ -328,6 +328,19 @@ TEST(BarycentricPatch, GridCellsReproduceAnAffineField) {
                                 "0.5 0.5 0.5  2.9 1.9 0.9  1.0 1.0 0.0  1.7 0.2 0.6");
 }
 
+// In a grid, SOFA embeds the output in the grid's own geometry: the state's
+// dx moves the grid, and the embedded points with it.
+TEST(BarycentricPatch, AGridsStateShiftedByDxCarriesItsPoints) {
+    auto sim = test::makeSimulation(R"(<Node name="root"><StaticSolver/><SparseLDLSolver/>
+  <RegularGridTopology n="3 2 2" min="0 0 0" max="2 1 1"/><MechanicalObject name="grid" dx="5" dy="-1"/>
+  <Node name="mapped"><MechanicalObject name="points" position="0.5 0.5 0.5  1.7 0.2 0.9"/><BarycentricMapping/></Node>
+</Node>)");
+    const auto& out = test::componentAt<MechanicalState>(*sim, "/root/mapped/points");
+    const std::vector<Vec3> now = out.centers();
+    EXPECT_LT((now[0] - Vec3(5.5, -0.5, 0.5)).norm(), 1e-12);
+    EXPECT_LT((now[1] - Vec3(6.7, -0.8, 0.9)).norm(), 1e-12);
+}
+
 TEST(BarycentricPatch, TrianglesReproduceAnAffineFieldInTheirPlane) {
     expectAffineFieldReproduced(R"(<MechanicalObject position="0 0 0  1 0 0  1 1 0  0 1 0"/>
         <MeshTopology triangles="0 1 2  0 2 3"/>)",
