@@ -2,6 +2,7 @@
 /// What FixedProjectiveConstraint and PartialFixedProjectiveConstraint share:
 /// marking DOFs of chosen points (or all points) fixed in the DOF map.
 
+#include <array>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,19 @@ void fixPoints(DofMap& map, const MechanicalState& state, const std::vector<Inde
     }
     for (Index i : indices)
         fix(i);
+}
+
+/// Fixes every DOF of the points `indices` (or of every point when `all`):
+/// translations and, for frames, rotations.
+template <class Types>
+void fixWholePoints(DofMap& map, const MechanicalState& state, const std::vector<Index>& indices, bool all) {
+    static constexpr auto offsets = [] {
+        std::array<int, Types::dofSize> o{};
+        for (int k = 0; k < Types::dofSize; ++k)
+            o[k] = k;
+        return o;
+    }();
+    fixPoints<Types>(map, state, indices, all, offsets);
 }
 
 } // namespace flexgraph

@@ -32,15 +32,7 @@ public:
         requireIndicesIn(d_indices.value(), *state_);
     }
 
-    void declareDofs(DofMap& map) override {
-        static constexpr auto all = [] {
-            std::array<int, Types::dofSize> offsets{};
-            for (int k = 0; k < Types::dofSize; ++k)
-                offsets[k] = k;
-            return offsets;
-        }();
-        fixPoints<Types>(map, *state_, d_indices.value(), d_fixAll.value(), all);
-    }
+    void declareDofs(DofMap& map) override { fixWholePoints<Types>(map, *state_, d_indices.value(), d_fixAll.value()); }
 
     std::vector<const MechanicalState*> states() const override { return {state_}; }
 

@@ -242,13 +242,13 @@ TEST(SofaSyntax, LineAxisIsDisplayOnly) {
 }
 
 TEST(SofaSyntax, UnknownSofaComponentsAndOldAttributeNames) {
-    const std::string e = errorOf("<Node name=\"root\">\n<LCPConstraintSolver/>\n<BoxConstraint/>\n</Node>");
+    const std::string e = errorOf("<Node name=\"root\">\n<LCPConstraintSolver/>\n<CGImplicit/>\n</Node>");
     EXPECT_NE(e.find("scene.xml:2: error: /root/LCPConstraintSolver: unknown component <LCPConstraintSolver>: a SOFA "
                      "component flexgraph does not provide"),
               std::string::npos)
         << e;
-    EXPECT_NE(e.find("scene.xml:3: error: /root/BoxConstraint: unknown component <BoxConstraint>: one of SOFA's XML "
-                     "macros (examples/Objects/BoxConstraint.xml"),
+    EXPECT_NE(e.find("scene.xml:3: error: /root/CGImplicit: unknown component <CGImplicit>: one of SOFA's XML "
+                     "macros (examples/Objects/CGImplicit.xml"),
               std::string::npos)
         << e;
     EXPECT_NE(errorOf("<Node name=\"root\"><MechanicalObjct/></Node>").find("did you mean 'MechanicalObject'?"),
