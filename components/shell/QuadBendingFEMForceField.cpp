@@ -120,11 +120,11 @@ void QuadBendingFEMForceField::init(InitContext& ctx) {
     checkPerQuad(d_young, quads.size());
     checkPerQuad(d_poisson, quads.size());
     const std::vector<Vec3> rest = state_->restCenters();
+    const bool perElement = d_young.value().size() > 1 || d_poisson.value().size() > 1; // name the quad in errors
     elements_.clear();
     elements_.reserve(quads.size());
     for (std::size_t i = 0; i < quads.size(); ++i) {
         const shell::quad::RestQuad geometry = shell::quad::makeRestQuad(quads[i], i, rest, state_->path());
-        const bool perElement = d_young.value().size() > 1 || d_poisson.value().size() > 1;
         PlateQuad el;
         el.nodes = quads[i];
         for (int a = 0; a < 4; ++a)
