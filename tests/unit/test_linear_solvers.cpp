@@ -1,6 +1,7 @@
-// The three linear solvers against each other and against a dense solve, on
-// one assembled stiffness (SparseLDLSolver with and without its envelope
-// factorisation); symbolic analysis reuse; indefinite matrices.
+// The linear solvers against each other and against a dense solve, on one
+// assembled stiffness (SparseLDLSolver with and without its envelope
+// factorisation, CHOLMOD, CG, Eigen's LLT, LU and SVD); symbolic analysis
+// reuse; indefinite and singular matrices.
 
 #include <gtest/gtest.h>
 
@@ -45,6 +46,10 @@ std::string latticeScene() {
   <CholmodSolver name="cholmod"/>
   <CholmodSolver name="simplicial" method="simplicial"/>
   <CGLinearSolver name="cg" iterations="2000" tolerance="1e-13" threshold="1e-300"/>
+  <EigenSimplicialLLT name="llt"/>
+  <EigenSparseLU name="lu"/>
+  <SVDLinearSolver name="svd"/>
+  <Node name="natural"><NaturalOrderingMethod/><EigenSimplicialLLT name="llt"/><EigenSparseLU name="lu"/></Node>
   <MechanicalObject name="dofs" position=")" +
            positions + R"("/>
   <MeshTopology edges=")" +
@@ -84,8 +89,8 @@ TEST_F(LinearSolvers, AllAgreeWithADenseSolve) {
     const Eigen::MatrixXd dense = Eigen::MatrixXd(assembler.matrix()).selfadjointView<Eigen::Lower>();
     const DofVector reference = dense.ldlt().solve(rhs);
     ASSERT_GT(system->freeDofCount(), 50);
-    for (const std::string name :
-         {"ldl", "envelope", "simplicialLdl", "cholmod", "simplicial", "cg", "metis/ldl", "metis/cholmod"}) {
+    for (const std::string name : {"ldl", "envelope", "simplicialLdl", "cholmod", "simplicial", "cg", "metis/ldl",
+                                   "metis/cholmod", "llt", "lu", "svd", "natural/llt", "natural/lu"}) {
         LinearSolver& s = solver(name);
         ASSERT_EQ(s.factorize(assembler.matrix(), assembler.patternVersion()), LinearSolver::Status::Ok) << name;
         DofVector x;
@@ -95,7 +100,7 @@ TEST_F(LinearSolvers, AllAgreeWithADenseSolve) {
 }
 
 TEST_F(LinearSolvers, SymbolicAnalysisIsReusedWhileThePatternHolds) {
-    for (const std::string name : {"ldl", "envelope", "simplicialLdl", "cholmod"}) {
+    for (const std::string name : {"ldl", "envelope", "simplicialLdl", "cholmod", "llt", "lu"}) {
         LinearSolver& s = solver(name);
         for (int k = 0; k < 4; ++k) {
             assembler.begin();
@@ -108,12 +113,14 @@ TEST_F(LinearSolvers, SymbolicAnalysisIsReusedWhileThePatternHolds) {
     }
 }
 
-TEST_F(LinearSolvers, CholmodRejectsAnIndefiniteMatrixAndLdlSolvesIt) {
+TEST_F(LinearSolvers, CholeskyRejectsAnIndefiniteMatrixAndLdlLuAndSvdSolveIt) {
     DofVector shift = DofVector::Constant(system->dofCount(), -1e5);
     assembler.addToDiagonal(shift); // now negative definite on the free DOFs
-    EXPECT_EQ(solver("cholmod").factorize(assembler.matrix(), assembler.patternVersion()),
-              LinearSolver::Status::NotPositiveDefinite);
-    for (const std::string name : {"ldl", "envelope", "simplicialLdl"}) {
+    for (const std::string name : {"cholmod", "llt"})
+        EXPECT_EQ(solver(name).factorize(assembler.matrix(), assembler.patternVersion()),
+                  LinearSolver::Status::NotPositiveDefinite)
+            << name;
+    for (const std::string name : {"ldl", "envelope", "simplicialLdl", "lu", "svd"}) {
         LinearSolver& ldl = solver(name);
         ASSERT_EQ(ldl.factorize(assembler.matrix(), assembler.patternVersion()), LinearSolver::Status::Ok) << name;
         DofVector x;
@@ -122,6 +129,22 @@ TEST_F(LinearSolvers, CholmodRejectsAnIndefiniteMatrixAndLdlSolvesIt) {
         assembler.multiply(x, residual);
         EXPECT_LT((residual - rhs).norm(), 1e-9 * rhs.norm()) << name;
     }
+}
+
+// A singular system: the SVD drops the zero singular value and gives the
+// least-squares solution of least norm; the LU reports the matrix singular.
+TEST_F(LinearSolvers, SvdSolvesASingularSystemInTheLeastSquaresSense) {
+    SparseMatrix a(3, 3); // lower triangle of [[2, 1, 0], [1, 2, 0], [0, 0, 0]]
+    a.insert(0, 0) = 2;
+    a.insert(1, 0) = 1;
+    a.insert(1, 1) = 2;
+    a.makeCompressed();
+    LinearSolver& svd = solver("svd");
+    ASSERT_EQ(svd.factorize(a, 1234), LinearSolver::Status::Ok);
+    DofVector x;
+    ASSERT_EQ(svd.solve(DofVector::Constant(3, 3.0), x), LinearSolver::Status::Ok);
+    EXPECT_LT((x - Eigen::Vector3d(1, 1, 0)).norm(), 1e-14) << x.transpose(); // b's third row has no solution
+    EXPECT_NE(solver("lu").factorize(a, 1234), LinearSolver::Status::Ok);
 }
 
 } // namespace

@@ -1,0 +1,240 @@
+/// SOFA's other direct linear solvers, on Eigen's factorisations of the
+/// Newton system A x = b (A symmetric, given as its lower triangle):
+///   EigenSimplicialLLT  sparse Cholesky (Eigen's SimplicialLLT): A must be
+///                       positive definite (Newton then regularises, as with
+///                       CholmodSolver);
+///   EigenSparseLU       sparse LU with partial pivoting (Eigen's SparseLU) of
+///                       the whole matrix: any non-singular A;
+///   SVDLinearSolver     the singular value decomposition of the dense A
+///                       (Eigen's JacobiSVD), singular values below
+///                       minSingularValue dropped (SOFA's absolute threshold):
+///                       a least-squares solution of ill-conditioned systems.
+/// The sparse two take the OrderingMethod in their node (AMD, METIS, Natural;
+/// default: AMD for LLT as SOFA, COLAMD for LU as SOFA) and keep the symbolic
+/// analysis while the pattern holds. The dense SVD is refused above 3 000
+/// unknowns (72 MB and O(n^3) work per factorisation).
+
+#include <iostream> // Eigen's MetisSupport uses std::cerr without including it
+#include <limits>
+#include <variant>
+
+#include <Eigen/MetisSupport>
+#include <Eigen/SVD>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+#include "framework/core/Messages.h"
+#include "framework/core/Node.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+#include "framework/solvers/LinearSolver.h"
+#include "framework/solvers/OrderingMethod.h"
+
+namespace flexgraph {
+
+namespace {
+
+/// The ordering in this node, if any (initialised).
+OrderingMethod* orderingInContext(InitContext& ctx, const Component& self, const Link<OrderingMethod>& link) {
+    OrderingMethod* ordering = link.get();
+    if (ordering == nullptr)
+        ordering = findInContext<OrderingMethod>(*self.node(), "ordering method");
+    if (ordering != nullptr)
+        ctx.require(*ordering);
+    return ordering;
+}
+
+/// A with both triangles, from its lower one.
+SparseMatrix symmetricFromLower(const SparseMatrix& lower) {
+    return lower.selfadjointView<Eigen::Lower>();
+}
+
+class EigenSimplicialLLT final : public LinearSolver {
+public:
+    Link<OrderingMethod> l_ordering{this, "orderingMethod",
+                                    "ordering (AMD, Metis or Natural); default: one in this node, else AMD",
+                                    "OrderingMethod"};
+
+    void init(InitContext& ctx) override {
+        const OrderingMethod* ordering = orderingInContext(ctx, *this, l_ordering);
+        switch (ordering == nullptr ? OrderingMethod::Kind::Amd : ordering->kind()) {
+        case OrderingMethod::Kind::Amd:
+            solver_.emplace<Llt<Eigen::AMDOrdering<int>>>();
+            break;
+        case OrderingMethod::Kind::Metis:
+            solver_.emplace<Llt<Eigen::MetisOrdering<int>>>();
+            break;
+        case OrderingMethod::Kind::Natural:
+            solver_.emplace<Llt<Eigen::NaturalOrdering<int>>>();
+            break;
+        }
+    }
+    bool needsPositiveDefinite() const override { return true; }
+
+    Status factorize(const SparseMatrix& a, std::uint64_t patternVersion) override {
+        ++factorizationCount_;
+        return std::visit(
+            [&](auto& solver) {
+                if (patternVersion != analysedPattern_) {
+                    solver.analyzePattern(a);
+                    ++analysisCount_;
+                    analysedPattern_ = patternVersion;
+                }
+                solver.factorize(a);
+                if (solver.info() == Eigen::NumericalIssue) {
+                    lastMessage_ = "matrix not positive definite (Cholesky)";
+                    return Status::NotPositiveDefinite;
+                }
+                return solver.info() == Eigen::Success ? Status::Ok : Status::Singular;
+            },
+            solver_);
+    }
+    Status solve(const DofVector& b, DofVector& x) override {
+        std::visit([&](auto& solver) { x = solver.solve(b); }, solver_);
+        return x.allFinite() ? Status::Ok : Status::Singular;
+    }
+
+private:
+    template <class Ordering>
+    using Llt = Eigen::SimplicialLLT<SparseMatrix, Eigen::Lower, Ordering>;
+
+    std::uint64_t analysedPattern_ = 0;
+    std::variant<Llt<Eigen::AMDOrdering<int>>, Llt<Eigen::MetisOrdering<int>>, Llt<Eigen::NaturalOrdering<int>>>
+        solver_;
+};
+
+class EigenSparseLU final : public LinearSolver {
+public:
+    Link<OrderingMethod> l_ordering{this, "orderingMethod",
+                                    "ordering (AMD, Metis or Natural); default: one in this node, else COLAMD "
+                                    "(Eigen's and SOFA's)",
+                                    "OrderingMethod"};
+
+    void init(InitContext& ctx) override {
+        const OrderingMethod* ordering = orderingInContext(ctx, *this, l_ordering);
+        if (ordering == nullptr) {
+            solver_.emplace<Lu<Eigen::COLAMDOrdering<int>>>();
+            return;
+        }
+        switch (ordering->kind()) {
+        case OrderingMethod::Kind::Amd:
+            solver_.emplace<Lu<Eigen::AMDOrdering<int>>>();
+            break;
+        case OrderingMethod::Kind::Metis:
+            solver_.emplace<Lu<Eigen::MetisOrdering<int>>>();
+            break;
+        case OrderingMethod::Kind::Natural:
+            solver_.emplace<Lu<Eigen::NaturalOrdering<int>>>();
+            break;
+        }
+    }
+    bool needsPositiveDefinite() const override { return false; }
+
+    Status factorize(const SparseMatrix& lower, std::uint64_t patternVersion) override {
+        ++factorizationCount_;
+        full_ = symmetricFromLower(lower);
+        return std::visit(
+            [&](auto& solver) {
+                if (patternVersion != analysedPattern_) {
+                    solver.analyzePattern(full_);
+                    ++analysisCount_;
+                    analysedPattern_ = patternVersion;
+                }
+                solver.factorize(full_);
+                if (solver.info() != Eigen::Success) {
+                    lastMessage_ = "sparse LU failed: " + solver.lastErrorMessage();
+                    return Status::Singular;
+                }
+                return Status::Ok;
+            },
+            solver_);
+    }
+    Status solve(const DofVector& b, DofVector& x) override {
+        std::visit([&](auto& solver) { x = solver.solve(b); }, solver_);
+        return x.allFinite() ? Status::Ok : Status::Singular;
+    }
+
+private:
+    template <class Ordering>
+    using Lu = Eigen::SparseLU<SparseMatrix, Ordering>;
+
+    SparseMatrix full_;
+    std::uint64_t analysedPattern_ = 0;
+    std::variant<Lu<Eigen::COLAMDOrdering<int>>, Lu<Eigen::AMDOrdering<int>>, Lu<Eigen::MetisOrdering<int>>,
+                 Lu<Eigen::NaturalOrdering<int>>>
+        solver_;
+};
+
+class SVDLinearSolver final : public LinearSolver {
+public:
+    static constexpr int maxUnknowns = 3000;
+
+    Data<double> d_minSingularValue{this, "minSingularValue", 1e-6,
+                                    "singular values below this are taken as 0 (SOFA's absolute threshold)",
+                                    rules::nonNegative<double>()};
+    Data<bool> d_verbose{this, "verbose", false, "SOFA: print the matrices; no effect (noted)"};
+    Data<double> d_conditionNumber{
+        this, "conditionNumber",
+        0.0,  "the last factorised matrix's condition number, largest / smallest singular value",
+        {},   BaseData::Kind::Output};
+
+    void init(InitContext& ctx) override {
+        if (d_verbose.value())
+            ctx.diagnostics().notice(location(), path(), "verbose has no effect: flexgraph prints no matrices");
+    }
+    bool needsPositiveDefinite() const override { return false; }
+
+    Status factorize(const SparseMatrix& lower, std::uint64_t) override {
+        ++factorizationCount_;
+        if (lower.rows() > maxUnknowns) {
+            lastMessage_ = "the dense SVD is limited to " + std::to_string(maxUnknowns) +
+                           " unknowns; this system has " + std::to_string(lower.rows()) +
+                           ": use SparseLDLSolver or CholmodSolver";
+            if (!sizeReported_) // the Newton solve reports its own failure; say why, once
+                messages::emit({Severity::Error, location(), path(), lastMessage_});
+            sizeReported_ = true;
+            return Status::Singular;
+        }
+        svd_.compute(Eigen::MatrixXd(symmetricFromLower(lower)), Eigen::ComputeThinU | Eigen::ComputeThinV);
+        const auto& s = svd_.singularValues();
+        if (s.size() == 0 || !(s[0] > 0) || !s.allFinite()) {
+            lastMessage_ = "the matrix is zero or not finite";
+            return Status::Singular;
+        }
+        svd_.setThreshold(d_minSingularValue.value() / s[0]); // Eigen's threshold is relative to the largest
+        d_conditionNumber.setValue(s[s.size() - 1] > 0 ? s[0] / s[s.size() - 1]
+                                                       : std::numeric_limits<double>::infinity());
+        return Status::Ok;
+    }
+    Status solve(const DofVector& b, DofVector& x) override {
+        x = svd_.solve(b);
+        return x.allFinite() ? Status::Ok : Status::Singular;
+    }
+
+private:
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+    bool sizeReported_ = false;
+};
+
+const bool registered =
+    registerComponent<EigenSimplicialLLT>(
+        {.tag = "EigenSimplicialLLT",
+         .description = "Direct sparse Cholesky solver (Eigen SimplicialLLT) for positive definite systems",
+         .templateName = "CompressedRowSparseMatrixd",
+         .templateAliases = {"CompressedRowSparseMatrixMat3x3d", "CompressedRowSparseMatrixMat3x3",
+                             "CompressedRowSparseMatrix"}}) &&
+    registerComponent<EigenSparseLU>(
+        {.tag = "EigenSparseLU",
+         .description = "Direct sparse LU solver with partial pivoting (Eigen SparseLU)",
+         .templateName = "CompressedRowSparseMatrixd",
+         .templateAliases = {"CompressedRowSparseMatrixMat3x3d", "CompressedRowSparseMatrixMat3x3",
+                             "CompressedRowSparseMatrix"}}) &&
+    registerComponent<SVDLinearSolver>(
+        {.tag = "SVDLinearSolver",
+         .description = "Dense SVD solver (Eigen JacobiSVD) for small, ill-conditioned systems: least squares",
+         .templateName = "FullMatrix",
+         .templateAliases = {"CompressedRowSparseMatrixMat3x3d", "CompressedRowSparseMatrixMat3x3",
+                             "CompressedRowSparseMatrix", "CompressedRowSparseMatrixd", "FullMatrixd"}});
+
+} // namespace
+} // namespace flexgraph
