@@ -6,13 +6,13 @@
 ///   EigenSparseLU       sparse LU with partial pivoting (Eigen's SparseLU) of
 ///                       the whole matrix: any non-singular A;
 ///   SVDLinearSolver     the singular value decomposition of the dense A
-///                       (Eigen's JacobiSVD), singular values below
+///                       (Eigen's BDCSVD), singular values below
 ///                       minSingularValue dropped (SOFA's absolute threshold):
 ///                       a least-squares solution of ill-conditioned systems.
 /// The sparse two take the OrderingMethod in their node (AMD, METIS, Natural;
 /// default: AMD for LLT as SOFA, COLAMD for LU as SOFA) and keep the symbolic
-/// analysis while the pattern holds. The dense SVD is refused above 3 000
-/// unknowns (72 MB and O(n^3) work per factorisation).
+/// analysis while the pattern holds. The dense SVD is refused above 2 000
+/// unknowns (32 MB and O(n^3) work, about 9 s, per factorisation).
 
 #include <iostream> // Eigen's MetisSupport uses std::cerr without including it
 #include <limits>
@@ -167,7 +167,7 @@ private:
 
 class SVDLinearSolver final : public LinearSolver {
 public:
-    static constexpr int maxUnknowns = 3000;
+    static constexpr int maxUnknowns = 2000;
 
     Data<double> d_minSingularValue{this, "minSingularValue", 1e-6,
                                     "singular values below this are taken as 0 (SOFA's absolute threshold)",
@@ -212,7 +212,7 @@ public:
     }
 
 private:
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
+    Eigen::BDCSVD<Eigen::MatrixXd> svd_;
     bool sizeReported_ = false;
 };
 
@@ -231,7 +231,7 @@ const bool registered =
                              "CompressedRowSparseMatrix"}}) &&
     registerComponent<SVDLinearSolver>(
         {.tag = "SVDLinearSolver",
-         .description = "Dense SVD solver (Eigen JacobiSVD) for small, ill-conditioned systems: least squares",
+         .description = "Dense SVD solver (Eigen BDCSVD) for small, ill-conditioned systems: least squares",
          .templateName = "FullMatrix",
          .templateAliases = {"CompressedRowSparseMatrixMat3x3d", "CompressedRowSparseMatrixMat3x3",
                              "CompressedRowSparseMatrix", "CompressedRowSparseMatrixd", "FullMatrixd"}});

@@ -1,4 +1,4 @@
-<!-- expect: /root/svd: the dense SVD is limited to 3000 unknowns; this system has 5184 -->
+<!-- expect: /root/svd: the dense SVD is limited to 2000 unknowns; this system has 5184 -->
 <!-- fails-at: run -->
 <Node name="root" gravity="0 -9.81 0">
   <StaticSolver/>
