@@ -16,7 +16,8 @@
 ///     |x3 - x0| of the current shape, at every evaluation (so its force has
 ///     no energy); flexgraph integrates the rest quad isoparametrically, which
 ///     is that rectangle's stiffness when the rest quad is a rectangle.
-///   * SOFA's getPotentialEnergy is not implemented; here it is E.
+///   * SOFA's getPotentialEnergy reports an error and returns 0; here the
+///     energy is E, and the force and stiffness are its derivatives.
 
 #include <vector>
 

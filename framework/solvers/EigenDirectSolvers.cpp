@@ -49,6 +49,47 @@ SparseMatrix symmetricFromLower(const SparseMatrix& lower) {
     return lower.selfadjointView<Eigen::Lower>();
 }
 
+/// Makes `solver` the Eigen solver `Solver<Ordering>` of the ordering `kind`.
+template <template <class> class Solver, class Variant>
+void emplaceOrdered(Variant& solver, OrderingMethod::Kind kind) {
+    switch (kind) {
+    case OrderingMethod::Kind::Amd:
+        solver.template emplace<Solver<Eigen::AMDOrdering<int>>>();
+        break;
+    case OrderingMethod::Kind::Metis:
+        solver.template emplace<Solver<Eigen::MetisOrdering<int>>>();
+        break;
+    case OrderingMethod::Kind::Natural:
+        solver.template emplace<Solver<Eigen::NaturalOrdering<int>>>();
+        break;
+    }
+}
+
+/// Factorises `a` with the Eigen solver held in `solver`, redoing the
+/// symbolic analysis only when the pattern changed; returns Eigen's info.
+template <class Variant>
+Eigen::ComputationInfo analyseAndFactorize(Variant& solver, const SparseMatrix& a, std::uint64_t patternVersion,
+                                           std::uint64_t& analysedPattern, int& analysisCount) {
+    return std::visit(
+        [&](auto& s) {
+            if (patternVersion != analysedPattern) {
+                s.analyzePattern(a);
+                ++analysisCount;
+                analysedPattern = patternVersion;
+            }
+            s.factorize(a);
+            return s.info();
+        },
+        solver);
+}
+
+/// x = A^-1 b with the factorisation held in `solver`.
+template <class Variant>
+LinearSolver::Status solveWith(Variant& solver, const DofVector& b, DofVector& x) {
+    std::visit([&](auto& s) { x = s.solve(b); }, solver);
+    return x.allFinite() ? LinearSolver::Status::Ok : LinearSolver::Status::Singular;
+}
+
 class EigenSimplicialLLT final : public LinearSolver {
 public:
     Link<OrderingMethod> l_ordering{this, "orderingMethod",
@@ -57,42 +98,21 @@ public:
 
     void init(InitContext& ctx) override {
         const OrderingMethod* ordering = orderingInContext(ctx, *this, l_ordering);
-        switch (ordering == nullptr ? OrderingMethod::Kind::Amd : ordering->kind()) {
-        case OrderingMethod::Kind::Amd:
-            solver_.emplace<Llt<Eigen::AMDOrdering<int>>>();
-            break;
-        case OrderingMethod::Kind::Metis:
-            solver_.emplace<Llt<Eigen::MetisOrdering<int>>>();
-            break;
-        case OrderingMethod::Kind::Natural:
-            solver_.emplace<Llt<Eigen::NaturalOrdering<int>>>();
-            break;
-        }
+        emplaceOrdered<Llt>(solver_, ordering == nullptr ? OrderingMethod::Kind::Amd : ordering->kind());
     }
     bool needsPositiveDefinite() const override { return true; }
 
     Status factorize(const SparseMatrix& a, std::uint64_t patternVersion) override {
         ++factorizationCount_;
-        return std::visit(
-            [&](auto& solver) {
-                if (patternVersion != analysedPattern_) {
-                    solver.analyzePattern(a);
-                    ++analysisCount_;
-                    analysedPattern_ = patternVersion;
-                }
-                solver.factorize(a);
-                if (solver.info() == Eigen::NumericalIssue) {
-                    lastMessage_ = "matrix not positive definite (Cholesky)";
-                    return Status::NotPositiveDefinite;
-                }
-                return solver.info() == Eigen::Success ? Status::Ok : Status::Singular;
-            },
-            solver_);
+        const Eigen::ComputationInfo info =
+            analyseAndFactorize(solver_, a, patternVersion, analysedPattern_, analysisCount_);
+        if (info == Eigen::NumericalIssue) {
+            lastMessage_ = "matrix not positive definite (Cholesky)";
+            return Status::NotPositiveDefinite;
+        }
+        return info == Eigen::Success ? Status::Ok : Status::Singular;
     }
-    Status solve(const DofVector& b, DofVector& x) override {
-        std::visit([&](auto& solver) { x = solver.solve(b); }, solver_);
-        return x.allFinite() ? Status::Ok : Status::Singular;
-    }
+    Status solve(const DofVector& b, DofVector& x) override { return solveWith(solver_, b, x); }
 
 private:
     template <class Ordering>
@@ -116,43 +136,21 @@ public:
             solver_.emplace<Lu<Eigen::COLAMDOrdering<int>>>();
             return;
         }
-        switch (ordering->kind()) {
-        case OrderingMethod::Kind::Amd:
-            solver_.emplace<Lu<Eigen::AMDOrdering<int>>>();
-            break;
-        case OrderingMethod::Kind::Metis:
-            solver_.emplace<Lu<Eigen::MetisOrdering<int>>>();
-            break;
-        case OrderingMethod::Kind::Natural:
-            solver_.emplace<Lu<Eigen::NaturalOrdering<int>>>();
-            break;
-        }
+        emplaceOrdered<Lu>(solver_, ordering->kind());
     }
     bool needsPositiveDefinite() const override { return false; }
 
     Status factorize(const SparseMatrix& lower, std::uint64_t patternVersion) override {
         ++factorizationCount_;
         full_ = symmetricFromLower(lower);
-        return std::visit(
-            [&](auto& solver) {
-                if (patternVersion != analysedPattern_) {
-                    solver.analyzePattern(full_);
-                    ++analysisCount_;
-                    analysedPattern_ = patternVersion;
-                }
-                solver.factorize(full_);
-                if (solver.info() != Eigen::Success) {
-                    lastMessage_ = "sparse LU failed: " + solver.lastErrorMessage();
-                    return Status::Singular;
-                }
-                return Status::Ok;
-            },
-            solver_);
+        if (analyseAndFactorize(solver_, full_, patternVersion, analysedPattern_, analysisCount_) != Eigen::Success) {
+            lastMessage_ =
+                std::visit([](auto& solver) { return "sparse LU failed: " + solver.lastErrorMessage(); }, solver_);
+            return Status::Singular;
+        }
+        return Status::Ok;
     }
-    Status solve(const DofVector& b, DofVector& x) override {
-        std::visit([&](auto& solver) { x = solver.solve(b); }, solver_);
-        return x.allFinite() ? Status::Ok : Status::Singular;
-    }
+    Status solve(const DofVector& b, DofVector& x) override { return solveWith(solver_, b, x); }
 
 private:
     template <class Ordering>
