@@ -20,6 +20,31 @@ void MechanicalSystem::finalize() {
     mappedSpace_.compile(mappings, states, coordCount_, dofCount_);
     mapComponents();
     rebuildDofMap();
+    limiterChains_.clear();
+    for (const StepLimiter* limiter : stepLimiters)
+        limiterChains_.push_back(mappedSpace_.empty() ? std::vector<int>{}
+                                                      : mappedSpace_.chainOf(limiter->limitedStates()));
+}
+
+double MechanicalSystem::safeStepLength(const Configuration& q, const DofVector& dx, double alpha) const {
+    if (stepLimiters.empty() || alpha <= 0)
+        return alpha;
+    retract(q, dx, alpha, stepEnd_);
+    double fraction = 1;
+    for (std::size_t i = 0; i < stepLimiters.size(); ++i) {
+        const std::vector<int>& chain = limiterChains_[i];
+        if (chain.empty()) {
+            fraction = std::min(fraction, stepLimiters[i]->safeFraction(q, stepEnd_));
+            continue;
+        }
+        // Both ends extended with the mapped positions the limiter reads.
+        MappedSpace::Workspace& ws = mappedSpace_.workspace();
+        mappedSpace_.extend(q, chain, ws);
+        stepStartExtended_.q.assign(ws.q.q.begin(), ws.q.q.end()); // no allocation once sized
+        mappedSpace_.extend(stepEnd_, chain, ws);
+        fraction = std::min(fraction, stepLimiters[i]->safeFraction(stepStartExtended_, ws.q));
+    }
+    return alpha * fraction;
 }
 
 void MechanicalSystem::separateMappedStates() {

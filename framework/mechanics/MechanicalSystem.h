@@ -26,6 +26,7 @@
 #include "framework/mechanics/ProjectiveConstraint.h"
 #include "framework/mechanics/PublishListener.h"
 #include "framework/mechanics/StepDependent.h"
+#include "framework/mechanics/StepLimiter.h"
 #include "framework/mechanics/TimeDependent.h"
 
 namespace flexgraph {
@@ -43,6 +44,7 @@ public:
     std::vector<TimeDependent*> timeDependent;      ///< told the time before each solve
     std::vector<StepDependent*> stepDependent;      ///< told each dynamic step's start (StepDependent.h)
     std::vector<PublishListener*> publishListeners; ///< told each published configuration (PublishListener.h)
+    std::vector<const StepLimiter*> stepLimiters;   ///< bound each step's length (StepLimiter.h)
 
     /// Sets the time (s) the next solve is for on every time-dependent part,
     /// and rebuilds the DOF map when a constraint switched.
@@ -81,6 +83,11 @@ public:
     /// each rigid frame the inverse left Jacobian at that rotation vector.
     void difference(const Configuration& a, const Configuration& b, DofVector& d,
                     std::vector<Mat3>* jacobians = nullptr) const;
+
+    /// The largest step length alpha' <= alpha such that moving from q to
+    /// retract(q, dx, alpha') is safe for every step limiter (no surface
+    /// passes through another, StepLimiter.h); alpha when there is none.
+    double safeStepLength(const Configuration& q, const DofVector& dx, double alpha) const;
 
     /// Potential energy: internal terms plus loadFactor times external loads.
     double potentialEnergy(const Configuration& q, double loadFactor = 1.0) const;
@@ -140,6 +147,8 @@ private:
 
     MappedSpace mappedSpace_;
     std::vector<std::unique_ptr<ForceField>> adapters_; ///< force fields and masses on mapped states, as seen from q
+    std::vector<std::vector<int>> limiterChains_;       ///< per step limiter, the mappings it reads through
+    mutable Configuration stepEnd_, stepStartExtended_; ///< safeStepLength's buffers (sized once)
 
     /// Roles and masters are the model; the coefficients are a linearisation
     /// at the last configuration given, refreshed before every use.

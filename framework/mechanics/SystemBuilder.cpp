@@ -38,6 +38,11 @@ void SystemBuilder::addStepDependent(StepDependent& part) {
         system->stepDependent.push_back(&part);
 }
 
+void SystemBuilder::addStepLimiter(const StepLimiter& part) {
+    if (MechanicalSystem* system = systemFor(*current_))
+        system->stepLimiters.push_back(&part);
+}
+
 void SystemBuilder::addPublishListener(PublishListener& part) {
     if (MechanicalSystem* system = systemFor(*current_))
         system->publishListeners.push_back(&part);

@@ -57,6 +57,8 @@ public:
     void addTimeDependent(TimeDependent& part);
     /// Files a step-dependent part under the system of the current component.
     void addStepDependent(StepDependent& part);
+    /// Files a step limiter under the system of the current component.
+    void addStepLimiter(const StepLimiter& part);
     /// Files a publish listener under the system of the current component.
     void addPublishListener(PublishListener& part);
     void addOdeSolver(OdeSolver& solver);

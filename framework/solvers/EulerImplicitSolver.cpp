@@ -162,12 +162,14 @@ private:
             guess_.q = q_.q; // no allocation once sized
             return;
         }
+        // The guess goes no further than contact allows (StepLimiter.h):
+        // an extrapolation must not carry a surface through another.
         if (previousStep_ > 0 && previousVelocity_.size() == v_.size()) {
             predicted_ = v_ + (h / previousStep_) * (v_ - previousVelocity_);
             system_->zeroFixed(predicted_);
-            system_->retract(q_, predicted_, h, guess_);
+            system_->retract(q_, predicted_, system_->safeStepLength(q_, predicted_, h), guess_);
         } else {
-            system_->retract(q_, v_, h, guess_);
+            system_->retract(q_, v_, system_->safeStepLength(q_, v_, h), guess_);
         }
     }
 

@@ -326,9 +326,14 @@ NewtonMinimizer::StepResult NewtonMinimizer::tryStep(Objective& objective, Confi
     if (!(slope < 0))
         return StepResult::Rejected; // not a descent direction: H is indefinite here
 
-    // Backtracking: shrink the step until the energy decreases enough.
-    const linesearch::Backtracking trials{.shrink = settings.lineSearchShrink,
-                                          .maxTrials = settings.maxLineSearchIterations};
+    // Backtracking from the longest step no surface tunnels through (the
+    // step limiters' continuous collision detection), shrinking the step
+    // until the energy decreases enough.
+    const double longest = system_.safeStepLength(q, step_, 1.0);
+    if (!(longest > 0))
+        return StepResult::Rejected;
+    const linesearch::Backtracking trials{
+        .initial = longest, .shrink = settings.lineSearchShrink, .maxTrials = settings.maxLineSearchIterations};
     const std::optional<double> accepted = linesearch::backtrack(trials, [&](double alpha) {
         system_.retract(q, step_, alpha, trial_);
         system_.enforceConstraints(trial_);
@@ -375,6 +380,8 @@ NewtonMinimizer::StepResult NewtonMinimizer::chordStep(Objective& objective, Con
     const double slope = gradient_.dot(step_);
     if (!(slope < 0))
         return StepResult::Rejected;
+    if (system_.safeStepLength(q, step_, 1.0) < 1.0)
+        return StepResult::Rejected; // a full Newton step backtracks from the safe length
     system_.retract(q, step_, 1.0, trial_);
     system_.enforceConstraints(trial_);
     const double trialValue = objective.valueAndGradient(trial_, trialFullGradient_);

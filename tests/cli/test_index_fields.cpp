@@ -74,7 +74,8 @@ const std::set<std::string> otherTypes = {
     "Rigid2Mass (mass volume inertia, or mass)",
 };
 
-/// Unsigned fields that are counts, not indices (they have their own bounds).
+/// Unsigned fields that are counts, and lists of labels (collision groups),
+/// not indices (they have their own bounds, or none).
 const std::set<std::pair<std::string, std::string>> countFields = {
     {"BDFOdeSolver", "order"},
     {"BTDLinearSolver", "blockSize"},
@@ -83,17 +84,21 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"ChompPlanner", "nbWaypoints"},
     {"ChompPlanner", "newtonIterations"},
     {"EulerImplicitSolver", "maxSubSteps"},
+    {"LineCollisionModel", "group"},
     {"NewtonRaphsonSolver", "maxNbIterationsLineSearch"},
     {"NewtonRaphsonSolver", "maxNbIterationsNewton"},
     {"ObstacleContactForceField", "samplesPerEdge"},
     {"PCGLinearSolver", "iterations"},
+    {"PointCollisionModel", "group"},
     {"PCGLinearSolver", "update_step"},
     {"PreconditionedMatrixFreeSystem", "assemblingRate"},
+    {"SphereCollisionModel", "group"},
     {"StaticSolver", "newton_iterations"},
     {"TrajectoryOptimizer", "iterations"},
     {"TrajectoryOptimizer", "nbSamples"},
     {"TrajectoryOptimizer", "staticIterations"},
     {"TrajectoryOptimizer", "threads"},
+    {"TriangleCollisionModel", "group"},
     {"VTKExporter", "exportEveryNumberOfSteps"},
 };
 
@@ -123,7 +128,8 @@ std::vector<IndexField> registeredIndexFields(std::set<std::pair<std::string, st
             EXPECT_TRUE(indexTypes.count(type) != 0)
                 << entry.info.tag << "." << d->name() << " has the type '" << type
                 << "', which this test does not know: add it to indexTypes (it holds indices) or otherTypes";
-            if (type == "unsigned" && countFields.count({entry.info.tag, d->name()}) != 0) {
+            if ((type == "unsigned" || type == "list of indices") &&
+                countFields.count({entry.info.tag, d->name()}) != 0) {
                 registeredCounts.insert({entry.info.tag, d->name()});
                 continue;
             }

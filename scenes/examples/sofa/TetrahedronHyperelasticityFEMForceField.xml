@@ -6,11 +6,13 @@
      tetrahedra in a child node, clamped at z = 0 and bending under gravity, one
      beam per hyperelastic material.
 
-     Left out of SOFA's scene, because flexgraph does not have them (each gives a
-     clear "unknown tag" or "unknown material" error):
+     Left out of SOFA's scene:
        - the collision pipeline (CollisionPipeline, BruteForceBroadPhase,
          BVHNarrowPhase, CollisionResponse, MinProximityIntersection): the beams
-         are apart and never touch;
+         are apart and never touch, and each has its own ODE solver, which
+         flexgraph's contact does not couple yet (docs/contact.md);
+     and, because flexgraph does not have them (each gives a clear "unknown
+     tag" or "unknown material" error):
        - the "Corrotational" beam (TetrahedronFEMForceField, linear corotational);
        - the "ArrudaBoyce" beam (SOFA's default material; flexgraph asks for materialName);
        - Visual3DText labels.

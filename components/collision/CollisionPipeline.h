@@ -1,0 +1,91 @@
+#pragma once
+/// CollisionPipeline: SOFA's collision pipeline, the component that the
+/// collision models (CollisionModel.h) of its node and its descendants join.
+///
+/// It reads, in its own node or an ancestor:
+///   a broad phase    BruteForceBroadPhase: models whose overall boxes are
+///                    apart are not compared
+///   a narrow phase   BVHNarrowPhase: the primitives' boxes in btDbvt trees
+///   an intersection  MinProximityIntersection, NewProximityIntersection or
+///                    LocalMinDistance: alarmDistance and contactDistance (m)
+///   a response       CollisionResponse (DefaultContactManager):
+///                    PenalityContactForceField
+/// and builds one SurfaceContact force field (SurfaceContact.h) per ODE
+/// solver whose states carry moving models, holding those models and every
+/// static one. The penalty response is flexgraph's log-penalty: SOFA's
+/// penalty k (d_c - d) at first touch, growing as a barrier so that
+/// surfaces never pass through each other (docs/contact.md).
+///
+/// Contact between models of two different ODE solvers would couple their
+/// systems; SOFA merges them (its collision group managers), flexgraph does
+/// not yet, and says so.
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "components/collision/CollisionModel.h"
+#include "components/collision/SurfaceContact.h"
+#include "framework/core/Data.h"
+#include "framework/io/ResultReporter.h"
+
+namespace flexgraph {
+
+/// An intersection method: the distances of detection and contact.
+class ProximityIntersection final : public Component {
+public:
+    Data<double> d_alarmDistance{this, "alarmDistance", 1.0,
+                                 "pairs nearer than this are proximities, reported (m); >= contactDistance",
+                                 rules::positive<double>()};
+    Data<double> d_contactDistance{this, "contactDistance", 0.5,
+                                   "pairs nearer than this push apart; contact keeps them at about this gap (m)",
+                                   rules::positive<double>()};
+    void init(InitContext& ctx) override;
+};
+
+/// The response to contact: which force the pipeline creates.
+class CollisionResponse final : public Component {
+public:
+    Data<std::string> d_response{this, "response", "PenalityContactForceField",
+                                 "PenalityContactForceField: the penalty (log-penalty) contact potential",
+                                 rules::oneOf({"PenalityContactForceField", "FrictionContactConstraint"})};
+    Data<std::string> d_responseParams{this, "responseParams", "",
+                                       "the response's parameters, 'name=value&...' (FrictionContactConstraint: "
+                                       "mu=...)"};
+    void init(InitContext& ctx) override;
+};
+
+/// The two detection phases name the algorithms the pipeline runs.
+class BroadPhase final : public Component {};
+class NarrowPhase final : public Component {};
+
+class CollisionPipeline final : public Component, public ResultReporter {
+public:
+    Data<int> d_depth{this, "depth", 6,
+                      "SOFA's bounding-tree depth; no effect here (noted): flexgraph's trees go down to single "
+                      "primitives",
+                      rules::atLeast<int>(1)};
+    Data<bool> d_verbose{this, "verbose", false, "print each contact force field's pairs when it is built"};
+
+    void init(InitContext& ctx) override;
+
+    /// A collision model of this pipeline (called from the model's init).
+    void join(const CollisionModel& model);
+    /// Files the contact force field of `model`'s solver in that solver's
+    /// system, building it on the first of its models.
+    void compileModel(const CollisionModel& model, SystemBuilder& builder);
+
+    /// summary.json "results": the contact at the run's end, over all solvers.
+    nlohmann::ordered_json result() const override;
+
+    const ContactDistances& distances() const { return distances_; }
+
+private:
+    void checkOneSolverPerContact(const CollisionModel& model) const;
+
+    ContactDistances distances_;
+    std::vector<const CollisionModel*> models_;
+    std::map<const Node*, std::unique_ptr<SurfaceContact>> contacts_; ///< by solver node
+};
+
+} // namespace flexgraph

@@ -1,0 +1,111 @@
+#pragma once
+/// SurfaceContact: the contact potential between the collision models
+/// (CollisionModel.h) that one ODE solver animates, and between them and the
+/// static models, as one force field of that solver's system. A
+/// CollisionPipeline builds one per solver; it is not in the scene graph.
+///
+/// Primitive pairs, for models A and B (and A with itself under
+/// selfCollision, skipping pairs that share a vertex):
+///   point-triangle  A's vertices against B's triangles, and B's against A's
+///   edge-edge       when both have edges
+///   point-edge      a model of points alone against a model of lines alone
+///   point-point     two models of points (or spheres) alone
+/// Each pair within the contact distance d_c of each other adds the
+/// log-penalty phi(d) of its gap d = distance - thickness (ContactPotential.h),
+/// the thickness being the sum of the two primitives' sphere radii and
+/// proximities, with SOFA's pair stiffness k = k_A k_B / (d_c + thickness)
+/// from the models' contactStiffness. The energy is infinite when a pair
+/// touches (d <= 0), so a configuration of finite energy is intersection
+/// free; the force and the exact Hessian (PrimitiveDistance.h) enter the
+/// same Newton solve as the elastic forces.
+///
+/// The pairs are found at every evaluation: each model's primitive boxes,
+/// grown by d_c / 2 and their thickness, go in btDbvt trees (BoxTree.h);
+/// models whose overall boxes are apart are skipped first (the broad
+/// phase). As a StepLimiter it bounds every Newton step and start guess
+/// with additive CCD (AdditiveCCD.h) on the pairs whose swept boxes
+/// overlap, so that no step carries a primitive through another, however
+/// long the step: the iterates of a solve stay intersection free.
+///
+/// Evaluation is const and reads no Data field; its trees and buffers live
+/// in a per-thread workspace, reused, so that a solve allocates nothing once
+/// the pair lists have reached their size.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "components/collision/CollisionModel.h"
+#include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/StepLimiter.h"
+
+namespace flexgraph {
+
+/// The detection settings of a pipeline's intersection method.
+struct ContactDistances {
+    double alarm = 0;   ///< SOFA's alarmDistance (m): pairs nearer than this are reported as proximities
+    double contact = 0; ///< d_c (m): pairs nearer than this push apart
+};
+
+/// What contact looks like at one configuration.
+struct SurfaceContactReport {
+    unsigned activePairs = 0;    ///< primitive pairs closer than d_c
+    unsigned proximityPairs = 0; ///< primitive pairs closer than the alarm distance
+    double smallestGap = 0;      ///< smallest gap d (m) among the active pairs; 0 without any
+};
+
+class SurfaceContact final : public ForceField, public StepLimiter {
+public:
+    /// `moving`: the models of one solver; `fixed`: the static ones. Throws
+    /// ComponentError when two primitives that contact would push apart
+    /// touch already, or when a self-contact pair is within d_c at rest.
+    SurfaceContact(const Component& owner, std::vector<const CollisionModel*> moving,
+                   std::vector<const CollisionModel*> fixed, const ContactDistances& distances);
+    ~SurfaceContact() override;
+
+    double energy(const Configuration& q) const override;
+    void addForce(const Configuration& q, DofVector& f) const override;
+    void addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const override;
+    double energyAndForce(const Configuration& q, DofVector& f) const override;
+    void addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K, double scale) const override;
+    double energyForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K,
+                                   double scale) const override;
+    std::string explainInvalid(const Configuration& q) const override;
+    std::vector<const MechanicalState*> states() const override { return states_; }
+    std::string path() const override { return path_; }
+
+    std::vector<const MechanicalState*> limitedStates() const override { return states_; }
+    double safeFraction(const Configuration& x0, const Configuration& x1) const override;
+
+    /// Contact at configuration q (extended with the models' mapped states).
+    SurfaceContactReport measure(const Configuration& q) const;
+    /// Contact at the models' current (published) positions.
+    SurfaceContactReport current() const;
+
+    struct Workspace;
+    /// What one pass over the pairs computes.
+    struct Pass {
+        DofVector* force = nullptr;
+        MatrixAccumulator* stiffness = nullptr;
+        double scale = 1;
+        SurfaceContactReport* report = nullptr;
+        std::string* touching = nullptr; ///< the first touching pair, described
+    };
+
+private:
+    double run(const Configuration& q, const Pass& pass) const;
+    Workspace& workspace() const;
+
+    std::string path_;
+    std::vector<const CollisionModel*> models_; ///< moving first, then static
+    std::size_t movingCount_ = 0;
+    std::vector<const MechanicalState*> states_; ///< of the moving models, each once
+    ContactDistances distances_;
+    struct ModelPair {
+        int a = 0, b = 0; ///< indices into models_; a == b for self-contact
+    };
+    std::vector<ModelPair> pairs_;
+    std::uint64_t id_ = 0; ///< tells the workspaces of different instances apart
+};
+
+} // namespace flexgraph

@@ -1,0 +1,200 @@
+// Contact between deformable surfaces (components/collision): the pipeline's
+// contact potential against finite differences of its own energy, and its
+// guarantees in dynamics (docs/contact.md, "Surface contact"):
+//   derivatives   point-triangle and edge-edge pairs of two tetrahedra's
+//                 surfaces, spheres (point-point) and lines against points
+//                 (point-edge), all in the band 0 < gap < d_c;
+//   resting       a soft cube dropped on a clamped soft slab comes to rest on
+//                 it: no pair ever touches (gap > 0 after every step) and the
+//                 penetration into the contact band stays below d_c;
+//   tunnelling    a small cube shot at 20 m/s at a one-triangle-thick static
+//                 plate, 0.2 m per step against a 2 mm contact band: the CCD
+//                 stops it on the near side;
+//   determinism   two runs of the drop give bit-identical positions.
+
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "components/collision/CollisionPipeline.h"
+#include "components/collision/SurfaceContact.h"
+
+#include "support/DerivativeChecks.h"
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+const std::string pipeline = R"(
+  <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
+  <CollisionResponse response="PenalityContactForceField"/>)";
+
+/// The contact force field of the scene's first system.
+const ForceField& contactOf(MechanicalSystem& system) {
+    for (const ForceField* f : system.forceFields)
+        if (dynamic_cast<const SurfaceContact*>(f) != nullptr)
+            return *f;
+    throw std::runtime_error("no SurfaceContact in the system");
+}
+
+/// Two tetrahedra, B tilted above A: A's top vertex and slanted face within
+/// the contact band of B's bottom face and edges.
+std::string twoTetrahedra(const std::string& modelA, const std::string& modelB) {
+    return R"(<Node name="root" gravity="0 0 0"> <StaticSolver/> <SparseLDLSolver/>)" + pipeline + R"(
+  <MinProximityIntersection alarmDistance="0.7" contactDistance="0.6"/>
+  <Node name="a">
+    <MechanicalObject position="0 0 0  1 0 0  0 1 0  0 0 1"/>
+    <MeshTopology tetrahedra="0 1 2 3"/>)" +
+           modelA + R"(
+  </Node>
+  <Node name="b">
+    <MechanicalObject position="0.3 0.3 0.95  1.2 0.4 1.05  0.4 1.1 1.1  0.5 0.5 1.8"/>
+    <MeshTopology tetrahedra="0 1 2 3"/>)" +
+           modelB + R"(
+  </Node>
+</Node>)";
+}
+
+void expectContactDerivatives(const std::string& xml, unsigned minimumPairs) {
+    auto sim = test::makeSimulation(xml);
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    const auto& contact = dynamic_cast<const SurfaceContact&>(contactOf(system));
+    const SurfaceContactReport r = contact.measure(q);
+    std::printf("%u pairs in the contact band, smallest gap %.4f m\n", r.activePairs, r.smallestGap);
+    EXPECT_GE(r.activePairs, minimumPairs);
+    EXPECT_GT(r.smallestGap, 0.02); // the perturbations below keep every pair apart
+    test::expectDerivativesMatch(contact, system, q, 0.01, {.step = 1e-7, .tolerance = 1e-5}, 5);
+}
+
+TEST(SurfaceContactDerivatives, TrianglesPointTriangleAndEdgeEdge) {
+    const std::string model = R"(<TriangleCollisionModel contactStiffness="10"/>)";
+    expectContactDerivatives(twoTetrahedra(model, model), 6);
+}
+
+TEST(SurfaceContactDerivatives, SpheresPointPoint) {
+    const std::string model = R"(<SphereCollisionModel radius="0.05" contactStiffness="10"/>)";
+    expectContactDerivatives(twoTetrahedra(model, model), 1);
+}
+
+TEST(SurfaceContactDerivatives, PointsAgainstLines) {
+    expectContactDerivatives(twoTetrahedra(R"(<PointCollisionModel contactStiffness="10" proximity="0.01"/>)",
+                                           R"(<LineCollisionModel contactStiffness="20"/>)"),
+                             1);
+}
+
+/// A node holding a neo-Hookean body meshed as a grid of n hexahedra split
+/// into tetrahedra, from min to max (m), with `extra` components.
+std::string tetrahedralBody(const std::string& name, const std::string& n, const std::string& min,
+                            const std::string& max, const std::string& extra) {
+    return R"(
+  <Node name=")" +
+           name + R"(">
+    <RegularGridTopology name="grid" n=")" +
+           n + R"(" min=")" + min + R"(" max=")" + max + R"("/>
+    <TetrahedronSetTopologyContainer name="tets"/>
+    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
+    <MechanicalObject name="dofs" position="@grid.position"/>
+    <MeshMatrixMass massDensity="1000" topology="@tets"/>
+    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="1e5 1e6" topology="@tets"/>
+    <TriangleCollisionModel topology="@tets" contactStiffness="100"/>)" +
+           extra + R"(
+  </Node>)";
+}
+
+/// A soft cube dropped from 1 cm onto a soft slab clamped at two sides.
+std::string cubeOnSlab(double dt) {
+    return R"(<Node name="root" dt=")" + std::to_string(dt) + R"(" gravity="0 0 -9.81">
+  <DefaultAnimationLoop/>)" +
+           pipeline +
+           R"(
+  <MinProximityIntersection alarmDistance="0.004" contactDistance="0.002"/>
+  <EulerImplicitSolver rayleighMass="0.1"/> <SparseLDLSolver/>)" +
+           tetrahedralBody("slab", "7 7 2", "-0.15 -0.15 -0.02", "0.15 0.15 0", R"(
+    <BoxROI name="sides" box="-0.151 -0.151 -0.03 -0.149 0.151 0.01  0.149 -0.151 -0.03 0.151 0.151 0.01"
+            topology="@tets"/>
+    <FixedProjectiveConstraint indices="@sides.indices"/>)") +
+           tetrahedralBody("cube", "4 4 4", "-0.05 -0.05 0.01", "0.05 0.05 0.11", "") + R"(
+</Node>)";
+}
+
+SurfaceContactReport reportOf(Simulation& sim) {
+    const nlohmann::ordered_json r = test::componentAt<CollisionPipeline>(sim, "/root/pipeline").result();
+    return {r["activePairs"].get<unsigned>(), r["proximityPairs"].get<unsigned>(), r["smallestGap"].get<double>()};
+}
+
+TEST(SurfaceContactDynamics, CubeComesToRestOnSlabWithoutTouching) {
+    auto sim = test::makeSimulation(cubeOnSlab(0.01));
+    double smallest = 1;
+    for (int step = 0; step < 60; ++step) {
+        sim->step();
+        const SurfaceContactReport r = reportOf(*sim);
+        if (r.activePairs > 0)
+            smallest = std::min(smallest, r.smallestGap);
+    }
+    const SurfaceContactReport r = reportOf(*sim);
+    const auto& cube = test::componentAt<MechanicalState>(*sim, "/root/cube/dofs");
+    std::vector<double> v(static_cast<std::size_t>(cube.dofCount()));
+    cube.writeVelocities(v.data());
+    double speed = 0;
+    for (double c : v)
+        speed = std::max(speed, std::abs(c));
+    std::printf("after 0.6 s: %u pairs in contact, smallest gap %.3e m (smallest over the run %.3e m), "
+                "largest cube speed %.2e m/s\n",
+                r.activePairs, r.smallestGap, smallest, speed);
+    EXPECT_GT(r.activePairs, 0u);
+    EXPECT_GT(smallest, 0.0);    // never touching
+    EXPECT_LT(smallest, 0.002);  // resting inside the contact band ...
+    EXPECT_GT(smallest, 0.0015); // ... and penetrating it by far less than d_c
+    EXPECT_LT(speed, 0.05);
+}
+
+TEST(SurfaceContactDynamics, RerunsAreBitIdentical) {
+    std::vector<std::vector<Vec3>> runs;
+    for (int run = 0; run < 2; ++run) {
+        auto sim = test::makeSimulation(cubeOnSlab(0.01));
+        for (int step = 0; step < 20; ++step)
+            sim->step();
+        runs.push_back(test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers());
+    }
+    ASSERT_EQ(runs[0].size(), runs[1].size());
+    for (std::size_t i = 0; i < runs[0].size(); ++i)
+        EXPECT_EQ(runs[0][i], runs[1][i]) << "point " << i;
+}
+
+TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
+    auto sim = test::makeSimulation(R"(<Node name="root" dt="0.01" gravity="0 0 0">
+  <DefaultAnimationLoop/>)" + pipeline +
+                                    R"(
+  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.002"/>
+  <Node name="plate">
+    <MechanicalObject position="-1 -1 0  1 -1 0  0 1.5 0"/>
+    <MeshTopology triangles="0 1 2"/>
+    <TriangleCollisionModel moving="false" simulated="false" contactStiffness="100"/>
+  </Node>
+  <Node name="cube">
+    <EulerImplicitSolver/> <SparseLDLSolver/>
+    <RegularGridTopology name="grid" n="2 2 2" min="-0.02 -0.02 0.1" max="0.02 0.02 0.14"/>
+    <TetrahedronSetTopologyContainer name="tets"/>
+    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
+    <MechanicalObject name="dofs" position="@grid.position" velocity="0 0 -20"/>
+    <UniformMass totalMass="0.1"/>
+    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="1e6 1e7" topology="@tets"/>
+    <TriangleCollisionModel topology="@tets" contactStiffness="100"/>
+  </Node>
+</Node>)");
+    double lowest = 1;
+    for (int step = 0; step < 10; ++step) {
+        sim->step();
+        for (const Vec3& x : test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers())
+            lowest = std::min(lowest, x.z());
+    }
+    std::printf("lowest cube point over 10 steps of 0.2 m: z = %.3e m (the plate is at 0)\n", lowest);
+    EXPECT_GT(lowest, 0.0);
+}
+
+} // namespace
+} // namespace flexgraph
