@@ -134,6 +134,10 @@ double CollisionModel::largestRadius() const {
     return radii_.empty() ? 0.0 : *std::max_element(radii_.begin(), radii_.end());
 }
 
+double CollisionModel::smallestRadius() const {
+    return radii_.empty() ? 0.0 : *std::min_element(radii_.begin(), radii_.end());
+}
+
 bool CollisionModel::sharesGroupWith(const CollisionModel& other) const {
     for (Index g : d_group.value())
         if (std::find(other.d_group.value().begin(), other.d_group.value().end(), g) != other.d_group.value().end())

@@ -78,6 +78,7 @@ public:
     /// The sphere radius at a point (m); 0 but for spheres.
     double radius(Index point) const { return radii_.empty() ? 0.0 : radii_[point]; }
     double largestRadius() const;
+    double smallestRadius() const;
     /// The static model's positions (m), read at init; empty for a moving model.
     const std::vector<Vec3>& staticPositions() const { return staticPositions_; }
 

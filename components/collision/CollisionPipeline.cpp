@@ -49,14 +49,16 @@ void CollisionPipeline::init(InitContext& ctx) {
     requirePart<NarrowPhase>(ctx, *this, "narrow phase", "<BVHNarrowPhase/>");
     requirePart<CollisionResponse>(ctx, *this, "collision response",
                                    "<CollisionResponse response=\"PenalityContactForceField\"/>");
-    const auto& intersection = requirePart<ProximityIntersection>(
-        ctx, *this, "intersection method", "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>");
-    distances_.alarm = intersection.d_alarmDistance.value();
-    distances_.contact = intersection.d_contactDistance.value();
+    distances_ =
+        requirePart<IntersectionMethod>(ctx, *this, "intersection method",
+                                        "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>")
+            .distances();
+    groupManager_ = findInContext<CollisionGroupManager>(*node(), "collision group manager");
     if (d_depth.isSet())
         ctx.diagnostics().notice(location(), path(),
                                  "depth has no effect: the primitive trees always go down to single primitives");
     models_.clear();
+    groupOf_.clear();
     contacts_.clear();
 }
 
@@ -64,14 +66,32 @@ void CollisionPipeline::join(const CollisionModel& model) {
     models_.push_back(&model);
 }
 
-void CollisionPipeline::checkOneSolverPerContact(const CollisionModel& model) const {
-    for (const CollisionModel* other : models_)
-        if (!other->isStatic() && other->solverNode() != model.solverNode() && !other->sharesGroupWith(model))
-            throw ComponentError("contact between " + model.path() + " and " + other->path() +
-                                 " would couple two ODE solvers (" + model.solverNode()->path() + ", " +
-                                 other->solverNode()->path() +
-                                 "); flexgraph does not merge solvers yet: put both bodies under one solver, or "
-                                 "give the models a common group");
+bool CollisionPipeline::mayCollide(const CollisionModel& a, const CollisionModel& b) {
+    if (&a.state() == &b.state())
+        return a.selfCollision() && b.selfCollision();
+    return !a.sharesGroupWith(b);
+}
+
+void CollisionPipeline::formGroups() {
+    // Union-find over the moving models: two that may collide share a group.
+    std::vector<const CollisionModel*> moving;
+    for (const CollisionModel* m : models_)
+        if (!m->isStatic())
+            moving.push_back(m);
+    std::vector<std::size_t> parent(moving.size());
+    for (std::size_t i = 0; i < parent.size(); ++i)
+        parent[i] = i;
+    const auto root = [&](std::size_t i) {
+        while (parent[i] != i)
+            i = parent[i] = parent[parent[i]];
+        return i;
+    };
+    for (std::size_t i = 0; i < moving.size(); ++i)
+        for (std::size_t j = i + 1; j < moving.size(); ++j)
+            if (mayCollide(*moving[i], *moving[j]))
+                parent[root(j)] = root(i);
+    for (std::size_t i = 0; i < moving.size(); ++i)
+        groupOf_[moving[i]] = root(i);
 }
 
 void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder& builder) {
@@ -81,23 +101,38 @@ void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder&
         throw SceneError(model.location(), model.path(),
                          "no ODE solver animates " + model.state().path() +
                              "; an obstacle's model needs moving=\"false\" (or simulated=\"false\")");
-    if (contacts_.count(model.solverNode()) != 0)
+    if (groupOf_.empty())
+        formGroups();
+    const std::size_t group = groupOf_.at(&model);
+    if (contacts_.count(group) != 0)
         return;
-    checkOneSolverPerContact(model);
     std::vector<const CollisionModel*> moving, fixed;
+    bool severalSolvers = false;
     for (const CollisionModel* m : models_) {
-        if (m->isStatic())
+        if (m->isStatic()) {
             fixed.push_back(m);
-        else if (m->solverNode() == model.solverNode())
+        } else if (groupOf_.at(m) == group) {
             moving.push_back(m);
+            severalSolvers = severalSolvers || m->solverNode() != model.solverNode();
+        }
     }
-    auto contact = std::make_unique<SurfaceContact>(*this, moving, fixed, distances_);
+    const auto hessian =
+        d_contactHessian.value() == "exact" ? SurfaceContact::Hessian::Exact : SurfaceContact::Hessian::Projected;
+    auto contact = std::make_unique<SurfaceContact>(*this, moving, fixed, distances_, hessian);
     if (d_verbose.value())
-        std::cout << path() << ": contact of " << moving.size() << " moving and " << fixed.size()
-                  << " static models under " << model.solverNode()->path() << "\n";
+        std::cout << path() << ": contact of " << moving.size() << " moving and " << fixed.size() << " static models\n";
     builder.addOwnedForceField(*contact);
     builder.addStepLimiter(*contact);
-    contacts_.emplace(model.solverNode(), std::move(contact));
+    // Bodies of several solvers in one contact are solved as one system.
+    if (severalSolvers && groupManager_ == nullptr)
+        throw SceneError(location(), path(),
+                         "contact between the models of " + model.solverNode()->path() +
+                             " and of another ODE solver's bodies would couple the two solvers; add a "
+                             "<DefaultCollisionGroupManager/> to solve them as one system (as SOFA does), put "
+                             "them under one solver, or give the models a common group");
+    if (severalSolvers)
+        builder.mergeSystemsOf(contact->states(), *this);
+    contacts_.emplace(group, std::move(contact));
 }
 
 nlohmann::ordered_json CollisionPipeline::result() const {
@@ -132,6 +167,13 @@ const bool registeredIntersection = registerComponent<ProximityIntersection>(
     {.tag = "MinProximityIntersection",
      .description = "Proximity detection: alarm and contact distances of the contact potential",
      .aliases = {"NewProximityIntersection", "LocalMinDistance"}});
+const bool registeredDiscrete = registerComponent<DiscreteIntersection>(
+    {.tag = "DiscreteIntersection",
+     .description = "Contact detection by overlap of the primitives' radii and proximities"});
+const bool registeredGroupManager = registerComponent<CollisionGroupManager>(
+    {.tag = "DefaultCollisionGroupManager",
+     .description = "Contact between bodies of different ODE solvers solves them as one system",
+     .aliases = {"CollisionGroupManager"}});
 const bool registeredResponse = registerComponent<CollisionResponse>(
     {.tag = "CollisionResponse",
      .description = "The response to contact: the penalty (log-penalty) contact potential",

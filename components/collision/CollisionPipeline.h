@@ -16,9 +16,12 @@
 /// penalty k (d_c - d) at first touch, growing as a barrier so that
 /// surfaces never pass through each other (docs/contact.md).
 ///
-/// Contact between models of two different ODE solvers would couple their
-/// systems; SOFA merges them (its collision group managers), flexgraph does
-/// not yet, and says so.
+/// The moving models that may collide, directly or through others, form a
+/// group with one contact force field. When a group's models belong to
+/// several ODE solvers, a DefaultCollisionGroupManager in the pipeline's
+/// node or an ancestor has their systems solved as one, by the first
+/// solver, with a notice (as SOFA's merges them); without one, that contact
+/// is refused.
 
 #include <map>
 #include <memory>
@@ -31,8 +34,15 @@
 
 namespace flexgraph {
 
-/// An intersection method: the distances of detection and contact.
-class ProximityIntersection final : public Component {
+/// An intersection method: how near primitives must be to be in contact.
+class IntersectionMethod : public Component {
+public:
+    virtual ContactDistances distances() const = 0;
+};
+
+/// SOFA's proximity methods (MinProximityIntersection, NewProximityIntersection,
+/// LocalMinDistance): contact within a distance band.
+class ProximityIntersection final : public IntersectionMethod {
 public:
     Data<double> d_alarmDistance{this, "alarmDistance", 1.0,
                                  "pairs nearer than this are proximities, reported (m); >= contactDistance",
@@ -41,6 +51,16 @@ public:
                                    "pairs nearer than this push apart; contact keeps them at about this gap (m)",
                                    rules::positive<double>()};
     void init(InitContext& ctx) override;
+    ContactDistances distances() const override {
+        return {.alarm = d_alarmDistance.value(), .contact = d_contactDistance.value()};
+    }
+};
+
+/// SOFA's DiscreteIntersection: contact is the overlap of the primitives'
+/// thicknesses (sphere radii, proximities), with no distance band.
+class DiscreteIntersection final : public IntersectionMethod {
+public:
+    ContactDistances distances() const override { return {.discrete = true}; }
 };
 
 /// The response to contact: which force the pipeline creates.
@@ -55,6 +75,10 @@ public:
     void init(InitContext& ctx) override;
 };
 
+/// SOFA's collision group manager: contact between bodies of different ODE
+/// solvers solves them as one system (without one, such contact is refused).
+class CollisionGroupManager final : public Component {};
+
 /// The two detection phases name the algorithms the pipeline runs.
 class BroadPhase final : public Component {};
 class NarrowPhase final : public Component {};
@@ -66,6 +90,10 @@ public:
                       "primitives",
                       rules::atLeast<int>(1)};
     Data<bool> d_verbose{this, "verbose", false, "print each contact force field's pairs when it is built"};
+    Data<std::string> d_contactHessian{this, "contactHessian", "projected",
+                                       "the contact's Newton matrix: projected (each pair's Hessian made positive "
+                                       "semi-definite, IPC's choice: fewer iterations) or exact",
+                                       rules::oneOf({"projected", "exact"})};
 
     void init(InitContext& ctx) override;
 
@@ -81,11 +109,17 @@ public:
     const ContactDistances& distances() const { return distances_; }
 
 private:
-    void checkOneSolverPerContact(const CollisionModel& model) const;
+    /// SOFA's rule: models of one state collide only under selfCollision
+    /// (both), others unless they share a group.
+    static bool mayCollide(const CollisionModel& a, const CollisionModel& b);
+    /// Groups the moving models that may collide, directly or through others.
+    void formGroups();
 
     ContactDistances distances_;
+    const CollisionGroupManager* groupManager_ = nullptr;
     std::vector<const CollisionModel*> models_;
-    std::map<const Node*, std::unique_ptr<SurfaceContact>> contacts_; ///< by solver node
+    std::map<const CollisionModel*, std::size_t> groupOf_;
+    std::map<std::size_t, std::unique_ptr<SurfaceContact>> contacts_; ///< by group
 };
 
 } // namespace flexgraph

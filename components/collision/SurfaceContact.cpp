@@ -6,6 +6,8 @@
 #include <atomic>
 #include <unordered_map>
 
+#include <Eigen/Eigenvalues>
+
 #include "components/collision/AdditiveCCD.h"
 #include "components/collision/BoxTree.h"
 #include "components/collision/ContactPotential.h"
@@ -65,10 +67,12 @@ struct SurfaceContact::Workspace {
 };
 
 SurfaceContact::SurfaceContact(const Component& owner, std::vector<const CollisionModel*> moving,
-                               std::vector<const CollisionModel*> fixed, const ContactDistances& distances)
+                               std::vector<const CollisionModel*> fixed, const ContactDistances& distances,
+                               Hessian hessian)
     : path_(owner.path())
     , movingCount_(moving.size())
     , distances_(distances)
+    , hessian_(hessian)
     , id_(nextId++) {
     setLocation(owner.location());
     models_ = std::move(moving);
@@ -76,14 +80,33 @@ SurfaceContact::SurfaceContact(const Component& owner, std::vector<const Collisi
     for (std::size_t i = 0; i < movingCount_; ++i)
         if (std::find(states_.begin(), states_.end(), &models_[i]->state()) == states_.end())
             states_.push_back(&models_[i]->state());
-    // Every moving model against itself (selfCollision), the later moving
-    // ones and the static ones, unless they share a group.
+    // Every moving model against itself, the later moving ones and the
+    // static ones, unless they share a group. Models of one state are one
+    // body (SOFA: of one context): they meet only under selfCollision.
     for (std::size_t a = 0; a < movingCount_; ++a)
         for (std::size_t b = a; b < models_.size(); ++b) {
-            if (a == b ? !models_[a]->selfCollision() : models_[a]->sharesGroupWith(*models_[b]))
+            const CollisionModel& ma = *models_[a];
+            const CollisionModel& mb = *models_[b];
+            const bool oneBody = &ma.state() == &mb.state();
+            if (oneBody ? !(ma.selfCollision() && mb.selfCollision()) : ma.sharesGroupWith(mb))
                 continue;
-            pairs_.push_back({static_cast<int>(a), static_cast<int>(b)});
+            if (distances_.discrete)
+                requireThickness(ma, mb);
+            pairs_.push_back({static_cast<int>(a), static_cast<int>(b), oneBody});
         }
+}
+
+void SurfaceContact::requireThickness(const CollisionModel& a, const CollisionModel& b) {
+    const auto thick = [](const CollisionModel& m) {
+        return m.proximity() > 0 || (m.kind() == CollisionModel::Kind::Sphere && m.smallestRadius() > 0);
+    };
+    // Every pair of the two models has the thickness of a sphere or a proximity.
+    const bool sphere = a.kind() == CollisionModel::Kind::Sphere || b.kind() == CollisionModel::Kind::Sphere;
+    if (a.proximity() + b.proximity() > 0 || (sphere && (thick(a) || thick(b))))
+        return;
+    throw ComponentError("DiscreteIntersection: " + a.path() + " and " + b.path() +
+                         " have no thickness to overlap (no sphere radius, no proximity); use "
+                         "MinProximityIntersection, or give a model a proximity");
 }
 
 SurfaceContact::~SurfaceContact() = default;
@@ -332,6 +355,13 @@ void addContact(PairKind kind, const PairVertices<4>& v, const LogPenalty& phi, 
                 pass.force->segment<3>(v.dof(a)) -= term.gradient.template segment<3>(3 * a);
     if (!hessian)
         return;
+    if (pass.projectHessian) {
+        // The nearest positive semi-definite block: Newton's matrix stays
+        // positive where the exact one bends sideways around a vertex.
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 3 * N, 3 * N>> eigen(term.hessian);
+        term.hessian =
+            eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).asDiagonal() * eigen.eigenvectors().transpose();
+    }
     for (int a = 0; a < N; ++a)
         for (int b = 0; b < N; ++b)
             if (v.dof(a) >= 0 && v.dof(b) >= 0)
@@ -365,10 +395,19 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
         const Side b{models_[static_cast<std::size_t>(mp.b)], g.models[static_cast<std::size_t>(mp.b)].get()};
         if (!a.geometry->bounds.overlaps(b.geometry->bounds))
             continue; // the broad phase: the models are apart
-        const LogPenalty phi(a.model->contactStiffness() * b.model->contactStiffness(), distances_.contact);
+        const double stiffnessProduct = a.model->contactStiffness() * b.model->contactStiffness();
         forEachCandidate(a, b, mp.a == mp.b, g.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
-            if (touching || !candidateVertices(kind, s, i, o, j, mp.a == mp.b, v, count))
+            if (touching || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
                 return;
+            // SOFA's pair stiffness, k_A k_B / (d_c + thickness); under
+            // DiscreteIntersection (d_c = 0) the band is the thickness and
+            // the barrier is at zero distance.
+            const double pairStiffness = stiffnessProduct / (distances_.contact + v.thickness);
+            double band = distances_.contact;
+            if (distances_.discrete) {
+                band = v.thickness;
+                v.thickness = 0;
+            }
             const double gap = std::sqrt(squaredDistanceOf(kind, v)) - v.thickness;
             if (!(gap > 0)) {
                 touching = true;
@@ -378,14 +417,13 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
             }
             if (pass.report != nullptr && gap < distances_.alarm)
                 ++pass.report->proximityPairs;
-            if (gap >= distances_.contact)
+            if (gap >= band)
                 return;
             if (pass.report != nullptr) {
                 SurfaceContactReport& r = *pass.report;
                 r.smallestGap = r.activePairs++ == 0 ? gap : std::min(r.smallestGap, gap);
             }
-            // SOFA's pair stiffness: k_A k_B / (d_c + thickness).
-            const LogPenalty pair(phi.stiffness() / (distances_.contact + v.thickness), distances_.contact);
+            const LogPenalty pair(pairStiffness, band);
             if (count == 4)
                 addContact<4>(kind, v, pair, pass, energy);
             else if (count == 3)
@@ -408,7 +446,7 @@ void SurfaceContact::addForce(const Configuration& q, DofVector& f) const {
 }
 
 void SurfaceContact::addStiffness(const Configuration& q, MatrixAccumulator& K, double scale) const {
-    run(q, {.stiffness = &K, .scale = scale});
+    run(q, {.stiffness = &K, .scale = scale, .projectHessian = hessian_ == Hessian::Projected});
 }
 
 double SurfaceContact::energyAndForce(const Configuration& q, DofVector& f) const {
@@ -417,12 +455,12 @@ double SurfaceContact::energyAndForce(const Configuration& q, DofVector& f) cons
 
 void SurfaceContact::addForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K,
                                           double scale) const {
-    run(q, {.force = &f, .stiffness = &K, .scale = scale});
+    run(q, {.force = &f, .stiffness = &K, .scale = scale, .projectHessian = hessian_ == Hessian::Projected});
 }
 
 double SurfaceContact::energyForceAndStiffness(const Configuration& q, DofVector& f, MatrixAccumulator& K,
                                                double scale) const {
-    return run(q, {.force = &f, .stiffness = &K, .scale = scale});
+    return run(q, {.force = &f, .stiffness = &K, .scale = scale, .projectHessian = hessian_ == Hessian::Projected});
 }
 
 std::string SurfaceContact::explainInvalid(const Configuration& q) const {
@@ -472,8 +510,10 @@ double SurfaceContact::safeFraction(const Configuration& x0, const Configuration
             continue;
         forEachCandidate(
             a, b, mp.a == mp.b, start.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
-                if (t == 0 || !candidateVertices(kind, s, i, o, j, mp.a == mp.b, v, count))
+                if (t == 0 || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
                     return;
+                if (distances_.discrete)
+                    v.thickness = 0; // the barrier is at zero distance
                 std::array<Vec3, 4> x{}, dx{};
                 for (int k = 0; k < count; ++k) {
                     x[static_cast<std::size_t>(k)] = v.x(k);

@@ -45,6 +45,11 @@ namespace flexgraph {
 struct ContactDistances {
     double alarm = 0;   ///< SOFA's alarmDistance (m): pairs nearer than this are reported as proximities
     double contact = 0; ///< d_c (m): pairs nearer than this push apart
+    /// SOFA's DiscreteIntersection: contact is overlap of the primitives'
+    /// thicknesses (sphere radii, proximities). A pair's d_c is then its
+    /// thickness and its gap the bare distance: the spheres push apart as
+    /// soon as they overlap, and the barrier is at coincident centres.
+    bool discrete = false;
 };
 
 /// What contact looks like at one configuration.
@@ -59,8 +64,15 @@ public:
     /// `moving`: the models of one solver; `fixed`: the static ones. Throws
     /// ComponentError when two primitives that contact would push apart
     /// touch already, or when a self-contact pair is within d_c at rest.
+    /// How a pair's Hessian enters the Newton matrix.
+    enum class Hessian {
+        Exact,    ///< d2E/dx2: indefinite sideways around convex features
+        Projected ///< each pair's 3N x 3N block with its negative eigenvalues clamped to 0 (IPC's choice)
+    };
+
     SurfaceContact(const Component& owner, std::vector<const CollisionModel*> moving,
-                   std::vector<const CollisionModel*> fixed, const ContactDistances& distances);
+                   std::vector<const CollisionModel*> fixed, const ContactDistances& distances,
+                   Hessian hessian = Hessian::Exact);
     ~SurfaceContact() override;
 
     double energy(const Configuration& q) const override;
@@ -88,6 +100,7 @@ public:
         DofVector* force = nullptr;
         MatrixAccumulator* stiffness = nullptr;
         double scale = 1;
+        bool projectHessian = false;
         SurfaceContactReport* report = nullptr;
         std::string* touching = nullptr; ///< the first touching pair, described
     };
@@ -101,9 +114,13 @@ private:
     std::size_t movingCount_ = 0;
     std::vector<const MechanicalState*> states_; ///< of the moving models, each once
     ContactDistances distances_;
+    Hessian hessian_ = Hessian::Exact;
     struct ModelPair {
-        int a = 0, b = 0; ///< indices into models_; a == b for self-contact
+        int a = 0, b = 0;     ///< indices into models_; a == b for self-contact
+        bool oneBody = false; ///< the models share a state: pairs sharing a vertex are skipped
     };
+    /// Under DiscreteIntersection, that every pair of a and b has a thickness.
+    static void requireThickness(const CollisionModel& a, const CollisionModel& b);
     std::vector<ModelPair> pairs_;
     std::uint64_t id_ = 0; ///< tells the workspaces of different instances apart
 };

@@ -51,7 +51,9 @@ void SystemBuilder::addPublishListener(PublishListener& part) {
 CompiledScene SystemBuilder::compile(Node& root) {
     scene_ = CompiledScene{};
     solverNodes_.clear();
+    merges_.clear();
     visit(root);
+    mergeRequestedSystems();
     for (auto& s : scene_.systems) {
         for (const ForceField* f : s->forceFields)
             checkStates(*s, *f, f->states());
@@ -89,6 +91,60 @@ MechanicalSystem* SystemBuilder::systemFor(const Component& c) {
             if (solverNode == n)
                 return system;
     return nullptr;
+}
+
+void SystemBuilder::mergeSystemsOf(const std::vector<const MechanicalState*>& states, const Component& requester) {
+    merges_.push_back({states, &requester});
+}
+
+MechanicalSystem* SystemBuilder::systemHolding(const MechanicalState& state) const {
+    for (const auto& s : scene_.systems)
+        if (std::find(s->states.begin(), s->states.end(), &state) != s->states.end())
+            return s.get();
+    return nullptr;
+}
+
+namespace {
+
+template <class T>
+void append(std::vector<T>& to, std::vector<T>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+    from.clear();
+}
+
+} // namespace
+
+void SystemBuilder::mergeRequestedSystems() {
+    for (const MergeRequest& request : merges_) {
+        MechanicalSystem* into = nullptr;
+        for (const MechanicalState* state : request.states) {
+            MechanicalSystem* from = systemHolding(*state);
+            if (from == nullptr || from == into)
+                continue;
+            if (into == nullptr) {
+                into = from;
+                continue;
+            }
+            diagnostics_.notice(from->solver->location(), from->solver->path(),
+                                request.requester->path() + " couples this solver's states with those of " +
+                                    into->solver->path() + ": both are solved as one system, by " +
+                                    into->solver->path() + " (this solver's own settings are not used)");
+            append(into->states, from->states);
+            append(into->mappings, from->mappings);
+            append(into->forceFields, from->forceFields);
+            append(into->masses, from->masses);
+            append(into->constraints, from->constraints);
+            append(into->timeDependent, from->timeDependent);
+            append(into->stepDependent, from->stepDependent);
+            append(into->publishListeners, from->publishListeners);
+            append(into->stepLimiters, from->stepLimiters);
+            for (auto& entry : solverNodes_)
+                if (entry.second == from)
+                    entry.second = into;
+            scene_.systems.erase(std::find_if(scene_.systems.begin(), scene_.systems.end(),
+                                              [&](const auto& s) { return s.get() == from; }));
+        }
+    }
 }
 
 void SystemBuilder::addOdeSolver(OdeSolver& solver) {

@@ -61,6 +61,12 @@ public:
     void addStepLimiter(const StepLimiter& part);
     /// Files a publish listener under the system of the current component.
     void addPublishListener(PublishListener& part);
+    /// Asks that the systems animating `states` become one, because
+    /// `requester` couples them (contact between bodies of two ODE solvers;
+    /// SOFA's collision group managers merge such solvers too). After the
+    /// visit, the first state's system takes in the parts of the others,
+    /// whose solvers are left out of the compiled scene, with a notice.
+    void mergeSystemsOf(const std::vector<const MechanicalState*>& states, const Component& requester);
     void addOdeSolver(OdeSolver& solver);
     void setAnimationLoop(AnimationLoop& loop);
     void addVisualModel(const VisualModel& model);
@@ -70,6 +76,8 @@ private:
     void visit(Node& node);
     MechanicalSystem* systemFor(const Component& c);
     MechanicalSystem& unsolved();
+    void mergeRequestedSystems();
+    MechanicalSystem* systemHolding(const MechanicalState& state) const;
     static void checkStates(const MechanicalSystem& own, const Component& c,
                             const std::vector<const MechanicalState*>& states);
 
@@ -77,6 +85,11 @@ private:
     CompiledScene scene_;
     const Component* current_ = nullptr;
     std::vector<std::pair<const Node*, MechanicalSystem*>> solverNodes_;
+    struct MergeRequest {
+        std::vector<const MechanicalState*> states;
+        const Component* requester = nullptr;
+    };
+    std::vector<MergeRequest> merges_;
 };
 
 } // namespace flexgraph

@@ -26,9 +26,13 @@
 namespace flexgraph {
 namespace {
 
-const std::string pipeline = R"(
-  <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
+/// The pipeline's parts; the derivative checks need the exact Hessian.
+std::string pipelineTags(const std::string& hessian = "projected") {
+    return R"(
+  <CollisionPipeline name="pipeline" contactHessian=")" +
+           hessian + R"("/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
   <CollisionResponse response="PenalityContactForceField"/>)";
+}
 
 /// The contact force field of the scene's first system.
 const ForceField& contactOf(MechanicalSystem& system) {
@@ -41,7 +45,7 @@ const ForceField& contactOf(MechanicalSystem& system) {
 /// Two tetrahedra, B tilted above A: A's top vertex and slanted face within
 /// the contact band of B's bottom face and edges.
 std::string twoTetrahedra(const std::string& modelA, const std::string& modelB) {
-    return R"(<Node name="root" gravity="0 0 0"> <StaticSolver/> <SparseLDLSolver/>)" + pipeline + R"(
+    return R"(<Node name="root" gravity="0 0 0"> <StaticSolver/> <SparseLDLSolver/>)" + pipelineTags("exact") + R"(
   <MinProximityIntersection alarmDistance="0.7" contactDistance="0.6"/>
   <Node name="a">
     <MechanicalObject position="0 0 0  1 0 0  0 1 0  0 0 1"/>
@@ -109,7 +113,7 @@ std::string tetrahedralBody(const std::string& name, const std::string& n, const
 std::string cubeOnSlab(double dt) {
     return R"(<Node name="root" dt=")" + std::to_string(dt) + R"(" gravity="0 0 -9.81">
   <DefaultAnimationLoop/>)" +
-           pipeline +
+           pipelineTags() +
            R"(
   <MinProximityIntersection alarmDistance="0.004" contactDistance="0.002"/>
   <EulerImplicitSolver rayleighMass="0.1"/> <SparseLDLSolver/>)" +
@@ -167,7 +171,7 @@ TEST(SurfaceContactDynamics, RerunsAreBitIdentical) {
 
 TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
     auto sim = test::makeSimulation(R"(<Node name="root" dt="0.01" gravity="0 0 0">
-  <DefaultAnimationLoop/>)" + pipeline +
+  <DefaultAnimationLoop/>)" + pipelineTags() +
                                     R"(
   <MinProximityIntersection alarmDistance="0.002" contactDistance="0.002"/>
   <Node name="plate">
