@@ -29,6 +29,12 @@ void CollisionResponse::init(InitContext&) {
                              "models' contactStiffness");
 }
 
+void CollisionGroupManager::init(InitContext& ctx) {
+    ctx.diagnostics().notice(location(), path(),
+                             "flexgraph's collision pipeline always solves bodies in contact as one system; "
+                             "this tag changes nothing");
+}
+
 namespace {
 
 /// The component of type T in the pipeline's node or an ancestor, required.
@@ -53,7 +59,6 @@ void CollisionPipeline::init(InitContext& ctx) {
         requirePart<IntersectionMethod>(ctx, *this, "intersection method",
                                         "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>")
             .distances();
-    groupManager_ = findInContext<CollisionGroupManager>(*node(), "collision group manager");
     if (d_depth.isSet())
         ctx.diagnostics().notice(location(), path(),
                                  "depth has no effect: the primitive trees always go down to single primitives");
@@ -124,12 +129,6 @@ void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder&
     builder.addOwnedForceField(*contact);
     builder.addStepLimiter(*contact);
     // Bodies of several solvers in one contact are solved as one system.
-    if (severalSolvers && groupManager_ == nullptr)
-        throw SceneError(location(), path(),
-                         "contact between the models of " + model.solverNode()->path() +
-                             " and of another ODE solver's bodies would couple the two solvers; add a "
-                             "<DefaultCollisionGroupManager/> to solve them as one system (as SOFA does), put "
-                             "them under one solver, or give the models a common group");
     if (severalSolvers)
         builder.mergeSystemsOf(contact->states(), *this);
     contacts_.emplace(group, std::move(contact));

@@ -18,10 +18,11 @@
 ///
 /// The moving models that may collide, directly or through others, form a
 /// group with one contact force field. When a group's models belong to
-/// several ODE solvers, a DefaultCollisionGroupManager in the pipeline's
-/// node or an ancestor has their systems solved as one, by the first
-/// solver, with a notice (as SOFA's merges them); without one, that contact
-/// is refused.
+/// several ODE solvers, their systems are solved as one, by the first
+/// solver, with a notice: contact couples them, and one implicit solve of
+/// both is what keeps it stable (SOFA's collision group managers merge them
+/// too; without one, SOFA still applies the contact to both bodies, each
+/// solver integrating its own).
 
 #include <map>
 #include <memory>
@@ -75,9 +76,13 @@ public:
     void init(InitContext& ctx) override;
 };
 
-/// SOFA's collision group manager: contact between bodies of different ODE
-/// solvers solves them as one system (without one, such contact is refused).
-class CollisionGroupManager final : public Component {};
+/// SOFA's collision group manager, which merges the solvers of bodies in
+/// contact. flexgraph's pipeline always does (see CollisionPipeline); the
+/// tag is accepted, with a notice saying so.
+class CollisionGroupManager final : public Component {
+public:
+    void init(InitContext& ctx) override;
+};
 
 /// The two detection phases name the algorithms the pipeline runs.
 class BroadPhase final : public Component {};
@@ -116,7 +121,6 @@ private:
     void formGroups();
 
     ContactDistances distances_;
-    const CollisionGroupManager* groupManager_ = nullptr;
     std::vector<const CollisionModel*> models_;
     std::map<const CollisionModel*, std::size_t> groupOf_;
     std::map<std::size_t, std::unique_ptr<SurfaceContact>> contacts_; ///< by group

@@ -19,6 +19,8 @@
 
 #include "components/collision/CollisionPipeline.h"
 #include "components/collision/SurfaceContact.h"
+#include "framework/topology/BoundarySurface.h"
+#include "framework/topology/Topology.h"
 
 #include "support/DerivativeChecks.h"
 #include "support/TestScene.h"
@@ -198,6 +200,95 @@ TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
     }
     std::printf("lowest cube point over 10 steps of 0.2 m: z = %.3e m (the plate is at 0)\n", lowest);
     EXPECT_GT(lowest, 0.0);
+}
+
+} // namespace
+} // namespace flexgraph
+
+namespace flexgraph {
+namespace {
+
+/// A rubber ring (torus of tetrahedra, axis z) centred at height z, moving down at speed (m/s).
+std::string fallingRing(const std::string& name, double z, double speed) {
+    return R"(
+  <Node name=")" +
+           name + R"(">
+    <TorusMeshGenerator name="mesh" center="0 0 )" +
+           std::to_string(z) +
+           R"(" axis="0 0 1" radius="0.025" crossSectionRadius="0.004" nbSlices="24" nbCircleNodes="6"/>
+    <MeshTopology name="tets" position="@mesh.position" tetrahedra="@mesh.tetrahedra"/>
+    <MechanicalObject name="dofs" position="@mesh.position" velocity="0 0 -)" +
+           std::to_string(speed) + R"("/>
+    <MeshMatrixMass massDensity="1100" topology="@tets"/>
+    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="3e5 3e6" topology="@tets"/>
+    <TriangleCollisionModel topology="@tets" contactStiffness="30"/>
+  </Node>)";
+}
+
+/// How many of `points` lie inside the closed surface `triangles` of
+/// `vertices`: the generalised winding number, sum of the triangles' solid
+/// angles over 4 pi (van Oosterom and Strackee), is 1 inside and 0 outside.
+int pointsInside(const std::vector<Vec3>& points, const std::vector<Vec3>& vertices,
+                 const std::vector<Triangle>& triangles) {
+    int inside = 0;
+    for (const Vec3& p : points) {
+        double angle = 0;
+        for (const Triangle& t : triangles) {
+            const Vec3 a = vertices[t[0]] - p, b = vertices[t[1]] - p, c = vertices[t[2]] - p;
+            const double la = a.norm(), lb = b.norm(), lc = c.norm();
+            angle += 2 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+        }
+        if (angle / (4 * M_PI) > 0.5)
+            ++inside;
+    }
+    return inside;
+}
+
+// A ring thrown at 1 m/s onto another lying on a static floor: at dt =
+// 50 ms a step moves it 50 mm, six times the tube's diameter. Pushed
+// together by the throw and by gravity, they end stacked: no vertex of one
+// ever enters the other's tube, and no pair touches. (The impact step takes
+// hundreds of Newton iterations at 50 ms: docs/contact.md, limits.)
+TEST(SurfaceContactDynamics, RingsPushedTogetherNeverInterpenetrate) {
+    for (const double dt : {0.05, 0.01}) {
+        auto sim = test::makeSimulation(R"(<Node name="root" dt=")" + std::to_string(dt) + R"(" gravity="0 0 -9.81">
+  <DefaultAnimationLoop/>)" + pipelineTags() +
+                                        R"(
+  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>
+  <Node name="floor">
+    <MechanicalObject position="-1 -1 0  1 -1 0  1 1 0  -1 1 0"/>
+    <MeshTopology triangles="0 1 2  0 2 3"/>
+    <TriangleCollisionModel moving="false" simulated="false" contactStiffness="30"/>
+  </Node>
+  <Node name="rings">
+    <EulerImplicitSolver/> <SparseLDLSolver/> <NewtonRaphsonSolver maxNbIterationsNewton="1000"/>)" +
+                                        fallingRing("left", 0.0051, 0) + fallingRing("right", 0.02, 1) + R"(
+  </Node>
+</Node>)");
+        const auto& left = test::componentAt<MechanicalState>(*sim, "/root/rings/left/dofs");
+        const auto& right = test::componentAt<MechanicalState>(*sim, "/root/rings/right/dofs");
+        const std::vector<Triangle> surface =
+            extractBoundarySurface(test::componentAt<Topology>(*sim, "/root/rings/left/tets").tetrahedra()).triangles;
+        double smallestGap = 1;
+        int met = 0;
+        const int steps = static_cast<int>(std::lround(0.1 / dt));
+        for (int step = 0; step < steps; ++step) {
+            sim->step();
+            const SurfaceContactReport r = reportOf(*sim);
+            if (r.activePairs > 0) {
+                smallestGap = std::min(smallestGap, r.smallestGap);
+                ++met;
+            }
+            const std::vector<Vec3> xl = left.centers(), xr = right.centers();
+            ASSERT_EQ(pointsInside(xr, xl, surface) + pointsInside(xl, xr, surface), 0)
+                << "dt " << dt << ": a ring's vertex is inside the other after step " << step;
+        }
+        std::printf("dt %.3f s: %d of %d steps end in contact, smallest gap %.3e m, no vertex inside the other "
+                    "ring\n",
+                    dt, met, steps, smallestGap);
+        EXPECT_GT(met, 0); // they did meet
+        EXPECT_GT(smallestGap, 0.0);
+    }
 }
 
 } // namespace
