@@ -3,6 +3,7 @@
 #include "components/collision/CollisionPipeline.h"
 
 #include <iostream>
+#include <optional>
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
@@ -23,10 +24,23 @@ void CollisionResponse::init(InitContext&) {
         throw ComponentError("response FrictionContactConstraint needs SOFA's Lagrangian contact "
                              "(FreeMotionAnimationLoop and a constraint solver), which flexgraph does not have yet; "
                              "use PenalityContactForceField");
-    if (!d_responseParams.value().empty())
-        throw ComponentError("responseParams '" + d_responseParams.value() +
-                             "' has no meaning for PenalityContactForceField: the pair stiffness comes from the "
-                             "models' contactStiffness");
+    // 'name=value&name=value', SOFA's syntax; only mu has a meaning here.
+    mu_ = 0;
+    std::string params = d_responseParams.value();
+    while (!params.empty()) {
+        const std::size_t end = params.find('&');
+        const std::string item = params.substr(0, end);
+        params = end == std::string::npos ? "" : params.substr(end + 1);
+        const std::size_t eq = item.find('=');
+        const std::string name(text::trim(item.substr(0, eq)));
+        if (name != "mu" || eq == std::string::npos)
+            throw ComponentError("responseParams: '" + item +
+                                 "' is not understood; PenalityContactForceField takes mu=<friction coefficient>");
+        const std::optional<double> mu = text::parseDouble(text::trim(item.substr(eq + 1)));
+        if (!mu || *mu < 0)
+            throw ComponentError("responseParams: mu must be a number >= 0, not '" + item.substr(eq + 1) + "'");
+        mu_ = *mu;
+    }
 }
 
 void CollisionGroupManager::init(InitContext& ctx) {
@@ -53,8 +67,8 @@ T& requirePart(InitContext& ctx, const Component& pipeline, std::string_view wha
 void CollisionPipeline::init(InitContext& ctx) {
     requirePart<BroadPhase>(ctx, *this, "broad phase", "<BruteForceBroadPhase/>");
     requirePart<NarrowPhase>(ctx, *this, "narrow phase", "<BVHNarrowPhase/>");
-    requirePart<CollisionResponse>(ctx, *this, "collision response",
-                                   "<CollisionResponse response=\"PenalityContactForceField\"/>");
+    response_ = &requirePart<CollisionResponse>(ctx, *this, "collision response",
+                                                "<CollisionResponse response=\"PenalityContactForceField\"/>");
     distances_ =
         requirePart<IntersectionMethod>(ctx, *this, "intersection method",
                                         "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>")
@@ -126,8 +140,10 @@ void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder&
     auto contact = std::make_unique<SurfaceContact>(*this, moving, fixed, distances_, hessian);
     if (d_verbose.value())
         std::cout << path() << ": contact of " << moving.size() << " moving and " << fixed.size() << " static models\n";
+    contact->setFriction(response_->friction(), response_->d_frictionVelocityEps.value());
     builder.addOwnedForceField(*contact);
     builder.addStepLimiter(*contact);
+    builder.addStepDependent(*contact);
     // Bodies of several solvers in one contact are solved as one system.
     if (severalSolvers)
         builder.mergeSystemsOf(contact->states(), *this);

@@ -71,9 +71,19 @@ public:
                                  "PenalityContactForceField: the penalty (log-penalty) contact potential",
                                  rules::oneOf({"PenalityContactForceField", "FrictionContactConstraint"})};
     Data<std::string> d_responseParams{this, "responseParams", "",
-                                       "the response's parameters, 'name=value&...' (FrictionContactConstraint: "
-                                       "mu=...)"};
+                                       "the response's parameters, 'name=value&...': mu=0.3 gives Coulomb friction "
+                                       "(IPC's lagged friction, dynamics only; a flexgraph extension for "
+                                       "PenalityContactForceField)"};
+    Data<double> d_frictionVelocityEps{this, "frictionVelocityEps", 1e-3,
+                                       "sliding speed (m/s) below which friction is smoothed into a stiff spring "
+                                       "(flexgraph)",
+                                       rules::positive<double>()};
     void init(InitContext& ctx) override;
+    /// The Coulomb coefficient mu from responseParams (0 without).
+    double friction() const { return mu_; }
+
+private:
+    double mu_ = 0;
 };
 
 /// SOFA's collision group manager, which merges the solvers of bodies in
@@ -121,6 +131,7 @@ private:
     void formGroups();
 
     ContactDistances distances_;
+    const CollisionResponse* response_ = nullptr;
     std::vector<const CollisionModel*> models_;
     std::map<const CollisionModel*, std::size_t> groupOf_;
     std::map<std::size_t, std::unique_ptr<SurfaceContact>> contacts_; ///< by group

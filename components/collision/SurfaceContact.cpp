@@ -190,6 +190,7 @@ struct Side {
     const CollisionModel* model = nullptr;
     ModelGeometry* geometry = nullptr;
     const ModelGeometry* end = nullptr; ///< the CCD's end positions
+    int index = 0;                      ///< the model's, in SurfaceContact::models_
 };
 
 /// Calls visit(kind, s, i, o, j) for every candidate pair of primitive i of
@@ -234,6 +235,7 @@ struct PairVertices {
     std::array<Index, N> index{};
     std::array<const ModelGeometry*, N> side{};
     std::array<const ModelGeometry*, N> end{}; ///< the CCD's
+    std::array<int, N> model{};                ///< each vertex's model
     double thickness = 0;
 
     Vec3 x(int v) const { return side[v]->x[index[v]]; }
@@ -253,6 +255,7 @@ bool candidateVertices(PairKind kind, const Side& s, int i, const Side& o, int j
         out.index[static_cast<std::size_t>(v)] = index;
         out.side[static_cast<std::size_t>(v)] = side.geometry;
         out.end[static_cast<std::size_t>(v)] = side.end;
+        out.model[static_cast<std::size_t>(v)] = side.index;
     };
     switch (kind) {
     case PairKind::PointTriangle: {
@@ -296,6 +299,30 @@ bool candidateVertices(PairKind kind, const Side& s, int i, const Side& o, int j
     return false;
 }
 
+/// The coefficients c of the vector r = sum c_i x_i between a pair's
+/// closest points (PrimitiveDistance.h).
+Eigen::Vector4d closestCoefficients(PairKind kind, const PairVertices<4>& v) {
+    switch (kind) {
+    case PairKind::PointTriangle: {
+        const Vec3 w = closestOnTriangle(v.x(0), v.x(1), v.x(2), v.x(3)).weights;
+        return {1, -w[0], -w[1], -w[2]};
+    }
+    case PairKind::EdgeEdge: {
+        const Eigen::Vector2d st = closestOnSegments(v.x(0), v.x(1), v.x(2), v.x(3));
+        return {1 - st[0], st[0], -(1 - st[1]), -st[1]};
+    }
+    case PairKind::PointEdge: {
+        const Vec3 ab = v.x(2) - v.x(1);
+        const double length2 = ab.squaredNorm();
+        const double t = length2 > 0 ? std::clamp((v.x(0) - v.x(1)).dot(ab) / length2, 0.0, 1.0) : 0.0;
+        return {1, -(1 - t), -t, 0};
+    }
+    case PairKind::PointPoint:
+        return {1, -1, 0, 0};
+    }
+    return Eigen::Vector4d::Zero();
+}
+
 const char* kindName(PairKind kind) {
     switch (kind) {
     case PairKind::PointTriangle:
@@ -326,6 +353,26 @@ double squaredDistanceOf(PairKind kind, const PairVertices<4>& v) {
         return (v.x(0) - v.x(1)).squaredNorm();
     }
     return 0;
+}
+
+/// A candidate's contact band (m), pair stiffness (N/m) and gap (m): SOFA's
+/// stiffness k_A k_B / (d_c + thickness); under DiscreteIntersection (d_c =
+/// 0) the band is the thickness and the barrier is at zero distance (then
+/// v.thickness is set to 0).
+struct PairBand {
+    double band = 0, stiffness = 0, gap = 0;
+};
+
+PairBand bandOf(PairKind kind, PairVertices<4>& v, double stiffnessProduct, const ContactDistances& distances) {
+    PairBand b;
+    b.stiffness = stiffnessProduct / (distances.contact + v.thickness);
+    b.band = distances.contact;
+    if (distances.discrete) {
+        b.band = v.thickness;
+        v.thickness = 0;
+    }
+    b.gap = std::sqrt(squaredDistanceOf(kind, v)) - v.thickness;
+    return b;
 }
 
 /// Adds a pair in contact (0 < gap < d_c): its energy, and its force and
@@ -380,7 +427,8 @@ std::string describe(PairKind kind, const Side& s, const Side& o, const PairVert
 } // namespace
 
 double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
-    Geometry& g = workspace().pass;
+    Workspace& ws = workspace();
+    Geometry& g = ws.pass;
     const double reach = 0.5 * std::max(distances_.alarm, distances_.contact);
     for (std::size_t m = 0; m < models_.size(); ++m) {
         gatherPositions(*models_[m], q, *g.models[m]);
@@ -391,24 +439,17 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
     PairVertices<4> v;
     int count = 0;
     for (const ModelPair& mp : pairs_) {
-        const Side a{models_[static_cast<std::size_t>(mp.a)], g.models[static_cast<std::size_t>(mp.a)].get()};
-        const Side b{models_[static_cast<std::size_t>(mp.b)], g.models[static_cast<std::size_t>(mp.b)].get()};
+        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
+        const Side a{models_[ia], g.models[ia].get(), nullptr, mp.a};
+        const Side b{models_[ib], g.models[ib].get(), nullptr, mp.b};
         if (!a.geometry->bounds.overlaps(b.geometry->bounds))
             continue; // the broad phase: the models are apart
         const double stiffnessProduct = a.model->contactStiffness() * b.model->contactStiffness();
         forEachCandidate(a, b, mp.a == mp.b, g.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
             if (touching || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
                 return;
-            // SOFA's pair stiffness, k_A k_B / (d_c + thickness); under
-            // DiscreteIntersection (d_c = 0) the band is the thickness and
-            // the barrier is at zero distance.
-            const double pairStiffness = stiffnessProduct / (distances_.contact + v.thickness);
-            double band = distances_.contact;
-            if (distances_.discrete) {
-                band = v.thickness;
-                v.thickness = 0;
-            }
-            const double gap = std::sqrt(squaredDistanceOf(kind, v)) - v.thickness;
+            const PairBand pb = bandOf(kind, v, stiffnessProduct, distances_);
+            const double gap = pb.gap;
             if (!(gap > 0)) {
                 touching = true;
                 if (pass.touching != nullptr)
@@ -417,13 +458,13 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
             }
             if (pass.report != nullptr && gap < distances_.alarm)
                 ++pass.report->proximityPairs;
-            if (gap >= band)
+            if (gap >= pb.band)
                 return;
             if (pass.report != nullptr) {
                 SurfaceContactReport& r = *pass.report;
                 r.smallestGap = r.activePairs++ == 0 ? gap : std::min(r.smallestGap, gap);
             }
-            const LogPenalty pair(pairStiffness, band);
+            const LogPenalty pair(pb.stiffness, pb.band);
             if (count == 4)
                 addContact<4>(kind, v, pair, pass, energy);
             else if (count == 3)
@@ -434,7 +475,83 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
         if (touching)
             return invalidEnergy;
     }
+    if (eps_ > 0 && !friction_.empty())
+        energy += addFrictionTerms(ws, pass);
     return energy;
+}
+
+double SurfaceContact::addFrictionTerms(const Workspace& ws, const Pass& pass) const {
+    double energy = 0;
+    for (const FrictionPair& fp : friction_) {
+        Vec3 r = Vec3::Zero();
+        for (int k = 0; k < fp.count; ++k)
+            r += fp.weights[k] * ws.pass.models[static_cast<std::size_t>(fp.model[k])]->x[fp.index[k]];
+        Vec3 force = Vec3::Zero();
+        Mat3 stiffness = Mat3::Zero();
+        energy += addFriction(fp.anchor, r, mu_, eps_, force, pass.stiffness != nullptr ? &stiffness : nullptr);
+        // dr/dx_k = c_k I: the force and stiffness spread with the weights.
+        for (int k = 0; k < fp.count; ++k) {
+            const int dk = ws.pass.models[static_cast<std::size_t>(fp.model[k])]->dof[fp.index[k]];
+            if (dk < 0)
+                continue;
+            if (pass.force != nullptr)
+                pass.force->segment<3>(dk) += fp.weights[k] * force;
+            if (pass.stiffness == nullptr)
+                continue;
+            for (int l = 0; l < fp.count; ++l) {
+                const int dl = ws.pass.models[static_cast<std::size_t>(fp.model[l])]->dof[fp.index[l]];
+                if (dl >= 0)
+                    pass.stiffness->addBlock(dk, dl, pass.scale * fp.weights[k] * fp.weights[l] * stiffness);
+            }
+        }
+    }
+    return energy;
+}
+
+void SurfaceContact::beginStep(const Configuration& q0, double h) {
+    eps_ = velocityEps_ * h;
+    friction_.clear(); // keeps its capacity: no allocation once grown
+    if (mu_ == 0)
+        return;
+    Workspace& ws = workspace();
+    Geometry& g = ws.pass;
+    const double reach = 0.5 * std::max(distances_.alarm, distances_.contact);
+    for (std::size_t m = 0; m < models_.size(); ++m) {
+        gatherPositions(*models_[m], q0, *g.models[m]);
+        buildBoxes(*models_[m], *g.models[m], reach, nullptr);
+    }
+    PairVertices<4> v;
+    int count = 0;
+    for (const ModelPair& mp : pairs_) {
+        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
+        const Side a{models_[ia], g.models[ia].get(), nullptr, mp.a};
+        const Side b{models_[ib], g.models[ib].get(), nullptr, mp.b};
+        if (!a.geometry->bounds.overlaps(b.geometry->bounds))
+            continue;
+        const double stiffnessProduct = a.model->contactStiffness() * b.model->contactStiffness();
+        forEachCandidate(a, b, mp.a == mp.b, g.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
+            if (!candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
+                return;
+            const PairBand pb = bandOf(kind, v, stiffnessProduct, distances_);
+            if (!(pb.gap > 0) || pb.gap >= pb.band)
+                return;
+            FrictionPair fp;
+            fp.count = count;
+            fp.weights = closestCoefficients(kind, v);
+            Vec3 r0 = Vec3::Zero();
+            for (int k = 0; k < count; ++k) {
+                fp.index[static_cast<std::size_t>(k)] = v.index[static_cast<std::size_t>(k)];
+                fp.model[static_cast<std::size_t>(k)] = v.model[static_cast<std::size_t>(k)];
+                r0 += fp.weights[k] * v.x(k);
+            }
+            const Vec3 n0 = r0.normalized(); // |r0| is the distance, > 0 in contact
+            fp.anchor.active = true;
+            fp.anchor.normalForce = -LogPenalty(pb.stiffness, pb.band).derivative(pb.gap);
+            fp.anchor.start = r0;
+            fp.anchor.projector = Mat3::Identity() - n0 * n0.transpose();
+            friction_.push_back(fp);
+        });
+    }
 }
 
 double SurfaceContact::energy(const Configuration& q) const {
@@ -504,8 +621,8 @@ double SurfaceContact::safeFraction(const Configuration& x0, const Configuration
     int count = 0;
     for (const ModelPair& mp : pairs_) {
         const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
-        const Side a{models_[ia], start.models[ia].get(), end.models[ia].get()};
-        const Side b{models_[ib], start.models[ib].get(), end.models[ib].get()};
+        const Side a{models_[ia], start.models[ia].get(), end.models[ia].get(), mp.a};
+        const Side b{models_[ib], start.models[ib].get(), end.models[ib].get(), mp.b};
         if (!a.geometry->bounds.overlaps(b.geometry->bounds))
             continue;
         forEachCandidate(

@@ -27,16 +27,27 @@
 /// overlap, so that no step carries a primitive through another, however
 /// long the step: the iterates of a solve stay intersection free.
 ///
+/// Friction (setFriction, mu > 0; dynamics only) is IPC's lagged friction,
+/// as on obstacles (ContactFriction.h): at each step start every pair in
+/// contact freezes its closest points' coefficients c (r = sum c_i x_i, the
+/// vector between them), r0, its normal n0 = r0 / |r0| and its normal force
+/// lambda = -phi'(d0); during the step the energy gains mu lambda f0(|u|),
+/// u = (I - n0 n0^T)(r - r0), so that sliding pairs feel mu lambda against
+/// their relative tangential motion and slower ones a stiff spring.
+///
 /// Evaluation is const and reads no Data field; its trees and buffers live
 /// in a per-thread workspace, reused, so that a solve allocates nothing once
 /// the pair lists have reached their size.
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "components/collision/CollisionModel.h"
+#include "components/contact/ContactFriction.h"
 #include "framework/mechanics/ForceField.h"
+#include "framework/mechanics/StepDependent.h"
 #include "framework/mechanics/StepLimiter.h"
 
 namespace flexgraph {
@@ -59,7 +70,7 @@ struct SurfaceContactReport {
     double smallestGap = 0;      ///< smallest gap d (m) among the active pairs; 0 without any
 };
 
-class SurfaceContact final : public ForceField, public StepLimiter {
+class SurfaceContact final : public ForceField, public StepLimiter, public StepDependent {
 public:
     /// `moving`: the models of one solver; `fixed`: the static ones. Throws
     /// ComponentError when two primitives that contact would push apart
@@ -89,6 +100,16 @@ public:
     std::vector<const MechanicalState*> limitedStates() const override { return states_; }
     double safeFraction(const Configuration& x0, const Configuration& x1) const override;
 
+    /// Coulomb friction coefficient mu and the sliding speed (m/s) below
+    /// which it is smoothed into a stiff spring.
+    void setFriction(double mu, double velocityEps) {
+        mu_ = mu;
+        velocityEps_ = velocityEps;
+    }
+    /// Freezes the friction anchors of the pairs in contact at q0.
+    void beginStep(const Configuration& q0, double h) override;
+    std::vector<const MechanicalState*> stepStates() const override { return states_; }
+
     /// Contact at configuration q (extended with the models' mapped states).
     SurfaceContactReport measure(const Configuration& q) const;
     /// Contact at the models' current (published) positions.
@@ -105,8 +126,19 @@ public:
         std::string* touching = nullptr; ///< the first touching pair, described
     };
 
+    /// A pair in contact at the step start, as friction sees it.
+    struct FrictionPair {
+        int count = 0;
+        std::array<Index, 4> index{};
+        std::array<int, 4> model{}; ///< into models_
+        Eigen::Vector4d weights = Eigen::Vector4d::Zero();
+        FrictionAnchor anchor;
+    };
+
 private:
     double run(const Configuration& q, const Pass& pass) const;
+    /// The friction potential at the pass's positions, with its force and stiffness.
+    double addFrictionTerms(const Workspace& ws, const Pass& pass) const;
     Workspace& workspace() const;
 
     std::string path_;
@@ -123,6 +155,9 @@ private:
     static void requireThickness(const CollisionModel& a, const CollisionModel& b);
     std::vector<ModelPair> pairs_;
     std::uint64_t id_ = 0; ///< tells the workspaces of different instances apart
+    double mu_ = 0, velocityEps_ = 1e-3;
+    double eps_ = 0; ///< velocityEps h; 0 until the first dynamic step: no friction in statics
+    std::vector<FrictionPair> friction_;
 };
 
 } // namespace flexgraph

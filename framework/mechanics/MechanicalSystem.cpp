@@ -20,10 +20,16 @@ void MechanicalSystem::finalize() {
     mappedSpace_.compile(mappings, states, coordCount_, dofCount_);
     mapComponents();
     rebuildDofMap();
+    // The mappings each limiter and step-dependent part reads through.
+    const auto chainOf = [&](const std::vector<const MechanicalState*>& read) {
+        return mappedSpace_.empty() || read.empty() ? std::vector<int>{} : mappedSpace_.chainOf(read);
+    };
     limiterChains_.clear();
     for (const StepLimiter* limiter : stepLimiters)
-        limiterChains_.push_back(mappedSpace_.empty() ? std::vector<int>{}
-                                                      : mappedSpace_.chainOf(limiter->limitedStates()));
+        limiterChains_.push_back(chainOf(limiter->limitedStates()));
+    stepDependentChains_.clear();
+    for (const StepDependent* part : stepDependent)
+        stepDependentChains_.push_back(chainOf(part->stepStates()));
 }
 
 double MechanicalSystem::safeStepLength(const Configuration& q, const DofVector& dx, double alpha) const {
@@ -326,8 +332,16 @@ void MechanicalSystem::setTime(double t) {
 }
 
 void MechanicalSystem::beginStep(const Configuration& q0, double h) const {
-    for (StepDependent* part : stepDependent)
-        part->beginStep(q0, h);
+    for (std::size_t i = 0; i < stepDependent.size(); ++i) {
+        const std::vector<int>& chain = stepDependentChains_[i];
+        if (chain.empty()) {
+            stepDependent[i]->beginStep(q0, h);
+            continue;
+        }
+        MappedSpace::Workspace& ws = mappedSpace_.workspace();
+        mappedSpace_.extend(q0, chain, ws);
+        stepDependent[i]->beginStep(ws.q, h);
+    }
 }
 
 void MechanicalSystem::linearizeConstraints(const Configuration& q) const {

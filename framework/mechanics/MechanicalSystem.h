@@ -148,6 +148,7 @@ private:
     MappedSpace mappedSpace_;
     std::vector<std::unique_ptr<ForceField>> adapters_; ///< force fields and masses on mapped states, as seen from q
     std::vector<std::vector<int>> limiterChains_;       ///< per step limiter, the mappings it reads through
+    std::vector<std::vector<int>> stepDependentChains_; ///< per step-dependent part, likewise
     mutable Configuration stepEnd_, stepStartExtended_; ///< safeStepLength's buffers (sized once)
 
     /// Roles and masters are the model; the coefficients are a linearisation

@@ -15,15 +15,23 @@
 ///         b.addStepDependent(*this);
 ///     }
 
+#include <vector>
+
 #include "framework/mechanics/Configuration.h"
 
 namespace flexgraph {
+
+class MechanicalState;
 
 class StepDependent {
 public:
     virtual ~StepDependent() = default;
     /// The step from q0 (the system's configuration) over h (s) begins.
+    /// When stepStates() names mapped states, q0 is the extended
+    /// configuration holding them too (MappedSpace.h).
     virtual void beginStep(const Configuration& q0, double h) = 0;
+    /// The mapped states whose positions beginStep reads; none by default.
+    virtual std::vector<const MechanicalState*> stepStates() const { return {}; }
 };
 
 } // namespace flexgraph

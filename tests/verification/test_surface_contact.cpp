@@ -2,15 +2,21 @@
 // contact potential against finite differences of its own energy, and its
 // guarantees in dynamics (docs/contact.md, "Surface contact"):
 //   derivatives   point-triangle and edge-edge pairs of two tetrahedra's
-//                 surfaces, spheres (point-point) and lines against points
-//                 (point-edge), all in the band 0 < gap < d_c;
+//                 surfaces, spheres (point-point), lines against points
+//                 (point-edge) and self-contact, all in the band 0 < gap < d_c;
 //   resting       a soft cube dropped on a clamped soft slab comes to rest on
 //                 it: no pair ever touches (gap > 0 after every step) and the
 //                 penetration into the contact band stays below d_c;
 //   tunnelling    a small cube shot at 20 m/s at a one-triangle-thick static
 //                 plate, 0.2 m per step against a 2 mm contact band: the CCD
 //                 stops it on the near side;
-//   determinism   two runs of the drop give bit-identical positions.
+//   determinism   two runs of the drop give bit-identical positions;
+//   rings         a ring thrown onto another at dt = 50 ms and 10 ms: no
+//                 vertex of one ever inside the other (winding numbers);
+//   momentum      a frictionless impact of two cubes in free flight keeps
+//                 the total momentum (to round-off);
+//   friction      the lagged friction's derivatives, sliding and sticking,
+//                 and a cube sliding on a floor decelerates at mu g.
 
 #include <cmath>
 #include <cstdio>
@@ -109,6 +115,58 @@ std::string tetrahedralBody(const std::string& name, const std::string& n, const
     <TriangleCollisionModel topology="@tets" contactStiffness="100"/>)" +
            extra + R"(
   </Node>)";
+}
+
+// Self-contact: the two tetrahedra as one state and one model, with
+// selfCollision; pairs sharing a vertex are skipped. The pairs are the 15
+// of the two-model test, and 2 within the unit tetrahedron: a vertex is
+// 1/sqrt(3) = 0.577 m from its opposite face, inside d_c = 0.6 m (which is
+// why self-contact wants d_c below the mesh's rest distances).
+TEST(SurfaceContactDerivatives, SelfContactOfOneModel) {
+    auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 0"> <StaticSolver/> <SparseLDLSolver/>)" +
+                                    pipelineTags("exact") + R"(
+  <MinProximityIntersection alarmDistance="0.7" contactDistance="0.6"/>
+  <MechanicalObject position="0 0 0  1 0 0  0 1 0  0 0 1  0.3 0.3 0.95  1.2 0.4 1.05  0.4 1.1 1.1  0.5 0.5 1.8"/>
+  <MeshTopology tetrahedra="0 1 2 3  4 5 6 7"/>
+  <TriangleCollisionModel contactStiffness="10" selfCollision="true"/>
+</Node>)");
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    const auto& contact = dynamic_cast<const SurfaceContact&>(contactOf(system));
+    const SurfaceContactReport r = contact.measure(q);
+    std::printf("self-contact: %u pairs in the contact band, smallest gap %.4f m\n", r.activePairs, r.smallestGap);
+    EXPECT_EQ(r.activePairs, 17u);
+    test::expectDerivativesMatch(contact, system, q, 0.01, {.step = 1e-7, .tolerance = 1e-5}, 5);
+}
+
+// Friction anchored at q (a step of 10 ms, eps = 1e-5 m): sliding under
+// perturbations of 1 cm, sticking under perturbations of 2 um.
+TEST(SurfaceContactDerivatives, FrictionSlidingAndSticking) {
+    const std::string model = R"(<TriangleCollisionModel contactStiffness="10"/>)";
+    std::string xml = twoTetrahedra(model, model);
+    const std::string plain = R"(<CollisionResponse response="PenalityContactForceField"/>)";
+    xml.replace(xml.find(plain), plain.size(),
+                R"(<CollisionResponse response="PenalityContactForceField" responseParams="mu=0.4"/>)");
+    auto sim = test::makeSimulation(xml);
+    MechanicalSystem& system = test::firstSystem(*sim);
+    Configuration q;
+    DofVector v;
+    system.gather(q, v);
+    auto& contact = const_cast<SurfaceContact&>(dynamic_cast<const SurfaceContact&>(contactOf(system)));
+    contact.beginStep(q, 0.01);
+    DofVector withFriction = DofVector::Zero(system.dofCount()), without = withFriction;
+    const Configuration moved = testing::perturbed(system, q, 0.01, 7);
+    contact.addForce(moved, withFriction);
+    contact.setFriction(0, 1e-3);
+    contact.addForce(moved, without);
+    contact.setFriction(0.4, 1e-3);
+    std::printf("friction force at a 1 cm perturbation: %.4f N (contact force %.4f N)\n",
+                (withFriction - without).norm(), without.norm());
+    EXPECT_GT((withFriction - without).norm(), 0.01 * without.norm()); // friction acts
+    test::expectDerivativesMatch(contact, system, q, 0.01, {.step = 1e-7, .tolerance = 1e-5}, 5);
+    test::expectDerivativesMatch(contact, system, q, 2e-6, {.step = 1e-9, .tolerance = 1e-4}, 5);
 }
 
 /// A soft cube dropped from 1 cm onto a soft slab clamped at two sides.
@@ -223,6 +281,103 @@ std::string fallingRing(const std::string& name, double z, double speed) {
     <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="3e5 3e6" topology="@tets"/>
     <TriangleCollisionModel topology="@tets" contactStiffness="30"/>
   </Node>)";
+}
+
+/// The total linear momentum sum m v (kg m/s) of a state of equal point masses m.
+Vec3 momentum(const MechanicalState& s, double pointMass) {
+    std::vector<double> v(static_cast<std::size_t>(s.dofCount()));
+    s.writeVelocities(v.data());
+    Vec3 p = Vec3::Zero();
+    for (std::size_t i = 0; i < v.size(); i += 3)
+        p += pointMass * Vec3(v[i], v[i + 1], v[i + 2]);
+    return p;
+}
+
+/// A cube of tetrahedra with lumped point masses (UniformMass), moving at vx.
+std::string flyingCube(const std::string& name, double x, double vx) {
+    const std::string lo = std::to_string(x - 0.02), hi = std::to_string(x + 0.02);
+    return R"(
+  <Node name=")" +
+           name + R"(">
+    <RegularGridTopology name="grid" n="3 3 3" min=")" +
+           lo + R"( -0.02 -0.02" max=")" + hi + R"( 0.02 0.02"/>
+    <TetrahedronSetTopologyContainer name="tets"/>
+    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
+    <MechanicalObject name="dofs" position="@grid.position" velocity=")" +
+           std::to_string(vx) + R"( 0 0"/>
+    <UniformMass vertexMass="0.01"/>
+    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="1e5 1e6" topology="@tets"/>
+    <TriangleCollisionModel topology="@tets" contactStiffness="30"/>
+  </Node>)";
+}
+
+// A frictionless impact in free flight: a cube at 1 m/s hits one at rest,
+// slightly off centre. Contact forces come in pairs, so the total momentum
+// is that of the throw before, during and after the impact.
+TEST(SurfaceContactDynamics, FrictionlessImpactConservesMomentum) {
+    auto sim = test::makeSimulation(R"(<Node name="root" dt="0.002" gravity="0 0 0">
+  <DefaultAnimationLoop/>)" + pipelineTags() +
+                                    R"(
+  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>
+  <EulerImplicitSolver/> <SparseLDLSolver/>)" +
+                                    flyingCube("a", -0.025, 1) + flyingCube("b", 0.0215, 0) + R"(
+</Node>)");
+    const auto& a = test::componentAt<MechanicalState>(*sim, "/root/a/dofs");
+    const auto& b = test::componentAt<MechanicalState>(*sim, "/root/b/dofs");
+    const Vec3 before = momentum(a, 0.01) + momentum(b, 0.01);
+    double worst = 0;
+    int inContact = 0;
+    for (int step = 0; step < 50; ++step) {
+        sim->step();
+        worst = std::max(worst, (momentum(a, 0.01) + momentum(b, 0.01) - before).norm());
+        inContact += reportOf(*sim).activePairs > 0 ? 1 : 0;
+    }
+    std::printf("momentum %.6f kg m/s; largest change over 50 steps %.2e kg m/s; %d steps end in contact; "
+                "b moves at %.4f m/s\n",
+                before.x(), worst, inContact, momentum(b, 0.01).x() / (0.01 * 27));
+    EXPECT_GT(inContact, 0);
+    EXPECT_GT(momentum(b, 0.01).x(), 0.1 * before.x()); // the struck cube moves off
+    EXPECT_LT(worst, 1e-9 * before.norm());
+}
+
+/// A stiff cube sliding at 1 m/s on a static floor, with mu = 0.3.
+TEST(SurfaceContactDynamics, SlidingCubeDeceleratesAtMuG) {
+    auto sim = test::makeSimulation(R"(<Node name="root" dt="0.001" gravity="0 0 -9.81">
+  <DefaultAnimationLoop/>
+  <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
+  <CollisionResponse response="PenalityContactForceField" responseParams="mu=0.3"/>
+  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>
+  <Node name="floor">
+    <MechanicalObject position="-1 -1 0  1 -1 0  1 1 0  -1 1 0"/>
+    <MeshTopology triangles="0 1 2  0 2 3"/>
+    <TriangleCollisionModel moving="false" simulated="false" contactStiffness="30"/>
+  </Node>
+  <Node name="cube">
+    <EulerImplicitSolver/> <SparseLDLSolver/>
+    <RegularGridTopology name="grid" n="2 2 2" min="-0.02 -0.3 0.00101" max="0.02 -0.26 0.04101"/>
+    <TetrahedronSetTopologyContainer name="tets"/>
+    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
+    <MechanicalObject name="dofs" position="@grid.position" velocity="0 1 0"/>
+    <UniformMass vertexMass="0.01"/>
+    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="1e6 1e7" topology="@tets"/>
+    <TriangleCollisionModel topology="@tets" contactStiffness="30"/>
+  </Node>
+</Node>)");
+    const auto& cube = test::componentAt<MechanicalState>(*sim, "/root/cube/dofs");
+    const auto speed = [&] {
+        return momentum(cube, 0.01).y() / (0.01 * 8);
+    };
+    for (int step = 0; step < 50; ++step) // settle onto the floor
+        sim->step();
+    const double v1 = speed();
+    for (int step = 0; step < 100; ++step)
+        sim->step();
+    const double v2 = speed();
+    const double deceleration = (v1 - v2) / 0.1;
+    std::printf("sliding from %.4f to %.4f m/s in 0.1 s: deceleration %.4f m/s^2 (mu g = %.4f)\n", v1, v2, deceleration,
+                0.3 * 9.81);
+    EXPECT_GT(v2, 0.1); // still sliding
+    EXPECT_NEAR(deceleration, 0.3 * 9.81, 0.02 * 0.3 * 9.81);
 }
 
 /// How many of `points` lie inside the closed surface `triangles` of
