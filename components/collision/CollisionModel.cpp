@@ -58,6 +58,7 @@ void CollisionModel::init(InitContext& ctx) {
         throw ComponentError("a collision model needs a Vec3d state; " + state.path() + " is " + state.templateName() +
                              " (map its surface to a Vec3d state)");
     state_ = &state;
+    pointCount_ = static_cast<std::size_t>(state.size());
     stiffness_ = d_contactStiffness.value();
     proximity_ = d_proximity.value();
     selfCollision_ = d_selfCollision.value();

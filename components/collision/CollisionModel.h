@@ -71,6 +71,8 @@ public:
     bool hasTriangles() const { return kind_ == Kind::Triangle; }
     bool hasEdges() const { return kind_ == Kind::Triangle || kind_ == Kind::Line; }
 
+    /// The state's number of points, read at init (evaluation reads no Data).
+    std::size_t pointCount() const { return pointCount_; }
     /// The primitives, as point indices of the state.
     const std::vector<Index>& points() const { return points_; }
     const std::vector<Edge>& edges() const { return edges_; }
@@ -107,6 +109,7 @@ private:
     CollisionPipeline* pipeline_ = nullptr;
     const Node* solverNode_ = nullptr;
     bool static_ = false;
+    std::size_t pointCount_ = 0;
     std::vector<Index> points_;
     std::vector<Edge> edges_;
     std::vector<Triangle> triangles_;

@@ -130,7 +130,7 @@ namespace {
 /// A model's positions from q (or its static copy) and its DOF indices.
 void gatherPositions(const CollisionModel& model, const Configuration& q, ModelGeometry& g) {
     const MechanicalState& s = model.state();
-    const auto n = static_cast<std::size_t>(s.size());
+    const std::size_t n = model.pointCount();
     g.x.resize(n);
     g.dof.resize(n);
     if (model.isStatic()) {
