@@ -142,7 +142,8 @@ void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder&
         std::cout << path() << ": contact of " << moving.size() << " moving and " << fixed.size() << " static models\n";
     contact->setFriction(response_->friction(), response_->d_frictionVelocityEps.value());
     builder.addOwnedForceField(*contact);
-    builder.addStepLimiter(*contact);
+    if (d_continuousCollision.value())
+        builder.addStepLimiter(*contact);
     builder.addStepDependent(*contact);
     // Bodies of several solvers in one contact are solved as one system.
     if (severalSolvers)

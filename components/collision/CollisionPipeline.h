@@ -105,6 +105,9 @@ public:
                       "primitives",
                       rules::atLeast<int>(1)};
     Data<bool> d_verbose{this, "verbose", false, "print each contact force field's pairs when it is built"};
+    Data<bool> d_continuousCollision{this, "continuousCollision", true,
+                                     "bound every Newton step and start guess by continuous collision detection "
+                                     "(false: faster, but a long step can carry a surface through another)"};
     Data<std::string> d_contactHessian{this, "contactHessian", "projected",
                                        "the contact's Newton matrix: projected (each pair's Hessian made positive "
                                        "semi-definite, IPC's choice: fewer iterations) or exact",

@@ -429,7 +429,9 @@ std::string describe(PairKind kind, const Side& s, const Side& o, const PairVert
 double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
     Workspace& ws = workspace();
     Geometry& g = ws.pass;
-    const double reach = 0.5 * std::max(distances_.alarm, distances_.contact);
+    // Boxes reach the contact band; a report counts proximities to the alarm distance.
+    const double reach = 0.5 * (pass.report != nullptr ? std::max(distances_.alarm, distances_.contact)
+                                                       : distances_.contact);
     for (std::size_t m = 0; m < models_.size(); ++m) {
         gatherPositions(*models_[m], q, *g.models[m]);
         buildBoxes(*models_[m], *g.models[m], reach, nullptr);
@@ -515,7 +517,7 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
         return;
     Workspace& ws = workspace();
     Geometry& g = ws.pass;
-    const double reach = 0.5 * std::max(distances_.alarm, distances_.contact);
+    const double reach = 0.5 * distances_.contact;
     for (std::size_t m = 0; m < models_.size(); ++m) {
         gatherPositions(*models_[m], q0, *g.models[m]);
         buildBoxes(*models_[m], *g.models[m], reach, nullptr);

@@ -143,6 +143,7 @@ void SparseAssembler::recordNew(std::size_t i, std::uint64_t k, double value) {
         // The first key that differs from the pattern: the keys before it
         // are the pattern's, which the replay did not store.
         matchesPattern_ = false;
+        firstNew_ = i;
         keys_.assign(patternKeys_.begin(), patternKeys_.begin() + static_cast<long>(i));
     }
     if (keys_.size() <= i)
@@ -199,13 +200,18 @@ void SparseAssembler::addBlock(int row, int col, const Mat3& block) {
 
 void SparseAssembler::finish() {
     const bool sequenceMatches = matchesPattern_ && cursor_ == patternKeys_.size();
-    if (!sequenceMatches || !sourcesMatchPattern()) {
+    const bool sourcesMatch = sourcesMatchPattern();
+    if (!sequenceMatches || !sourcesMatch) {
         // A pass that matched so far (shorter, or with other sources): its
         // keys are the pattern's prefix, which the replay did not store.
-        if (matchesPattern_)
+        if (matchesPattern_) {
             keys_.assign(patternKeys_.begin(), patternKeys_.begin() + static_cast<long>(cursor_));
+            firstNew_ = cursor_;
+        }
         matchesPattern_ = false;
-        rebuildPattern();
+        const PatternFit fit = sourcesMatch && patternValid_ ? fitIntoPattern() : PatternFit::Fresh;
+        if (fit != PatternFit::Reused)
+            rebuildPattern(fit == PatternFit::Grow);
     }
     double* values = matrix_.valuePtr();
     std::fill(values, values + matrix_.nonZeros(), 0.0);
@@ -225,10 +231,35 @@ void SparseAssembler::addToDiagonal(const DofVector& shift) {
             values[diagonalSlots_[d]] += shift[d];
 }
 
-void SparseAssembler::rebuildPattern() {
-    // Unique keys of this pass, of its sources and every diagonal entry,
-    // sorted column-major.
+SparseAssembler::PatternFit SparseAssembler::fitIntoPattern() {
+    // A pattern far larger than this pass's keys is rebuilt afresh, so that
+    // contact pairs long gone do not accumulate.
+    if (matrix_.nonZeros() > 2 * static_cast<long>(cursor_) + size_)
+        return PatternFit::Fresh;
+    const int* outer = matrix_.outerIndexPtr();
+    const int* inner = matrix_.innerIndexPtr();
+    slots_.resize(cursor_);
+    for (std::size_t i = firstNew_; i < cursor_; ++i) {
+        const int col = static_cast<int>(keys_[i] >> 32), row = static_cast<int>(keys_[i] & 0xffffffffu);
+        const int* begin = inner + outer[col];
+        const int* end = inner + outer[col + 1];
+        const int* at = std::lower_bound(begin, end, row);
+        if (at == end || *at != row)
+            return PatternFit::Grow;
+        slots_[i] = static_cast<int>(at - inner);
+    }
+    patternKeys_.assign(keys_.begin(), keys_.begin() + static_cast<long>(cursor_));
+    return PatternFit::Reused;
+}
+
+void SparseAssembler::rebuildPattern(bool keepPattern) {
+    // Unique keys of this pass, of its sources and every diagonal entry
+    // (and, when growing, of the present pattern), sorted column-major.
     std::vector<std::uint64_t> unique(keys_.begin(), keys_.begin() + static_cast<long>(cursor_));
+    if (keepPattern)
+        for (int c = 0; c < size_; ++c)
+            for (int j = matrix_.outerIndexPtr()[c]; j < matrix_.outerIndexPtr()[c + 1]; ++j)
+                unique.push_back(key(matrix_.innerIndexPtr()[j], c));
     for (int d = 0; d < size_; ++d)
         unique.push_back(key(d, d));
     for (const SourceAdd& s : sourceAdds_)

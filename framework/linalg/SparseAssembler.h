@@ -6,10 +6,13 @@
 /// write and builds the pattern from it, with a slot per key. Later assemblies
 /// replay the sequence: each add stores its value by position, and `finish`
 /// scatters the values into their slots in one pass. If the sequence differs
-/// (contacts appeared, a constraint switched), the pattern is rebuilt and
+/// (contacts appeared, a constraint switched), the new keys are looked up in
+/// the pattern; when one is missing the pattern grows to hold it (keeping its
+/// keys, so that contact pairs that come and go soon stop changing it; a
+/// pattern grown past twice the pass's keys is built afresh) and
 /// `patternVersion()` changes, which tells linear solvers to redo the
-/// symbolic analysis. Sums happen in a fixed order, so results are bitwise
-/// reproducible.
+/// symbolic analysis. Entries a pass does not write are zero. Sums happen in
+/// a fixed order, so results are bitwise reproducible.
 ///
 /// The DOF map (DofMap.h) eliminates the DOFs that are not free: fixed DOFs'
 /// rows and columns are dropped, and each entry at a slave DOF is redirected
@@ -73,7 +76,14 @@ private:
     static std::uint64_t key(int row, int col) {
         return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(col)) << 32) | static_cast<std::uint32_t>(row);
     }
-    void rebuildPattern();
+    /// How a pass whose key sequence differs from the pattern's fits it:
+    /// every key has a slot already (the pattern is kept, and with it the
+    /// linear solver's analysis), or the pattern grows to hold them (the
+    /// present keys kept: contact pairs that come and go stop changing it),
+    /// or it is built afresh.
+    enum class PatternFit { Reused, Grow, Fresh };
+    PatternFit fitIntoPattern();
+    void rebuildPattern(bool keepPattern = false);
     /// Stores one entry of this pass. While the pass replays the pattern
     /// only the value is stored (its key is the pattern's).
     void record(int row, int col, double value) {
@@ -112,6 +122,7 @@ private:
     std::vector<std::uint64_t> keys_;
     std::vector<double> values_;
     std::size_t cursor_ = 0;
+    std::size_t firstNew_ = 0; ///< the first key of this pass that differs from the pattern's
     bool matchesPattern_ = true;
     bool assembling_ = false;
 

@@ -45,3 +45,9 @@ target_link_libraries(bench_mappings PRIVATE flexgraph_components benchmark::ben
 # iteration per step and converged, 1 and 2 threads.
 add_executable(bench_clamped_bar bench_clamped_bar.cpp)
 target_link_libraries(bench_clamped_bar PRIVATE flexgraph_components benchmark::benchmark nlohmann_json::nlohmann_json)
+
+# Surface contact: time per step of two rings on a slab and of a liver-like
+# body on a floor, with and without the continuous check, and without contact.
+add_executable(bench_contact bench_contact.cpp)
+target_link_libraries(bench_contact PRIVATE flexgraph_components benchmark::benchmark)
+target_compile_definitions(bench_contact PRIVATE FLEXGRAPH_SOURCE_DIR="${FLEXGRAPH_ROOT}")
