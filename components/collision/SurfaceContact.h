@@ -45,23 +45,13 @@
 #include <vector>
 
 #include "components/collision/CollisionModel.h"
+#include "components/collision/ContactPairs.h"
 #include "components/contact/ContactFriction.h"
 #include "framework/mechanics/ForceField.h"
 #include "framework/mechanics/StepDependent.h"
 #include "framework/mechanics/StepLimiter.h"
 
 namespace flexgraph {
-
-/// The detection settings of a pipeline's intersection method.
-struct ContactDistances {
-    double alarm = 0;   ///< SOFA's alarmDistance (m): pairs nearer than this are reported as proximities
-    double contact = 0; ///< d_c (m): pairs nearer than this push apart
-    /// SOFA's DiscreteIntersection: contact is overlap of the primitives'
-    /// thicknesses (sphere radii, proximities). A pair's d_c is then its
-    /// thickness and its gap the bare distance: the spheres push apart as
-    /// soon as they overlap, and the barrier is at coincident centres.
-    bool discrete = false;
-};
 
 /// What contact looks like at one configuration.
 struct SurfaceContactReport {

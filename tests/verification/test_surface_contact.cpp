@@ -448,3 +448,4 @@ TEST(SurfaceContactDynamics, RingsPushedTogetherNeverInterpenetrate) {
 
 } // namespace
 } // namespace flexgraph
+

@@ -122,16 +122,10 @@ void Organ(benchmark::State& state, Variant variant) {
 
 BENCHMARK_CAPTURE(Rings, contact, Variant::Contact)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK_CAPTURE(Rings, noCCD, Variant::NoCcd)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
-BENCHMARK_CAPTURE(Rings, noContact, Variant::NoContact)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3);
+BENCHMARK_CAPTURE(Rings, noContact, Variant::NoContact)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK_CAPTURE(Organ, contact, Variant::Contact)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK_CAPTURE(Organ, noCCD, Variant::NoCcd)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
-BENCHMARK_CAPTURE(Organ, noContact, Variant::NoContact)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3);
+BENCHMARK_CAPTURE(Organ, noContact, Variant::NoContact)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 
 } // namespace
 
