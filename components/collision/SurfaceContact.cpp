@@ -134,26 +134,38 @@ void addContact(PairKind kind, const PairVertices<4>& v, const LogPenalty& phi, 
 
 } // namespace
 
+void SurfaceContact::prepare(Geometry& g, const Configuration& q, double reach, const Geometry* end) const {
+    for (std::size_t m = 0; m < models_.size(); ++m) {
+        gatherPositions(*models_[m], q, *g.models[m]);
+        buildBoxes(*models_[m], *g.models[m], reach, end != nullptr ? end->models[m].get() : nullptr);
+    }
+}
+
+template <class Visit>
+void SurfaceContact::forEachNearModelPair(Geometry& g, const Geometry* end, Visit&& visit) const {
+    for (const ModelPair& mp : pairs_) {
+        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
+        const Side a{models_[ia], g.models[ia].get(), end != nullptr ? end->models[ia].get() : nullptr, mp.a};
+        const Side b{models_[ib], g.models[ib].get(), end != nullptr ? end->models[ib].get() : nullptr, mp.b};
+        if (!a.geometry->bounds.overlaps(b.geometry->bounds))
+            continue; // the broad phase: the models are apart
+        if (!visit(mp, a, b))
+            return;
+    }
+}
+
 double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
     Workspace& ws = workspace();
     Geometry& g = ws.pass;
     // Boxes reach the contact band; a report counts proximities to the alarm distance.
     const double reach =
         0.5 * (pass.report != nullptr ? std::max(distances_.alarm, distances_.contact) : distances_.contact);
-    for (std::size_t m = 0; m < models_.size(); ++m) {
-        gatherPositions(*models_[m], q, *g.models[m]);
-        buildBoxes(*models_[m], *g.models[m], reach, nullptr);
-    }
+    prepare(g, q, reach, nullptr);
     double energy = 0;
     bool touching = false;
     PairVertices<4> v;
     int count = 0;
-    for (const ModelPair& mp : pairs_) {
-        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
-        const Side a{models_[ia], g.models[ia].get(), nullptr, mp.a};
-        const Side b{models_[ib], g.models[ib].get(), nullptr, mp.b};
-        if (!a.geometry->bounds.overlaps(b.geometry->bounds))
-            continue; // the broad phase: the models are apart
+    forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
         const double stiffnessProduct = a.model->contactStiffness() * b.model->contactStiffness();
         forEachCandidate(a, b, mp.a == mp.b, g.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
             if (touching || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
@@ -182,9 +194,10 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
             else
                 addContact<2>(kind, v, pair, pass, energy);
         });
-        if (touching)
-            return invalidEnergy;
-    }
+        return !touching;
+    });
+    if (touching)
+        return invalidEnergy;
     if (eps_ > 0 && !friction_.empty())
         energy += addFrictionTerms(ws, pass);
     return energy;
@@ -226,18 +239,10 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
     Workspace& ws = workspace();
     Geometry& g = ws.pass;
     const double reach = 0.5 * distances_.contact;
-    for (std::size_t m = 0; m < models_.size(); ++m) {
-        gatherPositions(*models_[m], q0, *g.models[m]);
-        buildBoxes(*models_[m], *g.models[m], reach, nullptr);
-    }
+    prepare(g, q0, reach, nullptr);
     PairVertices<4> v;
     int count = 0;
-    for (const ModelPair& mp : pairs_) {
-        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
-        const Side a{models_[ia], g.models[ia].get(), nullptr, mp.a};
-        const Side b{models_[ib], g.models[ib].get(), nullptr, mp.b};
-        if (!a.geometry->bounds.overlaps(b.geometry->bounds))
-            continue;
+    forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
         const double stiffnessProduct = a.model->contactStiffness() * b.model->contactStiffness();
         forEachCandidate(a, b, mp.a == mp.b, g.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
             if (!candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
@@ -261,7 +266,8 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
             fp.anchor.projector = Mat3::Identity() - n0 * n0.transpose();
             friction_.push_back(fp);
         });
-    }
+        return true;
+    });
 }
 
 double SurfaceContact::energy(const Configuration& q) const {
@@ -321,20 +327,13 @@ double SurfaceContact::safeFraction(const Configuration& x0, const Configuration
     if (end.models.size() != models_.size())
         for (std::size_t m = end.models.size(); m < models_.size(); ++m)
             end.models.push_back(std::make_unique<ModelGeometry>(0.0));
-    for (std::size_t m = 0; m < models_.size(); ++m) {
-        gatherPositions(*models_[m], x0, *start.models[m]);
+    for (std::size_t m = 0; m < models_.size(); ++m)
         gatherPositions(*models_[m], x1, *end.models[m]);
-        buildBoxes(*models_[m], *start.models[m], 0, end.models[m].get());
-    }
+    prepare(start, x0, 0, &end);
     double t = 1;
     PairVertices<4> v;
     int count = 0;
-    for (const ModelPair& mp : pairs_) {
-        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
-        const Side a{models_[ia], start.models[ia].get(), end.models[ia].get(), mp.a};
-        const Side b{models_[ib], start.models[ib].get(), end.models[ib].get(), mp.b};
-        if (!a.geometry->bounds.overlaps(b.geometry->bounds))
-            continue;
+    forEachNearModelPair(start, &end, [&](const ModelPair& mp, const Side& a, const Side& b) {
         forEachCandidate(
             a, b, mp.a == mp.b, start.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
                 if (t == 0 || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
@@ -361,7 +360,8 @@ double SurfaceContact::safeFraction(const Configuration& x0, const Configuration
                     break;
                 }
             });
-    }
+        return t > 0;
+    });
     return t;
 }
 

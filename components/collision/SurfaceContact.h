@@ -126,6 +126,13 @@ public:
     };
 
 private:
+    /// Every model's positions at q and its primitive boxes grown by
+    /// `reach` (swept to the positions of `end`, for the CCD).
+    void prepare(collision::Geometry& g, const Configuration& q, double reach, const collision::Geometry* end) const;
+    /// Calls visit(pair, a, b) for every model pair whose overall boxes
+    /// overlap (the broad phase), until it returns false.
+    template <class Visit>
+    void forEachNearModelPair(collision::Geometry& g, const collision::Geometry* end, Visit&& visit) const;
     double run(const Configuration& q, const Pass& pass) const;
     /// The friction potential at the pass's positions, with its force and stiffness.
     double addFrictionTerms(const Workspace& ws, const Pass& pass) const;

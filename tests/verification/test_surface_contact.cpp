@@ -42,6 +42,15 @@ std::string pipelineTags(const std::string& hessian = "projected") {
   <CollisionResponse response="PenalityContactForceField"/>)";
 }
 
+/// A 2 x 2 m static floor at z = 0: two triangles.
+const std::string staticFloor = R"(
+  <Node name="floor">
+    <MechanicalObject position="-1 -1 0  1 -1 0  1 1 0  -1 1 0"/>
+    <MeshTopology triangles="0 1 2  0 2 3"/>
+    <TriangleCollisionModel moving="false" simulated="false" contactStiffness="30"/>
+  </Node>
+)";
+
 /// The contact force field of the scene's first system.
 const ForceField& contactOf(MechanicalSystem& system) {
     for (const ForceField* f : system.forceFields)
@@ -346,12 +355,8 @@ TEST(SurfaceContactDynamics, SlidingCubeDeceleratesAtMuG) {
   <DefaultAnimationLoop/>
   <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
   <CollisionResponse response="PenalityContactForceField" responseParams="mu=0.3"/>
-  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>
-  <Node name="floor">
-    <MechanicalObject position="-1 -1 0  1 -1 0  1 1 0  -1 1 0"/>
-    <MeshTopology triangles="0 1 2  0 2 3"/>
-    <TriangleCollisionModel moving="false" simulated="false" contactStiffness="30"/>
-  </Node>
+  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>)" +
+                                    staticFloor + R"(
   <Node name="cube">
     <EulerImplicitSolver/> <SparseLDLSolver/>
     <RegularGridTopology name="grid" n="2 2 2" min="-0.02 -0.3 0.00101" max="0.02 -0.26 0.04101"/>
@@ -409,12 +414,8 @@ TEST(SurfaceContactDynamics, RingsPushedTogetherNeverInterpenetrate) {
         auto sim = test::makeSimulation(R"(<Node name="root" dt=")" + std::to_string(dt) + R"(" gravity="0 0 -9.81">
   <DefaultAnimationLoop/>)" + pipelineTags() +
                                         R"(
-  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>
-  <Node name="floor">
-    <MechanicalObject position="-1 -1 0  1 -1 0  1 1 0  -1 1 0"/>
-    <MeshTopology triangles="0 1 2  0 2 3"/>
-    <TriangleCollisionModel moving="false" simulated="false" contactStiffness="30"/>
-  </Node>
+  <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>)" +
+                                        staticFloor + R"(
   <Node name="rings">
     <EulerImplicitSolver/> <SparseLDLSolver/> <NewtonRaphsonSolver maxNbIterationsNewton="1000"/>)" +
                                         fallingRing("left", 0.0051, 0) + fallingRing("right", 0.02, 1) + R"(
@@ -448,4 +449,3 @@ TEST(SurfaceContactDynamics, RingsPushedTogetherNeverInterpenetrate) {
 
 } // namespace
 } // namespace flexgraph
-
