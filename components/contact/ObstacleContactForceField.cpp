@@ -3,6 +3,7 @@
 #include "components/contact/ObstacleContactForceField.h"
 
 #include <algorithm>
+#include <array>
 
 #include "components/contact/ContactFriction.h"
 #include "framework/core/MultiLink.h"
@@ -12,17 +13,30 @@
 #include "framework/mechanics/StateComponent.h"
 #include "framework/mechanics/StepDependent.h"
 #include "framework/mechanics/SystemBuilder.h"
+#include "framework/topology/BoundarySurface.h"
 #include "framework/topology/Topology.h"
 
 namespace flexgraph {
 
 namespace {
 
-/// A contact point: node a alone (t = 0), or the point (1 - t) x_a + t x_b of an edge.
+/// A contact point: sum_k w_k x_(v_k) over `count` vertices: a node alone
+/// (w = 1), a point of an edge (1 - t, t) or of a triangle (barycentric).
 struct Sample {
-    Index a = 0, b = 0;
-    double t = 0;
+    std::array<Index, 3> v{};
+    std::array<double, 3> w{};
+    int count = 1;
+
+    bool sameVertices(const Sample& o) const { return count == o.count && v == o.v; }
 };
+
+/// The sample counts of a triangle's barycentric lattice.
+Rule<unsigned> latticeCount() {
+    return {"0, 1, 3, 6 or 10", [](const unsigned& n) {
+                return n == 0 || n == 1 || n == 3 || n == 6 || n == 10 ? std::string()
+                                                                       : std::string("must be 0, 1, 3, 6 or 10");
+            }};
+}
 
 /// The penalty's energy, force and stiffness at one point, summed over the obstacles.
 struct PointTerm {
@@ -51,6 +65,11 @@ public:
                                     "extra contact points on each topology edge, evenly spaced (0: the state's "
                                     "points only)",
                                     rules::inRange<unsigned>(0, 64)};
+    Data<unsigned> d_samplesPerTriangle{this, "samplesPerTriangle", 0,
+                                        "contact points inside each surface triangle (the boundary of a "
+                                        "tetrahedral topology): 1 (the centroid), 3, 6 or 10, on a barycentric "
+                                        "lattice; 0: none",
+                                        latticeCount()};
     Data<std::string> d_shapePath{this, "shapePath", "auto",
                                   "distance queries: analytic (the obstacle's closed form), bullet (GJK/EPA or "
                                   "the mesh tree), or auto (analytic when the obstacle has one)",
@@ -122,9 +141,7 @@ public:
         for (std::size_t k = 0; k < samples_.size(); ++k) {
             const Sample& s = samples_[k];
             penalty(position(q, l, s), k, false, term);
-            f.segment<3>(dofIndex<Types>(l, s.a)) += (1.0 - s.t) * term.force;
-            if (s.t != 0)
-                f.segment<3>(dofIndex<Types>(l, s.b)) += s.t * term.force;
+            spread(l, s, term.force, f);
         }
     }
 
@@ -137,9 +154,7 @@ public:
             const Sample& s = samples_[k];
             penalty(position(q, l, s), k, false, term);
             e += term.energy;
-            f.segment<3>(dofIndex<Types>(l, s.a)) += (1.0 - s.t) * term.force;
-            if (s.t != 0)
-                f.segment<3>(dofIndex<Types>(l, s.b)) += s.t * term.force;
+            spread(l, s, term.force, f);
         }
         return e;
     }
@@ -172,38 +187,40 @@ private:
         PointTerm term;
         // Every sample writes its blocks, zero or not, so that the matrix
         // pattern does not change as contacts open and close. The samples of
-        // one edge are consecutive: their blocks are summed and written once
-        // per edge.
-        Mat3 aa = Mat3::Zero(), bb = Mat3::Zero(), ab = Mat3::Zero();
+        // one edge or triangle are consecutive: their blocks are summed and
+        // written once per primitive.
+        std::array<Mat3, 9> blocks;
+        blocks.fill(Mat3::Zero());
         for (std::size_t k = 0; k < samples_.size(); ++k) {
             const Sample& s = samples_[k];
             penalty(position(q, l, s), k, true, term);
-            const int ia = dofIndex<Types>(l, s.a);
-            if (f != nullptr) {
-                f->segment<3>(ia) += (1.0 - s.t) * term.force;
-                if (s.t != 0)
-                    f->segment<3>(dofIndex<Types>(l, s.b)) += s.t * term.force;
-            }
-            if (s.t == 0) {
-                K.addBlock(ia, ia, scale * term.stiffness);
+            if (f != nullptr)
+                spread(l, s, term.force, *f);
+            for (int a = 0; a < s.count; ++a)
+                for (int b = 0; b < s.count; ++b)
+                    blocks[static_cast<std::size_t>(3 * a + b)] += s.w[a] * s.w[b] * term.stiffness;
+            if (k + 1 < samples_.size() && samples_[k + 1].sameVertices(s))
                 continue;
-            }
-            const double wa = 1.0 - s.t, wb = s.t;
-            aa += wa * wa * term.stiffness;
-            bb += wb * wb * term.stiffness;
-            ab += wa * wb * term.stiffness;
-            const bool lastOfEdge = k + 1 == samples_.size() || samples_[k + 1].a != s.a || samples_[k + 1].b != s.b;
-            if (!lastOfEdge)
-                continue;
-            const int ib = dofIndex<Types>(l, s.b);
-            K.addBlock(ia, ia, scale * aa);
-            K.addBlock(ib, ib, scale * bb);
-            K.addBlock(ia, ib, scale * ab);
-            K.addBlock(ib, ia, scale * ab.transpose());
-            aa.setZero();
-            bb.setZero();
-            ab.setZero();
+            // Diagonal blocks first, then each pair of vertices both ways.
+            for (int a = 0; a < s.count; ++a)
+                K.addBlock(dof(l, s, a), dof(l, s, a), scale * blocks[static_cast<std::size_t>(4 * a)]);
+            for (int a = 0; a < s.count; ++a)
+                for (int b = a + 1; b < s.count; ++b) {
+                    K.addBlock(dof(l, s, a), dof(l, s, b), scale * blocks[static_cast<std::size_t>(3 * a + b)]);
+                    K.addBlock(dof(l, s, b), dof(l, s, a), scale * blocks[static_cast<std::size_t>(3 * b + a)]);
+                }
+            blocks.fill(Mat3::Zero());
         }
+    }
+
+    int dof(const StateLayout& l, const Sample& s, int k) const {
+        return dofIndex<Types>(l, s.v[static_cast<std::size_t>(k)]);
+    }
+
+    /// f at the sample's vertices, with its weights.
+    void spread(const StateLayout& l, const Sample& s, const Vec3& force, DofVector& f) const {
+        for (int k = 0; k < s.count; ++k)
+            f.segment<3>(dof(l, s, k)) += s.w[static_cast<std::size_t>(k)] * force;
     }
 
     void resolveObstacles(InitContext& ctx) {
@@ -225,22 +242,52 @@ private:
     void buildSamples(InitContext& ctx) {
         samples_.clear();
         for (int i = 0; i < state_->size(); ++i)
-            samples_.push_back({static_cast<Index>(i), static_cast<Index>(i), 0.0});
-        const unsigned perEdge = d_samplesPerEdge.value();
-        if (perEdge == 0)
+            samples_.push_back({{static_cast<Index>(i)}, {1.0}, 1});
+        const unsigned perEdge = d_samplesPerEdge.value(), perTriangle = d_samplesPerTriangle.value();
+        if (perEdge == 0 && perTriangle == 0)
             return;
         const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
-        if (topology.edges().empty())
-            throw ComponentError("samplesPerEdge > 0 but the topology " + topology.path() + " has no edges");
-        for (const Edge& e : topology.edges()) {
-            for (Index i : e)
-                if (!indexBelow(i, pointCountOf(*state_)))
-                    throw ComponentError("edge point " + std::to_string(i) + " of " + topology.path() +
-                                         " is out of range: " + state_->path() + " has " +
-                                         std::to_string(state_->size()) + " points");
-            for (unsigned s = 1; s <= perEdge; ++s)
-                samples_.push_back({e[0], e[1], static_cast<double>(s) / (perEdge + 1)});
+        if (perEdge > 0) {
+            if (topology.edges().empty())
+                throw ComponentError("samplesPerEdge > 0 but the topology " + topology.path() + " has no edges");
+            for (const Edge& e : topology.edges()) {
+                for (Index i : e)
+                    if (!indexBelow(i, pointCountOf(*state_)))
+                        throw ComponentError("edge point " + std::to_string(i) + " of " + topology.path() +
+                                             " is out of range: " + state_->path() + " has " +
+                                             std::to_string(state_->size()) + " points");
+                for (unsigned s = 1; s <= perEdge; ++s) {
+                    const double t = static_cast<double>(s) / (perEdge + 1);
+                    samples_.push_back({{e[0], e[1]}, {1.0 - t, t}, 2});
+                }
+            }
         }
+        if (perTriangle > 0)
+            sampleTriangles(topology, perTriangle);
+    }
+
+    /// The interior points (i, j, k) / n, i + j + k = n, all >= 1, of each
+    /// surface triangle's barycentric lattice: n = 3 gives its centroid,
+    /// 4 three points, 5 six, 6 ten.
+    void sampleTriangles(const Topology& topology, unsigned perTriangle) {
+        // A volume mesh's surface is its boundary: inner faces never touch.
+        const std::vector<Triangle> triangles = topology.tetrahedra().empty()
+                                                    ? topology.triangles()
+                                                    : extractBoundarySurface(topology.tetrahedra()).triangles;
+        if (triangles.empty())
+            throw ComponentError("samplesPerTriangle > 0 but the topology " + topology.path() +
+                                 " has no triangles or tetrahedra");
+        requireElementsIn(triangles, "triangle", topology.path(), *state_);
+        const int n = perTriangle == 1 ? 3 : perTriangle == 3 ? 4 : perTriangle == 6 ? 5 : 6;
+        for (const Triangle& t : triangles)
+            for (int i = 1; i < n; ++i)
+                for (int j = 1; i + j < n; ++j) {
+                    const int k = n - i - j;
+                    samples_.push_back(
+                        {{t[0], t[1], t[2]},
+                         {static_cast<double>(i) / n, static_cast<double>(j) / n, static_cast<double>(k) / n},
+                         3});
+                }
     }
 
     ContactReport measureAt(const Configuration& q, const StateLayout& l) const {
@@ -258,10 +305,10 @@ private:
     }
 
     Vec3 position(const Configuration& q, const StateLayout& l, const Sample& s) const {
-        const Vec3 xa = Types::center(q.get<Types>(l, s.a));
-        if (s.t == 0)
-            return xa;
-        return (1.0 - s.t) * xa + s.t * Types::center(q.get<Types>(l, s.b));
+        Vec3 x = s.w[0] * Types::center(q.get<Types>(l, s.v[0]));
+        for (int k = 1; k < s.count; ++k)
+            x += s.w[static_cast<std::size_t>(k)] * Types::center(q.get<Types>(l, s.v[static_cast<std::size_t>(k)]));
+        return x;
     }
 
     /// Penalty and (after beginStep) friction at point x of sample `sample`.

@@ -4,7 +4,10 @@
 ///
 /// Contact points are the state's points (on Rigid3 frames, their centres)
 /// and, optionally, `samplesPerEdge` points on each edge of the topology,
-/// x = (1 - t) x_a + t x_b, t = s / (samplesPerEdge + 1). Each point is a
+/// x = (1 - t) x_a + t x_b, t = s / (samplesPerEdge + 1), and
+/// `samplesPerTriangle` points inside each surface triangle (the boundary of
+/// a tetrahedral topology), x = (i x_a + j x_b + k x_c) / n on the interior
+/// of the barycentric lattice of order n (1, 3, 6 or 10 points: n = 3 to 6). Each point is a
 /// sphere of radius r_c (`contactRadius`, e.g. the O-ring's cross-section
 /// radius, 1.55 mm). With phi the signed distance to an obstacle, the overlap
 /// g = r_c - phi and k the `stiffness` (N/m):
@@ -14,8 +17,8 @@
 /// E is C1 with a Hessian that jumps at first touch (g = 0), which Newton
 /// handles. The curvature d2phi/dp2 is exact on the analytic path; Bullet
 /// gives none, so there K is the Gauss-Newton k n n^T, exact on flat faces.
-/// Forces and stiffness on edge samples are shared by the edge's two
-/// end points with weights (1 - t) and t.
+/// Forces and stiffness on edge and triangle samples are shared by their
+/// vertices with the sample's weights (w_a w_b blocks for the stiffness).
 ///
 /// Friction (`friction` = mu > 0; dynamics only): at each step start
 /// (StepDependent::beginStep) every contact freezes its point, normal and

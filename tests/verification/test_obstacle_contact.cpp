@@ -132,6 +132,50 @@ TEST(ObstacleContact, AnalyticCylinderDerivativesRigidWithEdgeSamples) {
                      2e-4, 8);
 }
 
+TEST(ObstacleContact, AnalyticCylinderDerivativesWithTriangleSamples) {
+    // A tetrahedron lying on the top cap, wider than the contact radius:
+    // its lower face's samples touch where its vertices do not.
+    expectConsistent(R"(
+<Node name="root">
+  <StaticSolver/> <SparseLDLSolver/>
+  <CylinderObstacle name="cylinder" radius="0.025" height="0.1"/>
+  <MechanicalObject name="dofs" position="-0.01 -0.008 0.0514  0.012 -0.006 0.0517  0.001 0.013 0.0511  0.002 0.0 0.07"/>
+  <MeshTopology tetrahedra="0 1 2 3"/>
+  <ObstacleContactForceField name="contact" obstacles="@/cylinder" contactRadius="1.55e-3" stiffness="5e3"
+                             samplesPerTriangle="6"/>
+</Node>)",
+                     2e-4, 6);
+}
+
+TEST(ObstacleContact, TriangleRestsOnAPostThroughItsFaceSamples) {
+    // A triangle of three 10 g nodes, 10 cm across, dropped centred on a
+    // post 2 cm wide: no vertex and no edge is over the post, so only the
+    // samples inside the face can hold it up.
+    const auto finalHeight = [](unsigned perTriangle) {
+        auto sim = test::makeSimulation(R"(<Node name="root" gravity="0 0 -9.81" dt="0.01">
+  <EulerImplicitSolver rayleighMass="5"/> <SparseLDLSolver/>
+  <BoxObstacle name="post" center="0 0 -0.05" halfExtents="0.01 0.01 0.05"/>
+  <MechanicalObject name="dofs" position="-0.05 -0.03 0.003  0.05 -0.03 0.003  0 0.057 0.003"/>
+  <UniformMass vertexMass="0.01"/>
+  <MeshTopology triangles="0 1 2"/>
+  <SpringForceField spring="0 1 1000 0 0.1  1 2 1000 0 0.1  2 0 1000 0 0.1"/>
+  <ObstacleContactForceField name="contact" obstacles="@/post" contactRadius="2e-3" stiffness="1e4"
+                             samplesPerTriangle=")" +
+                                        std::to_string(perTriangle) + R"("/>
+</Node>)");
+        for (int i = 0; i < 100; ++i)
+            sim->step();
+        double z = 0;
+        for (const Vec3& x : test::componentAt<MechanicalObject3>(*sim, "/dofs").d_position.value())
+            z += x.z() / 3;
+        return z;
+    };
+    const double without = finalHeight(0), with = finalHeight(10);
+    std::printf("after 1 s: mean height %.4f m with face samples, %.4f m without\n", with, without);
+    EXPECT_GT(with, 0.0);     // held up by the post
+    EXPECT_LT(without, -0.3); // falls past it
+}
+
 TEST(ObstacleContact, BulletShapesForcesMatchEnergy) {
     // On Bullet shapes the stiffness is Gauss-Newton (no curvature); on flat
     // faces that is exact, so the full check applies to points over faces.
