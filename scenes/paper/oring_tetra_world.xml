@@ -64,8 +64,9 @@
     <TetrahedronHyperelasticityFEMForceField name="fem" materialName="MooneyRivlin" ParameterSet="5.5e5 1.33e5 1.37e8"
                                              formulation="mixed"/>
     <MeshMatrixMass name="mass" massDensity="1150"/>
+    <!-- samplesPerTriangle: 0 (the nodes touch); oring_tetra_surface_*.xml set 3 -->
     <ObstacleContactForceField name="contact" obstacles="@/cylinder" contactRadius="1e-6" stiffness="1e5"
-                               friction="0.3"/>
+                               friction="0.3" samplesPerTriangle="0"/>
     <GraspConstraint name="graspA" indices="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16" hand="@/handA/frame"
                      releaseTime="1.2"/>
     <GraspConstraint name="graspB" indices="544 545 546 547 548 549 550 551 552 553 554 555 556 557 558 559 560"

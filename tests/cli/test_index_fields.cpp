@@ -88,6 +88,7 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"NewtonRaphsonSolver", "maxNbIterationsLineSearch"},
     {"NewtonRaphsonSolver", "maxNbIterationsNewton"},
     {"ObstacleContactForceField", "samplesPerEdge"},
+    {"ObstacleContactForceField", "samplesPerTriangle"},
     {"PCGLinearSolver", "iterations"},
     {"PointCollisionModel", "group"},
     {"PCGLinearSolver", "update_step"},
