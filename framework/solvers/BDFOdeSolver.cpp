@@ -164,11 +164,20 @@ private:
         } else {
             system_->retract(qHat_, v_, hb, guess_);
         }
+        if (system_->stepLimiters.empty())
+            return;
+        // The guess goes no further from q_ than contact allows (StepLimiter.h):
+        // an extrapolation must not carry a surface through another.
+        system_->difference(guess_, q_, guessMotion_);
+        const double safe = system_->safeStepLength(q_, guessMotion_, 1.0);
+        if (safe < 1.0)
+            system_->retract(q_, guessMotion_, safe, guess_);
     }
 
     std::unique_ptr<IncrementalPotential> objective_;
     Configuration q_, qHat_, guess_;
     DofVector v_, vHat_, predicted_, guessGradient_;
+    DofVector guessMotion_; ///< guess_ (-) q_, for the step limiters
     std::array<Configuration, historySize> positions_;
     std::array<DofVector, historySize> velocities_;
     std::array<double, historySize> times_{}; ///< s

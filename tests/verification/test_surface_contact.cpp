@@ -239,9 +239,11 @@ TEST(SurfaceContactDynamics, RerunsAreBitIdentical) {
 }
 
 TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
-    auto sim = test::makeSimulation(R"(<Node name="root" dt="0.01" gravity="0 0 0">
+    // Backward Euler and BDF-2: both limit their start guess and their Newton steps.
+    for (const std::string solver : {"<EulerImplicitSolver/>", "<BDFOdeSolver order=\"2\"/>"}) {
+        auto sim = test::makeSimulation(R"(<Node name="root" dt="0.01" gravity="0 0 0">
   <DefaultAnimationLoop/>)" + pipelineTags() +
-                                    R"(
+                                        R"(
   <MinProximityIntersection alarmDistance="0.002" contactDistance="0.002"/>
   <Node name="plate">
     <MechanicalObject position="-1 -1 0  1 -1 0  0 1.5 0"/>
@@ -249,7 +251,7 @@ TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
     <TriangleCollisionModel moving="false" simulated="false" contactStiffness="100"/>
   </Node>
   <Node name="cube">
-    <EulerImplicitSolver/> <SparseLDLSolver/>
+    )" + solver + R"( <SparseLDLSolver/>
     <RegularGridTopology name="grid" n="2 2 2" min="-0.02 -0.02 0.1" max="0.02 0.02 0.14"/>
     <TetrahedronSetTopologyContainer name="tets"/>
     <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
@@ -259,14 +261,16 @@ TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
     <TriangleCollisionModel topology="@tets" contactStiffness="100"/>
   </Node>
 </Node>)");
-    double lowest = 1;
-    for (int step = 0; step < 10; ++step) {
-        sim->step();
-        for (const Vec3& x : test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers())
-            lowest = std::min(lowest, x.z());
+        double lowest = 1;
+        for (int step = 0; step < 10; ++step) {
+            sim->step();
+            for (const Vec3& x : test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers())
+                lowest = std::min(lowest, x.z());
+        }
+        std::printf("%s lowest cube point over 10 steps of 0.2 m: z = %.3e m (the plate is at 0)\n", solver.c_str(),
+                    lowest);
+        EXPECT_GT(lowest, 0.0) << solver;
     }
-    std::printf("lowest cube point over 10 steps of 0.2 m: z = %.3e m (the plate is at 0)\n", lowest);
-    EXPECT_GT(lowest, 0.0);
 }
 
 } // namespace
