@@ -4,6 +4,8 @@
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 static_assert(sizeof(btScalar) == sizeof(double), "Bullet must be built and used with BT_USE_DOUBLE_PRECISION");
 
@@ -25,14 +27,28 @@ bool contains(const btDbvtVolume& outer, const Box& inner) {
 }
 
 /// Collects leaf pairs; `swap` when the first tree's leaves come second.
+/// Past the limit it stops storing (no exception crosses Bullet's traversal)
+/// and the query throws once the traversal is over.
 struct PairCollector : btDbvt::ICollide {
     std::vector<IndexPair>* out = nullptr;
-    bool ordered = false; ///< self overlaps: store (min, max)
+    std::size_t limit = 0; ///< the size out may reach
+    bool ordered = false;  ///< self overlaps: store (min, max)
+    bool overflow = false;
     void Process(const btDbvtNode* a, const btDbvtNode* b) override {
+        if (out->size() >= limit) {
+            overflow = true;
+            return;
+        }
         int i = a->dataAsInt, j = b->dataAsInt;
         if (ordered && i > j)
             std::swap(i, j);
         out->emplace_back(i, j);
+    }
+    void check() const {
+        if (overflow)
+            throw std::length_error("more than " + std::to_string(maxOverlapPairs) +
+                                    " candidate pairs in one query: the contact or alarm distance is far larger "
+                                    "than the primitives");
     }
 };
 
@@ -83,7 +99,9 @@ void BoxTree::overlaps(BoxTree& other, std::vector<IndexPair>& out) {
     const std::size_t first = out.size();
     PairCollector collect;
     collect.out = &out;
+    collect.limit = first + maxOverlapPairs;
     impl_->tree.collideTTpersistentStack(impl_->tree.m_root, other.impl_->tree.m_root, collect);
+    collect.check();
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 
@@ -92,7 +110,9 @@ void BoxTree::selfOverlaps(std::vector<IndexPair>& out) {
     PairCollector collect;
     collect.out = &out;
     collect.ordered = true;
+    collect.limit = first + maxOverlapPairs;
     impl_->tree.collideTTpersistentStack(impl_->tree.m_root, impl_->tree.m_root, collect);
+    collect.check();
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
 }
 

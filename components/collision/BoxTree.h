@@ -10,6 +10,7 @@
 /// which callers filter by exact distance. Pairs are returned sorted, so
 /// that sums over them do not depend on the tree's history.
 
+#include <cstddef>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -37,6 +38,12 @@ struct Box {
 
 using IndexPair = std::pair<int, int>;
 
+/// The most pairs one query returns (128 MiB of them): more means the boxes
+/// are far larger than the primitives (a contact distance out of scale with
+/// the mesh), and a query throws std::length_error instead of exhausting
+/// memory.
+inline constexpr std::size_t maxOverlapPairs = std::size_t{1} << 24;
+
 class BoxTree {
 public:
     /// `margin` (m): how far beyond its exact box a leaf's box reaches.
@@ -52,9 +59,10 @@ public:
     int size() const;
 
     /// Appends the pairs (i, j), i a leaf of this tree and j of `other`,
-    /// whose boxes overlap; sorted.
+    /// whose boxes overlap; sorted. Throws std::length_error past maxOverlapPairs.
     void overlaps(BoxTree& other, std::vector<IndexPair>& out);
-    /// Appends the pairs (i, j), i < j, of this tree's overlapping boxes; sorted.
+    /// Appends the pairs (i, j), i < j, of this tree's overlapping boxes;
+    /// sorted. Throws std::length_error past maxOverlapPairs.
     void selfOverlaps(std::vector<IndexPair>& out);
 
 private:

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <Eigen/Eigenvalues>
@@ -12,6 +13,7 @@
 #include "components/collision/ContactPairs.h"
 #include "components/collision/ContactPotential.h"
 #include "components/collision/PrimitiveDistance.h"
+#include "framework/core/Error.h"
 #include "framework/core/Text.h"
 
 namespace flexgraph {
@@ -149,8 +151,14 @@ void SurfaceContact::forEachNearModelPair(Geometry& g, const Geometry* end, Visi
         const Side b{models_[ib], g.models[ib].get(), end != nullptr ? end->models[ib].get() : nullptr, mp.b};
         if (!a.geometry->bounds.overlaps(b.geometry->bounds))
             continue; // the broad phase: the models are apart
-        if (!visit(mp, a, b))
-            return;
+        try {
+            if (!visit(mp, a, b))
+                return;
+        } catch (const std::length_error& e) {
+            throw SceneError(location(), path_,
+                             "between " + a.model->path() + " and " + b.model->path() + ": " + e.what() +
+                                 "; lower the intersection's distances");
+        }
     }
 }
 

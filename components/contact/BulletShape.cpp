@@ -1,5 +1,7 @@
 #include "components/contact/BulletShape.h"
 
+#include "components/collision/PrimitiveDistance.h"
+
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "flexgraph needs Bullet in double precision: build with pkg-config bullet-float64"
 #endif
@@ -130,8 +132,9 @@ public:
 
     void processTriangle(btVector3* t, int, int) override {
         const Vec3 a = fromBullet(t[0]), b = fromBullet(t[1]), c = fromBullet(t[2]);
-        bool interior = false;
-        const Vec3 q = closestPointOnTriangle(p_, a, b, c, &interior);
+        const collision::TriangleClosest closest = collision::closestOnTriangle(p_, a, b, c);
+        const Vec3 q = closest.point;
+        const bool interior = closest.region == collision::TriangleClosest::Region::Face;
         const Vec3 face = (b - a).cross(c - a);
         if (face.squaredNorm() == 0)
             return; // degenerate triangle: no side
@@ -193,37 +196,6 @@ bool BulletTriangleMesh::closest(const Vec3& p, double range, SurfacePoint& out)
     out.normal = visitor.interior_ || visitor.best_ == 0 ? visitor.face_ : Vec3(side * delta / visitor.best_);
     out.curvature.setZero();
     return true;
-}
-
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, bool* interior) {
-    // Voronoi regions of the vertices, then of the edges, else the face.
-    if (interior != nullptr)
-        *interior = false;
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0)
-        return a;
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3)
-        return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0)
-        return a + d1 / (d1 - d3) * ab;
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6)
-        return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0)
-        return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    if (interior != nullptr)
-        *interior = true;
-    const double denom = 1.0 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
 } // namespace flexgraph

@@ -68,8 +68,4 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-/// The point of triangle (a, b, c) closest to p (barycentric region test);
-/// `interior`, if given, tells whether it is inside the face (not on an edge or vertex).
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, bool* interior = nullptr);
-
 } // namespace flexgraph

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "components/collision/PrimitiveDistance.h"
 #include "components/contact/BulletShape.h"
 #include "components/contact/Obstacle.h"
 
@@ -202,11 +203,12 @@ TEST(ObstacleGeometry, PoseMovesTheShape) {
 
 TEST(ObstacleGeometry, ClosestPointOnTriangleRegions) {
     const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-    EXPECT_NEAR((closestPointOnTriangle(Vec3(0.2, 0.2, 0.5), a, b, c) - Vec3(0.2, 0.2, 0)).norm(), 0, 1e-15);
-    EXPECT_NEAR((closestPointOnTriangle(Vec3(-1, -1, 0.3), a, b, c) - a).norm(), 0, 1e-15);
-    EXPECT_NEAR((closestPointOnTriangle(Vec3(0.5, -2, 0), a, b, c) - Vec3(0.5, 0, 0)).norm(), 0, 1e-15);
-    EXPECT_NEAR((closestPointOnTriangle(Vec3(1, 1, 0), a, b, c) - Vec3(0.5, 0.5, 0)).norm(), 0, 1e-15);
-    EXPECT_NEAR((closestPointOnTriangle(Vec3(3, -0.5, 1), a, b, c) - b).norm(), 0, 1e-15);
+    EXPECT_NEAR((collision::closestOnTriangle(Vec3(0.2, 0.2, 0.5), a, b, c).point - Vec3(0.2, 0.2, 0)).norm(), 0,
+                1e-15);
+    EXPECT_NEAR((collision::closestOnTriangle(Vec3(-1, -1, 0.3), a, b, c).point - a).norm(), 0, 1e-15);
+    EXPECT_NEAR((collision::closestOnTriangle(Vec3(0.5, -2, 0), a, b, c).point - Vec3(0.5, 0, 0)).norm(), 0, 1e-15);
+    EXPECT_NEAR((collision::closestOnTriangle(Vec3(1, 1, 0), a, b, c).point - Vec3(0.5, 0.5, 0)).norm(), 0, 1e-15);
+    EXPECT_NEAR((collision::closestOnTriangle(Vec3(3, -0.5, 1), a, b, c).point - b).norm(), 0, 1e-15);
 }
 
 } // namespace

@@ -238,6 +238,27 @@ TEST(SurfaceContactDynamics, RerunsAreBitIdentical) {
         EXPECT_EQ(runs[0][i], runs[1][i]) << "point " << i;
 }
 
+/// A stiff 4 cm cube of 8 lumped 10 g nodes (one hexahedron in tetrahedra),
+/// from min to max (m), under its own solver, thrown at `velocity` (m/s).
+std::string stiffCube(const std::string& solver, const std::string& min, const std::string& max,
+                      const std::string& velocity, const std::string& contactStiffness) {
+    return R"(
+  <Node name="cube">
+    )" + solver +
+           R"( <SparseLDLSolver/>
+    <RegularGridTopology name="grid" n="2 2 2" min=")" +
+           min + R"(" max=")" + max + R"("/>
+    <TetrahedronSetTopologyContainer name="tets"/>
+    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
+    <MechanicalObject name="dofs" position="@grid.position" velocity=")" +
+           velocity + R"("/>
+    <UniformMass vertexMass="0.01"/>
+    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="1e6 1e7" topology="@tets"/>
+    <TriangleCollisionModel topology="@tets" contactStiffness=")" +
+           contactStiffness + R"("/>
+  </Node>)";
+}
+
 TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
     // Backward Euler and BDF-2: both limit their start guess and their Newton steps.
     for (const std::string solver : {"<EulerImplicitSolver/>", "<BDFOdeSolver order=\"2\"/>"}) {
@@ -250,16 +271,8 @@ TEST(SurfaceContactDynamics, FastCubeDoesNotTunnelThroughThinPlate) {
     <MeshTopology triangles="0 1 2"/>
     <TriangleCollisionModel moving="false" simulated="false" contactStiffness="100"/>
   </Node>
-  <Node name="cube">
-    )" + solver + R"( <SparseLDLSolver/>
-    <RegularGridTopology name="grid" n="2 2 2" min="-0.02 -0.02 0.1" max="0.02 0.02 0.14"/>
-    <TetrahedronSetTopologyContainer name="tets"/>
-    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
-    <MechanicalObject name="dofs" position="@grid.position" velocity="0 0 -20"/>
-    <UniformMass totalMass="0.1"/>
-    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="1e6 1e7" topology="@tets"/>
-    <TriangleCollisionModel topology="@tets" contactStiffness="100"/>
-  </Node>
+)" + stiffCube(solver, "-0.02 -0.02 0.1", "0.02 0.02 0.14", "0 0 -20", "100") +
+                                        R"(
 </Node>)");
         double lowest = 1;
         for (int step = 0; step < 10; ++step) {
@@ -361,16 +374,8 @@ TEST(SurfaceContactDynamics, SlidingCubeDeceleratesAtMuG) {
   <CollisionResponse response="PenalityContactForceField" responseParams="mu=0.3"/>
   <MinProximityIntersection alarmDistance="0.002" contactDistance="0.001"/>)" +
                                     staticFloor + R"(
-  <Node name="cube">
-    <EulerImplicitSolver/> <SparseLDLSolver/>
-    <RegularGridTopology name="grid" n="2 2 2" min="-0.02 -0.3 0.00101" max="0.02 -0.26 0.04101"/>
-    <TetrahedronSetTopologyContainer name="tets"/>
-    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
-    <MechanicalObject name="dofs" position="@grid.position" velocity="0 1 0"/>
-    <UniformMass vertexMass="0.01"/>
-    <TetrahedronHyperelasticityFEMForceField materialName="NeoHookean" ParameterSet="1e6 1e7" topology="@tets"/>
-    <TriangleCollisionModel topology="@tets" contactStiffness="30"/>
-  </Node>
+)" + stiffCube("<EulerImplicitSolver/>", "-0.02 -0.3 0.00101", "0.02 -0.26 0.04101", "0 1 0", "30") +
+                                    R"(
 </Node>)");
     const auto& cube = test::componentAt<MechanicalState>(*sim, "/root/cube/dofs");
     const auto speed = [&] {
