@@ -12,7 +12,12 @@
 
 namespace flexgraph {
 
-void ProximityIntersection::init(InitContext&) {
+void ProximityIntersection::init(InitContext& ctx) {
+    if (d_filters.isSet() || d_angleCone.isSet())
+        ctx.diagnostics().notice(location(), path(),
+                                 "useLMDFilters and angleCone have no effect: Lagrangian contact leaves a point "
+                                 "nearest to a triangle's edge or vertex to the nearer neighbouring triangle "
+                                 "instead, and the penalty response sums every pair in its band");
     if (d_alarmDistance.value() < d_contactDistance.value())
         throw ComponentError("alarmDistance (" + text::formatDouble(d_alarmDistance.value()) +
                              " m) is below contactDistance (" + text::formatDouble(d_contactDistance.value()) +
@@ -20,12 +25,10 @@ void ProximityIntersection::init(InitContext&) {
 }
 
 void CollisionResponse::init(InitContext&) {
-    if (d_response.value() == "FrictionContactConstraint")
-        throw ComponentError("response FrictionContactConstraint needs SOFA's Lagrangian contact "
-                             "(FreeMotionAnimationLoop and a constraint solver), which flexgraph does not have yet; "
-                             "use PenalityContactForceField");
+    lagrangian_ = d_response.value() == "FrictionContactConstraint";
     // 'name=value&name=value', SOFA's syntax; only mu has a meaning here.
-    mu_ = 0;
+    // SOFA's FrictionContact defaults to mu = 0.8; the penalty to none.
+    mu_ = lagrangian_ ? 0.8 : 0.0;
     std::string params = d_responseParams.value();
     while (!params.empty()) {
         const std::size_t end = params.find('&');
@@ -34,8 +37,8 @@ void CollisionResponse::init(InitContext&) {
         const std::size_t eq = item.find('=');
         const std::string name(text::trim(item.substr(0, eq)));
         if (name != "mu" || eq == std::string::npos)
-            throw ComponentError("responseParams: '" + item +
-                                 "' is not understood; PenalityContactForceField takes mu=<friction coefficient>");
+            throw ComponentError("responseParams: '" + item + "' is not understood; " + d_response.value() +
+                                 " takes mu=<friction coefficient>");
         const std::optional<double> mu = text::parseDouble(text::trim(item.substr(eq + 1)));
         if (!mu || *mu < 0)
             throw ComponentError("responseParams: mu must be a number >= 0, not '" + item.substr(eq + 1) + "'");
@@ -79,6 +82,7 @@ void CollisionPipeline::init(InitContext& ctx) {
     models_.clear();
     groupOf_.clear();
     contacts_.clear();
+    lagrangianContact_.reset();
 }
 
 void CollisionPipeline::join(const CollisionModel& model) {
@@ -114,6 +118,19 @@ void CollisionPipeline::formGroups() {
 }
 
 void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder& builder) {
+    if (response_->lagrangian()) {
+        // One constraint over every model, solved after the free motions:
+        // the bodies' systems stay apart.
+        if (lagrangianContact_ == nullptr) {
+            lagrangianContact_ = std::make_unique<LagrangianContact>(*this, models_, distances_, response_->friction());
+            builder.addLagrangianConstraint(*lagrangianContact_);
+        }
+        if (!model.isStatic() && model.solverNode() == nullptr)
+            throw SceneError(model.location(), model.path(),
+                             "no ODE solver animates " + model.state().path() +
+                                 "; an obstacle's model needs moving=\"false\" (or simulated=\"false\")");
+        return;
+    }
     if (model.isStatic())
         return;
     if (model.solverNode() == nullptr)
@@ -160,6 +177,8 @@ nlohmann::ordered_json CollisionPipeline::result() const {
         total.activePairs += r.activePairs;
         total.proximityPairs += r.proximityPairs;
     }
+    if (lagrangianContact_ != nullptr)
+        return {{"contacts", lagrangianContact_->contactCount()}};
     return {{"activePairs", total.activePairs},
             {"proximityPairs", total.proximityPairs},
             {"smallestGap", total.smallestGap}};

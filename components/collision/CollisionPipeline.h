@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "components/collision/CollisionModel.h"
+#include "components/collision/LagrangianContact.h"
 #include "components/collision/SurfaceContact.h"
 #include "framework/core/Data.h"
 #include "framework/io/ResultReporter.h"
@@ -51,6 +52,13 @@ public:
     Data<double> d_contactDistance{this, "contactDistance", 0.5,
                                    "pairs nearer than this push apart; contact keeps them at about this gap (m)",
                                    rules::positive<double>()};
+    Data<bool> d_filters{this, "useLMDFilters", false,
+                         "LocalMinDistance's cone filters (noted, no effect): flexgraph's Lagrangian contact leaves "
+                         "a point nearest to a triangle's edge or vertex to the nearer neighbouring triangle"};
+    Data<double> d_angleCone{this, "angleCone", 0.0,
+                             "LocalMinDistance's filtering cone extension (rad); no effect here (noted): see "
+                             "useLMDFilters",
+                             rules::nonNegative<double>()};
     void init(InitContext& ctx) override;
     ContactDistances distances() const override {
         return {.alarm = d_alarmDistance.value(), .contact = d_contactDistance.value()};
@@ -68,7 +76,9 @@ public:
 class CollisionResponse final : public Component {
 public:
     Data<std::string> d_response{this, "response", "PenalityContactForceField",
-                                 "PenalityContactForceField: the penalty (log-penalty) contact potential",
+                                 "PenalityContactForceField: the penalty (log-penalty) contact potential; "
+                                 "FrictionContactConstraint: SOFA's Lagrangian contact with Coulomb friction "
+                                 "(needs FreeMotionAnimationLoop)",
                                  rules::oneOf({"PenalityContactForceField", "FrictionContactConstraint"})};
     Data<std::string> d_responseParams{this, "responseParams", "",
                                        "the response's parameters, 'name=value&...': mu=0.3 gives Coulomb friction "
@@ -79,11 +89,15 @@ public:
                                        "(flexgraph)",
                                        rules::positive<double>()};
     void init(InitContext& ctx) override;
-    /// The Coulomb coefficient mu from responseParams (0 without).
+    /// The Coulomb coefficient mu from responseParams (without: 0, and
+    /// SOFA's 0.8 for FrictionContactConstraint).
     double friction() const { return mu_; }
+    /// FrictionContactConstraint: contact by Lagrange multipliers (LagrangianContact.h).
+    bool lagrangian() const { return lagrangian_; }
 
 private:
     double mu_ = 0;
+    bool lagrangian_ = false;
 };
 
 /// SOFA's collision group manager, which merges the solvers of bodies in
@@ -138,6 +152,7 @@ private:
     std::vector<const CollisionModel*> models_;
     std::map<const CollisionModel*, std::size_t> groupOf_;
     std::map<std::size_t, std::unique_ptr<SurfaceContact>> contacts_; ///< by group
+    std::unique_ptr<LagrangianContact> lagrangianContact_;            ///< the FrictionContactConstraint response
 };
 
 } // namespace flexgraph

@@ -42,9 +42,10 @@ public:
     Data<bool> d_indexFromEnd{this, "indexFromEnd", false, "count index from the last input frame"};
     Data<std::vector<Index>> d_rigidIndexPerPoint{
         this, "rigidIndexPerPoint", {}, "the input frame of each output point (instead of index)"};
-    Data<bool> d_globalToLocalCoords{this, "globalToLocalCoords", true,
-                                     "the output's rest positions are world coordinates (converted to local "
-                                     "ones with the frame's rest pose); false: they are local already"};
+    Data<bool> d_globalToLocalCoords{this, "globalToLocalCoords", false,
+                                     "true: the output's rest positions are world coordinates (converted to local "
+                                     "ones with the frame's rest pose); false (SOFA's default): they are local "
+                                     "coordinates in the frame already"};
     GeometricStiffnessChoice geometricStiffness_{this, "Exact"};
 
     RigidMapping() { addAlias(d_initialPoints, "points"); }

@@ -32,10 +32,14 @@
 namespace flexgraph {
 
 class OdeSolver;
+class ConstraintCorrection;
 
 class MechanicalSystem {
 public:
     OdeSolver* solver = nullptr;
+    /// SOFA's Lagrangian route (ConstraintCorrection.h): one for the whole
+    /// system, or one per independent state (the uncoupled ones).
+    std::vector<ConstraintCorrection*> corrections;
     std::vector<MechanicalState*> states;       ///< independent states (after finalize)
     std::vector<Mapping*> mappings;             ///< every mapping whose input this system animates
     std::vector<const ForceField*> forceFields; ///< every energy term, masses included

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "framework/core/Node.h"
+#include "framework/lagrangian/ConstraintCorrection.h"
+#include "framework/lagrangian/ConstraintSolver.h"
 #include "framework/mechanics/Controller.h"
 #include "framework/simulation/AnimationLoop.h"
 #include "framework/solvers/OdeSolver.h"
@@ -138,6 +140,7 @@ void SystemBuilder::mergeRequestedSystems() {
             append(into->stepDependent, from->stepDependent);
             append(into->publishListeners, from->publishListeners);
             append(into->stepLimiters, from->stepLimiters);
+            append(into->corrections, from->corrections);
             for (auto& entry : solverNodes_)
                 if (entry.second == from)
                     entry.second = into;
@@ -216,6 +219,33 @@ void SystemBuilder::addVisualModel(const VisualModel& model) {
 
 void SystemBuilder::addCamera(const RenderCamera& camera) {
     scene_.cameras.push_back(&camera);
+}
+
+void SystemBuilder::addConstraintCorrection(ConstraintCorrection& correction) {
+    MechanicalSystem* s = systemFor(correction);
+    if (s == nullptr)
+        throw SceneError(correction.location(), correction.path(),
+                         "no ODE solver in this node or its ancestors: a constraint correction needs the system "
+                         "it corrects");
+    // A whole-system correction is alone; per-state ones cover one state each.
+    for (const ConstraintCorrection* other : s->corrections)
+        if (correction.coveredState() == nullptr || other->coveredState() == nullptr ||
+            other->coveredState() == correction.coveredState())
+            throw SceneError(correction.location(), correction.path(),
+                             "the system of " + s->solver->path() + " already has the constraint correction " +
+                                 other->path() + " for the same DOFs; use one per ODE solver, or one per state");
+    s->corrections.push_back(&correction);
+}
+
+void SystemBuilder::addLagrangianConstraint(LagrangianConstraint& constraint) {
+    scene_.lagrangianConstraints.push_back(&constraint);
+}
+
+void SystemBuilder::setConstraintSolver(ConstraintSolver& solver) {
+    if (scene_.constraintSolver != nullptr)
+        throw SceneError(solver.location(), solver.path(),
+                         "the scene already has a constraint solver at " + scene_.constraintSolver->path());
+    scene_.constraintSolver = &solver;
 }
 
 void SystemBuilder::setAnimationLoop(AnimationLoop& loop) {

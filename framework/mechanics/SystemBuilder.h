@@ -20,6 +20,9 @@ class OdeSolver;
 class AnimationLoop;
 class VisualModel;
 class RenderCamera;
+class ConstraintCorrection;
+class ConstraintSolver;
+class LagrangianConstraint;
 
 /// The compiled scene.
 struct CompiledScene {
@@ -28,6 +31,10 @@ struct CompiledScene {
     AnimationLoop* animationLoop = nullptr;
     std::vector<const VisualModel*> visualModels; ///< what off-screen snapshots draw, in graph order
     std::vector<const RenderCamera*> cameras;     ///< the scene's snapshot cameras, in graph order
+    /// SOFA's Lagrangian route (FreeMotionAnimationLoop): the constraints, in
+    /// graph order, and the solver of their multipliers.
+    std::vector<LagrangianConstraint*> lagrangianConstraints;
+    ConstraintSolver* constraintSolver = nullptr;
     /// The states no ODE solver animates and the mappings reading them: their
     /// mapped outputs (a visual model of a fixed object) are written once, at
     /// init. Never solved.
@@ -68,6 +75,10 @@ public:
     /// whose solvers are left out of the compiled scene, with a notice.
     void mergeSystemsOf(const std::vector<const MechanicalState*>& states, const Component& requester);
     void addOdeSolver(OdeSolver& solver);
+    /// Gives the current component's system its constraint correction.
+    void addConstraintCorrection(ConstraintCorrection& correction);
+    void addLagrangianConstraint(LagrangianConstraint& constraint);
+    void setConstraintSolver(ConstraintSolver& solver);
     void setAnimationLoop(AnimationLoop& loop);
     void addVisualModel(const VisualModel& model);
     void addCamera(const RenderCamera& camera);

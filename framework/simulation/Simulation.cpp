@@ -11,6 +11,7 @@
 #include "framework/core/PathResolver.h"
 #include "framework/core/Text.h"
 #include "framework/core/Threads.h"
+#include "framework/lagrangian/LagrangianConstraint.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/simulation/AnimationLoop.h"
 
@@ -18,6 +19,32 @@ namespace flexgraph {
 
 void AnimationLoop::compileInto(SystemBuilder& b) {
     b.setAnimationLoop(*this);
+}
+
+void AnimationLoop::advanceSystems(Simulation& sim, double dt, bool parallel) {
+    const auto& systems = sim.compiled().systems;
+    reports_.resize(systems.size());
+    std::vector<StepReport>& reports = reports_;
+    const auto solveOne = [&](std::size_t i) {
+        reports[i] = systems[i]->solver->solve(sim.time(), dt);
+    };
+    if (parallel && systems.size() > 1) {
+        try {
+            runOnThreads(systems.size(), solveOne, "the parallel ODE solvers");
+        } catch (const ComponentError& e) { // a thread that could not start: name this loop
+            throw SceneError(location(), path(), e.what());
+        }
+    } else {
+        for (std::size_t i = 0; i < systems.size(); ++i)
+            solveOne(i);
+    }
+    for (std::size_t i = 0; i < systems.size(); ++i) {
+        sim.recordStep(reports[i]);
+        if (!reports[i].converged)
+            throw SceneError(systems[i]->solver->location(), systems[i]->solver->path(),
+                             "step " + std::to_string(sim.statistics().steps + 1) +
+                                 " at t = " + text::formatDouble(sim.time()) + " s: " + reports[i].failure);
+    }
 }
 
 /// Initialises components in declaration order, but each one after the
@@ -188,37 +215,12 @@ public:
         StepInfo begin = sim.stepInfo(dt);
         for (Controller* c : sim.compiled().controllers)
             c->onBeginStep(begin);
-        const auto& systems = sim.compiled().systems;
-        reports_.resize(systems.size());
-        std::vector<StepReport>& reports = reports_;
-        const auto solveOne = [&](std::size_t i) {
-            reports[i] = systems[i]->solver->solve(sim.time(), dt);
-        };
-        if (d_parallelODESolving.value() && systems.size() > 1) {
-            try {
-                runOnThreads(systems.size(), solveOne, "the parallel ODE solvers");
-            } catch (const ComponentError& e) { // a thread that could not start: name this loop
-                throw SceneError(location(), path(), e.what());
-            }
-        } else {
-            for (std::size_t i = 0; i < systems.size(); ++i)
-                solveOne(i);
-        }
-        for (std::size_t i = 0; i < systems.size(); ++i) {
-            sim.recordStep(reports[i]);
-            if (!reports[i].converged)
-                throw SceneError(systems[i]->solver->location(), systems[i]->solver->path(),
-                                 "step " + std::to_string(sim.statistics().steps + 1) +
-                                     " at t = " + text::formatDouble(sim.time()) + " s: " + reports[i].failure);
-        }
+        advanceSystems(sim, dt, d_parallelODESolving.value());
         sim.advanceClock(dt);
         const StepInfo end = sim.stepInfo(dt);
         for (Controller* c : sim.compiled().controllers)
             c->onEndStep(end);
     }
-
-private:
-    std::vector<StepReport> reports_; ///< one per system, reused every step
 };
 
 const bool registered = registerComponent<DefaultAnimationLoop>(
@@ -248,6 +250,12 @@ void Simulation::init() {
         compiled_.animationLoop = defaultLoop_.get();
         diagnostics_.notice(root_->location(), root_->path(),
                             "no animation loop in the scene: using DefaultAnimationLoop, as SOFA does");
+    }
+    if (!compiled_.lagrangianConstraints.empty() && !compiled_.animationLoop->solvesLagrangianConstraints()) {
+        const Component& c = compiled_.lagrangianConstraints.front()->owner();
+        throw SceneError(c.location(), c.path(),
+                         "Lagrangian constraints are solved by FreeMotionAnimationLoop; the scene's loop is " +
+                             compiled_.animationLoop->path() + " (add <FreeMotionAnimationLoop/> to the root)");
     }
     for (const auto& system : compiled_.systems) {
         if (system->states.empty())

@@ -91,6 +91,9 @@ public:
         return report;
     }
 
+protected:
+    Objective& stepObjective() override { return *objective_; }
+
 private:
     /// Index in the ring of the state j steps back (0: the newest, t_n).
     int slot(int j) const { return (head_ + j) % historySize; }

@@ -90,6 +90,9 @@ public:
         return report;
     }
 
+protected:
+    Objective& stepObjective() override { return *objective_; }
+
 private:
     /// One piece of a split step: it starts at `start` and lasts h; `second`
     /// when it is the later half of its parent.

@@ -68,6 +68,28 @@ NewtonReport NewtonMinimizer::succeed(NewtonReport& report, const Configuration&
     return report;
 }
 
+LinearSolver::Status NewtonMinimizer::factorizeAt(Objective& objective, const Configuration& q) {
+    hessian_.configure(system_.dofMap());
+    system_.linearizeConstraints(q); // the assembler maps slave entries with it
+    hessian_.begin();
+    objective.hessian(q, hessian_);
+    hessianAssembled_ = false;
+    if (fullGradient_.size() == system_.dofCount())
+        system_.addMapStiffness(q, fullGradient_, hessian_);
+    hessian_.finish();
+    const LinearSolver::Status status = linearSolver_.factorize(hessian_.matrix(), hessian_.patternVersion());
+    factorCount_ = linearSolver_.factorizationCount();
+    factorMapVersion_ = system_.dofMap().structureVersion();
+    factorSize_ = system_.dofCount();
+    factorUnregularized_ = status == LinearSolver::Status::Ok;
+    return status;
+}
+
+LinearSolver::Status NewtonMinimizer::solveWithFactor(const DofVector& b, DofVector& x) {
+    x.setZero(b.size());
+    return linearSolver_.solve(b, x);
+}
+
 NewtonReport NewtonMinimizer::minimize(Objective& objective, Configuration& q, const NewtonSettings& settings,
                                        const double* startValue, const DofVector* startGradient) {
     NewtonReport report;

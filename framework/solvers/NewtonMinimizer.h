@@ -98,6 +98,14 @@ public:
     NewtonReport minimize(Objective& objective, Configuration& q, const NewtonSettings& settings,
                           const double* startValue = nullptr, const DofVector* startGradient = nullptr);
 
+    /// Assembles and factorises the objective's Hessian at q (with the
+    /// constraints' map curvature at the last solve's gradient), for solves
+    /// with the step matrix after a converged minimize (Lagrangian
+    /// constraint corrections). A later minimize may start from this factor.
+    LinearSolver::Status factorizeAt(Objective& objective, const Configuration& q);
+    /// x = H^-1 b with the current factor (b and x on the reduced DOFs).
+    LinearSolver::Status solveWithFactor(const DofVector& b, DofVector& x);
+
     /// |g| at the start and after each iteration of the last minimize call.
     const std::vector<double>& residualHistory() const { return residualHistory_; }
 

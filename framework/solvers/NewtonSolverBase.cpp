@@ -22,6 +22,19 @@ void NewtonSolverBase::setup(MechanicalSystem& system) {
     minimizer_ = std::make_unique<NewtonMinimizer>(system, *linearSolver_);
 }
 
+std::string NewtonSolverBase::factorizeStepMatrix(const Configuration& q) {
+    const LinearSolver::Status status = minimizer_->factorizeAt(stepObjective(), q);
+    if (status == LinearSolver::Status::Ok)
+        return {};
+    return std::string("the step matrix could not be factorised by ") + linearSolver_->path() + ": " +
+           toString(status) + (linearSolver_->lastMessage().empty() ? "" : " (" + linearSolver_->lastMessage() + ")");
+}
+
+bool NewtonSolverBase::solveStepMatrix(const DofVector& f, DofVector& dx) {
+    const LinearSolver::Status status = minimizer_->solveWithFactor(f, dx);
+    return status == LinearSolver::Status::Ok || status == LinearSolver::Status::NotConverged;
+}
+
 NewtonSettings NewtonSolverBase::newtonSettings() const {
     if (newton_ != nullptr)
         return newton_->settings();

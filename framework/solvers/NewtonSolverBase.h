@@ -25,8 +25,12 @@ public:
 
     void init(InitContext& ctx) override;
     void setup(MechanicalSystem& system) override;
+    std::string factorizeStepMatrix(const Configuration& q) override;
+    bool solveStepMatrix(const DofVector& f, DofVector& dx) override;
 
 protected:
+    /// The objective the last step minimised (its start and h kept).
+    virtual Objective& stepObjective() = 0;
     /// Newton settings from the linked component, or the defaults; read once at init.
     virtual NewtonSettings newtonSettings() const;
     /// Runs Newton and emits the warnings the settings ask for; `value`, if

@@ -26,6 +26,15 @@ public:
     virtual void setup(MechanicalSystem& system) = 0;
     /// Advances the system from time t by dt. The states' Data are up to date on return.
     virtual StepReport solve(double t, double dt) = 0;
+
+    /// For LinearSolverConstraintCorrection: factorises the Hessian at q of
+    /// the last step's objective (for backward Euler A = M/h^2 + C/h + K(q),
+    /// N/m), so that solveStepMatrix solves A dx = f. Returns "" on
+    /// success, else why not (a scheme without one, a matrix that is not
+    /// positive definite).
+    virtual std::string factorizeStepMatrix(const Configuration& q);
+    /// dx = A^-1 f with that factor; f and dx zero on the fixed DOFs.
+    virtual bool solveStepMatrix(const DofVector& f, DofVector& dx);
 };
 
 } // namespace flexgraph

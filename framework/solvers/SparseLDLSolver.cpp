@@ -41,6 +41,10 @@ public:
                                  "4 times the matrix's non-zeros (banded systems: beams, rings), 'always', "
                                  "or 'never' (flexgraph)",
                                  rules::oneOf({"auto", "always", "never"})};
+    Data<bool> d_parallelInverseProduct{this, "parallelInverseProduct", false,
+                                        "SOFA computes H A^-1 H^T's columns in parallel threads for its "
+                                        "constraint corrections; the result is the same (flexgraph solves them "
+                                        "in sequence)"};
     Data<bool> d_envelopeBlocks{this, "envelopeBlocks", true,
                                 "factorise the envelope in dense 6 x 6 (else 3 x 3) blocks of consecutive "
                                 "unknowns (Rigid3, Vec3 nodes) when their count divides so; the same "

@@ -95,6 +95,9 @@ protected:
         return s;
     }
 
+protected:
+    Objective& stepObjective() override { return *objective_; }
+
 private:
     bool hasExternalLoads() const {
         return std::any_of(system_->forceFields.begin(), system_->forceFields.end(),

@@ -72,9 +72,9 @@ TEST(SofaExampleScenes, WhatFlexgraphLacksIsAClearError) {
       <TetrahedronFEMForceField youngModulus="10000" poissonRatio="0.45" method="large"/></Node>)")
                   .find("no topology found"),
               std::string::npos);
-    // SOFA's Lagrangian contact response.
-    EXPECT_NE(errorOf(R"(<Node name="root"><CollisionResponse response="FrictionContactConstraint"/></Node>)")
-                  .find("FreeMotionAnimationLoop"),
+    // SOFA's separate velocity-level constraint solve.
+    EXPECT_NE(errorOf(R"(<Node name="root"><FreeMotionAnimationLoop solveVelocityConstraintFirst="true"/></Node>)")
+                  .find("solves the constraints at the position level only"),
               std::string::npos);
     // SOFA's materials flexgraph lacks are refused, naming the ones it has.
     EXPECT_NE(errorOf(R"(<Node name="root"><MeshTopology position="0 0 0 1 0 0 0 1 0 0 0 1" tetrahedra="0 1 2 3"/>

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace flexgraph::test {
@@ -401,6 +402,55 @@ inline void addPressureFields(std::vector<IndexFieldFixture>& out) {
                    "3", "", 8});
 }
 
+/// SOFA's Lagrangian constraints (FreeMotionAnimationLoop): the state, its
+/// correction and a second state (a fixed anchor) for the pair constraints.
+inline std::string lagrangianRoot(const std::string& body) {
+    return "<Node name=\"root\" dt=\"0.01\" gravity=\"0 0 0\">\n  <FreeMotionAnimationLoop/> "
+           "<BlockGaussSeidelConstraintSolver/>\n  <EulerImplicitSolver/> <SparseLDLSolver/> "
+           "<LinearSolverConstraintCorrection/>\n" +
+           body + "</Node>\n";
+}
+
+inline void addLagrangianFields(std::vector<IndexFieldFixture>& out) {
+    for (const std::string t : {"Vec3d", "Rigid3d", "Vec1d", "Vec2d"}) {
+        out.push_back(
+            {"FixedLagrangianConstraint", t, "indices", "",
+             lagrangianRoot(state(t) + "  <FixedLagrangianConstraint template=\"" + t + "\" indices=\"0 @VALUE@\"/>\n"),
+             "1", "", 3});
+        if (t != "Vec3d" && t != "Rigid3d")
+            continue;
+        const std::string anchor = "  <Node name=\"anchor\">\n" + state(t, "anchors") + "  </Node>\n";
+        for (const auto& [field, other] :
+             {std::pair<std::string, std::string>{"first_point", "second_point"}, {"second_point", "first_point"}}) {
+            const std::string onAnchor = field == "first_point" ? "0 @VALUE@" : "0 1";
+            const std::string onDofs = field == "first_point" ? "0 1" : "0 @VALUE@";
+            out.push_back({"BilateralLagrangianConstraint", t, field, "",
+                           lagrangianRoot(state(t) + anchor + "  <BilateralLagrangianConstraint template=\"" + t +
+                                          "\" object1=\"@anchor/anchors\" object2=\"@dofs\" first_point=\"" + onAnchor +
+                                          "\" second_point=\"" + onDofs + "\"/>\n"),
+                           "1", "", 3});
+        }
+    }
+    const std::string segment = "  <Node name=\"segment\">\n" + state("Vec3d", "ends") + "  </Node>\n";
+    for (const std::string field : {"sliding_point", "axis_1", "axis_2"}) {
+        const std::string point = field == "sliding_point" ? "@VALUE@" : "0";
+        const std::string a = field == "axis_1" ? "@VALUE@" : "0";
+        const std::string b = field == "axis_2" ? "@VALUE@" : "2";
+        IndexFieldFixture f{"SlidingLagrangianConstraint",
+                            "Vec3d",
+                            field,
+                            "",
+                            lagrangianRoot(state("Vec3d") + segment +
+                                           "  <SlidingLagrangianConstraint object1=\"@dofs\" object2=\"@segment/ends\" "
+                                           "sliding_point=\"" +
+                                           point + "\" axis_1=\"" + a + "\" axis_2=\"" + b + "\"/>\n"),
+                            "1",
+                            "",
+                            3};
+        out.push_back(f);
+    }
+}
+
 } // namespace fixtures
 
 inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
@@ -415,6 +465,7 @@ inline const std::vector<IndexFieldFixture>& indexFieldFixtures() {
         fixtures::addMappingFields(out);
         fixtures::addBoxRoiFields(out);
         fixtures::addPressureFields(out);
+        fixtures::addLagrangianFields(out);
         return out;
     }();
     return all;

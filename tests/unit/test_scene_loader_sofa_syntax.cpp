@@ -242,8 +242,9 @@ TEST(SofaSyntax, LineAxisIsDisplayOnly) {
 }
 
 TEST(SofaSyntax, UnknownSofaComponentsAndOldAttributeNames) {
-    const std::string e = errorOf("<Node name=\"root\">\n<LCPConstraintSolver/>\n<CGImplicit/>\n</Node>");
-    EXPECT_NE(e.find("scene.xml:2: error: /root/LCPConstraintSolver: unknown component <LCPConstraintSolver>: a SOFA "
+    const std::string e = errorOf("<Node name=\"root\">\n<PrecomputedConstraintCorrection/>\n<CGImplicit/>\n</Node>");
+    EXPECT_NE(e.find("scene.xml:2: error: /root/PrecomputedConstraintCorrection: unknown component "
+                     "<PrecomputedConstraintCorrection>: a SOFA "
                      "component flexgraph does not provide"),
               std::string::npos)
         << e;

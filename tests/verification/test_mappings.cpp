@@ -501,7 +501,8 @@ TEST(DistanceMappingPendulum, KeepsItsLength) {
 }
 
 // A mass on a mapped state is J^T M J: point masses on a rigid body give its
-// mass, static moment and inertia about the frame's origin.
+// mass, static moment and inertia about the frame's origin (the points given
+// in world coordinates).
 TEST(MappedMass, PointMassesOnARigidBodyGiveItsInertia) {
     auto sim = test::makeSimulation(R"(
 <Node name="root">
@@ -509,7 +510,7 @@ TEST(MappedMass, PointMassesOnARigidBodyGiveItsInertia) {
   <MechanicalObject template="Rigid3d" name="body" position="0.5 0 0 0 0 0.3826834 0.9238795"/>
   <Node name="points">
     <MechanicalObject position="1 0 0  0 1 0  0.3 0.2 1"/>
-    <RigidMapping/>
+    <RigidMapping globalToLocalCoords="true"/>
     <UniformMass vertexMass="0.7"/>
   </Node>
 </Node>)");

@@ -1,4 +1,4 @@
-<!-- expect: unknown component <LCPConstraintSolver>: a SOFA component flexgraph does not provide -->
+<!-- expect: unknown component <PrecomputedConstraintCorrection>: a SOFA component flexgraph does not provide -->
 <Node name="root">
-  <LCPConstraintSolver maxIt="1000"/>
+  <PrecomputedConstraintCorrection recompute="true"/>
 </Node>

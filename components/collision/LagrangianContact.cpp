@@ -1,0 +1,186 @@
+#include "components/collision/LagrangianContact.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "components/collision/PrimitiveDistance.h"
+#include "framework/core/Error.h"
+#include "framework/mechanics/MechanicalState.h"
+
+namespace flexgraph {
+
+using namespace collision;
+
+LagrangianContact::LagrangianContact(const Component& pipeline, std::vector<const CollisionModel*> models,
+                                     const ContactDistances& distances, double mu)
+    : owner_(pipeline)
+    , models_(std::move(models))
+    , distances_(distances)
+    , mu_(mu) {
+    const double margin = 0.5 * std::max(distances_.alarm, distances_.contact);
+    for (std::size_t m = 0; m < models_.size(); ++m) {
+        geometry_.models.push_back(std::make_unique<ModelGeometry>(margin));
+        trianglesAt_.emplace_back(models_[m]->pointCount());
+        const auto& triangles = models_[m]->triangles();
+        for (std::size_t t = 0; t < triangles.size(); ++t)
+            for (Index p : triangles[t])
+                trianglesAt_.back()[p].push_back(static_cast<int>(t));
+    }
+    // SOFA's rule: one state's models meet only under selfCollision;
+    // others unless they share a group; two static models never.
+    for (int a = 0; a < static_cast<int>(models_.size()); ++a)
+        for (int b = a; b < static_cast<int>(models_.size()); ++b) {
+            const CollisionModel& ma = *models_[static_cast<std::size_t>(a)];
+            const CollisionModel& mb = *models_[static_cast<std::size_t>(b)];
+            if (ma.isStatic() && mb.isStatic())
+                continue;
+            const bool oneState = &ma.state() == &mb.state();
+            if (oneState ? !(ma.selfCollision() && mb.selfCollision()) : ma.sharesGroupWith(mb))
+                continue;
+            if (a == b && !ma.selfCollision())
+                continue;
+            pairs_.push_back({a, b});
+        }
+}
+
+LagrangianContact::~LagrangianContact() = default;
+
+void LagrangianContact::readPositions() {
+    for (std::size_t m = 0; m < models_.size(); ++m) {
+        const CollisionModel& model = *models_[m];
+        ModelGeometry& g = *geometry_.models[m];
+        const std::size_t n = model.pointCount();
+        g.x.resize(n);
+        g.dof.assign(n, -1);
+        if (model.isStatic()) {
+            std::copy(model.staticPositions().begin(), model.staticPositions().end(), g.x.begin());
+            continue;
+        }
+        const MechanicalState& s = model.state();
+        coords_.resize(static_cast<std::size_t>(s.coordCount()));
+        s.writePositions(coords_.data());
+        const int stride = coordSize(s.kind());
+        for (std::size_t i = 0; i < n; ++i)
+            g.x[i] = Vec3(coords_[stride * i], coords_[stride * i + 1], coords_[stride * i + 2]);
+    }
+}
+
+void LagrangianContact::beginConstraintStep() {
+    readPositions();
+    const double alarm = distances_.discrete ? 0.0 : std::max(distances_.alarm, distances_.contact);
+    for (std::size_t m = 0; m < models_.size(); ++m)
+        buildBoxes(*models_[m], *geometry_.models[m], 0.5 * alarm, nullptr);
+    contacts_.clear();
+    PairVertices<4> v;
+    int count = 0;
+    for (const ModelPair& mp : pairs_) {
+        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
+        const Side a{models_[ia], geometry_.models[ia].get(), nullptr, mp.a};
+        const Side b{models_[ib], geometry_.models[ib].get(), nullptr, mp.b};
+        if (!a.geometry->bounds.overlaps(b.geometry->bounds))
+            continue;
+        const bool oneBody = &a.model->state() == &b.model->state();
+        try {
+            forEachCandidate(a, b, mp.a == mp.b, geometry_.pairs,
+                             [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
+                                 if (!candidateVertices(kind, s, i, o, j, oneBody, v, count))
+                                     return;
+                                 if (kind == PairKind::PointTriangle && leftToNeighbour(v, j, o.index))
+                                     return;
+                                 const Eigen::Vector4d c = closestCoefficients(kind, v);
+                                 Vec3 r = Vec3::Zero();
+                                 for (int k = 0; k < count; ++k)
+                                     r += c[k] * v.x(k);
+                                 const double distance = r.norm();
+                                 if (!(distance > 0) || distance - v.thickness >= alarm)
+                                     return;
+                                 Contact contact;
+                                 contact.count = count;
+                                 for (int k = 0; k < count; ++k) {
+                                     contact.model[static_cast<std::size_t>(k)] = v.model[static_cast<std::size_t>(k)];
+                                     contact.point[static_cast<std::size_t>(k)] = v.index[static_cast<std::size_t>(k)];
+                                 }
+                                 contact.c = c;
+                                 contact.n = r / distance;
+                                 // Tangents: any orthonormal pair across n.
+                                 const Vec3 helper = std::abs(contact.n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+                                 contact.t1 = contact.n.cross(helper).normalized();
+                                 contact.t2 = contact.n.cross(contact.t1);
+                                 contact.r0 = r;
+                                 contact.target = v.thickness + (distances_.discrete ? 0.0 : distances_.contact);
+                                 contacts_.push_back(contact);
+                             });
+        } catch (const std::length_error& e) {
+            throw SceneError(owner_.location(), owner_.path(),
+                             "between " + a.model->path() + " and " + b.model->path() + ": " + e.what() +
+                                 "; lower the intersection's distances");
+        }
+    }
+}
+
+bool LagrangianContact::leftToNeighbour(const PairVertices<4>& v, int triangle, int model) const {
+    const Vec3 p = v.x(0);
+    const TriangleClosest own = closestOnTriangle(p, v.x(1), v.x(2), v.x(3));
+    // The vertices of the nearest feature (an edge or a vertex on the boundary).
+    std::array<Index, 3> feature{};
+    int featureSize = 0;
+    for (int k = 0; k < 3; ++k)
+        if (own.weights[k] > 0)
+            feature[static_cast<std::size_t>(featureSize++)] = v.index[static_cast<std::size_t>(k + 1)];
+    if (featureSize == 3)
+        return false; // nearest inside the face
+    const double distance = (p - own.point).norm();
+    const CollisionModel& m = *models_[static_cast<std::size_t>(model)];
+    const ModelGeometry& g = *geometry_.models[static_cast<std::size_t>(model)];
+    for (int other : trianglesAt_[static_cast<std::size_t>(model)][feature[0]]) {
+        if (other == triangle)
+            continue;
+        const Triangle& t = m.triangles()[static_cast<std::size_t>(other)];
+        const auto holds = [&](Index x) {
+            return t[0] == x || t[1] == x || t[2] == x;
+        };
+        if (featureSize == 2 && !holds(feature[1]))
+            continue;
+        const double d = (p - closestOnTriangle(p, g.x[t[0]], g.x[t[1]], g.x[t[2]]).point).norm();
+        // Nearer, or as near and first: the neighbour's pair holds the point.
+        if (d < distance * (1 - 1e-12) || (d <= distance * (1 + 1e-12) && other < triangle))
+            return true;
+    }
+    return false;
+}
+
+Vec3 LagrangianContact::pairVector(const Contact& contact) const {
+    Vec3 r = Vec3::Zero();
+    for (int k = 0; k < contact.count; ++k)
+        r += contact.c[k] * geometry_.models[static_cast<std::size_t>(contact.model[static_cast<std::size_t>(k)])]
+                                ->x[contact.point[static_cast<std::size_t>(k)]];
+    return r;
+}
+
+void LagrangianContact::buildConstraints(ConstraintProblem& problem) {
+    if (contacts_.empty())
+        return;
+    readPositions(); // the free motion's
+    const bool friction = mu_ > 0;
+    for (const Contact& contact : contacts_) {
+        const int row = problem.addBlock(friction ? ConstraintLaw::FrictionContact : ConstraintLaw::Unilateral,
+                                         friction ? 3 : 1, mu_, owner_);
+        const Vec3 r = pairVector(contact);
+        const std::array<Vec3, 3> directions{contact.n, contact.t1, contact.t2};
+        for (int d = 0; d < (friction ? 3 : 1); ++d)
+            for (int k = 0; k < contact.count; ++k) {
+                const CollisionModel& model =
+                    *models_[static_cast<std::size_t>(contact.model[static_cast<std::size_t>(k)])];
+                if (!model.isStatic())
+                    problem.addPointEntry(row + d, model.state(), contact.point[static_cast<std::size_t>(k)],
+                                          contact.c[k] * directions[static_cast<std::size_t>(d)]);
+            }
+        problem.setViolation(row, contact.n.dot(r) - contact.target);
+        if (friction) {
+            problem.setViolation(row + 1, contact.t1.dot(r - contact.r0));
+            problem.setViolation(row + 2, contact.t2.dot(r - contact.r0));
+        }
+    }
+}
+
+} // namespace flexgraph

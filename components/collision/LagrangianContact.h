@@ -1,0 +1,76 @@
+#pragma once
+/// LagrangianContact: the FrictionContactConstraint response of a
+/// CollisionPipeline, SOFA's contact of the Lagrangian route
+/// (FreeMotionAnimationLoop, ConstraintProblem.h).
+///
+/// At each step start, at the current positions, the primitive pairs of the
+/// pipeline's models (the same pairs as SurfaceContact's, found in btDbvt
+/// trees) nearer than the alarm distance become contacts. Each freezes its
+/// closest points' coefficients c (r = sum c_i x_i, the vector between
+/// them), its normal n = r / |r| and two tangents t1, t2. After the free
+/// motion a contact is one FrictionContact block (Unilateral when mu = 0):
+///     normal   n . r_free - (d_c + thickness) >= 0   (Signorini)
+///     tangents t . (r_free - r_0)                   (Coulomb, mu)
+/// the tangent rows being the free motion's relative sliding, as in SOFA's
+/// UnilateralLagrangianConstraint. A point nearest to a triangle's edge or
+/// vertex is left to the neighbouring triangle sharing that feature when
+/// the neighbour is nearer (SOFA's LocalMinDistance filters such pairs by
+/// cones): on a flat surface a point beside one triangle and above the
+/// next must be held along the next one's normal, not pushed sideways. Its rows carry c_i n (c_i t) on the
+/// vertices of the moving models; static models do not move.
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "components/collision/CollisionModel.h"
+#include "components/collision/ContactPairs.h"
+#include "framework/lagrangian/LagrangianConstraint.h"
+
+namespace flexgraph {
+
+class LagrangianContact final : public LagrangianConstraint {
+public:
+    /// `models`: every model of the pipeline; `mu`: Coulomb's coefficient.
+    LagrangianContact(const Component& pipeline, std::vector<const CollisionModel*> models,
+                      const ContactDistances& distances, double mu);
+    ~LagrangianContact() override;
+
+    void beginConstraintStep() override;
+    void buildConstraints(ConstraintProblem& problem) override;
+    const Component& owner() const override { return owner_; }
+
+    /// Contacts found at the last step start.
+    std::size_t contactCount() const { return contacts_.size(); }
+
+private:
+    struct Contact {
+        int count = 0;              ///< vertices (2, 3 or 4)
+        std::array<int, 4> model{}; ///< into models_
+        std::array<Index, 4> point{};
+        Eigen::Vector4d c = Eigen::Vector4d::Zero();
+        Vec3 n, t1, t2, r0;
+        double target = 0; ///< d_c + thickness (m)
+    };
+    /// Whether a point-triangle candidate is left to a neighbouring triangle
+    /// of the same model (see above): v = (point, triangle's vertices).
+    bool leftToNeighbour(const collision::PairVertices<4>& v, int triangle, int model) const;
+    /// Every moving model's positions from its state (static ones keep theirs).
+    void readPositions();
+    Vec3 pairVector(const Contact& contact) const;
+
+    const Component& owner_;
+    std::vector<const CollisionModel*> models_;
+    struct ModelPair {
+        int a = 0, b = 0;
+    };
+    std::vector<ModelPair> pairs_;
+    ContactDistances distances_;
+    double mu_ = 0;
+    collision::Geometry geometry_;
+    std::vector<double> coords_;
+    std::vector<Contact> contacts_;
+    std::vector<std::vector<std::vector<int>>> trianglesAt_; ///< per model, per point: its triangles
+};
+
+} // namespace flexgraph

@@ -1,0 +1,160 @@
+/// SOFA's constraint solvers, all by projected block Gauss-Seidel
+/// (ProjectedGaussSeidel.h):
+///   BlockGaussSeidelConstraintSolver (GenericConstraintSolver,
+///   UnbuiltGaussSeidelConstraintSolver: the same iterates; SOFA's unbuilt
+///   variant only avoids forming W), NNCGConstraintSolver (the sweeps
+///   accelerated as nonlinear conjugate gradients) and LCPConstraintSolver,
+///   whose friction coefficient replaces the contacts' own.
+
+#include "components/lagrangian/ProjectedGaussSeidel.h"
+#include "framework/core/Messages.h"
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+
+namespace flexgraph {
+
+namespace {
+
+Rule<bool> mustBeFalse(const char* why) {
+    return {"must be 0", [why](const bool& v) {
+                return v ? std::string(why) : std::string();
+            }};
+}
+
+/// The fields every Gauss-Seidel solver has, and the solve.
+class GaussSeidelSolverBase : public ConstraintSolver {
+public:
+    Data<unsigned> d_maxIterations{this, "maxIterations", 1000, "most Gauss-Seidel sweeps per step",
+                                   rules::positive<unsigned>()};
+    Data<double> d_tolerance{this, "tolerance", 1e-3,
+                             "a sweep that changes the constraints' displacements by less than this in total "
+                             "(sum of W_ii |d lambda_i|, m) ends the solve",
+                             rules::positive<double>()};
+    Data<int> d_iterationsDone{this, "currentIterations", 0, "the last solve's sweeps", {}, BaseData::Kind::Output};
+    Data<double> d_errorDone{this, "currentError",        0.0, "the last solve's last sweep change (m)",
+                             {},   BaseData::Kind::Output};
+    Data<int> d_constraintsDone{this, "currentNumConstraints", 0, "the last solve's constraint rows",
+                                {},   BaseData::Kind::Output};
+
+    ConstraintSolveReport solve(ConstraintProblem& problem) override {
+        const ConstraintSolveReport report = kernel_.solve(problem, settings());
+        d_iterationsDone.setValue(report.iterations);
+        d_errorDone.setValue(report.error);
+        d_constraintsDone.setValue(problem.rowCount());
+        if (!report.converged && d_printLog.value())
+            messages::emit({Severity::Warning, location(), path(),
+                            "not converged in " + std::to_string(report.iterations) + " sweeps (change " +
+                                text::formatDouble(report.error) + " m)"});
+        return report;
+    }
+
+protected:
+    virtual GaussSeidelSettings settings() const {
+        GaussSeidelSettings s;
+        s.maxIterations = static_cast<int>(d_maxIterations.value());
+        s.tolerance = d_tolerance.value();
+        return s;
+    }
+
+private:
+    ProjectedGaussSeidel kernel_;
+};
+
+/// SOFA's ProjectedGaussSeidel family: BlockGaussSeidel, its aliases, NNCG.
+class BlockGaussSeidelConstraintSolver : public GaussSeidelSolverBase {
+public:
+    Data<double> d_regularization{this, "regularizationTerm", 0.0,
+                                  "added to the diagonal of W (m/N): makes redundant constraints solvable",
+                                  rules::nonNegative<double>()};
+    Data<bool> d_svd{this, "useSVDForRegularization", false,
+                     "instead, raise W's singular values below regularizationTerm to it (W's eigenvalues: it is "
+                     "symmetric)"};
+    Data<double> d_sor{this, "sor", 1.0, "successive over-relaxation omega of each update", rules::inRange(0.0, 2.0)};
+    Data<bool> d_scaleTolerance{this, "scaleTolerance", true,
+                                "multiply the tolerance by the number of constraint blocks (SOFA's default)"};
+    Data<bool> d_allVerified{this, "allVerified", false,
+                             "stop only when every block's change is below the tolerance (unscaled)"};
+    Data<bool> d_computeForces{this, "computeConstraintForces", false,
+                               "SOFA exports the constraint forces; flexgraph always has them (the run summary)"};
+    Data<bool> d_graphs{this, "computeGraphs", false,
+                        "SOFA records error and force graphs for its GUI; flexgraph does not (noted)"};
+    Data<std::string> d_method{
+        this, "resolutionMethod", "ProjectedGaussSeidel",
+        "GenericConstraintSolver's method: ProjectedGaussSeidel, UnbuiltGaussSeidel (the "
+        "same iterates) or NonsmoothNonlinearConjugateGradient",
+        rules::oneOf({"ProjectedGaussSeidel", "UnbuiltGaussSeidel", "NonsmoothNonlinearConjugateGradient"})};
+    Data<bool> d_multithreading{this, "multithreading", false,
+                                "SOFA builds W in parallel threads; the result is the same"};
+
+    BlockGaussSeidelConstraintSolver() { addAlias(d_maxIterations, "maxIt"); }
+
+protected:
+    GaussSeidelSettings settings() const override {
+        GaussSeidelSettings s = GaussSeidelSolverBase::settings();
+        s.regularization = d_regularization.value();
+        s.svdRegularization = d_svd.value();
+        s.sor = d_sor.value();
+        s.scaleTolerance = d_scaleTolerance.value();
+        s.allVerified = d_allVerified.value();
+        s.nonlinearCG = d_method.value() == "NonsmoothNonlinearConjugateGradient";
+        return s;
+    }
+};
+
+class NNCGConstraintSolver final : public BlockGaussSeidelConstraintSolver {
+protected:
+    GaussSeidelSettings settings() const override {
+        GaussSeidelSettings s = BlockGaussSeidelConstraintSolver::settings();
+        s.nonlinearCG = true;
+        return s;
+    }
+};
+
+class LCPConstraintSolver final : public GaussSeidelSolverBase {
+public:
+    Data<double> d_mu{this, "mu", 0.6, "Coulomb's friction coefficient of every contact (it replaces theirs)",
+                      rules::nonNegative<double>()};
+    Data<bool> d_buildLcp{this, "build_lcp", true,
+                          "SOFA may solve without forming W; flexgraph always forms it, which gives the same result"};
+    Data<bool> d_initialGuess{this, "initial_guess", true,
+                              "SOFA starts from the last step's forces; flexgraph starts from zero (the solution "
+                              "is the same to the tolerance)"};
+    Data<bool> d_multiGrid{this, "multi_grid", false, "SOFA's multigrid contact solve (not supported)",
+                           mustBeFalse("multi_grid is not supported")};
+
+    LCPConstraintSolver() { addAlias(d_maxIterations, "maxIt"); }
+
+    ConstraintSolveReport solve(ConstraintProblem& problem) override {
+        for (const ConstraintBlock& b : problem.blocks())
+            if (b.law == ConstraintLaw::Bilateral)
+                throw SceneError(b.owner->location(), b.owner->path(),
+                                 "LCPConstraintSolver " + path() +
+                                     " solves contacts only; use BlockGaussSeidelConstraintSolver for "
+                                     "bilateral constraints");
+        return GaussSeidelSolverBase::solve(problem);
+    }
+
+protected:
+    GaussSeidelSettings settings() const override {
+        GaussSeidelSettings s = GaussSeidelSolverBase::settings();
+        s.mu = d_mu.value();
+        return s;
+    }
+};
+
+const bool registeredBlock = registerComponent<BlockGaussSeidelConstraintSolver>(
+    {.tag = "BlockGaussSeidelConstraintSolver",
+     .description = "Lagrangian constraints by projected block Gauss-Seidel (contacts with Coulomb friction, "
+                    "bilateral constraints)",
+     .aliases = {"GenericConstraintSolver", "UnbuiltGaussSeidelConstraintSolver",
+                 "ProjectedGaussSeidelConstraintSolver"}});
+const bool registeredNncg = registerComponent<NNCGConstraintSolver>(
+    {.tag = "NNCGConstraintSolver",
+     .description = "Lagrangian constraints by Gauss-Seidel sweeps accelerated as nonsmooth nonlinear conjugate "
+                    "gradients (Silcowitz et al. 2010)"});
+const bool registeredLcp = registerComponent<LCPConstraintSolver>(
+    {.tag = "LCPConstraintSolver",
+     .description = "Contacts with Coulomb friction by nonlinear Gauss-Seidel, one friction coefficient for all"});
+
+} // namespace
+} // namespace flexgraph

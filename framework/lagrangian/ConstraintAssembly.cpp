@@ -1,0 +1,212 @@
+#include "framework/lagrangian/ConstraintAssembly.h"
+
+#include "framework/core/Error.h"
+#include "framework/lagrangian/ConstraintCorrection.h"
+#include "framework/mechanics/MechanicalState.h"
+#include "framework/solvers/OdeSolver.h"
+
+namespace flexgraph {
+
+ConstraintAssembly::ConstraintAssembly(const CompiledScene& scene) {
+    for (const auto& system : scene.systems) {
+        const int index = static_cast<int>(parts_.size());
+        parts_.push_back({});
+        parts_.back().system = system.get();
+        for (const MechanicalState* s : system->states)
+            partOf_[s] = index;
+        for (const Mapping* m : system->mappedSpace().mappings())
+            if (const MechanicalState* s = m->outputState())
+                partOf_[s] = index;
+    }
+    rowBuffers_.resize(parts_.size());
+}
+
+void ConstraintAssembly::assemble(ConstraintProblem& problem, double h) {
+    for (Part& part : parts_)
+        part.touched = false;
+    for (const ConstraintEntry& e : problem.entries()) {
+        const auto it = partOf_.find(e.state);
+        if (it == partOf_.end())
+            continue;
+        Part& part = parts_[static_cast<std::size_t>(it->second)];
+        if (part.touched)
+            continue;
+        if (part.system->corrections.empty()) {
+            const ConstraintBlock* block = nullptr;
+            for (const ConstraintBlock& b : problem.blocks())
+                if (e.row >= b.firstRow && e.row < b.firstRow + b.size)
+                    block = &b;
+            throw SceneError(block->owner->location(), block->owner->path(),
+                             "constrains " + e.state->path() + ", whose solver " + part.system->solver->path() +
+                                 " has no constraint correction; add one to its node "
+                                 "(<UncoupledConstraintCorrection/> or <LinearSolverConstraintCorrection/>)");
+        }
+        part.touched = true;
+        part.system->gather(part.q, part.v);
+    }
+    buildRows(problem);
+    requireCoverage(problem);
+    prepareCorrections(h);
+    assembleCompliance(problem);
+}
+
+void ConstraintAssembly::scatter(const ConstraintEntry& e, Part& part, DofVector& dense) const {
+    const MechanicalSystem& system = *part.system;
+    if (!system.mappedSpace().isMapped(*e.state)) {
+        dense[e.state->layout().dofOffset + e.dof] += e.value;
+        return;
+    }
+    // J^T of the unit entry, through the whole mapping chain at q_free.
+    const MappedSpace& space = system.mappedSpace();
+    MappedSpace::Workspace& ws = space.workspace();
+    space.extend(part.q, space.allMappings(), ws);
+    space.clearForces(space.allMappings(), ws);
+    ws.f[e.state->layout().dofOffset + e.dof] = e.value;
+    space.pullBack(space.allMappings(), ws);
+    dense += ws.f.head(system.dofCount());
+}
+
+void ConstraintAssembly::buildRows(const ConstraintProblem& problem) {
+    for (std::size_t p = 0; p < parts_.size(); ++p) {
+        Part& part = parts_[p];
+        part.rows.clear();
+        part.h.clear();
+        if (part.touched)
+            rowBuffers_[p].setZero(part.system->dofCount());
+    }
+    // Entries row by row (a constraint writes each row's entries together).
+    const std::vector<ConstraintEntry>& entries = problem.entries();
+    std::size_t e = 0;
+    while (e < entries.size()) {
+        const int row = entries[e].row;
+        std::size_t end = e;
+        while (end < entries.size() && entries[end].row == row)
+            ++end;
+        for (; e < end; ++e) {
+            const auto it = partOf_.find(entries[e].state);
+            if (it == partOf_.end())
+                continue;
+            Part& part = parts_[static_cast<std::size_t>(it->second)];
+            if (part.rows.empty() || part.rows.back() != row) {
+                part.rows.push_back(row);
+                part.h.emplace_back();
+            }
+            scatter(entries[e], part, rowBuffers_[static_cast<std::size_t>(it->second)]);
+        }
+        // Each touched part's dense row becomes sparse, and is cleared.
+        for (std::size_t p = 0; p < parts_.size(); ++p) {
+            Part& part = parts_[p];
+            if (part.rows.empty() || part.rows.back() != row || !part.h.back().empty())
+                continue;
+            DofVector& dense = rowBuffers_[p];
+            for (int i = 0; i < dense.size(); ++i)
+                if (dense[i] != 0) {
+                    part.h.back().emplace_back(i, dense[i]);
+                    dense[i] = 0;
+                }
+        }
+    }
+}
+
+void ConstraintAssembly::requireCoverage(const ConstraintProblem& problem) const {
+    for (const Part& part : parts_) {
+        if (!part.touched || part.system->corrections.front()->coveredState() == nullptr)
+            continue;
+        for (std::size_t i = 0; i < part.rows.size(); ++i)
+            for (const auto& [dof, value] : part.h[i]) {
+                const MechanicalState* s = part.system->stateOfDof(dof);
+                bool covered = false;
+                for (const ConstraintCorrection* c : part.system->corrections)
+                    covered = covered || c->coveredState() == s;
+                if (covered)
+                    continue;
+                const ConstraintBlock* block = nullptr;
+                for (const ConstraintBlock& b : problem.blocks())
+                    if (part.rows[i] >= b.firstRow && part.rows[i] < b.firstRow + b.size)
+                        block = &b;
+                throw SceneError(block->owner->location(), block->owner->path(),
+                                 "moves " + s->path() +
+                                     ", which no constraint correction covers; add one to its "
+                                     "node (<UncoupledConstraintCorrection/>)");
+            }
+    }
+}
+
+void ConstraintAssembly::prepareCorrections(double h) {
+    for (Part& part : parts_)
+        if (part.touched)
+            for (ConstraintCorrection* c : part.system->corrections)
+                c->prepare(*part.system, part.q, h);
+}
+
+void ConstraintAssembly::applyCompliance(Part& part, DofVector& dq, DofVector* dv, double h) {
+    dq.setZero(part.system->dofCount());
+    if (dv != nullptr)
+        dv->setZero(part.system->dofCount());
+    for (ConstraintCorrection* c : part.system->corrections) {
+        if (dv == nullptr && part.system->corrections.size() == 1) {
+            c->addCompliance(part.force, dq);
+            return;
+        }
+        part.single.setZero(part.system->dofCount());
+        c->addCompliance(part.force, part.single);
+        dq += part.single;
+        if (dv != nullptr)
+            *dv += c->velocityFactor(h) * part.single;
+    }
+}
+
+void ConstraintAssembly::assembleCompliance(ConstraintProblem& problem) {
+    const int m = problem.rowCount();
+    Eigen::MatrixXd& w = problem.compliance();
+    w.setZero(m, m);
+    for (Part& part : parts_) {
+        if (!part.touched)
+            continue;
+        MechanicalSystem& system = *part.system;
+        const int n = system.dofCount();
+        for (std::size_t i = 0; i < part.rows.size(); ++i) {
+            // column = P C P^T H_i^T: the motion that a unit multiplier of row i causes.
+            part.force.setZero(n);
+            for (const auto& [dof, value] : part.h[i])
+                part.force[dof] += value;
+            system.reduce(part.q, part.force);
+            applyCompliance(part, part.column, nullptr, 0);
+            system.expand(part.q, part.column);
+            for (std::size_t j = 0; j < part.rows.size(); ++j) {
+                double sum = 0;
+                for (const auto& [dof, value] : part.h[j])
+                    sum += value * part.column[dof];
+                w(part.rows[j], part.rows[i]) += sum;
+            }
+            for (const ConstraintCorrection* c : system.corrections)
+                w(part.rows[i], part.rows[i]) += c->regularization();
+        }
+    }
+    // Symmetric up to round-off; make it exactly so for the solvers.
+    w = 0.5 * (w + w.transpose()).eval();
+}
+
+void ConstraintAssembly::correct(const ConstraintProblem& problem, double h) {
+    const Eigen::VectorXd& lambda = problem.lambda();
+    for (Part& part : parts_) {
+        if (!part.touched)
+            continue;
+        MechanicalSystem& system = *part.system;
+        part.force.setZero(system.dofCount());
+        for (std::size_t i = 0; i < part.rows.size(); ++i)
+            for (const auto& [dof, value] : part.h[i])
+                part.force[dof] += value * lambda[part.rows[i]];
+        system.reduce(part.q, part.force);
+        applyCompliance(part, part.dq, &part.dv, h);
+        system.expand(part.q, part.dq);
+        system.expand(part.q, part.dv);
+        system.retract(part.q, part.dq, 1.0, part.corrected);
+        part.v += part.dv;
+        system.zeroFixed(part.v);
+        part.q.q.swap(part.corrected.q);
+        system.publish(part.q, part.v);
+    }
+}
+
+} // namespace flexgraph

@@ -1,0 +1,62 @@
+#pragma once
+/// The systems' side of a FreeMotionAnimationLoop step: carries the rows of
+/// a ConstraintProblem from the constraints' states to the independent DOFs
+/// of the systems that animate them (through the mappings' Jacobians J^T,
+/// at the free configuration), builds W = sum_s H_s C_s H_s^T with each
+/// system's ConstraintCorrection, and after the solve moves each system by
+/// dq_s = C_s H_s^T lambda and its velocities by velocityFactor dq_s.
+///
+/// Entries on states that no ODE solver animates (obstacles) are dropped:
+/// such a body does not move.
+
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "framework/lagrangian/ConstraintProblem.h"
+#include "framework/mechanics/SystemBuilder.h"
+
+namespace flexgraph {
+
+class ConstraintAssembly {
+public:
+    explicit ConstraintAssembly(const CompiledScene& scene);
+
+    /// H_s, the corrections' preparation and W, at the states' free
+    /// positions (the systems' published values). Throws SceneError when a
+    /// constrained system has no constraint correction, or it fails.
+    void assemble(ConstraintProblem& problem, double h);
+    /// Applies lambda and publishes the corrected systems.
+    void correct(const ConstraintProblem& problem, double h);
+
+private:
+    using SparseRow = std::vector<std::pair<int, double>>; ///< (independent DOF, coefficient)
+
+    struct Part {
+        MechanicalSystem* system = nullptr;
+        Configuration q;                         ///< the free configuration
+        Configuration corrected;                 ///< q after the correction
+        DofVector v;                             ///< the free velocities
+        std::vector<int> rows;                   ///< the problem's rows on this system, ascending
+        std::vector<SparseRow> h;                ///< each one's coefficients
+        DofVector force, dq, dv, column, single; ///< work vectors (dofCount)
+        bool touched = false;
+    };
+
+    /// Adds `e` to the row being built on its system's independent DOFs.
+    void scatter(const ConstraintEntry& e, Part& part, DofVector& dense) const;
+    void buildRows(const ConstraintProblem& problem);
+    /// Every DOF a row moves is covered by a correction of its system.
+    void requireCoverage(const ConstraintProblem& problem) const;
+    void prepareCorrections(double h);
+    /// dq = sum of the corrections' C part.force and, if asked, dv = sum of
+    /// their velocity factors times their parts.
+    void applyCompliance(Part& part, DofVector& dq, DofVector* dv, double h);
+    void assembleCompliance(ConstraintProblem& problem);
+
+    std::vector<Part> parts_;
+    std::unordered_map<const MechanicalState*, int> partOf_; ///< every solved state (mapped ones too)
+    std::vector<DofVector> rowBuffers_;                      ///< one dense row per part, reused
+};
+
+} // namespace flexgraph

@@ -1,0 +1,25 @@
+#pragma once
+/// A constraint solver finds the multipliers lambda of one step's
+/// ConstraintProblem: delta = delta_free + W lambda under each block's law.
+
+#include "framework/core/Component.h"
+#include "framework/lagrangian/ConstraintProblem.h"
+
+namespace flexgraph {
+
+struct ConstraintSolveReport {
+    int iterations = 0;
+    double error = 0; ///< the solver's last change measure (m)
+    bool converged = false;
+};
+
+class ConstraintSolver : public Component {
+public:
+    /// Solves `problem` (its compliance and violations set, its lambda the
+    /// start guess). Throws ComponentError on a block law it cannot solve.
+    virtual ConstraintSolveReport solve(ConstraintProblem& problem) = 0;
+
+    void compileInto(SystemBuilder& builder) override;
+};
+
+} // namespace flexgraph

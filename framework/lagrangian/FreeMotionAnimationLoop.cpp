@@ -1,0 +1,104 @@
+/// FreeMotionAnimationLoop: SOFA's animation loop for Lagrangian constraints
+/// (contacts with friction, attachments). Each step:
+///   1. the controllers, and every constraint's detection at the current
+///      positions (contacts, their normals);
+///   2. the free motion: every ODE solver's step without the constraints;
+///   3. the constraint problem at the free positions (ConstraintProblem.h),
+///      its compliance W from the constraint corrections, and its
+///      multipliers from the scene's constraint solver;
+///   4. the correction q = q_free + C H^T lambda, v = v_free + dq / h.
+/// Without any constraint row a step is the default loop's.
+
+#include <memory>
+
+#include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
+#include "framework/io/ResultReporter.h"
+#include "framework/lagrangian/ConstraintAssembly.h"
+#include "framework/lagrangian/ConstraintSolver.h"
+#include "framework/lagrangian/LagrangianConstraint.h"
+#include "framework/mechanics/Controller.h"
+#include "framework/simulation/AnimationLoop.h"
+#include "framework/simulation/Simulation.h"
+
+namespace flexgraph {
+
+namespace {
+
+Rule<bool> mustBeFalse(const char* why) {
+    return {"must be 0", [why](const bool& v) {
+                return v ? std::string(why) : std::string();
+            }};
+}
+
+class FreeMotionAnimationLoop final : public AnimationLoop, public ResultReporter {
+public:
+    Data<bool> d_parallelODESolving{this, "parallelODESolving", false,
+                                    "compute the free motions of the independent systems in parallel "
+                                    "threads; results are the same as in sequence"};
+    Data<bool> d_parallelCollision{this, "parallelCollisionDetectionAndFreeMotion", false,
+                                   "SOFA overlaps detection with the free motion; flexgraph detects first, "
+                                   "which gives the same result"};
+    Data<bool> d_velocityFirst{
+        this, "solveVelocityConstraintFirst", false,
+        "SOFA's separate velocity-level solve before the position one (not supported: flexgraph corrects "
+        "positions and velocities together from the position-level solve)",
+        mustBeFalse("solveVelocityConstraintFirst is not supported: flexgraph solves the constraints at the "
+                    "position level only, and corrects positions and velocities together")};
+
+    void step(Simulation& sim, double dt) override {
+        const CompiledScene& scene = sim.compiled();
+        const StepInfo begin = sim.stepInfo(dt);
+        for (Controller* c : scene.controllers)
+            c->onBeginStep(begin);
+        for (LagrangianConstraint* c : scene.lagrangianConstraints)
+            c->beginConstraintStep();
+        advanceSystems(sim, dt, d_parallelODESolving.value());
+        problem_.clear();
+        for (LagrangianConstraint* c : scene.lagrangianConstraints)
+            c->buildConstraints(problem_);
+        if (problem_.rowCount() > 0)
+            solveConstraints(sim, dt);
+        sim.advanceClock(dt);
+        const StepInfo end = sim.stepInfo(dt);
+        for (Controller* c : scene.controllers)
+            c->onEndStep(end);
+    }
+
+    bool solvesLagrangianConstraints() const override { return true; }
+
+    /// The last step's constraint solve, for reports.
+    nlohmann::ordered_json result() const override {
+        return {{"constraintRows", problem_.rowCount()},
+                {"solverIterations", lastSolve_.iterations},
+                {"solverError", lastSolve_.error},
+                {"solverConverged", lastSolve_.converged}};
+    }
+
+private:
+    void solveConstraints(Simulation& sim, double dt) {
+        const CompiledScene& scene = sim.compiled();
+        if (scene.constraintSolver == nullptr)
+            throw SceneError(location(), path(),
+                             "the scene has Lagrangian constraints but no constraint solver; add one to the root "
+                             "(<BlockGaussSeidelConstraintSolver/> or <LCPConstraintSolver/>)");
+        if (assembly_ == nullptr)
+            assembly_ = std::make_unique<ConstraintAssembly>(scene);
+        assembly_->assemble(problem_, dt);
+        problem_.lambda().setZero(problem_.rowCount());
+        lastSolve_ = scene.constraintSolver->solve(problem_);
+        assembly_->correct(problem_, dt);
+    }
+
+    ConstraintProblem problem_;
+    std::unique_ptr<ConstraintAssembly> assembly_; ///< built at the first constrained step
+    ConstraintSolveReport lastSolve_;
+};
+
+const bool registered = registerComponent<FreeMotionAnimationLoop>(
+    {.tag = "FreeMotionAnimationLoop",
+     .description = "Each step: free motion of every system, then SOFA's Lagrangian constraint solve and "
+                    "correction (contacts with friction, attachments)"});
+
+} // namespace
+} // namespace flexgraph

@@ -1,0 +1,239 @@
+// SOFA's Lagrangian route (framework/lagrangian, components/lagrangian):
+// free motion, then contact and attachment constraints solved by projected
+// Gauss-Seidel and applied through the constraint corrections.
+//   incline     a stiff block on a plane tilted by 30 degrees (gravity
+//               tilted instead): with mu = 0.3 it slides at
+//               g (sin 30 - mu cos 30), within 1 %; with mu = 0.7 (above
+//               tan 30) it stays; with the exact (LinearSolver...) and the
+//               diagonal (Uncoupled...) corrections;
+//   attachment  a cube hung from a fixed point by BilateralLagrangianConstraint
+//               keeps its corner on the point;
+//   determinism two runs give bit-identical positions;
+//   errors      a constrained body without a correction, Lagrangian contact
+//               under the default loop, bilateral constraints under
+//               LCPConstraintSolver: each a located error.
+// The incline's block is both a deformable one (8 nodes, exact correction)
+// and a rigid frame with mapped corners (diagonal correction).
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "framework/core/Error.h"
+#include "framework/mechanics/MechanicalState.h"
+
+#include "support/TestScene.h"
+
+namespace flexgraph {
+namespace {
+
+constexpr double g = 9.81;
+constexpr double incline = std::numbers::pi / 6; // 30 degrees
+
+/// A 10 cm, 1 kg stiff cube of 8 nodes (125 g each), its correction given.
+std::string deformableBlock(const std::string& correction) {
+    return R"(
+  <Node name="block">
+    <EulerImplicitSolver/> <SparseLDLSolver/>
+    <RegularGridTopology name="grid" n="2 2 2" min="-0.05 -0.05 0.001" max="0.05 0.05 0.101"/>
+    <TetrahedronSetTopologyContainer name="tets"/>
+    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
+    <MechanicalObject name="dofs" position="@grid.position"/>
+    <UniformMass vertexMass="0.125"/>
+    <TetrahedronFEMForceField youngModulus="1e7" poissonRatio="0.3" topology="@tets"/>
+    <PointCollisionModel/>
+    )" + correction +
+           R"(
+  </Node>)";
+}
+
+/// The same cube as one rigid frame (1 kg, a cube's inertia a^2/6 per unit
+/// mass) with its corners mapped (RigidMapping, local coordinates), SOFA's
+/// usual setting for
+/// the diagonal correction.
+std::string rigidBlock(const std::string& correction) {
+    return R"(
+  <Node name="block">
+    <EulerImplicitSolver/> <SparseLDLSolver/>
+    <MechanicalObject name="dofs" template="Rigid3" position="0 0 0.051  0 0 0 1"/>
+    <UniformMass vertexMass="1 1 0.0016667 0 0 0 0.0016667 0 0 0 0.0016667"/>
+    )" + correction +
+           R"(
+    <Node name="corners">
+      <MechanicalObject name="points" position="-0.05 -0.05 -0.05  0.05 -0.05 -0.05  -0.05 0.05 -0.05
+        0.05 0.05 -0.05  -0.05 -0.05 0.05  0.05 -0.05 0.05  -0.05 0.05 0.05  0.05 0.05 0.05"/>
+      <PointCollisionModel/>
+      <RigidMapping/>
+    </Node>
+  </Node>)";
+}
+
+/// The block resting on a static floor at z = 0, 1 mm up (the contact
+/// distance), under gravity tilted by 30 degrees about y.
+std::string blockOnIncline(double mu, const std::string& block, double dt = 0.01,
+                           const std::string& loop = "<FreeMotionAnimationLoop/>") {
+    const std::string gravity = std::to_string(g * std::sin(incline)) + " 0 " + std::to_string(-g * std::cos(incline));
+    return R"(<Node name="root" dt=")" + std::to_string(dt) + R"(" gravity=")" + gravity + R"(">
+  )" + loop +
+           R"(
+  <BlockGaussSeidelConstraintSolver maxIterations="5000" tolerance="1e-13"/>
+  <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
+  <MinProximityIntersection alarmDistance="0.01" contactDistance="0.001"/>
+  <CollisionResponse response="FrictionContactConstraint" responseParams="mu=)" +
+           std::to_string(mu) + R"("/>
+  <Node name="floor">
+    <MechanicalObject position="-2 -1 0  2 -1 0  2 1 0  -2 1 0"/>
+    <MeshTopology triangles="0 1 2  0 2 3"/>
+    <TriangleCollisionModel moving="false" simulated="false"/>
+  </Node>)" +
+           block + R"(
+</Node>)";
+}
+
+const std::string exact = deformableBlock("<LinearSolverConstraintCorrection/>");
+const std::string diagonal = rigidBlock("<UncoupledConstraintCorrection/>");
+
+/// The block's mean velocity (m/s), its momentum over its mass: the
+/// frame's own, or the mean of the nodes' (of equal masses).
+Vec3 meanVelocity(Simulation& sim) {
+    const auto& dofs = test::componentAt<MechanicalState>(sim, "/root/block/dofs");
+    std::vector<double> v(static_cast<std::size_t>(dofs.dofCount()));
+    dofs.writeVelocities(v.data());
+    if (dofs.kind() == StateKind::Rigid3)
+        return Vec3(v[0], v[1], v[2]);
+    Vec3 mean = Vec3::Zero();
+    for (std::size_t i = 0; i < v.size(); i += 3)
+        mean += Vec3(v[i], v[i + 1], v[i + 2]);
+    return mean / static_cast<double>(v.size() / 3);
+}
+
+/// The block's contact points: its nodes, or its mapped corners.
+std::vector<Vec3> contactPoints(Simulation& sim) {
+    const auto& dofs = test::componentAt<MechanicalState>(sim, "/root/block/dofs");
+    if (dofs.kind() == StateKind::Rigid3)
+        return test::componentAt<MechanicalState>(sim, "/root/block/corners/points").centers();
+    return dofs.centers();
+}
+
+double lowestZ(Simulation& sim) {
+    double z = 1;
+    for (const Vec3& x : contactPoints(sim))
+        z = std::min(z, x.z());
+    return z;
+}
+
+void expectSlidingAtCoulombRate(const std::string& correction) {
+    const double mu = 0.3;
+    auto sim = test::makeSimulation(blockOnIncline(mu, correction));
+    const int steps = 50;
+    double lowest = 1;
+    for (int s = 0; s < steps; ++s) {
+        sim->step();
+        lowest = std::min(lowest, lowestZ(*sim));
+    }
+    const double expected = g * (std::sin(incline) - mu * std::cos(incline));
+    const Vec3 v = meanVelocity(*sim);
+    const double measured = v.x() / (steps * sim->dt());
+    std::printf("mu %.1f, %s block: acceleration %.5f m/s^2 (Coulomb: %.5f), normal speed %.2e m/s, lowest "
+                "point %.4e m\n",
+                mu, correction == exact ? "deformable" : "rigid", measured, expected, v.z(), lowest);
+    EXPECT_NEAR(measured, expected, 0.01 * expected);
+    EXPECT_LT(std::abs(v.z()), 1e-3);
+    EXPECT_GT(lowest, 0.0009); // held at the contact distance, 1 mm
+}
+
+TEST(LagrangianContact, BlockSlidesDownAnInclineAtCoulombsRate) {
+    expectSlidingAtCoulombRate(exact);
+}
+
+TEST(LagrangianContact, BlockSlidesAtCoulombsRateWithTheDiagonalCorrection) {
+    expectSlidingAtCoulombRate(diagonal);
+}
+
+TEST(LagrangianContact, BlockStaysOnAnInclineBelowTheFrictionAngle) {
+    for (const std::string& correction : {exact, diagonal}) {
+        auto sim = test::makeSimulation(blockOnIncline(0.7, correction));
+        const std::vector<Vec3> start = contactPoints(*sim);
+        for (int s = 0; s < 50; ++s)
+            sim->step();
+        const std::vector<Vec3> end = contactPoints(*sim);
+        double slip = 0;
+        for (std::size_t i = 0; i < start.size(); ++i)
+            slip = std::max(slip, std::abs(end[i].x() - start[i].x()));
+        std::printf("mu 0.7, %s block: largest slip after 0.5 s %.3e m\n", correction == exact ? "deformable" : "rigid",
+                    slip);
+        EXPECT_LT(slip, 1e-4); // the block's own elastic sag is ~1e-6 m
+    }
+}
+
+TEST(LagrangianContact, RerunsAreBitIdentical) {
+    std::vector<std::vector<Vec3>> runs;
+    for (int run = 0; run < 2; ++run) {
+        auto sim = test::makeSimulation(blockOnIncline(0.3, exact));
+        for (int s = 0; s < 10; ++s)
+            sim->step();
+        runs.push_back(test::componentAt<MechanicalState>(*sim, "/root/block/dofs").centers());
+    }
+    for (std::size_t i = 0; i < runs[0].size(); ++i)
+        EXPECT_EQ(runs[0][i], runs[1][i]) << "point " << i;
+}
+
+/// A soft cube hung by its corner 7 from a fixed point.
+std::string attachedCube() {
+    return R"(<Node name="root" dt="0.01" gravity="0 0 -9.81">
+  <FreeMotionAnimationLoop/> <BlockGaussSeidelConstraintSolver maxIterations="1000" tolerance="1e-14"/>
+  <Node name="anchor"> <MechanicalObject name="point" position="0.05 0.05 0.1"/> </Node>
+  <Node name="cube">
+    <EulerImplicitSolver rayleighMass="1"/> <SparseLDLSolver/>
+    <RegularGridTopology name="grid" n="2 2 2" min="-0.05 -0.05 0" max="0.05 0.05 0.1"/>
+    <TetrahedronSetTopologyContainer name="tets"/>
+    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
+    <MechanicalObject name="dofs" position="@grid.position"/>
+    <UniformMass vertexMass="0.125"/>
+    <TetrahedronFEMForceField youngModulus="1e5" poissonRatio="0.3" topology="@tets"/>
+    <LinearSolverConstraintCorrection/>
+  </Node>
+  <BilateralLagrangianConstraint template="Vec3" object1="@anchor/point" object2="@cube/dofs"
+                                 first_point="0" second_point="7"/>
+</Node>)";
+}
+
+TEST(LagrangianAttachment, HangingCubeKeepsItsCornerOnTheAnchor) {
+    auto sim = test::makeSimulation(attachedCube());
+    double worst = 0;
+    for (int s = 0; s < 100; ++s) {
+        sim->step();
+        const Vec3 corner = test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers()[7];
+        worst = std::max(worst, (corner - Vec3(0.05, 0.05, 0.1)).norm());
+    }
+    const std::vector<Vec3> x = test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers();
+    std::printf("corner's largest distance from the anchor over 1 s: %.2e m; far corner at z = %.4f m\n", worst,
+                x[0].z());
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT(x[0].z(), 0.0); // the cube swung down under its corner
+}
+
+void expectSceneError(const std::string& xml, const std::string& part) {
+    try {
+        auto sim = test::makeSimulation(xml);
+        sim->step();
+        FAIL() << "no error";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+}
+
+TEST(LagrangianErrors, AreLocated) {
+    expectSceneError(blockOnIncline(0.3, deformableBlock("")), "has no constraint correction");
+    expectSceneError(blockOnIncline(0.3, exact, 0.01, "<DefaultAnimationLoop/>"),
+                     "Lagrangian constraints are solved by FreeMotionAnimationLoop");
+    std::string lcp = attachedCube();
+    const std::string gs = R"(<BlockGaussSeidelConstraintSolver maxIterations="1000" tolerance="1e-14"/>)";
+    lcp.replace(lcp.find(gs), gs.size(), "<LCPConstraintSolver/>");
+    expectSceneError(lcp, "solves contacts only");
+}
+
+} // namespace
+} // namespace flexgraph
