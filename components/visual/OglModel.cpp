@@ -282,8 +282,10 @@ private:
         initPositionIndices();
     }
 
-    /// With vertPosIdx, the first vertex of each position: every position
-    /// from 0 to the largest index must be shown by a vertex.
+    /// With vertPosIdx, the first vertex of each position. A position that no
+    /// vertex shows (an OBJ's interior point, in no face) is not drawn; for
+    /// the mapping that writes the model it stands at vertex 0's rest, a
+    /// point every mapping can place.
     void initPositionIndices() {
         positionVertex_.clear();
         const std::vector<Index>& position = d_vertPosIdx.value();
@@ -298,16 +300,14 @@ private:
             throw ComponentError("vertPosIdx names position " + std::to_string(largest) + ", but " +
                                  std::to_string(position.size()) + " vertices can show positions 0 to " +
                                  std::to_string(position.size() - 1) + " only");
-        const Index count = largest + 1;
         constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
-        std::vector<std::size_t> first(count, none);
+        std::vector<std::size_t> first(largest + 1, none);
         for (std::size_t v = 0; v < position.size(); ++v)
             if (first[position[v]] == none)
                 first[position[v]] = v;
-        for (Index p = 0; p < count; ++p)
-            if (first[p] == none)
-                throw ComponentError("vertPosIdx shows no vertex of position " + std::to_string(p) + " (of 0 to " +
-                                     std::to_string(count - 1) + "): a mapping could not place it");
+        for (std::size_t& v : first)
+            if (v == none)
+                v = 0;
         positionVertex_ = std::move(first);
     }
 
