@@ -2,8 +2,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "components/mass/RigidMassFile.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
+#include "framework/core/Text.h"
 #include "framework/mechanics/StateComponent.h"
 
 namespace flexgraph {
@@ -11,7 +13,11 @@ namespace flexgraph {
 template <class Types>
 void UniformMass<Types>::init(InitContext& ctx) {
     state_ = &resolveState<Types>(ctx, *this, l_state);
-    const bool vertex = d_vertexMass.isSet(), total = d_totalMass.isSet();
+    // A mass file gives vertexMass (readMassFile), or only the inertia with totalMass.
+    const bool vertex = d_vertexMass.isSet() || (d_filename.isSet() && !d_totalMass.isSet()),
+               total = d_totalMass.isSet();
+    if (d_filename.isSet())
+        readMassFile(ctx);
     if (vertex == total)
         throw ComponentError(vertex ? "give vertexMass or totalMass, not both"
                                     : "no mass given: set vertexMass or totalMass");
@@ -25,8 +31,9 @@ void UniformMass<Types>::init(InitContext& ctx) {
                                  std::to_string(state_->size()));
     }
     if (total) {
+        // With a mass file, its inertia per unit mass (SOFA: totalMass overrides the file's mass).
         mass_.mass = d_totalMass.value() / state_->size();
-        mass_.inertia = mass_.mass * Mat3::Identity();
+        mass_.inertia = mass_.mass * fileInertia_;
     } else if constexpr (isPointKind(Types::kind)) {
         if (!(d_vertexMass.value() > 0))
             throw ComponentError("vertexMass must be > 0");
@@ -41,6 +48,30 @@ void UniformMass<Types>::init(InitContext& ctx) {
             throw ComponentError("the inertia tensor must be positive definite");
     }
     gravity_ = node()->gravity();
+}
+
+template <class Types>
+void UniformMass<Types>::readMassFile(InitContext& ctx) {
+    if constexpr (Types::kind != StateKind::Rigid3) {
+        (void)ctx;
+        throw ComponentError("filename (a rigid mass file) is for Rigid3d frames; give vertexMass or totalMass");
+    } else {
+        if (d_vertexMass.isSet())
+            throw ComponentError("give filename or vertexMass, not both");
+        RigidMassFile file;
+        try {
+            file = readRigidMassFile(resolveFile(d_filename.value()));
+        } catch (const std::runtime_error& e) {
+            throw ComponentError(e.what());
+        }
+        if (file.center != Vec3::Zero())
+            ctx.diagnostics().notice(location(), path(),
+                                     "the mass file's centre of mass (" + text::formatDouble(file.center.norm()) +
+                                         " m from the frame) is not applied: the frame's origin is the centre of "
+                                         "mass");
+        d_vertexMass.setValue(file.mass);
+        fileInertia_ = file.mass.inertia;
+    }
 }
 
 template <class Types>

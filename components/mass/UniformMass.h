@@ -28,6 +28,10 @@ public:
                              "mass of the whole object (kg), shared equally; give this or vertexMass. On "
                              "rigid frames the inertia per unit mass is the identity (m^2), as in SOFA",
                              rules::positive<double>()};
+    Data<FilePath> d_filename{
+        this, "filename", FilePath(),
+        "Rigid3d: SOFA's rigid mass file (.rigid: mass, volm, inrt, cntr; RigidMassFile.h) "
+        "giving each frame's mass and inertia instead of vertexMass; with totalMass, its inertia per unit mass"};
     Link<MechanicalState> l_state{this, "mstate", "the state; default: the one in this node or an ancestor",
                                   "MechanicalState"};
     Link<Topology> l_topology{this, "topology",
@@ -49,6 +53,9 @@ public:
     double pointMass() const { return mass_.mass; }
 
 private:
+    /// Rigid3: vertexMass from the file named by `filename`.
+    void readMassFile(InitContext& ctx);
+    Mat3 fileInertia_ = Mat3::Identity(); ///< inertia per unit mass (m^2): the mass file's, or SOFA's identity
     static constexpr const char* vertexMassHelp() {
         if constexpr (isPointKind(Types::kind))
             return "mass of each point (kg); give this or totalMass";
