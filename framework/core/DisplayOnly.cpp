@@ -27,16 +27,29 @@ bool isDisplayAttribute(std::string_view a) {
 
 bool isDisplayTag(std::string_view t) {
     // LineAxis is SOFA's current name of OglLineAxis.
-    static constexpr std::array<std::string_view, 19> tags = {"VisualStyle",       "DefaultVisualManagerLoop",
-                                                              "LightManager",      "DirectionalLight",
-                                                              "SpotLight",         "PositionalLight",
-                                                              "InteractiveCamera", "OglSceneFrame",
-                                                              "OglLabel",          "OglGrid",
-                                                              "BackgroundSetting", "ClipPlane",
-                                                              "OglLineAxis",       "VisualGrid",
-                                                              "OglColorMap",       "OglViewport",
-                                                              "ViewerSetting",     "VisualManagerPass",
-                                                              "LineAxis"};
+    // The *ButtonSetting tags set what SOFA's GUI mouse does.
+    static constexpr std::array<std::string_view, 22> tags = {"VisualStyle",
+                                                              "DefaultVisualManagerLoop",
+                                                              "LightManager",
+                                                              "DirectionalLight",
+                                                              "SpotLight",
+                                                              "PositionalLight",
+                                                              "InteractiveCamera",
+                                                              "OglSceneFrame",
+                                                              "OglLabel",
+                                                              "OglGrid",
+                                                              "BackgroundSetting",
+                                                              "ClipPlane",
+                                                              "OglLineAxis",
+                                                              "VisualGrid",
+                                                              "OglColorMap",
+                                                              "OglViewport",
+                                                              "ViewerSetting",
+                                                              "VisualManagerPass",
+                                                              "LineAxis",
+                                                              "ConstraintAttachButtonSetting",
+                                                              "AttachBodyButtonSetting",
+                                                              "FixPickedParticleButtonSetting"};
     return contains(tags, t);
 }
 
