@@ -1,6 +1,8 @@
 #include "components/collision/LagrangianContact.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "components/collision/PrimitiveDistance.h"
@@ -19,6 +21,10 @@ LagrangianContact::LagrangianContact(const Component& pipeline, std::vector<cons
     , mu_(mu) {
     const double margin = 0.5 * std::max(distances_.alarm, distances_.contact);
     for (std::size_t m = 0; m < models_.size(); ++m) {
+        std::size_t first = 0;
+        while (&models_[first]->state() != &models_[m]->state())
+            ++first;
+        stateId_.push_back(static_cast<std::int64_t>(first));
         geometry_.models.push_back(std::make_unique<ModelGeometry>(margin));
         trianglesAt_.emplace_back(models_[m]->pointCount());
         const auto& triangles = models_[m]->triangles();
@@ -87,28 +93,10 @@ void LagrangianContact::beginConstraintStep() {
                                      return;
                                  if (kind == PairKind::PointTriangle && leftToNeighbour(v, j, o.index))
                                      return;
-                                 const Eigen::Vector4d c = closestCoefficients(kind, v);
-                                 Vec3 r = Vec3::Zero();
-                                 for (int k = 0; k < count; ++k)
-                                     r += c[k] * v.x(k);
-                                 const double distance = r.norm();
-                                 if (!(distance > 0) || distance - v.thickness >= alarm)
+                                 if (kind == PairKind::EdgeEdge && a.model->hasTriangles() && b.model->hasTriangles() &&
+                                     endsAtVertex(v))
                                      return;
-                                 Contact contact;
-                                 contact.count = count;
-                                 for (int k = 0; k < count; ++k) {
-                                     contact.model[static_cast<std::size_t>(k)] = v.model[static_cast<std::size_t>(k)];
-                                     contact.point[static_cast<std::size_t>(k)] = v.index[static_cast<std::size_t>(k)];
-                                 }
-                                 contact.c = c;
-                                 contact.n = r / distance;
-                                 // Tangents: any orthonormal pair across n.
-                                 const Vec3 helper = std::abs(contact.n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-                                 contact.t1 = contact.n.cross(helper).normalized();
-                                 contact.t2 = contact.n.cross(contact.t1);
-                                 contact.r0 = r;
-                                 contact.target = v.thickness + (distances_.discrete ? 0.0 : distances_.contact);
-                                 contacts_.push_back(contact);
+                                 addContact(kind, v, count, alarm);
                              });
         } catch (const std::length_error& e) {
             throw SceneError(owner_.location(), owner_.path(),
@@ -116,6 +104,59 @@ void LagrangianContact::beginConstraintStep() {
                                  "; lower the intersection's distances");
         }
     }
+    removeDuplicates();
+}
+
+bool LagrangianContact::endsAtVertex(const PairVertices<4>& v) {
+    const Eigen::Vector2d st = closestOnSegments(v.x(0), v.x(1), v.x(2), v.x(3));
+    return st[0] == 0 || st[0] == 1 || st[1] == 0 || st[1] == 1;
+}
+
+void LagrangianContact::addContact(PairKind kind, const PairVertices<4>& v, int count, double alarm) {
+    const Eigen::Vector4d c = closestCoefficients(kind, v);
+    Vec3 r = Vec3::Zero();
+    for (int k = 0; k < count; ++k)
+        r += c[k] * v.x(k);
+    const double distance = r.norm();
+    if (!(distance > 0) || distance - v.thickness >= alarm)
+        return;
+    Contact contact;
+    contact.kind = kind;
+    contact.count = count;
+    for (int k = 0; k < count; ++k) {
+        const auto at = static_cast<std::size_t>(k);
+        contact.model[at] = v.model[at];
+        contact.point[at] = v.index[at];
+    }
+    contact.c = c;
+    contact.n = r / distance;
+    // Tangents: any orthonormal pair across n.
+    const Vec3 helper = std::abs(contact.n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    contact.t1 = contact.n.cross(helper).normalized();
+    contact.t2 = contact.n.cross(contact.t1);
+    contact.r0 = r;
+    contact.target = v.thickness + (distances_.discrete ? 0.0 : distances_.contact);
+    contacts_.push_back(contact);
+}
+
+void LagrangianContact::removeDuplicates() {
+    // A state's Triangle, Line and Point models find the same pairs:
+    // keep the first of each, by its kind and its vertices' (state, point).
+    const auto key = [&](const Contact& c) {
+        std::array<std::int64_t, 9> k{};
+        k[0] = static_cast<std::int64_t>(c.kind);
+        for (int v = 0; v < c.count; ++v) {
+            const auto at = static_cast<std::size_t>(v);
+            k[1 + 2 * at] = stateId_[static_cast<std::size_t>(c.model[at])];
+            k[2 + 2 * at] = static_cast<std::int64_t>(c.point[at]);
+        }
+        return k;
+    };
+    std::stable_sort(contacts_.begin(), contacts_.end(),
+                     [&](const Contact& a, const Contact& b) { return key(a) < key(b); });
+    contacts_.erase(std::unique(contacts_.begin(), contacts_.end(),
+                                [&](const Contact& a, const Contact& b) { return key(a) == key(b); }),
+                    contacts_.end());
 }
 
 bool LagrangianContact::leftToNeighbour(const PairVertices<4>& v, int triangle, int model) const {

@@ -12,7 +12,10 @@
 ///     normal   n . r_free - (d_c + thickness) >= 0   (Signorini)
 ///     tangents t . (r_free - r_0)                   (Coulomb, mu)
 /// the tangent rows being the free motion's relative sliding, as in SOFA's
-/// UnilateralLagrangianConstraint. A point nearest to a triangle's edge or
+/// UnilateralLagrangianConstraint. Each primitive pair counts once (a
+/// state's Triangle, Line and Point models find the same ones), and
+/// edge-edge pairs nearest at an edge's end are left to the point-triangle
+/// pairs when both models have triangles. A point nearest to a triangle's edge or
 /// vertex is left to the neighbouring triangle sharing that feature when
 /// the neighbour is nearer (SOFA's LocalMinDistance filters such pairs by
 /// cones): on a flat surface a point beside one triangle and above the
@@ -20,6 +23,7 @@
 /// vertices of the moving models; static models do not move.
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -45,6 +49,7 @@ public:
 
 private:
     struct Contact {
+        collision::PairKind kind = collision::PairKind::PointTriangle;
         int count = 0;              ///< vertices (2, 3 or 4)
         std::array<int, 4> model{}; ///< into models_
         std::array<Index, 4> point{};
@@ -55,6 +60,14 @@ private:
     /// Whether a point-triangle candidate is left to a neighbouring triangle
     /// of the same model (see above): v = (point, triangle's vertices).
     bool leftToNeighbour(const collision::PairVertices<4>& v, int triangle, int model) const;
+    /// An edge-edge pair nearest at an edge's end: a vertex case, which the
+    /// point-triangle pairs hold when both models have triangles.
+    static bool endsAtVertex(const collision::PairVertices<4>& v);
+    /// The contact of a candidate pair nearer than the alarm distance.
+    void addContact(collision::PairKind kind, const collision::PairVertices<4>& v, int count, double alarm);
+    /// One contact per pair of primitives: a state's Triangle, Line and
+    /// Point models find the same ones (sorted, so the order is the same run after run).
+    void removeDuplicates();
     /// Every moving model's positions from its state (static ones keep theirs).
     void readPositions();
     Vec3 pairVector(const Contact& contact) const;
@@ -71,6 +84,7 @@ private:
     std::vector<double> coords_;
     std::vector<Contact> contacts_;
     std::vector<std::vector<std::vector<int>>> trianglesAt_; ///< per model, per point: its triangles
+    std::vector<std::int64_t> stateId_;                      ///< per model, the first model of its state
 };
 
 } // namespace flexgraph

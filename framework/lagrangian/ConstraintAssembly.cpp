@@ -1,6 +1,7 @@
 #include "framework/lagrangian/ConstraintAssembly.h"
 
 #include "framework/core/Error.h"
+#include "framework/core/Text.h"
 #include "framework/lagrangian/ConstraintCorrection.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/solvers/OdeSolver.h"
@@ -22,6 +23,14 @@ ConstraintAssembly::ConstraintAssembly(const CompiledScene& scene) {
 }
 
 void ConstraintAssembly::assemble(ConstraintProblem& problem, double h) {
+    if (problem.rowCount() > maxConstraintRows) {
+        const Component& c = *problem.blocks().front().owner;
+        const double megabytes = 8.0 * problem.rowCount() * problem.rowCount() / (1 << 20);
+        throw SceneError(c.location(), c.path(),
+                         std::to_string(problem.rowCount()) + " constraint rows this step, above the " +
+                             std::to_string(maxConstraintRows) + " whose compliance W fits in 2 GiB (it would take " +
+                             text::formatDouble(megabytes) + " MiB); lower the contacts' alarm distance");
+    }
     for (Part& part : parts_)
         part.touched = false;
     for (const ConstraintEntry& e : problem.entries()) {
@@ -183,8 +192,10 @@ void ConstraintAssembly::assembleCompliance(ConstraintProblem& problem) {
                 w(part.rows[i], part.rows[i]) += c->regularization();
         }
     }
-    // Symmetric up to round-off; make it exactly so for the solvers.
-    w = 0.5 * (w + w.transpose()).eval();
+    // Symmetric up to round-off; make it exactly so for the solvers (in place: W may be large).
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < i; ++j)
+            w(i, j) = w(j, i) = 0.5 * (w(i, j) + w(j, i));
 }
 
 void ConstraintAssembly::correct(const ConstraintProblem& problem, double h) {

@@ -20,6 +20,9 @@ namespace flexgraph {
 
 class ConstraintAssembly {
 public:
+    /// The most rows a step may have: W is dense, 8 m^2 bytes (2 GiB here).
+    static constexpr int maxConstraintRows = 1 << 14;
+
     explicit ConstraintAssembly(const CompiledScene& scene);
 
     /// H_s, the corrections' preparation and W, at the states' free
