@@ -139,23 +139,24 @@ void LagrangianContact::addContact(PairKind kind, const PairVertices<4>& v, int 
     contacts_.push_back(contact);
 }
 
+LagrangianContact::Key LagrangianContact::keyOf(const Contact& c) const {
+    Key k{};
+    k[0] = static_cast<std::int64_t>(c.kind);
+    for (int v = 0; v < c.count; ++v) {
+        const auto at = static_cast<std::size_t>(v);
+        k[1 + 2 * at] = stateId_[static_cast<std::size_t>(c.model[at])];
+        k[2 + 2 * at] = static_cast<std::int64_t>(c.point[at]);
+    }
+    return k;
+}
+
 void LagrangianContact::removeDuplicates() {
-    // A state's Triangle, Line and Point models find the same pairs:
-    // keep the first of each, by its kind and its vertices' (state, point).
-    const auto key = [&](const Contact& c) {
-        std::array<std::int64_t, 9> k{};
-        k[0] = static_cast<std::int64_t>(c.kind);
-        for (int v = 0; v < c.count; ++v) {
-            const auto at = static_cast<std::size_t>(v);
-            k[1 + 2 * at] = stateId_[static_cast<std::size_t>(c.model[at])];
-            k[2 + 2 * at] = static_cast<std::int64_t>(c.point[at]);
-        }
-        return k;
-    };
+    // A state's Triangle, Line and Point models find the same pairs: keep
+    // one of each. Sorted by key, so the order is the same run after run.
     std::stable_sort(contacts_.begin(), contacts_.end(),
-                     [&](const Contact& a, const Contact& b) { return key(a) < key(b); });
+                     [&](const Contact& a, const Contact& b) { return keyOf(a) < keyOf(b); });
     contacts_.erase(std::unique(contacts_.begin(), contacts_.end(),
-                                [&](const Contact& a, const Contact& b) { return key(a) == key(b); }),
+                                [&](const Contact& a, const Contact& b) { return keyOf(a) == keyOf(b); }),
                     contacts_.end());
 }
 
@@ -190,6 +191,30 @@ bool LagrangianContact::leftToNeighbour(const PairVertices<4>& v, int triangle, 
     return false;
 }
 
+void LagrangianContact::startFrom(ConstraintProblem& problem) const {
+    // Both lists are sorted by key: one merge pass.
+    auto kept = kept_.begin();
+    for (std::size_t c = 0; c < contacts_.size() && kept != kept_.end(); ++c) {
+        const Key key = keyOf(contacts_[c]);
+        while (kept != kept_.end() && kept->first < key)
+            ++kept;
+        if (kept == kept_.end() || kept->first != key)
+            continue;
+        for (int r = 0; r < rowsPerContact_; ++r)
+            problem.lambda()[firstRow_ + rowsPerContact_ * static_cast<int>(c) + r] = kept->second[r];
+    }
+}
+
+void LagrangianContact::keepMultipliers(const ConstraintProblem& problem) {
+    kept_.clear();
+    for (std::size_t c = 0; c < contacts_.size() && firstRow_ < problem.rowCount(); ++c) {
+        Eigen::Vector3d lambda = Eigen::Vector3d::Zero();
+        for (int r = 0; r < rowsPerContact_; ++r)
+            lambda[r] = problem.lambda()[firstRow_ + rowsPerContact_ * static_cast<int>(c) + r];
+        kept_.emplace_back(keyOf(contacts_[c]), lambda);
+    }
+}
+
 Vec3 LagrangianContact::pairVector(const Contact& contact) const {
     Vec3 r = Vec3::Zero();
     for (int k = 0; k < contact.count; ++k)
@@ -203,6 +228,8 @@ void LagrangianContact::buildConstraints(ConstraintProblem& problem) {
         return;
     readPositions(); // the free motion's
     const bool friction = mu_ > 0;
+    firstRow_ = problem.rowCount();
+    rowsPerContact_ = friction ? 3 : 1;
     for (const Contact& contact : contacts_) {
         const int row = problem.addBlock(friction ? ConstraintLaw::FrictionContact : ConstraintLaw::Unilateral,
                                          friction ? 3 : 1, mu_, owner_);

@@ -25,6 +25,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "components/collision/CollisionModel.h"
@@ -42,6 +43,9 @@ public:
 
     void beginConstraintStep() override;
     void buildConstraints(ConstraintProblem& problem) override;
+    /// A contact found again (the same primitive pair) starts from its last multipliers.
+    void startFrom(ConstraintProblem& problem) const override;
+    void keepMultipliers(const ConstraintProblem& problem) override;
     const Component& owner() const override { return owner_; }
 
     /// Contacts found at the last step start.
@@ -68,6 +72,9 @@ private:
     /// One contact per pair of primitives: a state's Triangle, Line and
     /// Point models find the same ones (sorted, so the order is the same run after run).
     void removeDuplicates();
+    using Key = std::array<std::int64_t, 9>;
+    /// The pair's kind and its vertices' (state, point): the same across steps and runs.
+    Key keyOf(const Contact& c) const;
     /// Every moving model's positions from its state (static ones keep theirs).
     void readPositions();
     Vec3 pairVector(const Contact& contact) const;
@@ -85,6 +92,8 @@ private:
     std::vector<Contact> contacts_;
     std::vector<std::vector<std::vector<int>>> trianglesAt_; ///< per model, per point: its triangles
     std::vector<std::int64_t> stateId_;                      ///< per model, the first model of its state
+    int firstRow_ = 0, rowsPerContact_ = 1;                  ///< this step's rows in the problem
+    std::vector<std::pair<Key, Eigen::Vector3d>> kept_;      ///< the last step's multipliers, by key (sorted)
 };
 
 } // namespace flexgraph

@@ -9,6 +9,7 @@
 /// keepOrientationDifference, else 0. The rows are the world axes, with +1
 /// on object2 and -1 on object1.
 
+#include "components/lagrangian/SameRowsWarmStart.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/lagrangian/LagrangianConstraint.h"
 #include "framework/math/Rotation.h"
@@ -63,6 +64,7 @@ public:
     void compileInto(SystemBuilder& builder) override { builder.addLagrangianConstraint(*this); }
 
     void buildConstraints(ConstraintProblem& problem) override {
+        warm_.begin(problem);
         if (!d_activate.value())
             return;
         readFrames();
@@ -85,9 +87,13 @@ public:
                     problem.setViolation(row + 3 + c, turn[c]);
             }
         }
+        warm_.end(problem);
     }
 
     const Component& owner() const override { return *this; }
+
+    void startFrom(ConstraintProblem& problem) const override { warm_.startFrom(problem); }
+    void keepMultipliers(const ConstraintProblem& problem) override { warm_.keep(problem); }
 
 private:
     static Vec3 center(const std::vector<double>& x, Index i) {
@@ -110,6 +116,7 @@ private:
     const MechanicalState* object2_ = nullptr;
     std::vector<double> x1_, x2_;
     std::vector<Vec3> restRotations_;
+    SameRowsWarmStart warm_;
 };
 
 const bool registered = registerForStateTypes<BilateralLagrangianConstraint>(

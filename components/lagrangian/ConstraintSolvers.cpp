@@ -117,12 +117,14 @@ public:
     Data<bool> d_buildLcp{this, "build_lcp", true,
                           "SOFA may solve without forming W; flexgraph always forms it, which gives the same result"};
     Data<bool> d_initialGuess{this, "initial_guess", true,
-                              "SOFA starts from the last step's forces; flexgraph starts from zero (the solution "
-                              "is the same to the tolerance)"};
+                              "start from the last step's forces of the contacts that persist (else from zero; the "
+                              "solution is the same to the tolerance)"};
     Data<bool> d_multiGrid{this, "multi_grid", false, "SOFA's multigrid contact solve (not supported)",
                            mustBeFalse("multi_grid is not supported")};
 
     LCPConstraintSolver() { addAlias(d_maxIterations, "maxIt"); }
+
+    bool warmStart() const override { return d_initialGuess.value(); }
 
     ConstraintSolveReport solve(ConstraintProblem& problem) override {
         for (const ConstraintBlock& b : problem.blocks())

@@ -7,6 +7,7 @@
 /// Unlike FixedProjectiveConstraint, the point is not removed from the
 /// unknowns: its reaction is a multiplier, and its compliance enters W.
 
+#include "components/lagrangian/SameRowsWarmStart.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/lagrangian/LagrangianConstraint.h"
 #include "framework/math/Rotation.h"
@@ -40,6 +41,7 @@ public:
     void compileInto(SystemBuilder& builder) override { builder.addLagrangianConstraint(*this); }
 
     void buildConstraints(ConstraintProblem& problem) override {
+        warm_.begin(problem);
         x_.resize(static_cast<std::size_t>(state_->coordCount()));
         state_->writePositions(x_.data());
         if (d_fixAll.value()) {
@@ -49,9 +51,13 @@ public:
             for (Index i : d_indices.value())
                 hold(problem, i);
         }
+        warm_.end(problem);
     }
 
     const Component& owner() const override { return *this; }
+
+    void startFrom(ConstraintProblem& problem) const override { warm_.startFrom(problem); }
+    void keepMultipliers(const ConstraintProblem& problem) override { warm_.keep(problem); }
 
 private:
     void hold(ConstraintProblem& problem, Index i) {
@@ -77,6 +83,7 @@ private:
 
     const MechanicalState* state_ = nullptr;
     std::vector<double> rest_, x_;
+    SameRowsWarmStart warm_;
 };
 
 const bool registered = registerForAllStateTypes<FixedLagrangianConstraint>(

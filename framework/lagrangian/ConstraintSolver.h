@@ -18,6 +18,10 @@ public:
     /// Solves `problem` (its compliance and violations set, its lambda the
     /// start guess). Throws ComponentError on a block law it cannot solve.
     virtual ConstraintSolveReport solve(ConstraintProblem& problem) = 0;
+    /// Whether the sweeps start from the last step's multipliers (where the
+    /// constraints persist) instead of zero: fewer sweeps, the same solution
+    /// to the tolerance.
+    virtual bool warmStart() const { return true; }
 
     void compileInto(SystemBuilder& builder) override;
 };

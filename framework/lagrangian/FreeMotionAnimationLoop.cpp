@@ -7,6 +7,8 @@
 ///      its compliance W from the constraint corrections, and its
 ///      multipliers from the scene's constraint solver;
 ///   4. the correction q = q_free + C H^T lambda, v = v_free + dq / h.
+/// The sweeps start from the last step's multipliers of the constraints that
+/// persist, when the solver warm-starts (ConstraintSolver::warmStart).
 /// Without any constraint row a step is the default loop's.
 
 #include <memory>
@@ -86,7 +88,12 @@ private:
             assembly_ = std::make_unique<ConstraintAssembly>(scene);
         assembly_->assemble(problem_, dt);
         problem_.lambda().setZero(problem_.rowCount());
+        if (scene.constraintSolver->warmStart())
+            for (const LagrangianConstraint* c : scene.lagrangianConstraints)
+                c->startFrom(problem_);
         lastSolve_ = scene.constraintSolver->solve(problem_);
+        for (LagrangianConstraint* c : scene.lagrangianConstraints)
+            c->keepMultipliers(problem_);
         assembly_->correct(problem_, dt);
     }
 

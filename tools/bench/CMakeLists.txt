@@ -51,3 +51,8 @@ target_link_libraries(bench_clamped_bar PRIVATE flexgraph_components benchmark::
 add_executable(bench_contact bench_contact.cpp)
 target_link_libraries(bench_contact PRIVATE flexgraph_components benchmark::benchmark)
 target_compile_definitions(bench_contact PRIVATE FLEXGRAPH_SOURCE_DIR="${FLEXGRAPH_ROOT}")
+
+# Time per step of SOFA's Lagrangian route (FreeMotionAnimationLoop): rigid
+# cubes dropped on a floor, and a deformable block sliding on an incline.
+add_executable(bench_lagrangian bench_lagrangian.cpp)
+target_link_libraries(bench_lagrangian PRIVATE flexgraph_components benchmark::benchmark)
