@@ -36,7 +36,9 @@ class CollisionModel : public Component {
 public:
     enum class Kind { Triangle, Line, Point, Sphere };
     explicit CollisionModel(Kind kind)
-        : kind_(kind) {}
+        : kind_(kind) {
+        addAlias(d_proximity, "contactDistance"); // SOFA's newer name of the same distance
+    }
 
     Link<MechanicalState> l_state{this, "mstate",
                                   "the state whose points the primitives use; default: the one in this node or "
@@ -58,7 +60,8 @@ public:
                                     rules::positive<double>()};
     Data<double> d_proximity{this, "proximity", 0.0,
                              "thickness added around every primitive (m): contact keeps the primitives this "
-                             "much further apart",
+                             "much further apart (alias contactDistance, SOFA's newer name: its 'distance to the "
+                             "actual surface', added to the intersection's)",
                              rules::nonNegative<double>()};
     Data<std::vector<Index>> d_group{this, "group", {}, "models sharing a group number do not collide with each other"};
 
