@@ -97,9 +97,25 @@ double ProjectedGaussSeidel::sweep(ConstraintProblem& problem, const GaussSeidel
     return total;
 }
 
+void ProjectedGaussSeidel::compressRows(const ConstraintProblem& problem) {
+    const Eigen::MatrixXd& w = problem.compliance();
+    rowStart_.assign(1, 0);
+    columns_.clear();
+    values_.clear();
+    for (int i = 0; i < w.rows(); ++i) {
+        for (int j = 0; j < w.cols(); ++j)
+            if (w(j, i) != 0) { // W is symmetric: column i is row i, and contiguous
+                columns_.push_back(j);
+                values_.push_back(w(j, i));
+            }
+        rowStart_.push_back(static_cast<int>(columns_.size()));
+    }
+}
+
 ConstraintSolveReport ProjectedGaussSeidel::solve(ConstraintProblem& problem, const GaussSeidelSettings& settings) {
     regularize(problem, settings);
     factorBlocks(problem);
+    compressRows(problem);
     const double tolerance =
         settings.tolerance *
         (settings.scaleTolerance && !settings.allVerified ? static_cast<double>(problem.blocks().size()) : 1.0);

@@ -57,10 +57,14 @@ private:
     void regularize(ConstraintProblem& problem, const GaussSeidelSettings& settings) const;
     /// Each block's W_BB^-1 (for contacts, the tangent step I / w); empty when singular.
     void factorBlocks(const ConstraintProblem& problem);
+    /// W's non-zeros row by row (rowStart_, columns_, values_), for the sweeps.
+    void compressRows(const ConstraintProblem& problem);
     /// One sweep; returns its total change, and sets largestBlockChange_.
     double sweep(ConstraintProblem& problem, const GaussSeidelSettings& settings);
 
     std::vector<Eigen::MatrixXd> inverses_;
+    std::vector<int> rowStart_, columns_;
+    std::vector<double> values_;
     Eigen::VectorXd residual_, previous_, step_, direction_;
     double largestBlockChange_ = 0;
 };
