@@ -65,14 +65,31 @@ void ConstraintAssembly::scatter(const ConstraintEntry& e, Part& part, DofVector
         dense[e.state->layout().dofOffset + e.dof] += e.value;
         return;
     }
-    // J^T of the unit entry, through the whole mapping chain at q_free.
+    // A mapped entry waits in the extended force vector for the row's one pull-back.
     const MappedSpace& space = system.mappedSpace();
     MappedSpace::Workspace& ws = space.workspace();
-    space.extend(part.q, space.allMappings(), ws);
-    space.clearForces(space.allMappings(), ws);
-    ws.f[e.state->layout().dofOffset + e.dof] = e.value;
-    space.pullBack(space.allMappings(), ws);
-    dense += ws.f.head(system.dofCount());
+    if (!part.pullBackPending) {
+        space.clearForces(space.allMappings(), ws);
+        part.pullBackPending = true;
+    }
+    ws.f[e.state->layout().dofOffset + e.dof] += e.value;
+}
+
+void ConstraintAssembly::finishRow(Part& part, DofVector& dense) const {
+    if (part.pullBackPending) {
+        // J^T of the row's mapped entries, through the whole chain at q_free.
+        const MappedSpace& space = part.system->mappedSpace();
+        MappedSpace::Workspace& ws = space.workspace();
+        space.pullBack(space.allMappings(), ws);
+        dense += ws.f.head(part.system->dofCount());
+        part.pullBackPending = false;
+    }
+    // The dense row becomes sparse, and is cleared.
+    for (int i = 0; i < dense.size(); ++i)
+        if (dense[i] != 0) {
+            part.h.back().emplace_back(i, dense[i]);
+            dense[i] = 0;
+        }
 }
 
 void ConstraintAssembly::buildRows(const ConstraintProblem& problem) {
@@ -80,8 +97,13 @@ void ConstraintAssembly::buildRows(const ConstraintProblem& problem) {
         Part& part = parts_[p];
         part.rows.clear();
         part.h.clear();
-        if (part.touched)
-            rowBuffers_[p].setZero(part.system->dofCount());
+        part.pullBackPending = false;
+        if (!part.touched)
+            continue;
+        rowBuffers_[p].setZero(part.system->dofCount());
+        const MappedSpace& space = part.system->mappedSpace();
+        if (!space.empty()) // the mappings' Jacobians at q_free, once for every row
+            space.extend(part.q, space.allMappings(), space.workspace());
     }
     // Entries row by row (a constraint writes each row's entries together).
     const std::vector<ConstraintEntry>& entries = problem.entries();
@@ -102,18 +124,9 @@ void ConstraintAssembly::buildRows(const ConstraintProblem& problem) {
             }
             scatter(entries[e], part, rowBuffers_[static_cast<std::size_t>(it->second)]);
         }
-        // Each touched part's dense row becomes sparse, and is cleared.
-        for (std::size_t p = 0; p < parts_.size(); ++p) {
-            Part& part = parts_[p];
-            if (part.rows.empty() || part.rows.back() != row || !part.h.back().empty())
-                continue;
-            DofVector& dense = rowBuffers_[p];
-            for (int i = 0; i < dense.size(); ++i)
-                if (dense[i] != 0) {
-                    part.h.back().emplace_back(i, dense[i]);
-                    dense[i] = 0;
-                }
-        }
+        for (std::size_t p = 0; p < parts_.size(); ++p)
+            if (!parts_[p].rows.empty() && parts_[p].rows.back() == row && parts_[p].h.back().empty())
+                finishRow(parts_[p], rowBuffers_[p]);
     }
 }
 

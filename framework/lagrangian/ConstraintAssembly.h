@@ -44,10 +44,14 @@ private:
         std::vector<SparseRow> h;                ///< each one's coefficients
         DofVector force, dq, dv, column, single; ///< work vectors (dofCount)
         bool touched = false;
+        bool pullBackPending = false; ///< the row has mapped entries waiting in the workspace
     };
 
-    /// Adds `e` to the row being built on its system's independent DOFs.
+    /// Adds `e` to the row being built: on an independent DOF at once, on a
+    /// mapped one into the mappings' workspace.
     void scatter(const ConstraintEntry& e, Part& part, DofVector& dense) const;
+    /// Pulls the row's mapped entries back (one J^T pass) and stores the row sparse.
+    void finishRow(Part& part, DofVector& dense) const;
     void buildRows(const ConstraintProblem& problem);
     /// Every DOF a row moves is covered by a correction of its system.
     void requireCoverage(const ConstraintProblem& problem) const;
