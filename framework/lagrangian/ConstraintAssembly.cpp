@@ -1,5 +1,7 @@
 #include "framework/lagrangian/ConstraintAssembly.h"
 
+#include <new>
+
 #include "framework/core/Error.h"
 #include "framework/core/Text.h"
 #include "framework/lagrangian/ConstraintCorrection.h"
@@ -28,7 +30,7 @@ void ConstraintAssembly::assemble(ConstraintProblem& problem, double h) {
         const double megabytes = 8.0 * problem.rowCount() * problem.rowCount() / (1 << 20);
         throw SceneError(c.location(), c.path(),
                          std::to_string(problem.rowCount()) + " constraint rows this step, above the " +
-                             std::to_string(maxConstraintRows) + " whose compliance W fits in 2 GiB (it would take " +
+                             std::to_string(maxConstraintRows) + " whose compliance W fits in 512 MiB (it would take " +
                              text::formatDouble(megabytes) + " MiB); lower the contacts' alarm distance");
     }
     for (Part& part : parts_)
@@ -181,7 +183,14 @@ void ConstraintAssembly::applyCompliance(Part& part, DofVector& dq, DofVector* d
 void ConstraintAssembly::assembleCompliance(ConstraintProblem& problem) {
     const int m = problem.rowCount();
     Eigen::MatrixXd& w = problem.compliance();
-    w.setZero(m, m);
+    try {
+        w.setZero(m, m);
+    } catch (const std::bad_alloc&) {
+        const Component& c = *problem.blocks().front().owner;
+        throw SceneError(c.location(), c.path(),
+                         "out of memory for the compliance W of " + std::to_string(m) + " constraint rows (" +
+                             text::formatDouble(8.0 * m * m / (1 << 20)) + " MiB)");
+    }
     for (Part& part : parts_) {
         if (!part.touched)
             continue;

@@ -20,8 +20,8 @@ namespace flexgraph {
 
 class ConstraintAssembly {
 public:
-    /// The most rows a step may have: W is dense, 8 m^2 bytes (2 GiB here).
-    static constexpr int maxConstraintRows = 1 << 14;
+    /// The most rows a step may have: W is dense, 8 m^2 bytes (512 MiB here).
+    static constexpr int maxConstraintRows = 1 << 13;
 
     explicit ConstraintAssembly(const CompiledScene& scene);
 
