@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds the release preset and runs its tests.
 #   tools/run-tests.sh          release build + ctest
-#   tools/run-tests.sh --full   also the asan preset (build + ctest) and 60 s of fuzzing with it (6 targets),
+#   tools/run-tests.sh --full   also the asan preset (build + ctest) and 60 s of fuzzing with it (7 targets),
 #                               and the tsan preset (the threaded tests' programs only, and those tests)
 # Exits non-zero on any failure.
 set -euo pipefail
@@ -37,7 +37,7 @@ build_and_test release
 if [ "$full" -eq 1 ]; then
   # The asan build also holds the fuzz targets (see CMakePresets.json): no separate fuzz build.
   build_and_test asan
-  phase "asan: 60 s of fuzzing, split among the targets (scenes, trajectories, Gmsh, VTK, OBJ and STL meshes)"
+  phase "asan: 60 s of fuzzing, split among the targets (scenes, trajectories, rigid mass files, Gmsh, VTK, OBJ and STL meshes)"
   bash tools/fuzz/run-fuzzer.sh build/asan 60
   # The tsan build preset builds only the programs of the threaded tests.
   build_and_test tsan

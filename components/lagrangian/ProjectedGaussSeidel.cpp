@@ -71,7 +71,7 @@ double ProjectedGaussSeidel::sweep(ConstraintProblem& problem, const GaussSeidel
                 residual_.resize(block.size);
                 for (int k = 0; k < block.size; ++k)
                     residual_[k] = residual(first + k);
-                step_ = inverse * residual_;
+                step_.noalias() = inverse * residual_;
                 for (int k = 0; k < block.size; ++k)
                     set(first + k, lambda[first + k] - omega * step_[k]);
             }

@@ -19,6 +19,13 @@ RigidMassFile readRigidMassFile(const std::string& path) {
     if (requireRegularFile(path, "rigid mass file") > largestFile)
         throw std::runtime_error(path + ": larger than 1 MiB; not a rigid mass file");
     std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseRigidMassFile(text.str(), path);
+}
+
+RigidMassFile parseRigidMassFile(const std::string& text, const std::string& path) {
+    std::istringstream in(text);
     RigidMassFile out;
     bool header = false, mass = false, inertia = false;
     std::string line;

@@ -23,7 +23,10 @@ struct RigidMassFile {
     Vec3 center = Vec3::Zero();
 };
 
-/// Reads `path`; throws std::runtime_error "PATH:LINE: ..." on anything else.
+/// Reads `path` (a regular file of at most 1 MiB); throws
+/// std::runtime_error "PATH:LINE: ..." on anything else.
 RigidMassFile readRigidMassFile(const std::string& path);
+/// The same from the file's text, `path` naming it in messages.
+RigidMassFile parseRigidMassFile(const std::string& text, const std::string& path);
 
 } // namespace flexgraph

@@ -20,6 +20,7 @@ endfunction()
 flexgraph_fuzz_target(scene_loader ${FLEXGRAPH_ROOT}/scenes ${FLEXGRAPH_ROOT}/tests/data)
 # Trajectory files (JSON and CSV): read, and when read, written back and read again.
 flexgraph_fuzz_target(trajectory_file ${FLEXGRAPH_ROOT}/tests/data/bad/trajectory ${FLEXGRAPH_ROOT}/scenes/examples/data)
+flexgraph_fuzz_target(rigid_mass_file ${FLEXGRAPH_ROOT}/tests/data/rigid)
 # The mesh readers (MeshGmshLoader, MeshVTKLoader, MeshOBJLoader, MeshSTLLoader): the good meshes and the bad ones.
 flexgraph_fuzz_target(mesh_gmsh ${FLEXGRAPH_ROOT}/tests/data/meshes ${FLEXGRAPH_ROOT}/tests/data/bad/mesh)
 flexgraph_fuzz_target(mesh_vtk ${FLEXGRAPH_ROOT}/tests/data/meshes ${FLEXGRAPH_ROOT}/tests/data/bad/mesh)

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Fuzzes each target for its share of SECONDS, starting from the repository's files.
 #   tools/fuzz/run-fuzzer.sh BUILD_DIR SECONDS [TARGET...]
-# TARGET is scene_loader, trajectory_file, mesh_gmsh, mesh_vtk, mesh_obj or mesh_stl (default: all of them,
+# TARGET is scene_loader, trajectory_file, rigid_mass_file, mesh_gmsh, mesh_vtk, mesh_obj or mesh_stl (default: all of them,
 # SECONDS split evenly). BUILD_DIR is configured with the "fuzz" or "asan" preset (e.g.
 # build/fuzz). New inputs go to BUILD_DIR/fuzz/TARGET/corpus, crashes to
 # BUILD_DIR/fuzz/TARGET/artifacts. Fails on a crash, sanitizer report, time-out or
 # out-of-memory.
 #   scene_loader     every scene (scenes/, tests/data/: .xml, .scn), with a dictionary of their words
 #   trajectory_file  the trajectory files (.json, .csv) of tests/data and scenes/
+#   rigid_mass_file  the rigid mass files (.rigid) of tests/data
 #   mesh_gmsh        the .msh files of tests/data and scenes/
 #   mesh_vtk         the .vtk, .vtu and .vtp files of tests/data and scenes/
 #   mesh_obj         the .obj files of tests/data and scenes/
@@ -24,7 +25,7 @@ build=$(cd "$1" && pwd)
 seconds=$2
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene_loader trajectory_file mesh_gmsh mesh_vtk mesh_obj mesh_stl)
+[ ${#targets[@]} -gt 0 ] || targets=(scene_loader trajectory_file rigid_mass_file mesh_gmsh mesh_vtk mesh_obj mesh_stl)
 share=$((seconds / ${#targets[@]}))
 [ "$share" -ge 1 ] || share=1
 
@@ -34,6 +35,7 @@ seeds() {
   case "$1" in
     scene_loader) pattern='.*\.\(xml\|scn\)' ;;
     trajectory_file) pattern='.*\.\(json\|csv\)' ;;
+    rigid_mass_file) pattern='.*\.rigid' ;;
     mesh_gmsh) pattern='.*\.msh' ;;
     mesh_vtk) pattern='.*\.\(vtk\|vtu\|vtp\)' ;;
     mesh_obj) pattern='.*\.obj' ;;
