@@ -220,12 +220,34 @@ void ConstraintAssembly::assembleCompliance(ConstraintProblem& problem) {
             w(i, j) = w(j, i) = 0.5 * (w(i, j) + w(j, i));
 }
 
-void ConstraintAssembly::correct(const ConstraintProblem& problem, double h) {
+void ConstraintAssembly::recordStepStart() {
+    for (Part& part : parts_)
+        part.system->gather(part.start, part.startVelocity);
+}
+
+void ConstraintAssembly::requireVelocityIntegration(Part& part, double h) {
+    MechanicalSystem& system = *part.system;
+    system.retract(part.start, part.v, h, part.corrected);
+    system.difference(part.q, part.corrected, part.column);
+    const double stepLength = h * part.v.lpNorm<Eigen::Infinity>();
+    const double mismatch = part.column.lpNorm<Eigen::Infinity>();
+    if (mismatch <= 1e-9 * (1.0 + stepLength))
+        return;
+    throw SceneError(system.solver->location(), system.solver->path(),
+                     "solveVelocityConstraintFirst integrates the positions from the corrected velocities, "
+                     "q = q0 + h v, as SOFA does, but this solver's free motion is not q0 + h v_free (off by " +
+                         text::formatDouble(mismatch) +
+                         "): use an EulerImplicitSolver, or solve at the position level");
+}
+
+void ConstraintAssembly::correct(const ConstraintProblem& problem, double h, Level level) {
     const Eigen::VectorXd& lambda = problem.lambda();
     for (Part& part : parts_) {
         if (!part.touched)
             continue;
         MechanicalSystem& system = *part.system;
+        if (level == Level::velocity)
+            requireVelocityIntegration(part, h);
         part.force.setZero(system.dofCount());
         for (std::size_t i = 0; i < part.rows.size(); ++i)
             for (const auto& [dof, value] : part.h[i])
@@ -234,9 +256,13 @@ void ConstraintAssembly::correct(const ConstraintProblem& problem, double h) {
         applyCompliance(part, part.dq, &part.dv, h);
         system.expand(part.q, part.dq);
         system.expand(part.q, part.dv);
-        system.retract(part.q, part.dq, 1.0, part.corrected);
         part.v += part.dv;
-        system.zeroFixed(part.v);
+        if (level == Level::position) {
+            system.zeroFixed(part.v);
+            system.retract(part.q, part.dq, 1.0, part.corrected);
+        } else { // SOFA's: x = x0 + h v; dv is zero on the fixed DOFs, which keep their free motion
+            system.retract(part.start, part.v, h, part.corrected);
+        }
         part.q.q.swap(part.corrected.q);
         system.publish(part.q, part.v);
     }

@@ -5,6 +5,9 @@
 /// at the free configuration), builds W = sum_s H_s C_s H_s^T with each
 /// system's ConstraintCorrection, and after the solve moves each system by
 /// dq_s = C_s H_s^T lambda and its velocities by velocityFactor dq_s.
+/// At the velocity level (SOFA's solveVelocityConstraintFirst) it corrects
+/// the velocities only, v = v_free + dv, and integrates the positions from
+/// the step's start, q = q_0 (+) h v, as SOFA does.
 ///
 /// Entries on states that no ODE solver animates (obstacles) are dropped:
 /// such a body does not move.
@@ -29,8 +32,17 @@ public:
     /// positions (the systems' published values). Throws SceneError when a
     /// constrained system has no constraint correction, or it fails.
     void assemble(ConstraintProblem& problem, double h);
-    /// Applies lambda and publishes the corrected systems.
-    void correct(const ConstraintProblem& problem, double h);
+    /// The level at which the multipliers correct the free motion.
+    enum class Level { position, velocity };
+
+    /// Keeps every system's configuration at the step's start, before its
+    /// free motion: the velocity level integrates from it.
+    void recordStepStart();
+    /// Applies lambda and publishes the corrected systems. The velocity
+    /// level throws SceneError for a system whose free motion is not
+    /// q_free = q_0 (+) h v_free (a static or multi-step scheme), which its
+    /// integration from q_0 would undo.
+    void correct(const ConstraintProblem& problem, double h, Level level);
 
 private:
     using SparseRow = std::vector<std::pair<int, double>>; ///< (independent DOF, coefficient)
@@ -39,6 +51,8 @@ private:
         MechanicalSystem* system = nullptr;
         Configuration q;                         ///< the free configuration
         Configuration corrected;                 ///< q after the correction
+        Configuration start;                     ///< q at the step's start (velocity level)
+        DofVector startVelocity;                 ///< v at the step's start (unused)
         DofVector v;                             ///< the free velocities
         std::vector<int> rows;                   ///< the problem's rows on this system, ascending
         std::vector<SparseRow> h;                ///< each one's coefficients
@@ -60,6 +74,8 @@ private:
     /// their velocity factors times their parts.
     void applyCompliance(Part& part, DofVector& dq, DofVector* dv, double h);
     void assembleCompliance(ConstraintProblem& problem);
+    /// Throws unless part.q = part.start (+) h part.v, to round-off.
+    void requireVelocityIntegration(Part& part, double h);
 
     std::vector<Part> parts_;
     std::unordered_map<const MechanicalState*, int> partOf_; ///< every solved state (mapped ones too)

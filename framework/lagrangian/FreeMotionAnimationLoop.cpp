@@ -6,7 +6,15 @@
 ///   3. the constraint problem at the free positions (ConstraintProblem.h),
 ///      its compliance W from the constraint corrections, and its
 ///      multipliers from the scene's constraint solver;
-///   4. the correction q = q_free + C H^T lambda, v = v_free + dq / h.
+///   4. the correction q = q_free + C H^T lambda, v = v_free + dq / h; or,
+///      with solveVelocityConstraintFirst, SOFA's velocity level:
+///      v = v_free + dv and q = q_0 + h v from the step's start.
+/// The two levels pose the same problem: SOFA's velocity violation of a
+/// contact, n.v_free + (gap_0 - d) / h, is the position level's gap at
+/// q_0 + h v_free divided by h, which is the free position of a backward
+/// Euler step. They differ in how positions follow: on rigid frames
+/// exp(h (w_free + dw)) R_0 against exp(h dw) exp(h w_free) R_0, and for
+/// corrections whose velocity factor is not 1/h.
 /// The sweeps start from the last step's multipliers of the constraints that
 /// persist, when the solver warm-starts (ConstraintSolver::warmStart).
 /// Without any constraint row a step is the default loop's.
@@ -27,12 +35,6 @@ namespace flexgraph {
 
 namespace {
 
-Rule<bool> mustBeFalse(const char* why) {
-    return {"must be 0", [why](const bool& v) {
-                return v ? std::string(why) : std::string();
-            }};
-}
-
 class FreeMotionAnimationLoop final : public AnimationLoop, public ResultReporter {
 public:
     Data<bool> d_parallelODESolving{this, "parallelODESolving", false,
@@ -41,12 +43,10 @@ public:
     Data<bool> d_parallelCollision{this, "parallelCollisionDetectionAndFreeMotion", false,
                                    "SOFA overlaps detection with the free motion; flexgraph detects first, "
                                    "which gives the same result"};
-    Data<bool> d_velocityFirst{
-        this, "solveVelocityConstraintFirst", false,
-        "SOFA's separate velocity-level solve before the position one (not supported: flexgraph corrects "
-        "positions and velocities together from the position-level solve)",
-        mustBeFalse("solveVelocityConstraintFirst is not supported: flexgraph solves the constraints at the "
-                    "position level only, and corrects positions and velocities together")};
+    Data<bool> d_velocityFirst{this, "solveVelocityConstraintFirst", false,
+                               "SOFA's velocity level: the multipliers correct the free velocities, and the "
+                               "positions follow from the step's start, x = x0 + h v (needs backward-Euler "
+                               "free motions); otherwise they correct positions and velocities together"};
 
     void step(Simulation& sim, double dt) override {
         const CompiledScene& scene = sim.compiled();
@@ -55,6 +55,8 @@ public:
             c->onBeginStep(begin);
         for (LagrangianConstraint* c : scene.lagrangianConstraints)
             c->beginConstraintStep();
+        if (d_velocityFirst.value() && !scene.lagrangianConstraints.empty())
+            assembly(scene).recordStepStart();
         advanceSystems(sim, dt, d_parallelODESolving.value());
         problem_.clear();
         for (LagrangianConstraint* c : scene.lagrangianConstraints)
@@ -84,9 +86,7 @@ private:
             throw SceneError(location(), path(),
                              "the scene has Lagrangian constraints but no constraint solver; add one to the root "
                              "(<BlockGaussSeidelConstraintSolver/> or <LCPConstraintSolver/>)");
-        if (assembly_ == nullptr)
-            assembly_ = std::make_unique<ConstraintAssembly>(scene);
-        assembly_->assemble(problem_, dt);
+        assembly(scene).assemble(problem_, dt);
         problem_.lambda().setZero(problem_.rowCount());
         if (scene.constraintSolver->warmStart())
             for (const LagrangianConstraint* c : scene.lagrangianConstraints)
@@ -94,7 +94,15 @@ private:
         lastSolve_ = scene.constraintSolver->solve(problem_);
         for (LagrangianConstraint* c : scene.lagrangianConstraints)
             c->keepMultipliers(problem_);
-        assembly_->correct(problem_, dt);
+        assembly_->correct(problem_, dt,
+                           d_velocityFirst.value() ? ConstraintAssembly::Level::velocity
+                                                   : ConstraintAssembly::Level::position);
+    }
+
+    ConstraintAssembly& assembly(const CompiledScene& scene) {
+        if (assembly_ == nullptr)
+            assembly_ = std::make_unique<ConstraintAssembly>(scene);
+        return *assembly_;
     }
 
     ConstraintProblem problem_;

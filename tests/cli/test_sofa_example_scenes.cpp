@@ -72,10 +72,6 @@ TEST(SofaExampleScenes, WhatFlexgraphLacksIsAClearError) {
       <TetrahedronFEMForceField youngModulus="10000" poissonRatio="0.45" method="large"/></Node>)")
                   .find("no topology found"),
               std::string::npos);
-    // SOFA's separate velocity-level constraint solve.
-    EXPECT_NE(errorOf(R"(<Node name="root"><FreeMotionAnimationLoop solveVelocityConstraintFirst="true"/></Node>)")
-                  .find("solves the constraints at the position level only"),
-              std::string::npos);
     // SOFA's materials flexgraph lacks are refused, naming the ones it has.
     EXPECT_NE(errorOf(R"(<Node name="root"><MeshTopology position="0 0 0 1 0 0 0 1 0 0 0 1" tetrahedra="0 1 2 3"/>
       <MechanicalObject/><StandardTetrahedralFEMForceField materialName="Costa" ParameterSet="1 2 3 4 5 6 7 8"/></Node>)")

@@ -8,6 +8,11 @@
 //               diagonal (Uncoupled...) corrections;
 //   attachment  a cube hung from a fixed point by BilateralLagrangianConstraint
 //               keeps its corner on the point;
+//   velocity    SOFA's solveVelocityConstraintFirst: the same Coulomb rate;
+//               the same motion as the position level for the deformable
+//               block (backward Euler's free motion is q0 + h v_free) and
+//               for the rigid one, which does not turn; refused after a
+//               static free motion;
 //   determinism two runs give bit-identical positions;
 //   errors      a constrained body without a correction, Lagrangian contact
 //               under the default loop, bilateral constraints under
@@ -124,9 +129,12 @@ double lowestZ(Simulation& sim) {
     return z;
 }
 
-void expectSlidingAtCoulombRate(const std::string& correction) {
+const std::string positionLevel = "<FreeMotionAnimationLoop/>";
+const std::string velocityLevel = R"(<FreeMotionAnimationLoop solveVelocityConstraintFirst="1"/>)";
+
+void expectSlidingAtCoulombRate(const std::string& correction, const std::string& loop = positionLevel) {
     const double mu = 0.3;
-    auto sim = test::makeSimulation(blockOnIncline(mu, correction));
+    auto sim = test::makeSimulation(blockOnIncline(mu, correction, 0.01, loop));
     const int steps = 50;
     double lowest = 1;
     for (int s = 0; s < steps; ++s) {
@@ -136,9 +144,10 @@ void expectSlidingAtCoulombRate(const std::string& correction) {
     const double expected = g * (std::sin(incline) - mu * std::cos(incline));
     const Vec3 v = meanVelocity(*sim);
     const double measured = v.x() / (steps * sim->dt());
-    std::printf("mu %.1f, %s block: acceleration %.5f m/s^2 (Coulomb: %.5f), normal speed %.2e m/s, lowest "
-                "point %.4e m\n",
-                mu, correction == exact ? "deformable" : "rigid", measured, expected, v.z(), lowest);
+    std::printf("mu %.1f, %s block, %s level: acceleration %.5f m/s^2 (Coulomb: %.5f), normal speed %.2e m/s, "
+                "lowest point %.4e m\n",
+                mu, correction == exact ? "deformable" : "rigid", loop == positionLevel ? "position" : "velocity",
+                measured, expected, v.z(), lowest);
     EXPECT_NEAR(measured, expected, 0.01 * expected);
     EXPECT_LT(std::abs(v.z()), 1e-3);
     EXPECT_GT(lowest, 0.0009); // held at the contact distance, 1 mm
@@ -165,6 +174,56 @@ TEST(LagrangianContact, BlockStaysOnAnInclineBelowTheFrictionAngle) {
         std::printf("mu 0.7, %s block: largest slip after 0.5 s %.3e m\n", correction == exact ? "deformable" : "rigid",
                     slip);
         EXPECT_LT(slip, 1e-4); // the block's own elastic sag is ~1e-6 m
+    }
+}
+
+TEST(LagrangianVelocityLevel, BlockSlidesAtCoulombsRate) {
+    expectSlidingAtCoulombRate(exact, velocityLevel);
+    expectSlidingAtCoulombRate(diagonal, velocityLevel);
+}
+
+/// The largest distance (m) between the block's contact points after 50
+/// steps at the position level and at the velocity level.
+double levelDifference(const std::string& block) {
+    std::vector<std::vector<Vec3>> ends;
+    for (const std::string& loop : {positionLevel, velocityLevel}) {
+        auto sim = test::makeSimulation(blockOnIncline(0.3, block, 0.01, loop));
+        for (int s = 0; s < 50; ++s)
+            sim->step();
+        ends.push_back(contactPoints(*sim));
+    }
+    double largest = 0;
+    for (std::size_t i = 0; i < ends[0].size(); ++i)
+        largest = std::max(largest, (ends[0][i] - ends[1][i]).norm());
+    return largest;
+}
+
+TEST(LagrangianVelocityLevel, MatchesThePositionLevelWhereTheyCoincide) {
+    // The deformable block's nodes are independent Vec3 DOFs: x0 + h (v_free + dv)
+    // is x_free + h dv, the position level's, to round-off.
+    const double deformable = levelDifference(exact);
+    // The rigid block's orientation would compose exp(h (w + dw)) against
+    // exp(h dw) exp(h w), but it slides without turning: the same again.
+    const double rigid = levelDifference(diagonal);
+    std::printf("position against velocity level after 0.5 s: deformable %.2e m, rigid %.2e m\n", deformable, rigid);
+    EXPECT_LT(deformable, 1e-10);
+    EXPECT_LT(rigid, 1e-10);
+}
+
+TEST(LagrangianVelocityLevel, IsRefusedAfterAStaticFreeMotion) {
+    std::string block = deformableBlock("<LinearSolverConstraintCorrection/>");
+    // Held by its top face so that the static free motion has an equilibrium (its sag).
+    block.replace(block.find("<EulerImplicitSolver/>"), 22,
+                  R"(<StaticSolver/> <FixedProjectiveConstraint indices="4 5 6 7"/>)");
+    try {
+        auto sim = test::makeSimulation(blockOnIncline(0.3, block, 0.01, velocityLevel));
+        for (int s = 0; s < 5; ++s)
+            sim->step();
+        FAIL() << "no error";
+    } catch (const SceneError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("/root/block/StaticSolver"), std::string::npos) << what;
+        EXPECT_NE(what.find("is not q0 + h v_free"), std::string::npos) << what;
     }
 }
 
