@@ -63,6 +63,20 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 # Colour bars' text (framework/render/ColorBar): FreeType and DejaVu Sans (fonts-dejavu-core).
 find_package(Freetype REQUIRED)
+# The Python module (tools/python): Debian's python3 and pybind11, found
+# through /usr/bin/python3 (a pyenv python first on PATH has no numpy).
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python of the flexgraph module and its tests")
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 2.10 CONFIG QUIET)
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(FLEXGRAPH_PYTHON "Build the Python module (needs python3-dev, python3-numpy, pybind11-dev)" ${python_default})
+if(FLEXGRAPH_PYTHON AND NOT (Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "FLEXGRAPH_PYTHON needs python3-dev, python3-numpy and pybind11-dev (tools/install-deps.sh)")
+endif()
 set(FLEXGRAPH_FONT_FILE /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf CACHE FILEPATH "the colour bars' font")
 
 set(FLEXGRAPH_ROOT ${CMAKE_CURRENT_SOURCE_DIR})

@@ -58,6 +58,20 @@ foreach(case ${sofa_compatibility_cases})
                    /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_sofa_compatibility.py ${case})
 endforeach()
 
+# The Python module (tools/python): pytest on each file of tests/python, with
+# Debian's python3 and the package in the build tree. -p no:cacheprovider:
+# pytest writes nothing into the source tree.
+if(FLEXGRAPH_PYTHON)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(source ${python_tests})
+    get_filename_component(name ${source} NAME_WE)
+    add_test(NAME python.${name}
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                     FLEXGRAPH_CLI=$<TARGET_FILE:flexgraph>
+                     /usr/bin/python3 -m pytest -p no:cacheprovider -q ${source})
+  endforeach()
+endif()
+
 # The C++ sources are formatted as .clang-format says (clang-format-14, as tools/install-deps.sh installs).
 add_test(NAME format.ClangFormat COMMAND bash ${FLEXGRAPH_ROOT}/tools/check-format.sh ${FLEXGRAPH_ROOT})
 

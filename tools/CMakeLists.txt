@@ -1,4 +1,7 @@
 add_subdirectory(flexgraph)
+if(FLEXGRAPH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(FLEXGRAPH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -13,6 +13,7 @@ packages=(
   clang-format-14                      # tools/check-format.sh (ctest format.ClangFormat)
   libbullet-dev                        # contact obstacles (pkg-config bullet-float64)
   python3 python3-matplotlib           # tools/plot-hand-forces.py (Fig. 5), tools/plot-snapshots.py
+  python3-dev python3-numpy pybind11-dev python3-pytest  # the Python module (tools/python) and its tests
   libosmesa6-dev libpng-dev            # off-screen snapshots (framework/render)
   libfreetype-dev fonts-dejavu-core    # colour bars' labels (framework/render/ColorBar)
   calculix-ccx                         # ccx: tests/verification/test_calculix_comparison.cpp

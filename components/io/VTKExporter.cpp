@@ -473,10 +473,9 @@ private:
         return name;
     }
 
-    /// The output path without extension, in the output folder (the working folder when there is none).
+    /// The output path without extension, in the output folder.
     fs::path basePath(const StepInfo& info) const {
-        const fs::path folder = info.outputDirectory.empty() ? fs::path(".") : fs::path(info.outputDirectory);
-        return fs::absolute(insideOutputFolder(folder, baseName())).lexically_normal();
+        return fs::absolute(insideOutputFolder(fs::path(info.outputDirectory), baseName())).lexically_normal();
     }
 
     fs::path dataFile(const fs::path& base) const {
@@ -488,6 +487,8 @@ private:
     }
 
     void write(const StepInfo& info) {
+        if (info.outputDirectory.empty())
+            return; // the run writes no outputs (StepInfo::outputDirectory)
         Snapshot s;
         try {
             s = snapshot();

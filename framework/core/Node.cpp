@@ -1,5 +1,6 @@
 #include "framework/core/Node.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "framework/core/DataSearchPath.h"
@@ -61,6 +62,28 @@ Component& Node::addComponent(std::unique_ptr<Component> c) {
     componentByName_.emplace(c->name(), c.get());
     components_.push_back(std::move(c));
     return *components_.back();
+}
+
+std::unique_ptr<Node> Node::removeChild(const Node& c) {
+    const auto it = std::find_if(children_.begin(), children_.end(), [&](const auto& n) { return n.get() == &c; });
+    if (it == children_.end())
+        return nullptr;
+    std::unique_ptr<Node> removed = std::move(*it);
+    children_.erase(it);
+    childByName_.erase(removed->name());
+    removed->parent_ = nullptr;
+    return removed;
+}
+
+std::unique_ptr<Component> Node::removeComponent(const Component& c) {
+    const auto it = std::find_if(components_.begin(), components_.end(), [&](const auto& k) { return k.get() == &c; });
+    if (it == components_.end())
+        return nullptr;
+    std::unique_ptr<Component> removed = std::move(*it);
+    components_.erase(it);
+    componentByName_.erase(removed->name());
+    removed->node_ = nullptr;
+    return removed;
 }
 
 Node* Node::child(std::string_view n) const {

@@ -30,6 +30,10 @@ public:
     /// Adds a component; an unnamed one is named after its tag.
     Component& addComponent(std::unique_ptr<Component> component);
 
+    /// Takes a child or a component out of this node (code that edits a
+    /// graph before init: the Python module); nullptr if it is not here.
+    std::unique_ptr<Node> removeChild(const Node& child);
+    std::unique_ptr<Component> removeComponent(const Component& component);
     Node* child(std::string_view name) const;
     Component* component(std::string_view name) const;
 

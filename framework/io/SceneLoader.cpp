@@ -287,6 +287,32 @@ private:
         overBudget_ = true;
     }
 
+public:
+    // Editing from code (addNodeFromAttributes and the others below).
+    void addNode(Node& parent, const tinyxml2::XMLElement& element, const std::string& file) {
+        readNode(parent, element, file, nullptr);
+    }
+    void addComponent(Node& node, const tinyxml2::XMLElement& element, const std::string& file) {
+        readComponent(node, element, file);
+    }
+    /// One field from code: the attribute rules, for a node or component of `tag`.
+    void assignField(Base& object, std::string_view tag, std::string_view name, std::string_view value,
+                     const SourceLocation& where) {
+        BaseData* field = object.findField(name);
+        if (field == nullptr) {
+            reportUnknownAttribute(object, tag, where, name);
+            return;
+        }
+        if (field->kind() == BaseData::Kind::Output) {
+            diagnostics_.error(where, object.path(),
+                               "'" + std::string(name) + "' is an output of " + std::string(tag) +
+                                   " and cannot be set");
+            return;
+        }
+        setField(object, *field, value, where);
+    }
+
+private:
     /// The value a component element gives `attribute`: an include's override, else as written.
     std::optional<std::string> componentAttribute(const tinyxml2::XMLElement& element, std::string_view attribute) {
         const char* written = element.Attribute(std::string(attribute).c_str());
@@ -398,7 +424,7 @@ private:
                     value = std::move(*overridden);
             BaseData* field = object.findField(name);
             if (field == nullptr) {
-                reportUnknownAttribute(object, element, where, name);
+                reportUnknownAttribute(object, element.Name(), where, name);
                 continue;
             }
             if (field->kind() == BaseData::Kind::Output) {
@@ -411,7 +437,7 @@ private:
         }
     }
 
-    void reportUnknownAttribute(Base& object, const tinyxml2::XMLElement& element, const SourceLocation& where,
+    void reportUnknownAttribute(Base& object, std::string_view tag, const SourceLocation& where,
                                 std::string_view name) {
         if (display::isDisplayAttribute(name)) {
             diagnostics_.notice(where, object.path(),
@@ -428,8 +454,7 @@ private:
             hint =
                 "; SOFA's old name for " + std::string(legacy->what) + ": write '" + std::string(legacy->field) + "'";
         diagnostics_.error(where, object.path(),
-                           "unknown attribute " + text::quoted(name) + " of <" + text::abbreviated(element.Name()) +
-                               ">" + hint);
+                           "unknown attribute " + text::quoted(name) + " of <" + text::abbreviated(tag) + ">" + hint);
     }
 
     void setField(Base& object, BaseData& field, std::string_view value, const SourceLocation& where) {
@@ -482,6 +507,87 @@ std::unique_ptr<Node> loadScene(const std::string& file, Diagnostics& notices) {
             notices.add(d);
     diagnostics.throwIfErrors();
     return root;
+}
+
+namespace {
+
+/// `<tag attributes/>` as an element whose line is `where`'s: it is parsed
+/// from text after where.line - 1 newlines, so that the loader's messages
+/// give the caller's line.
+const tinyxml2::XMLElement& elementAt(tinyxml2::XMLDocument& doc, const std::string& tag, const Attributes& attributes,
+                                      const SourceLocation& where) {
+    tinyxml2::XMLDocument built;
+    tinyxml2::XMLElement* element = built.NewElement(tag.c_str());
+    for (const auto& [name, value] : attributes)
+        element->SetAttribute(name.c_str(), value.c_str());
+    built.InsertEndChild(element);
+    tinyxml2::XMLPrinter printer(nullptr, true);
+    built.Print(&printer);
+    const std::string text = std::string(static_cast<std::size_t>(std::max(where.line - 1, 0)), '\n') + printer.CStr();
+    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS || doc.RootElement() == nullptr)
+        throw SceneError(where, "", "<" + text::abbreviated(tag) + "> is not a valid XML element name");
+    return *doc.RootElement();
+}
+
+/// Keeps the notices, and throws the errors after `undo` (which takes back
+/// what the loader added).
+template <class Undo>
+void finishEdit(Diagnostics& diagnostics, Diagnostics& notices, Undo&& undo) {
+    for (const Diagnostic& d : diagnostics.all())
+        if (d.severity != Severity::Error)
+            notices.add(d);
+    if (diagnostics.errorCount() > 0) {
+        undo();
+        diagnostics.throwIfErrors();
+    }
+}
+
+} // namespace
+
+Node& addNodeFromAttributes(Node& parent, const Attributes& attributes, const SourceLocation& where,
+                            Diagnostics& notices) {
+    Diagnostics diagnostics;
+    tinyxml2::XMLDocument doc;
+    const std::size_t before = parent.children().size();
+    Loader(diagnostics).addNode(parent, elementAt(doc, "Node", attributes, where), where.file);
+    const auto added = [&] {
+        return parent.children().size() > before ? parent.children().back().get() : nullptr;
+    };
+    finishEdit(diagnostics, notices, [&] {
+        if (Node* n = added())
+            parent.removeChild(*n);
+    });
+    return *added();
+}
+
+Component* addComponentFromAttributes(Node& node, const std::string& tag, const Attributes& attributes,
+                                      const SourceLocation& where, Diagnostics& notices) {
+    Diagnostics diagnostics;
+    if (tag == "Node" || tag == "include") {
+        diagnostics.error(where, node.path(), "<" + tag + "> is not a component; add a child node instead");
+        diagnostics.throwIfErrors();
+    }
+    tinyxml2::XMLDocument doc;
+    const std::size_t before = node.components().size(), childrenBefore = node.children().size();
+    Loader(diagnostics).addComponent(node, elementAt(doc, tag, attributes, where), where.file);
+    // SOFA's XML macros (an unknown tag naming Objects/<tag>.xml) may add several things: take all back on error.
+    const auto undo = [&] {
+        while (node.components().size() > before)
+            node.removeComponent(*node.components().back());
+        while (node.children().size() > childrenBefore)
+            node.removeChild(*node.children().back());
+    };
+    finishEdit(diagnostics, notices, undo);
+    return node.components().size() > before ? node.components().back().get() : nullptr;
+}
+
+void setFieldFromText(Base& object, std::string_view field, std::string_view value, const SourceLocation& where,
+                      Diagnostics& notices) {
+    Diagnostics diagnostics;
+    const auto* component = dynamic_cast<const Component*>(&object);
+    const std::string tag = component != nullptr ? component->tag() : std::string("Node");
+    Loader(diagnostics).assignField(object, tag, field, value, where);
+    finishEdit(diagnostics, notices, [] {}); // a value that does not parse leaves the field as it was
 }
 
 std::unique_ptr<Node> loadSceneFromText(std::string_view xml, const std::string& fileName, Diagnostics& notices) {
