@@ -8,23 +8,25 @@ namespace flexgraph {
 
 bool SelectionMapping::initialOutput(InitContext& ctx, StateKind kind, std::vector<double>& coords) {
     MechanicalState* in = inputForSizing(ctx);
-    if (in == nullptr || in->kind() != kind)
+    if (in == nullptr || !supports(in->kind(), kind))
         return false;
     const std::vector<Index> selection = select(*in, nullptr);
-    const int per = coordSize(in->kind());
+    // A frame's centre is its first coordinates.
+    const int per = coordSize(in->kind()), taken = coordSize(kind);
     std::vector<double> rest(static_cast<std::size_t>(in->coordCount()));
     in->writeRestPositions(rest.data());
     coords.clear();
     for (Index i : selection) {
         requireIndexBelow(i, static_cast<std::size_t>(in->size()), in->path(), "selected point");
-        coords.insert(coords.end(), rest.begin() + per * i, rest.begin() + per * (i + 1));
+        coords.insert(coords.end(), rest.begin() + per * i, rest.begin() + per * i + taken);
     }
     return true;
 }
 
 void SelectionMapping::initMapping(InitContext&) {
     flags_.check(*this);
-    kind_ = input().kind();
+    inKind_ = input().kind();
+    outKind_ = output().mappedKind();
     const std::vector<double> rest = outputRest();
     selection_ = select(input(), &rest);
     for (Index i : selection_)
@@ -35,19 +37,20 @@ void SelectionMapping::initMapping(InitContext&) {
 }
 
 void SelectionMapping::apply(Configuration& q) const {
-    const int per = coordSize(kind_);
+    const int per = coordSize(inKind_), taken = coordSize(outKind_);
     const double* in = q.q.data() + input().layout().coordOffset;
     double* out = q.q.data() + outputLayout().coordOffset;
     for (std::size_t k = 0; k < selection_.size(); ++k)
-        std::copy(in + per * selection_[k], in + per * (selection_[k] + 1), out + per * k);
+        std::copy(in + per * selection_[k], in + per * selection_[k] + taken, out + taken * k);
 }
 
 void SelectionMapping::jacobianPattern(std::vector<int>& rowBegin, std::vector<int>& inputDof) const {
-    const int per = dofSize(kind_);
+    // A centre moves with its frame's translational DOFs, first in the frame's.
+    const int per = dofSize(inKind_), taken = dofSize(outKind_);
     rowBegin.clear();
     inputDof.clear();
     for (std::size_t k = 0; k < selection_.size(); ++k)
-        for (int c = 0; c < per; ++c) {
+        for (int c = 0; c < taken; ++c) {
             rowBegin.push_back(static_cast<int>(inputDof.size()));
             inputDof.push_back(per * static_cast<int>(selection_[k]) + c);
         }
@@ -55,7 +58,7 @@ void SelectionMapping::jacobianPattern(std::vector<int>& rowBegin, std::vector<i
 }
 
 void SelectionMapping::jacobianValues(const Configuration&, double* values) const {
-    std::fill(values, values + selection_.size() * static_cast<std::size_t>(dofSize(kind_)), 1.0);
+    std::fill(values, values + selection_.size() * static_cast<std::size_t>(dofSize(outKind_)), 1.0);
 }
 
 } // namespace flexgraph

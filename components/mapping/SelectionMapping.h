@@ -2,8 +2,9 @@
 /// The mappings that copy input points: output point k is input point
 /// selection[k] (IdentityMapping: all of them in order; SubsetMapping: the
 /// listed ones). Points to points of the same dimension (Vec1, Vec2, Vec3)
-/// and Rigid3 to Rigid3; J is a selection, with
-/// no geometric stiffness.
+/// and Rigid3 to Rigid3, and (IdentityMapping) Rigid3 frames to the Vec3
+/// points at their centres; J is a selection (of the frames' translational
+/// DOFs, for centres), with no geometric stiffness.
 
 #include <vector>
 
@@ -17,7 +18,7 @@ public:
     void apply(Configuration& q) const override;
     void jacobianPattern(std::vector<int>& rowBegin, std::vector<int>& inputDof) const override;
     void jacobianValues(const Configuration& q, double* values) const override;
-    bool pointwiseLinear() const override { return kind_ == StateKind::Vec3; }
+    bool pointwiseLinear() const override { return inKind_ == StateKind::Vec3 && outKind_ == StateKind::Vec3; }
 
     bool supports(StateKind in, StateKind out) const override { return in == out; }
     std::string supportedTemplates() const override {
@@ -36,7 +37,7 @@ protected:
 private:
     SofaMappingFlags flags_{this};
     std::vector<Index> selection_;
-    StateKind kind_ = StateKind::Vec3;
+    StateKind inKind_ = StateKind::Vec3, outKind_ = StateKind::Vec3;
 };
 
 } // namespace flexgraph
