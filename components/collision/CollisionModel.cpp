@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "components/collision/CollisionPipeline.h"
+#include "components/collision/CompositeCollisionPipeline.h"
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/mechanics/IndexCheck.h"
@@ -70,16 +71,35 @@ void CollisionModel::init(InitContext& ctx) {
         staticPositions_ = state.centers();
     solverNode_ = nearestSolverNode(state.node());
 
-    pipeline_ = d_active.value() ? findInContext<CollisionPipeline>(*node(), "collision pipeline") : nullptr;
-    if (pipeline_ == nullptr) {
-        if (d_active.value())
-            ctx.diagnostics().notice(location(), path(),
-                                     "no CollisionPipeline in this node or its ancestors: the model takes part "
-                                     "in no contact");
+    pipeline_ = nullptr;
+    if (d_active.value())
+        findPipeline(ctx);
+    if (pipeline_ == nullptr)
         return;
-    }
     ctx.require(*pipeline_);
     pipeline_->join(*this);
+}
+
+void CollisionModel::findPipeline(InitContext& ctx) {
+    auto* composite = findInContext<CompositeCollisionPipeline>(*node(), "composite collision pipeline");
+    auto* plain = findInContext<CollisionPipeline>(*node(), "collision pipeline");
+    if (composite != nullptr && plain != nullptr)
+        throw ComponentError("two collision pipelines hold this model, " + plain->path() + " and " + composite->path() +
+                             "; a scene has one");
+    if (composite != nullptr) {
+        ctx.require(*composite);
+        pipeline_ = composite->pipelineOf(*this);
+        if (pipeline_ == nullptr)
+            ctx.diagnostics().notice(location(), path(),
+                                     "no SubCollisionPipeline of " + composite->path() +
+                                         " lists this model: it takes part in no contact");
+        return;
+    }
+    pipeline_ = plain;
+    if (pipeline_ == nullptr)
+        ctx.diagnostics().notice(location(), path(),
+                                 "no CollisionPipeline in this node or its ancestors: the model takes part "
+                                 "in no contact");
 }
 
 void CollisionModel::compileInto(SystemBuilder& builder) {

@@ -7,7 +7,8 @@
 /// surface is usually mapped from a volume) and, for triangles and lines,
 /// its topology in its node or an ancestor, or through `mstate` and
 /// `topology`; and the CollisionPipeline in its node or an ancestor, which it
-/// joins. Its primitives:
+/// joins (under a CompositeCollisionPipeline: the SubCollisionPipeline that
+/// lists it). Its primitives:
 ///   Triangle  the topology's triangles (quads split in two; a tetrahedral
 ///             topology gives its boundary surface), their edges and vertices
 ///   Line      the topology's edges and their vertices
@@ -20,6 +21,7 @@
 /// A model with `moving` or `simulated` false is static: an obstacle whose
 /// positions are read once, at init, and which contact does not push.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,7 +32,7 @@
 
 namespace flexgraph {
 
-class CollisionPipeline;
+class CollisionPipelineBase;
 
 class CollisionModel : public Component {
 public:
@@ -104,12 +106,15 @@ protected:
     virtual void initShape() {}
 
 private:
+    /// The pipeline this model joins: the sub-pipeline of the composite in
+    /// its context that lists it, or the CollisionPipeline in its context.
+    void findPipeline(InitContext& ctx);
     void readPrimitives(InitContext& ctx);
     void readTriangles(const Topology& topology);
 
     Kind kind_;
     const MechanicalState* state_ = nullptr;
-    CollisionPipeline* pipeline_ = nullptr;
+    CollisionPipelineBase* pipeline_ = nullptr;
     const Node* solverNode_ = nullptr;
     bool static_ = false;
     std::size_t pointCount_ = 0;
@@ -121,5 +126,9 @@ private:
     double stiffness_ = 0, proximity_ = 0;
     bool selfCollision_ = false;
 };
+
+/// Which pairs of models a contact force field or constraint takes (the
+/// pipeline's response per pair); none: every pair SOFA's rule allows.
+using ModelPairFilter = std::function<bool(const CollisionModel&, const CollisionModel&)>;
 
 } // namespace flexgraph

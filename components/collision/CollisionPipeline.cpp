@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <optional>
+#include <set>
 
 #include "framework/core/Node.h"
 #include "framework/core/ObjectFactory.h"
@@ -24,26 +25,39 @@ void ProximityIntersection::init(InitContext& ctx) {
                              " m): pairs would push apart before they are detected");
 }
 
-void CollisionResponse::init(InitContext&) {
-    lagrangian_ = d_response.value() == "FrictionContactConstraint";
+PairResponse CollisionResponse::parseResponse(const std::string& name, const std::string& params,
+                                              const std::string& where) {
+    PairResponse r;
+    if (name == "PenalityContactForceField")
+        r.kind = PairResponse::Kind::Penalty;
+    else if (name == "FrictionContactConstraint")
+        r.kind = PairResponse::Kind::Lagrangian;
+    else
+        throw ComponentError(where + ": unknown response '" + name +
+                             "'; the responses are PenalityContactForceField and FrictionContactConstraint");
     // 'name=value&name=value', SOFA's syntax; only mu has a meaning here.
     // SOFA's FrictionContact defaults to mu = 0.8; the penalty to none.
-    mu_ = lagrangian_ ? 0.8 : 0.0;
-    std::string params = d_responseParams.value();
-    while (!params.empty()) {
-        const std::size_t end = params.find('&');
-        const std::string item = params.substr(0, end);
-        params = end == std::string::npos ? "" : params.substr(end + 1);
+    r.mu = r.kind == PairResponse::Kind::Lagrangian ? 0.8 : 0.0;
+    std::string rest = params;
+    while (!rest.empty()) {
+        const std::size_t end = rest.find('&');
+        const std::string item = rest.substr(0, end);
+        rest = end == std::string::npos ? "" : rest.substr(end + 1);
         const std::size_t eq = item.find('=');
-        const std::string name(text::trim(item.substr(0, eq)));
-        if (name != "mu" || eq == std::string::npos)
-            throw ComponentError("responseParams: '" + item + "' is not understood; " + d_response.value() +
+        const std::string key(text::trim(item.substr(0, eq)));
+        if (key != "mu" || eq == std::string::npos)
+            throw ComponentError(where + ": '" + item + "' is not understood; " + name +
                                  " takes mu=<friction coefficient>");
         const std::optional<double> mu = text::parseDouble(text::trim(item.substr(eq + 1)));
         if (!mu || *mu < 0)
-            throw ComponentError("responseParams: mu must be a number >= 0, not '" + item.substr(eq + 1) + "'");
-        mu_ = *mu;
+            throw ComponentError(where + ": mu must be a number >= 0, not '" + item.substr(eq + 1) + "'");
+        r.mu = *mu;
     }
+    return r;
+}
+
+void CollisionResponse::init(InitContext&) {
+    default_ = parseResponse(d_response.value(), d_responseParams.value(), "responseParams");
 }
 
 void CollisionGroupManager::init(InitContext& ctx) {
@@ -70,33 +84,53 @@ T& requirePart(InitContext& ctx, const Component& pipeline, std::string_view wha
 void CollisionPipeline::init(InitContext& ctx) {
     requirePart<BroadPhase>(ctx, *this, "broad phase", "<BruteForceBroadPhase/>");
     requirePart<NarrowPhase>(ctx, *this, "narrow phase", "<BVHNarrowPhase/>");
-    response_ = &requirePart<CollisionResponse>(ctx, *this, "collision response",
-                                                "<CollisionResponse response=\"PenalityContactForceField\"/>");
-    distances_ =
-        requirePart<IntersectionMethod>(ctx, *this, "intersection method",
-                                        "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>")
-            .distances();
+    const CollisionResponse& response = requirePart<CollisionResponse>(
+        ctx, *this, "collision response", "<CollisionResponse response=\"PenalityContactForceField\"/>");
+    const IntersectionMethod& intersection = requirePart<IntersectionMethod>(
+        ctx, *this, "intersection method", "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>");
+    setParts(response, intersection.distances(), ctx);
+}
+
+void CollisionPipelineBase::setParts(const CollisionResponse& response, const ContactDistances& distances,
+                                     InitContext& ctx) {
+    response_ = &response;
+    distances_ = distances;
     if (d_depth.isSet())
         ctx.diagnostics().notice(location(), path(),
                                  "depth has no effect: the primitive trees always go down to single primitives");
     models_.clear();
+    planned_ = false;
+    responses_.clear();
     groupOf_.clear();
     contacts_.clear();
-    lagrangianContact_.reset();
+    lagrangianContacts_.clear();
 }
 
-void CollisionPipeline::join(const CollisionModel& model) {
+void CollisionPipelineBase::join(const CollisionModel& model) {
     models_.push_back(&model);
 }
 
-bool CollisionPipeline::mayCollide(const CollisionModel& a, const CollisionModel& b) {
-    if (&a.state() == &b.state())
-        return a.selfCollision() && b.selfCollision();
-    return !a.sharesGroupWith(b);
+PairResponse CollisionPipelineBase::responseOf(const CollisionModel& a, const CollisionModel& b) const {
+    const auto it = responses_.find(std::minmax(&a, &b));
+    return it == responses_.end() ? PairResponse{.kind = PairResponse::Kind::None} : it->second;
 }
 
-void CollisionPipeline::formGroups() {
-    // Union-find over the moving models: two that may collide share a group.
+void CollisionPipelineBase::plan() {
+    planned_ = true;
+    response_->checkModels(models_, *this);
+    for (std::size_t i = 0; i < models_.size(); ++i)
+        for (std::size_t j = i; j < models_.size(); ++j) {
+            const CollisionModel& a = *models_[i];
+            const CollisionModel& b = *models_[j];
+            const bool oneState = &a.state() == &b.state();
+            if ((a.isStatic() && b.isStatic()) || (oneState && !(a.selfCollision() && b.selfCollision())) ||
+                (!oneState && a.sharesGroupWith(b)) || (i == j && !a.selfCollision()))
+                continue;
+            const PairResponse r = response_->responseFor(a, b);
+            if (r.kind != PairResponse::Kind::None)
+                responses_[std::minmax(&a, &b)] = r;
+        }
+    // Union-find over the moving models: two in penalty contact share a group.
     std::vector<const CollisionModel*> moving;
     for (const CollisionModel* m : models_)
         if (!m->isStatic())
@@ -111,39 +145,55 @@ void CollisionPipeline::formGroups() {
     };
     for (std::size_t i = 0; i < moving.size(); ++i)
         for (std::size_t j = i + 1; j < moving.size(); ++j)
-            if (mayCollide(*moving[i], *moving[j]))
+            if (responseOf(*moving[i], *moving[j]).kind == PairResponse::Kind::Penalty)
                 parent[root(j)] = root(i);
     for (std::size_t i = 0; i < moving.size(); ++i)
         groupOf_[moving[i]] = root(i);
 }
 
-void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder& builder) {
-    if (response_->lagrangian()) {
-        // One constraint over every model, solved after the free motions:
-        // the bodies' systems stay apart.
-        if (lagrangianContact_ == nullptr) {
-            lagrangianContact_ = std::make_unique<LagrangianContact>(*this, models_, distances_, response_->friction());
-            builder.addLagrangianConstraint(*lagrangianContact_);
-        }
-        if (!model.isStatic() && model.solverNode() == nullptr)
-            throw SceneError(model.location(), model.path(),
-                             "no ODE solver animates " + model.state().path() +
-                                 "; an obstacle's model needs moving=\"false\" (or simulated=\"false\")");
-        return;
+void CollisionPipelineBase::compileModel(const CollisionModel& model, SystemBuilder& builder) {
+    if (!planned_) {
+        plan();
+        buildLagrangian(builder);
     }
     if (model.isStatic())
+        return;
+    bool responds = false;
+    for (const CollisionModel* other : models_)
+        responds = responds || responseOf(model, *other).kind != PairResponse::Kind::None;
+    if (!responds)
         return;
     if (model.solverNode() == nullptr)
         throw SceneError(model.location(), model.path(),
                          "no ODE solver animates " + model.state().path() +
                              "; an obstacle's model needs moving=\"false\" (or simulated=\"false\")");
-    if (groupOf_.empty())
-        formGroups();
+    buildPenalty(model, builder);
+}
+
+void CollisionPipelineBase::buildLagrangian(SystemBuilder& builder) {
+    // One constraint per friction coefficient over the Lagrangian pairs,
+    // solved after the free motions: the bodies' systems stay apart.
+    std::set<double> mus;
+    for (const auto& [pair, r] : responses_)
+        if (r.kind == PairResponse::Kind::Lagrangian)
+            mus.insert(r.mu);
+    for (double mu : mus) {
+        const PairResponse wanted{.kind = PairResponse::Kind::Lagrangian, .mu = mu};
+        auto contact = std::make_unique<LagrangianContact>(
+            *this, models_, distances_, mu,
+            [this, wanted](const CollisionModel& a, const CollisionModel& b) { return responseOf(a, b) == wanted; });
+        builder.addLagrangianConstraint(*contact);
+        lagrangianContacts_.push_back(std::move(contact));
+    }
+}
+
+void CollisionPipelineBase::buildPenalty(const CollisionModel& model, SystemBuilder& builder) {
     const std::size_t group = groupOf_.at(&model);
     if (contacts_.count(group) != 0)
         return;
     std::vector<const CollisionModel*> moving, fixed;
     bool severalSolvers = false;
+    std::set<double> mus;
     for (const CollisionModel* m : models_) {
         if (m->isStatic()) {
             fixed.push_back(m);
@@ -152,36 +202,58 @@ void CollisionPipeline::compileModel(const CollisionModel& model, SystemBuilder&
             severalSolvers = severalSolvers || m->solverNode() != model.solverNode();
         }
     }
+    for (const CollisionModel* m : moving)
+        for (const CollisionModel* other : models_)
+            if (const PairResponse r = responseOf(*m, *other); r.kind == PairResponse::Kind::Penalty)
+                mus.insert(r.mu);
+    std::vector<std::unique_ptr<SurfaceContact>>& contacts = contacts_[group];
     const auto hessian =
         d_contactHessian.value() == "exact" ? SurfaceContact::Hessian::Exact : SurfaceContact::Hessian::Projected;
-    auto contact = std::make_unique<SurfaceContact>(*this, moving, fixed, distances_, hessian);
-    if (d_verbose.value())
-        std::cout << path() << ": contact of " << moving.size() << " moving and " << fixed.size() << " static models\n";
-    contact->setFriction(response_->friction(), response_->d_frictionVelocityEps.value());
-    builder.addOwnedForceField(*contact);
-    if (d_continuousCollision.value())
-        builder.addStepLimiter(*contact);
-    builder.addStepDependent(*contact);
-    // Bodies of several solvers in one contact are solved as one system.
-    if (severalSolvers)
-        builder.mergeSystemsOf(contact->states(), *this);
-    contacts_.emplace(group, std::move(contact));
+    for (double mu : mus) {
+        const PairResponse wanted{.kind = PairResponse::Kind::Penalty, .mu = mu};
+        auto contact = std::make_unique<SurfaceContact>(
+            *this, moving, fixed, distances_, hessian,
+            [this, wanted](const CollisionModel& a, const CollisionModel& b) { return responseOf(a, b) == wanted; });
+        if (d_verbose.value())
+            std::cout << path() << ": contact of " << moving.size() << " moving and " << fixed.size()
+                      << " static models, mu = " << mu << "\n";
+        contact->setFriction(mu, response_->d_frictionVelocityEps.value());
+        builder.addOwnedForceField(*contact);
+        if (d_continuousCollision.value())
+            builder.addStepLimiter(*contact);
+        builder.addStepDependent(*contact);
+        // Bodies of several solvers in one contact are solved as one system.
+        if (severalSolvers)
+            builder.mergeSystemsOf(contact->states(), *this);
+        contacts.push_back(std::move(contact));
+    }
 }
 
-nlohmann::ordered_json CollisionPipeline::result() const {
+nlohmann::ordered_json CollisionPipelineBase::result() const {
     SurfaceContactReport total;
-    for (const auto& [node, contact] : contacts_) {
-        const SurfaceContactReport r = contact->current();
-        if (r.activePairs > 0)
-            total.smallestGap = total.activePairs == 0 ? r.smallestGap : std::min(total.smallestGap, r.smallestGap);
-        total.activePairs += r.activePairs;
-        total.proximityPairs += r.proximityPairs;
+    bool penalty = false;
+    for (const auto& [group, contacts] : contacts_)
+        for (const auto& contact : contacts) {
+            penalty = true;
+            const SurfaceContactReport r = contact->current();
+            if (r.activePairs > 0)
+                total.smallestGap = total.activePairs == 0 ? r.smallestGap : std::min(total.smallestGap, r.smallestGap);
+            total.activePairs += r.activePairs;
+            total.proximityPairs += r.proximityPairs;
+        }
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    if (penalty || lagrangianContacts_.empty()) {
+        out["activePairs"] = total.activePairs;
+        out["proximityPairs"] = total.proximityPairs;
+        out["smallestGap"] = total.smallestGap;
     }
-    if (lagrangianContact_ != nullptr)
-        return {{"contacts", lagrangianContact_->contactCount()}};
-    return {{"activePairs", total.activePairs},
-            {"proximityPairs", total.proximityPairs},
-            {"smallestGap", total.smallestGap}};
+    if (!lagrangianContacts_.empty()) {
+        std::size_t count = 0;
+        for (const auto& contact : lagrangianContacts_)
+            count += contact->contactCount();
+        out["contacts"] = count;
+    }
+    return out;
 }
 
 namespace {

@@ -9,12 +9,15 @@
 ///   an intersection  MinProximityIntersection, NewProximityIntersection or
 ///                    LocalMinDistance: alarmDistance and contactDistance (m)
 ///   a response       CollisionResponse (DefaultContactManager):
-///                    PenalityContactForceField
-/// and builds one SurfaceContact force field (SurfaceContact.h) per ODE
-/// solver whose states carry moving models, holding those models and every
-/// static one. The penalty response is flexgraph's log-penalty: SOFA's
-/// penalty k (d_c - d) at first touch, growing as a barrier so that
-/// surfaces never pass through each other (docs/contact.md).
+///                    PenalityContactForceField or FrictionContactConstraint,
+///                    or RuleBasedContactManager: one of them, or none, per
+///                    pair of models
+/// and builds one SurfaceContact force field (SurfaceContact.h) per group
+/// of moving models in penalty contact (and per friction coefficient),
+/// holding those models and every static one, and one LagrangianContact
+/// (LagrangianContact.h) per friction coefficient of the Lagrangian pairs. The penalty response is flexgraph's
+/// log-penalty: SOFA's penalty k (d_c - d) at first touch, growing as a barrier so that surfaces never pass through
+/// each other (docs/contact.md).
 ///
 /// The moving models that may collide, directly or through others, form a
 /// group with one contact force field. When a group's models belong to
@@ -72,8 +75,22 @@ public:
     ContactDistances distances() const override { return {.discrete = true}; }
 };
 
-/// The response to contact: which force the pipeline creates.
-class CollisionResponse final : public Component {
+/// The response of one pair of collision models: the force the pipeline
+/// creates between them.
+struct PairResponse {
+    enum class Kind {
+        None,      ///< no contact (SOFA's "nullptr" response of a rule)
+        Penalty,   ///< PenalityContactForceField: the log-penalty contact potential
+        Lagrangian ///< FrictionContactConstraint: contact by Lagrange multipliers
+    };
+    Kind kind = Kind::Penalty;
+    double mu = 0; ///< Coulomb's friction coefficient
+    bool operator==(const PairResponse&) const = default;
+};
+
+/// The response to contact: which force the pipeline creates, for every
+/// pair of models (RuleBasedContactManager chooses per pair).
+class CollisionResponse : public Component {
 public:
     Data<std::string> d_response{this, "response", "PenalityContactForceField",
                                  "PenalityContactForceField: the penalty (log-penalty) contact potential; "
@@ -89,15 +106,28 @@ public:
                                        "(flexgraph)",
                                        rules::positive<double>()};
     void init(InitContext& ctx) override;
-    /// The Coulomb coefficient mu from responseParams (without: 0, and
-    /// SOFA's 0.8 for FrictionContactConstraint).
-    double friction() const { return mu_; }
-    /// FrictionContactConstraint: contact by Lagrange multipliers (LagrangianContact.h).
-    bool lagrangian() const { return lagrangian_; }
+    /// The response between models a and b (here the manager's own, for every pair).
+    virtual PairResponse responseFor(const CollisionModel& a, const CollisionModel& b) const {
+        (void)a, (void)b;
+        return default_;
+    }
+    /// Checks the manager against the models of a pipeline that uses it
+    /// (RuleBasedContactManager: every model its rules name is one of them).
+    /// Throws SceneError.
+    virtual void checkModels(const std::vector<const CollisionModel*>& models, const Component& pipeline) const {
+        (void)models, (void)pipeline;
+    }
+
+protected:
+    /// A response named as SOFA's scenes name it, with its parameters
+    /// 'name=value&...' (only mu has a meaning; without it: 0, and SOFA's
+    /// 0.8 for FrictionContactConstraint). Throws ComponentError naming `where`.
+    static PairResponse parseResponse(const std::string& name, const std::string& params, const std::string& where);
+    /// The manager's own response and parameters.
+    const PairResponse& defaultResponse() const { return default_; }
 
 private:
-    double mu_ = 0;
-    bool lagrangian_ = false;
+    PairResponse default_;
 };
 
 /// SOFA's collision group manager, which merges the solvers of bodies in
@@ -112,7 +142,11 @@ public:
 class BroadPhase final : public Component {};
 class NarrowPhase final : public Component {};
 
-class CollisionPipeline final : public Component, public ResultReporter {
+/// What the collision pipelines share: their models, the contact force
+/// fields and constraints built for them, and the response per model pair.
+/// CollisionPipeline finds its parts in its context; SubCollisionPipeline
+/// (CompositeCollisionPipeline.h) is given them by links.
+class CollisionPipelineBase : public Component, public ResultReporter {
 public:
     Data<int> d_depth{this, "depth", 6,
                       "SOFA's bounding-tree depth; no effect here (noted): flexgraph's trees go down to single "
@@ -127,12 +161,11 @@ public:
                                        "semi-definite, IPC's choice: fewer iterations) or exact",
                                        rules::oneOf({"projected", "exact"})};
 
-    void init(InitContext& ctx) override;
-
     /// A collision model of this pipeline (called from the model's init).
     void join(const CollisionModel& model);
-    /// Files the contact force field of `model`'s solver in that solver's
-    /// system, building it on the first of its models.
+    /// Files the contact of `model` in its solver's system: the Lagrangian
+    /// contacts on the first model, the penalty force field of the model's
+    /// group on the group's first model.
     void compileModel(const CollisionModel& model, SystemBuilder& builder);
 
     /// summary.json "results": the contact at the run's end, over all solvers.
@@ -140,19 +173,35 @@ public:
 
     const ContactDistances& distances() const { return distances_; }
 
+protected:
+    /// Takes the parts found or linked by the derived pipeline's init, and
+    /// forgets any earlier models and contacts (a second init).
+    void setParts(const CollisionResponse& response, const ContactDistances& distances, InitContext& ctx);
+
 private:
-    /// SOFA's rule: models of one state collide only under selfCollision
-    /// (both), others unless they share a group.
-    static bool mayCollide(const CollisionModel& a, const CollisionModel& b);
-    /// Groups the moving models that may collide, directly or through others.
-    void formGroups();
+    /// SOFA's rule first (models of one state collide only under
+    /// selfCollision, others unless they share a group, two static ones
+    /// never), then the contact manager's response for the pair.
+    PairResponse responseOf(const CollisionModel& a, const CollisionModel& b) const;
+    /// The responses of every model pair, then the moving models that may
+    /// collide by penalty, directly or through others, grouped.
+    void plan();
+    void buildLagrangian(SystemBuilder& builder);
+    void buildPenalty(const CollisionModel& model, SystemBuilder& builder);
 
     ContactDistances distances_;
     const CollisionResponse* response_ = nullptr;
     std::vector<const CollisionModel*> models_;
+    bool planned_ = false;
+    std::map<std::pair<const CollisionModel*, const CollisionModel*>, PairResponse> responses_; ///< (a, b), a <= b
     std::map<const CollisionModel*, std::size_t> groupOf_;
-    std::map<std::size_t, std::unique_ptr<SurfaceContact>> contacts_; ///< by group
-    std::unique_ptr<LagrangianContact> lagrangianContact_;            ///< the FrictionContactConstraint response
+    std::map<std::size_t, std::vector<std::unique_ptr<SurfaceContact>>> contacts_; ///< by group, one per mu
+    std::vector<std::unique_ptr<LagrangianContact>> lagrangianContacts_;           ///< one per mu
+};
+
+class CollisionPipeline final : public CollisionPipelineBase {
+public:
+    void init(InitContext& ctx) override;
 };
 
 } // namespace flexgraph

@@ -14,7 +14,7 @@ namespace flexgraph {
 using namespace collision;
 
 LagrangianContact::LagrangianContact(const Component& pipeline, std::vector<const CollisionModel*> models,
-                                     const ContactDistances& distances, double mu)
+                                     const ContactDistances& distances, double mu, const ModelPairFilter& filter)
     : owner_(pipeline)
     , models_(std::move(models))
     , distances_(distances)
@@ -44,6 +44,8 @@ LagrangianContact::LagrangianContact(const Component& pipeline, std::vector<cons
             if (oneState ? !(ma.selfCollision() && mb.selfCollision()) : ma.sharesGroupWith(mb))
                 continue;
             if (a == b && !ma.selfCollision())
+                continue;
+            if (filter && !filter(ma, mb))
                 continue;
             pairs_.push_back({a, b});
         }

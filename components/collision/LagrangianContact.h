@@ -36,9 +36,10 @@ namespace flexgraph {
 
 class LagrangianContact final : public LagrangianConstraint {
 public:
-    /// `models`: every model of the pipeline; `mu`: Coulomb's coefficient.
+    /// `models`: every model of the pipeline; `mu`: Coulomb's coefficient;
+    /// `filter`: the model pairs it takes, of those SOFA's rule allows.
     LagrangianContact(const Component& pipeline, std::vector<const CollisionModel*> models,
-                      const ContactDistances& distances, double mu);
+                      const ContactDistances& distances, double mu, const ModelPairFilter& filter = {});
     ~LagrangianContact() override;
 
     void beginConstraintStep() override;

@@ -34,7 +34,7 @@ struct SurfaceContact::Workspace {
 
 SurfaceContact::SurfaceContact(const Component& owner, std::vector<const CollisionModel*> moving,
                                std::vector<const CollisionModel*> fixed, const ContactDistances& distances,
-                               Hessian hessian)
+                               Hessian hessian, const ModelPairFilter& filter)
     : path_(owner.path())
     , movingCount_(moving.size())
     , distances_(distances)
@@ -55,6 +55,8 @@ SurfaceContact::SurfaceContact(const Component& owner, std::vector<const Collisi
             const CollisionModel& mb = *models_[b];
             const bool oneBody = &ma.state() == &mb.state();
             if (oneBody ? !(ma.selfCollision() && mb.selfCollision()) : ma.sharesGroupWith(mb))
+                continue;
+            if (filter && !filter(ma, mb))
                 continue;
             if (distances_.discrete)
                 requireThickness(ma, mb);

@@ -62,7 +62,8 @@ struct SurfaceContactReport {
 
 class SurfaceContact final : public ForceField, public StepLimiter, public StepDependent {
 public:
-    /// `moving`: the models of one solver; `fixed`: the static ones. Throws
+    /// `moving`: the models of one solver; `fixed`: the static ones;
+    /// `filter`: the model pairs it takes, of those SOFA's rule allows. Throws
     /// ComponentError when two primitives that contact would push apart
     /// touch already, or when a self-contact pair is within d_c at rest.
     /// How a pair's Hessian enters the Newton matrix.
@@ -73,7 +74,7 @@ public:
 
     SurfaceContact(const Component& owner, std::vector<const CollisionModel*> moving,
                    std::vector<const CollisionModel*> fixed, const ContactDistances& distances,
-                   Hessian hessian = Hessian::Exact);
+                   Hessian hessian = Hessian::Exact, const ModelPairFilter& filter = {});
     ~SurfaceContact() override;
 
     double energy(const Configuration& q) const override;
