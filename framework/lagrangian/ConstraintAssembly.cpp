@@ -95,6 +95,15 @@ void ConstraintAssembly::finishRow(Part& part, DofVector& dense) const {
 }
 
 void ConstraintAssembly::buildRows(const ConstraintProblem& problem) {
+    const std::vector<ConstraintEntry>& entries = problem.entries();
+    entryPart_.resize(entries.size());
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+        const auto it = partOf_.find(entries[e].state);
+        entryPart_[e] = it == partOf_.end() ? -1 : it->second;
+    }
+    // Part by part: a thread's mapped-space workspace holds one system's
+    // Jacobians at a time (binding it to another resets them), so each
+    // system's rows are pulled back while its workspace holds its own.
     for (std::size_t p = 0; p < parts_.size(); ++p) {
         Part& part = parts_[p];
         part.rows.clear();
@@ -102,33 +111,27 @@ void ConstraintAssembly::buildRows(const ConstraintProblem& problem) {
         part.pullBackPending = false;
         if (!part.touched)
             continue;
-        rowBuffers_[p].setZero(part.system->dofCount());
+        DofVector& dense = rowBuffers_[p];
+        dense.setZero(part.system->dofCount());
         const MappedSpace& space = part.system->mappedSpace();
         if (!space.empty()) // the mappings' Jacobians at q_free, once for every row
             space.extend(part.q, space.allMappings(), space.workspace());
-    }
-    // Entries row by row (a constraint writes each row's entries together).
-    const std::vector<ConstraintEntry>& entries = problem.entries();
-    std::size_t e = 0;
-    while (e < entries.size()) {
-        const int row = entries[e].row;
-        std::size_t end = e;
-        while (end < entries.size() && entries[end].row == row)
-            ++end;
-        for (; e < end; ++e) {
-            const auto it = partOf_.find(entries[e].state);
-            if (it == partOf_.end())
-                continue;
-            Part& part = parts_[static_cast<std::size_t>(it->second)];
-            if (part.rows.empty() || part.rows.back() != row) {
-                part.rows.push_back(row);
-                part.h.emplace_back();
+        // Entries row by row (a constraint writes each row's entries together).
+        std::size_t e = 0;
+        while (e < entries.size()) {
+            const int row = entries[e].row;
+            for (; e < entries.size() && entries[e].row == row; ++e) {
+                if (entryPart_[e] != static_cast<int>(p))
+                    continue;
+                if (part.rows.empty() || part.rows.back() != row) {
+                    part.rows.push_back(row);
+                    part.h.emplace_back();
+                }
+                scatter(entries[e], part, dense);
             }
-            scatter(entries[e], part, rowBuffers_[static_cast<std::size_t>(it->second)]);
+            if (!part.rows.empty() && part.rows.back() == row && part.h.back().empty())
+                finishRow(part, dense);
         }
-        for (std::size_t p = 0; p < parts_.size(); ++p)
-            if (!parts_[p].rows.empty() && parts_[p].rows.back() == row && parts_[p].h.back().empty())
-                finishRow(parts_[p], rowBuffers_[p]);
     }
 }
 

@@ -64,6 +64,7 @@ private:
     std::vector<Part> parts_;
     std::unordered_map<const MechanicalState*, int> partOf_; ///< every solved state (mapped ones too)
     std::vector<DofVector> rowBuffers_;                      ///< one dense row per part, reused
+    std::vector<int> entryPart_;                             ///< each entry's part (-1: none), reused
 };
 
 } // namespace flexgraph
