@@ -183,6 +183,21 @@ const MappedScene mappedScenes[] = {
   </Node>
 </Node>)",
      0.3, 12},
+    {"IdentityRigidToCentres", R"(
+<Node name="root" gravity="0.3 -9.81 1.2">
+  <StaticSolver/> <SparseLDLSolver/>
+  <MechanicalObject template="Rigid3d" name="frames"
+      position="0 0 0 0 0 0.3826834 0.9238795  1 0.5 0 0.5 0.5 0.5 0.5"/>
+  <Node name="centres">
+    <MechanicalObject name="points"/>
+    <IdentityMapping template="Rigid3d,Vec3d"/>
+    <UniformMass totalMass="2"/>
+    <SpringForceField spring="0 1 100 0 0.7"/>
+    <RestShapeSpringsForceField stiffness="20"/>
+    <ConstantForceField indices="1" forces="1 2 3"/>
+  </Node>
+</Node>)",
+     0.3, 12},
     {"IdentityVec2", R"(
 <Node name="root" gravity="0.3 -9.81 1.2">
   <StaticSolver/> <SparseLDLSolver/>
