@@ -1,12 +1,14 @@
-/// SOFA's constraint solvers, all by projected block Gauss-Seidel
-/// (ProjectedGaussSeidel.h):
+/// SOFA's constraint solvers: by projected block Gauss-Seidel
+/// (ProjectedGaussSeidel.h)
 ///   BlockGaussSeidelConstraintSolver (GenericConstraintSolver,
 ///   UnbuiltGaussSeidelConstraintSolver: the same iterates; SOFA's unbuilt
 ///   variant only avoids forming W), NNCGConstraintSolver (the sweeps
 ///   accelerated as nonlinear conjugate gradients) and LCPConstraintSolver,
-///   whose friction coefficient replaces the contacts' own.
+///   whose friction coefficient replaces the contacts' own; and by
+///   projected block Jacobi (ProjectedJacobi.h), ImprovedJacobiConstraintSolver.
 
 #include "components/lagrangian/ProjectedGaussSeidel.h"
+#include "components/lagrangian/ProjectedJacobi.h"
 #include "framework/core/Messages.h"
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
@@ -21,23 +23,26 @@ Rule<bool> mustBeFalse(const char* why) {
             }};
 }
 
-/// The fields every Gauss-Seidel solver has, and the solve.
-class GaussSeidelSolverBase : public ConstraintSolver {
+/// The fields every iterative solver has, and the solve: its sweeps
+/// (iterations), the tolerance on its change measure, and the last solve's outputs.
+class IterativeConstraintSolver : public ConstraintSolver {
 public:
-    Data<unsigned> d_maxIterations{this, "maxIterations", 1000, "most Gauss-Seidel sweeps per step",
+    Data<unsigned> d_maxIterations{this, "maxIterations", 1000, "most sweeps (iterations) per step",
                                    rules::positive<unsigned>()};
-    Data<double> d_tolerance{this, "tolerance", 1e-3,
-                             "a sweep that changes the constraints' displacements by less than this in total "
-                             "(sum of W_ii |d lambda_i|, m) ends the solve",
-                             rules::positive<double>()};
+    Data<double> d_tolerance;
     Data<int> d_iterationsDone{this, "currentIterations", 0, "the last solve's sweeps", {}, BaseData::Kind::Output};
     Data<double> d_errorDone{this, "currentError",        0.0, "the last solve's last sweep change (m)",
                              {},   BaseData::Kind::Output};
     Data<int> d_constraintsDone{this, "currentNumConstraints", 0, "the last solve's constraint rows",
                                 {},   BaseData::Kind::Output};
 
+    explicit IterativeConstraintSolver(const char* toleranceHelp)
+        : d_tolerance(this, "tolerance", 1e-3, toleranceHelp, rules::positive<double>()) {
+        addAlias(d_maxIterations, "maxIt");
+    }
+
     ConstraintSolveReport solve(ConstraintProblem& problem) override {
-        const ConstraintSolveReport report = kernel_.solve(problem, settings());
+        const ConstraintSolveReport report = run(problem);
         d_iterationsDone.setValue(report.iterations);
         d_errorDone.setValue(report.error);
         d_constraintsDone.setValue(problem.rowCount());
@@ -49,19 +54,15 @@ public:
     }
 
 protected:
-    virtual GaussSeidelSettings settings() const {
-        GaussSeidelSettings s;
-        s.maxIterations = static_cast<int>(d_maxIterations.value());
-        s.tolerance = d_tolerance.value();
-        return s;
-    }
-
-private:
-    ProjectedGaussSeidel kernel_;
+    virtual ConstraintSolveReport run(ConstraintProblem& problem) = 0;
 };
 
-/// SOFA's ProjectedGaussSeidel family: BlockGaussSeidel, its aliases, NNCG.
-class BlockGaussSeidelConstraintSolver : public GaussSeidelSolverBase {
+constexpr const char* gaussSeidelTolerance =
+    "a sweep that changes the constraints' displacements by less than this in total "
+    "(sum of W_ii |d lambda_i|, m) ends the solve";
+
+/// SOFA's BuiltConstraintSolver: the fields of the solvers that form W.
+class BuiltConstraintSolver : public IterativeConstraintSolver {
 public:
     Data<double> d_regularization{this, "regularizationTerm", 0.0,
                                   "added to the diagonal of W (m/N): makes redundant constraints solvable",
@@ -71,26 +72,39 @@ public:
                      "symmetric)"};
     Data<double> d_sor{this, "sor", 1.0, "successive over-relaxation omega of each update", rules::inRange(0.0, 2.0)};
     Data<bool> d_scaleTolerance{this, "scaleTolerance", true,
-                                "multiply the tolerance by the number of constraint blocks (SOFA's default)"};
+                                "multiply the tolerance by the number of constraint blocks (Gauss-Seidel) or rows "
+                                "(ImprovedJacobi), SOFA's default"};
     Data<bool> d_allVerified{this, "allVerified", false,
                              "stop only when every block's change is below the tolerance (unscaled)"};
     Data<bool> d_computeForces{this, "computeConstraintForces", false,
                                "SOFA exports the constraint forces; flexgraph always has them (the run summary)"};
     Data<bool> d_graphs{this, "computeGraphs", false,
                         "SOFA records error and force graphs for its GUI; flexgraph does not (noted)"};
+    Data<bool> d_multithreading{this, "multithreading", false,
+                                "SOFA builds W in parallel threads; the result is the same"};
+
+    using IterativeConstraintSolver::IterativeConstraintSolver;
+};
+
+/// SOFA's ProjectedGaussSeidel family: BlockGaussSeidel, its aliases, NNCG.
+class BlockGaussSeidelConstraintSolver : public BuiltConstraintSolver {
+public:
     Data<std::string> d_method{
         this, "resolutionMethod", "ProjectedGaussSeidel",
         "GenericConstraintSolver's method: ProjectedGaussSeidel, UnbuiltGaussSeidel (the "
         "same iterates) or NonsmoothNonlinearConjugateGradient",
         rules::oneOf({"ProjectedGaussSeidel", "UnbuiltGaussSeidel", "NonsmoothNonlinearConjugateGradient"})};
-    Data<bool> d_multithreading{this, "multithreading", false,
-                                "SOFA builds W in parallel threads; the result is the same"};
 
-    BlockGaussSeidelConstraintSolver() { addAlias(d_maxIterations, "maxIt"); }
+    BlockGaussSeidelConstraintSolver()
+        : BuiltConstraintSolver(gaussSeidelTolerance) {}
 
 protected:
-    GaussSeidelSettings settings() const override {
-        GaussSeidelSettings s = GaussSeidelSolverBase::settings();
+    ConstraintSolveReport run(ConstraintProblem& problem) override { return kernel_.solve(problem, settings()); }
+
+    virtual GaussSeidelSettings settings() const {
+        GaussSeidelSettings s;
+        s.maxIterations = static_cast<int>(d_maxIterations.value());
+        s.tolerance = d_tolerance.value();
         s.regularization = d_regularization.value();
         s.svdRegularization = d_svd.value();
         s.sor = d_sor.value();
@@ -99,6 +113,9 @@ protected:
         s.nonlinearCG = d_method.value() == "NonsmoothNonlinearConjugateGradient";
         return s;
     }
+
+private:
+    ProjectedGaussSeidel kernel_;
 };
 
 class NNCGConstraintSolver final : public BlockGaussSeidelConstraintSolver {
@@ -110,7 +127,7 @@ protected:
     }
 };
 
-class LCPConstraintSolver final : public GaussSeidelSolverBase {
+class LCPConstraintSolver final : public IterativeConstraintSolver {
 public:
     Data<double> d_mu{this, "mu", 0.6, "Coulomb's friction coefficient of every contact (it replaces theirs)",
                       rules::nonNegative<double>()};
@@ -122,7 +139,8 @@ public:
     Data<bool> d_multiGrid{this, "multi_grid", false, "SOFA's multigrid contact solve (not supported)",
                            mustBeFalse("multi_grid is not supported")};
 
-    LCPConstraintSolver() { addAlias(d_maxIterations, "maxIt"); }
+    LCPConstraintSolver()
+        : IterativeConstraintSolver(gaussSeidelTolerance) {}
 
     bool warmStart() const override { return d_initialGuess.value(); }
 
@@ -133,15 +151,69 @@ public:
                                  "LCPConstraintSolver " + path() +
                                      " solves contacts only; use BlockGaussSeidelConstraintSolver for "
                                      "bilateral constraints");
-        return GaussSeidelSolverBase::solve(problem);
+        return IterativeConstraintSolver::solve(problem);
     }
 
 protected:
-    GaussSeidelSettings settings() const override {
-        GaussSeidelSettings s = GaussSeidelSolverBase::settings();
+    ConstraintSolveReport run(ConstraintProblem& problem) override {
+        GaussSeidelSettings s;
+        s.maxIterations = static_cast<int>(d_maxIterations.value());
+        s.tolerance = d_tolerance.value();
         s.mu = d_mu.value();
-        return s;
+        return kernel_.solve(problem, s);
     }
+
+private:
+    ProjectedGaussSeidel kernel_;
+};
+
+/// SOFA's ImprovedJacobiConstraintSolver (ProjectedJacobi.h): every block
+/// solved from the same residual each iteration, scaled by the spectral
+/// correction, with a momentum term (useConjugateResidue).
+class ImprovedJacobiConstraintSolver final : public BuiltConstraintSolver {
+public:
+    Data<bool> d_spectral{this, "useSpectralCorrection", false,
+                          "scale each iteration's residual by rho = spectralCorrectionFactor min(1, 1.8 / spr(W)), "
+                          "spr(W) W's spectral radius in m/N (as SOFA; an eigendecomposition of W per step)"};
+    Data<double> d_spectralFactor{this, "spectralCorrectionFactor", 1.0, "the factor of rho",
+                                  rules::positive<double>()};
+    Data<bool> d_conjugateResidue{this, "useConjugateResidue", false,
+                                  "add beta (lambda_k - lambda_(k-1)) after each iteration's projection, beta = "
+                                  "min(1, (k / maxIterations)^conjugateResidueSpeedFactor)"};
+    Data<double> d_residueSpeed{this, "conjugateResidueSpeedFactor", 10.0,
+                                "beta's exponent: the higher, the later beta nears 1", rules::nonNegative<double>()};
+
+    ImprovedJacobiConstraintSolver()
+        : BuiltConstraintSolver("an iteration whose error, the sum over the blocks of sqrt(sum (W_lj d lambda_j)^2) "
+                                "(m), falls below this ends the solve") {}
+
+    void init(InitContext&) override {
+        if (d_sor.value() != 1.0)
+            throw ComponentError("sor is not used by SOFA's ImprovedJacobiConstraintSolver (its step is set by "
+                                 "useSpectralCorrection); leave it at 1");
+    }
+
+    /// SOFA's Jacobi starts every solve from zero.
+    bool warmStart() const override { return false; }
+
+protected:
+    ConstraintSolveReport run(ConstraintProblem& problem) override {
+        JacobiSettings s;
+        s.maxIterations = static_cast<int>(d_maxIterations.value());
+        s.tolerance = d_tolerance.value();
+        s.scaleTolerance = d_scaleTolerance.value();
+        s.allVerified = d_allVerified.value();
+        s.regularization = d_regularization.value();
+        s.svdRegularization = d_svd.value();
+        s.spectralCorrection = d_spectral.value();
+        s.spectralFactor = d_spectralFactor.value();
+        s.conjugateResidue = d_conjugateResidue.value();
+        s.conjugateResidueSpeed = d_residueSpeed.value();
+        return kernel_.solve(problem, s);
+    }
+
+private:
+    ProjectedJacobi kernel_;
 };
 
 const bool registeredBlock = registerComponent<BlockGaussSeidelConstraintSolver>(
@@ -157,6 +229,10 @@ const bool registeredNncg = registerComponent<NNCGConstraintSolver>(
 const bool registeredLcp = registerComponent<LCPConstraintSolver>(
     {.tag = "LCPConstraintSolver",
      .description = "Contacts with Coulomb friction by nonlinear Gauss-Seidel, one friction coefficient for all"});
+const bool registeredJacobi = registerComponent<ImprovedJacobiConstraintSolver>(
+    {.tag = "ImprovedJacobiConstraintSolver",
+     .description = "Lagrangian constraints by projected block Jacobi with a spectral step and momentum (Francu and "
+                    "Moldoveanu 2014)"});
 
 } // namespace
 } // namespace flexgraph

@@ -4,54 +4,10 @@
 
 namespace flexgraph {
 
-namespace {
-
-/// W_BB is treated as singular below this fraction of the problem's largest diagonal.
-constexpr double singularFraction = 1e-14;
-
-} // namespace
-
-void ProjectedGaussSeidel::regularize(ConstraintProblem& problem, const GaussSeidelSettings& settings) const {
-    Eigen::MatrixXd& w = problem.compliance();
-    const double epsilon = settings.regularization;
-    if (epsilon <= 0 || w.rows() == 0)
-        return;
-    if (!settings.svdRegularization) {
-        w.diagonal().array() += epsilon;
-        return;
-    }
-    // W is symmetric positive semi-definite: its SVD is its eigendecomposition.
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(w);
-    w = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(epsilon).asDiagonal() * eigen.eigenvectors().transpose();
-}
-
-void ProjectedGaussSeidel::factorBlocks(const ConstraintProblem& problem) {
-    const Eigen::MatrixXd& w = problem.compliance();
-    const double scale = w.rows() > 0 ? w.diagonal().cwiseAbs().maxCoeff() : 0.0;
-    inverses_.resize(problem.blocks().size());
-    for (std::size_t b = 0; b < problem.blocks().size(); ++b) {
-        const ConstraintBlock& block = problem.blocks()[b];
-        // A contact's normal is solved alone; its tangents as a 2x2 block.
-        const bool contact = block.law == ConstraintLaw::FrictionContact;
-        const int first = contact ? block.firstRow + 1 : block.firstRow;
-        const int size = contact ? 2 : block.size;
-        const Eigen::MatrixXd wbb = w.block(first, first, size, size);
-        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(wbb);
-        if (!(scale > 0) || eigen.eigenvalues().minCoeff() <= singularFraction * scale)
-            inverses_[b].resize(0, 0);
-        else if (contact)
-            inverses_[b] = Eigen::MatrixXd::Identity(2, 2) / eigen.eigenvalues().maxCoeff();
-        else
-            inverses_[b] = eigen.eigenvectors() * eigen.eigenvalues().cwiseInverse().asDiagonal() *
-                           eigen.eigenvectors().transpose();
-    }
-}
-
 double ProjectedGaussSeidel::sweep(ConstraintProblem& problem, const GaussSeidelSettings& settings) {
     const Eigen::MatrixXd& w = problem.compliance();
     Eigen::VectorXd& lambda = problem.lambda();
     const std::vector<double>& delta = problem.violation();
-    const double omega = settings.sor;
     const auto residual = [&](int row) {
         return delta[static_cast<std::size_t>(row)] + w.col(row).dot(lambda);
     };
@@ -62,35 +18,8 @@ double ProjectedGaussSeidel::sweep(ConstraintProblem& problem, const GaussSeidel
         lambda[row] = value;
     };
     for (std::size_t b = 0; b < problem.blocks().size(); ++b) {
-        const ConstraintBlock& block = problem.blocks()[b];
-        const Eigen::MatrixXd& inverse = inverses_[b];
-        const int first = block.firstRow;
         blockChange = 0;
-        if (block.law == ConstraintLaw::Bilateral) {
-            if (inverse.size() != 0) {
-                residual_.resize(block.size);
-                for (int k = 0; k < block.size; ++k)
-                    residual_[k] = residual(first + k);
-                step_.noalias() = inverse * residual_;
-                for (int k = 0; k < block.size; ++k)
-                    set(first + k, lambda[first + k] - omega * step_[k]);
-            }
-        } else if (w(first, first) > 0) {
-            const double normal = std::max(0.0, lambda[first] - omega * residual(first) / w(first, first));
-            set(first, normal);
-            if (block.law == ConstraintLaw::FrictionContact) {
-                Eigen::Vector2d tangent = Eigen::Vector2d::Zero();
-                if (normal > 0 && inverse.size() != 0) {
-                    const Eigen::Vector2d r(residual(first + 1), residual(first + 2));
-                    tangent = Eigen::Vector2d(lambda[first + 1], lambda[first + 2]) - omega * (inverse * r);
-                    const double limit = settings.mu.value_or(block.mu) * normal;
-                    if (tangent.norm() > limit)
-                        tangent *= limit / tangent.norm();
-                }
-                set(first + 1, tangent[0]);
-                set(first + 2, tangent[1]);
-            }
-        }
+        laws_.resolve(b, problem, lambda, residual, set, settings.sor, settings.mu);
         total += blockChange;
         largestBlockChange_ = std::max(largestBlockChange_, blockChange);
     }
@@ -113,8 +42,8 @@ void ProjectedGaussSeidel::compressRows(const ConstraintProblem& problem) {
 }
 
 ConstraintSolveReport ProjectedGaussSeidel::solve(ConstraintProblem& problem, const GaussSeidelSettings& settings) {
-    regularize(problem, settings);
-    factorBlocks(problem);
+    BlockLaws::regularize(problem, settings.regularization, settings.svdRegularization);
+    laws_.factor(problem);
     compressRows(problem);
     const double tolerance =
         settings.tolerance *

@@ -32,6 +32,7 @@
 
 #include <Eigen/Dense>
 
+#include "components/lagrangian/BlockLaws.h"
 #include "framework/lagrangian/ConstraintSolver.h"
 
 namespace flexgraph {
@@ -53,16 +54,12 @@ public:
     ConstraintSolveReport solve(ConstraintProblem& problem, const GaussSeidelSettings& settings);
 
 private:
-    /// W with the regularisation: on the diagonal, or in its spectrum.
-    void regularize(ConstraintProblem& problem, const GaussSeidelSettings& settings) const;
-    /// Each block's W_BB^-1 (for contacts, the tangent step I / w); empty when singular.
-    void factorBlocks(const ConstraintProblem& problem);
     /// W's non-zeros row by row (rowStart_, columns_, values_), for the sweeps.
     void compressRows(const ConstraintProblem& problem);
     /// One sweep; returns its total change, and sets largestBlockChange_.
     double sweep(ConstraintProblem& problem, const GaussSeidelSettings& settings);
 
-    std::vector<Eigen::MatrixXd> inverses_;
+    BlockLaws laws_;
     std::vector<int> rowStart_, columns_;
     std::vector<double> values_;
     Eigen::VectorXd residual_, previous_, step_, direction_;

@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/core/Error.h"
+#include "framework/io/ResultReporter.h"
 #include "framework/mechanics/MechanicalState.h"
 
 #include "support/TestScene.h"
@@ -72,13 +73,17 @@ std::string rigidBlock(const std::string& correction) {
 
 /// The block resting on a static floor at z = 0, 1 mm up (the contact
 /// distance), under gravity tilted by 30 degrees about y.
+const std::string gaussSeidel = R"(<BlockGaussSeidelConstraintSolver maxIterations="5000" tolerance="1e-13"/>)";
+
 std::string blockOnIncline(double mu, const std::string& block, double dt = 0.01,
-                           const std::string& loop = "<FreeMotionAnimationLoop/>") {
+                           const std::string& loop = "<FreeMotionAnimationLoop/>",
+                           const std::string& solver = gaussSeidel) {
     const std::string gravity = std::to_string(g * std::sin(incline)) + " 0 " + std::to_string(-g * std::cos(incline));
     return R"(<Node name="root" dt=")" + std::to_string(dt) + R"(" gravity=")" + gravity + R"(">
   )" + loop +
            R"(
-  <BlockGaussSeidelConstraintSolver maxIterations="5000" tolerance="1e-13"/>
+  )" + solver +
+           R"(
   <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
   <MinProximityIntersection alarmDistance="0.01" contactDistance="0.001"/>
   <CollisionResponse response="FrictionContactConstraint" responseParams="mu=)" +
@@ -180,6 +185,83 @@ TEST(LagrangianContact, RerunsAreBitIdentical) {
         EXPECT_EQ(runs[0][i], runs[1][i]) << "point " << i;
 }
 
+// ImprovedJacobiConstraintSolver (ProjectedJacobi.h) on the same problems:
+// the same answer as Gauss-Seidel to the solvers' tolerance, at a measured
+// number of iterations against Gauss-Seidel's sweeps. Four contacts on one
+// body couple strongly (W_nn's off-diagonal terms near its diagonal), where
+// plain Jacobi overshoots; SOFA's spectral correction is capped at 1 on
+// compliances far below 1 m/N, so its factor sets the step here.
+const std::string jacobi = R"(<ImprovedJacobiConstraintSolver maxIterations="50000" tolerance="1e-14"
+    useSpectralCorrection="true" spectralCorrectionFactor="0.4"/>)";
+
+struct InclineRun {
+    std::vector<Vec3> points;
+    Vec3 velocity;
+    double meanIterations = 0;
+    bool converged = true;
+};
+
+InclineRun runIncline(double mu, const std::string& block, const std::string& solver, int steps) {
+    auto sim = test::makeSimulation(blockOnIncline(mu, block, 0.01, "<FreeMotionAnimationLoop/>", solver));
+    const auto& loop = test::componentAt<ResultReporter>(*sim, "/root/FreeMotionAnimationLoop");
+    InclineRun run;
+    for (int s = 0; s < steps; ++s) {
+        sim->step();
+        const auto result = loop.result();
+        run.meanIterations += result["solverIterations"].get<double>() / steps;
+        run.converged =
+            run.converged && (result["constraintRows"].get<int>() == 0 || result["solverConverged"].get<bool>());
+    }
+    run.points = contactPoints(*sim);
+    run.velocity = meanVelocity(*sim);
+    return run;
+}
+
+double largestDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    double d = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        d = std::max(d, (a[i] - b[i]).norm());
+    return d;
+}
+
+TEST(LagrangianJacobi, SlidesAtCoulombsRateAsGaussSeidelDoes) {
+    const double mu = 0.3, expected = g * (std::sin(incline) - mu * std::cos(incline));
+    for (const std::string& block : {exact, diagonal}) {
+        const int steps = 50;
+        const InclineRun gs = runIncline(mu, block, gaussSeidel, steps);
+        const InclineRun jc = runIncline(mu, block, jacobi, steps);
+        const double measured = jc.velocity.x() / (steps * 0.01);
+        const double apart = largestDistance(gs.points, jc.points);
+        std::printf("mu 0.3, %s block: Jacobi acceleration %.5f m/s^2 (Coulomb %.5f), %.1f iterations a step "
+                    "against Gauss-Seidel's %.1f sweeps; positions apart by %.2e m after 0.5 s\n",
+                    block == exact ? "deformable" : "rigid", measured, expected, jc.meanIterations, gs.meanIterations,
+                    apart);
+        EXPECT_TRUE(jc.converged);
+        EXPECT_NEAR(measured, expected, 0.01 * expected);
+        EXPECT_LT(apart, 1e-9);
+    }
+}
+
+TEST(LagrangianJacobi, StaysBelowTheFrictionAngleAsGaussSeidelDoes) {
+    for (const std::string& block : {exact, diagonal}) {
+        const int steps = 50;
+        auto sim = test::makeSimulation(blockOnIncline(0.7, block));
+        const std::vector<Vec3> start = contactPoints(*sim);
+        const InclineRun gs = runIncline(0.7, block, gaussSeidel, steps);
+        const InclineRun jc = runIncline(0.7, block, jacobi, steps);
+        double slip = 0;
+        for (std::size_t i = 0; i < start.size(); ++i)
+            slip = std::max(slip, std::abs(jc.points[i].x() - start[i].x()));
+        const double apart = largestDistance(gs.points, jc.points);
+        std::printf("mu 0.7, %s block: Jacobi slip after 0.5 s %.3e m, %.1f iterations a step (Gauss-Seidel "
+                    "%.1f); apart from Gauss-Seidel by %.2e m\n",
+                    block == exact ? "deformable" : "rigid", slip, jc.meanIterations, gs.meanIterations, apart);
+        EXPECT_TRUE(jc.converged);
+        EXPECT_LT(slip, 1e-4);
+        EXPECT_LT(apart, 1e-9);
+    }
+}
+
 /// A soft cube hung by its corner 7 from a fixed point.
 std::string attachedCube() {
     return R"(<Node name="root" dt="0.01" gravity="0 0 -9.81">
@@ -213,6 +295,30 @@ TEST(LagrangianAttachment, HangingCubeKeepsItsCornerOnTheAnchor) {
                 x[0].z());
     EXPECT_LT(worst, 1e-9);
     EXPECT_LT(x[0].z(), 0.0); // the cube swung down under its corner
+}
+
+TEST(LagrangianJacobi, HangingCubeKeepsItsCornerOnTheAnchor) {
+    std::string xml = attachedCube();
+    const std::string gs = R"(<BlockGaussSeidelConstraintSolver maxIterations="1000" tolerance="1e-14"/>)";
+    xml.replace(xml.find(gs), gs.size(), R"(<ImprovedJacobiConstraintSolver maxIterations="1000" tolerance="1e-14"/>)");
+    auto sim = test::makeSimulation(xml);
+    auto reference = test::makeSimulation(attachedCube());
+    const auto& loop = test::componentAt<ResultReporter>(*sim, "/root/FreeMotionAnimationLoop");
+    double worst = 0, iterations = 0;
+    for (int s = 0; s < 100; ++s) {
+        sim->step();
+        reference->step();
+        iterations = std::max(iterations, loop.result()["solverIterations"].get<double>());
+        const Vec3 corner = test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers()[7];
+        worst = std::max(worst, (corner - Vec3(0.05, 0.05, 0.1)).norm());
+    }
+    const double apart = largestDistance(test::componentAt<MechanicalState>(*sim, "/root/cube/dofs").centers(),
+                                         test::componentAt<MechanicalState>(*reference, "/root/cube/dofs").centers());
+    std::printf("Jacobi: corner's largest distance from the anchor over 1 s %.2e m, at most %.0f iterations a "
+                "step; apart from Gauss-Seidel by %.2e m\n",
+                worst, iterations, apart);
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_LT(apart, 1e-9);
 }
 
 void expectSceneError(const std::string& xml, const std::string& part) {
