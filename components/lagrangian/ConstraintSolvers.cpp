@@ -77,13 +77,29 @@ public:
     Data<bool> d_allVerified{this, "allVerified", false,
                              "stop only when every block's change is below the tolerance (unscaled)"};
     Data<bool> d_computeForces{this, "computeConstraintForces", false,
-                               "SOFA exports the constraint forces; flexgraph always has them (the run summary)"};
+                               "export the last solve's multipliers in constraintForces"};
+    Data<std::vector<double>> d_forces{this,
+                                       "constraintForces",
+                                       {},
+                                       "the last solve's multipliers, row by row (N, N m), under "
+                                       "computeConstraintForces",
+                                       {},
+                                       BaseData::Kind::Output};
     Data<bool> d_graphs{this, "computeGraphs", false,
                         "SOFA records error and force graphs for its GUI; flexgraph does not (noted)"};
     Data<bool> d_multithreading{this, "multithreading", false,
                                 "SOFA builds W in parallel threads; the result is the same"};
 
     using IterativeConstraintSolver::IterativeConstraintSolver;
+
+    ConstraintSolveReport solve(ConstraintProblem& problem) override {
+        const ConstraintSolveReport report = IterativeConstraintSolver::solve(problem);
+        if (d_computeForces.value()) {
+            const Eigen::VectorXd& lambda = problem.lambda();
+            d_forces.setValue(std::vector<double>(lambda.data(), lambda.data() + lambda.size()));
+        }
+        return report;
+    }
 };
 
 /// SOFA's ProjectedGaussSeidel family: BlockGaussSeidel, its aliases, NNCG.
