@@ -10,9 +10,10 @@
 /// scalar update per row); otherwise all rows form one block solved exactly
 /// (SOFA's BilateralConstraintResolutionNDof: W_BB^-1, a dense
 /// (3n)^2 block). SOFA registers Vec1d only; Vec2d and Vec3d follow the same
-/// rule. SOFA's velocity-level rows (v_free + (x - x0) / h, used by
-/// FreeMotionAnimationLoop's solveVelocityConstraintFirst) are not built:
-/// flexgraph's loop solves the position level only.
+/// rule. SOFA's velocity-level violation (solveVelocityConstraintFirst),
+/// v_free + (x_start - x0) / h, is this one at x_start + h v_free divided by
+/// h, and x_start + h v_free is a backward-Euler step's free position: the
+/// loop's velocity level poses it from these rows, as it does the contacts'.
 
 #include "components/lagrangian/SameRowsWarmStart.h"
 #include "framework/core/ObjectFactory.h"

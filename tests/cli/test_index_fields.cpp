@@ -85,6 +85,7 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"ChompPlanner", "nbWaypoints"},
     {"ChompPlanner", "newtonIterations"},
     {"EulerImplicitSolver", "maxSubSteps"},
+    {"ImprovedJacobiConstraintSolver", "maxIterations"},
     {"LCPConstraintSolver", "maxIterations"},
     {"LineCollisionModel", "group"},
     {"NNCGConstraintSolver", "maxIterations"},
