@@ -15,7 +15,8 @@
 //                cube swinging through a large rotation the two differ
 //                (measured: after 1 s the exact one hangs, the precomputed
 //                one has turned 9 of the 55 degrees); rotations,
-//                fileCompliance and fileDir are located errors.
+//                fileCompliance, fileDir and a dense compliance above 512
+//                MiB are located errors.
 
 #include <cmath>
 #include <cstdio>
@@ -288,6 +289,22 @@ TEST(PrecomputedConstraintCorrection, RefusesWhatItCannotHonour) {
     expectSceneError(hangingCube(R"(<PrecomputedConstraintCorrection fileCompliance="cube-24-0.01.comp"/>)"),
                      "fileCompliance is not supported");
     expectSceneError(hangingCube(R"(<PrecomputedConstraintCorrection fileDir="/tmp"/>)"), "fileDir is not supported");
+}
+
+TEST(PrecomputedConstraintCorrection, RefusesADenseComplianceAbove512MiB) {
+    // 14^3 nodes: 8232 DOFs, all free, 8232^2 entries of 8 bytes = 517 MiB.
+    expectSceneError(R"(<Node name="root" dt="0.01" gravity="0 0 -9.81">
+  <FreeMotionAnimationLoop/> <BlockGaussSeidelConstraintSolver/>
+  <Node name="cube">
+    <EulerImplicitSolver/> <SparseLDLSolver/>
+    <RegularGridTopology name="grid" n="14 14 14" min="0 0 0" max="1 1 1"/>
+    <MechanicalObject name="dofs" position="@grid.position"/>
+    <UniformMass vertexMass="0.001"/>
+    <FixedLagrangianConstraint indices="0"/>
+    <PrecomputedConstraintCorrection/>
+  </Node>
+</Node>)",
+                     "above 512 MiB");
 }
 
 } // namespace
