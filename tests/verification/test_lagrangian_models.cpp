@@ -8,7 +8,10 @@
 //                and the tension at the bottom m g (3 - 2 cos theta0); both
 //                solve levels and both block layouts (iterative) agree;
 //                constrainToRestPos holds a Vec3 body at its rest positions
-//                with multipliers m g on every point;
+//                with multipliers m g on every point; SOFA's inextensible
+//                wire of 20 particles keeps its segments to the step's
+//                linearisation error: 3e-7 m at dt = 1 ms, a segment's
+//                length at SOFA's 10 ms when its end whips;
 //   precomputed  on a linear elastic cube (small strain) pulled by an
 //                attachment, the precomputed rest compliance moves it as the
 //                exact correction does, to round-off; on a corotational
@@ -163,6 +166,62 @@ TEST(UniformLagrangianConstraint, HoldsABodyAtItsRestPositions) {
     EXPECT_NEAR(lambda.at(2), 2 * g, 1e-9);
     EXPECT_NEAR(lambda.at(5), 2 * g, 1e-9);
     EXPECT_NEAR(lambda.at(0), 0, 1e-9);
+}
+
+/// SOFA's InextensiblePendulum.scn without its display parts (TransformEngine's
+/// translation, the trail): a 1 m, 1 g wire of 20 particles, fixed at one
+/// end, its 19 elongations held at 0 as one block, at the velocity level.
+std::string inextensibleWire(const std::string& dt) {
+    return R"(<Node name="root" gravity="0 -10 0" dt=")" + dt + R"(">
+  <FreeMotionAnimationLoop solveVelocityConstraintFirst="true"/>
+  <BlockGaussSeidelConstraintSolver name="solver" tolerance="1e-9" maxIterations="1000"/>
+  <StringMeshCreator name="loader" resolution="20" scale3d="1 1 1"/>
+  <EulerImplicitSolver/> <EigenSimplicialLLT template="CompressedRowSparseMatrixMat3x3"/> <GenericConstraintCorrection/>
+  <EdgeSetTopologyContainer name="topology" position="@loader.position" edges="@loader.edges"/>
+  <MechanicalObject name="dofs" template="Vec3"/>
+  <FixedProjectiveConstraint indices="0"/>
+  <DiagonalMass name="mass" totalMass="1e-3"/>
+  <Node name="extensionsNode">
+    <MechanicalObject template="Vec1" name="extensionsDOF"/>
+    <DistanceMapping name="distanceMapping" topology="@../topology"/>
+    <UniformLagrangianConstraint template="Vec1" iterative="false"/>
+  </Node>
+</Node>)";
+}
+
+struct WireRun {
+    double worstSegmentError = 0; ///< largest |l_i - L/19| over the run (m)
+    double lowestEnd = 0;         ///< the free end's lowest y (m)
+};
+
+WireRun swingWire(const std::string& dt, int steps) {
+    auto sim = test::makeSimulation(inextensibleWire(dt));
+    WireRun run;
+    for (int s = 0; s < steps; ++s) {
+        sim->step();
+        const std::vector<Vec3> x = test::componentAt<MechanicalState>(*sim, "/root/dofs").centers();
+        for (std::size_t i = 0; i + 1 < x.size(); ++i)
+            run.worstSegmentError = std::max(run.worstSegmentError, std::abs((x[i + 1] - x[i]).norm() - 1.0 / 19));
+        run.lowestEnd = std::min(run.lowestEnd, x.back().y());
+    }
+    return run;
+}
+
+TEST(UniformLagrangianConstraint, KeepsSofasInextensibleWireItsLength) {
+    // The rows are linearised at each step's free positions: what is left is
+    // second order in the step's motion across the segments.
+    const WireRun fine = swingWire("0.001", 1000);
+    // SOFA's step: at t = 0.74 s the whipping end moves more than a segment in
+    // a step and the last segment is left at twice its length (measured, at
+    // both levels and both layouts alike); the wire swings on.
+    const WireRun sofa = swingWire("0.01", 100);
+    std::printf("inextensible wire over 1 s (segments of %.4f m): largest segment error %.2e m at dt = 1 ms, %.2e "
+                "m at SOFA's 10 ms; the free end down to y = %.3f, %.3f m\n",
+                1.0 / 19, fine.worstSegmentError, sofa.worstSegmentError, fine.lowestEnd, sofa.lowestEnd);
+    EXPECT_LT(fine.worstSegmentError, 1e-6);
+    EXPECT_TRUE(std::isfinite(sofa.worstSegmentError));
+    EXPECT_LT(fine.lowestEnd, -0.8); // it swung down
+    EXPECT_LT(sofa.lowestEnd, -0.8);
 }
 
 /// A 10 cm cube, its bottom face fixed, its top corner 7 attached to a point
