@@ -8,7 +8,12 @@
 /// dense C0 rather than a kept factor: the ODE solver's factor is its own
 /// and refreshed every step, and with C0 each W column costs n nnz(f)
 /// multiply-adds with no solve; memory 8 n n_free bytes, refused above
-/// 512 MiB (use LinearSolverConstraintCorrection there).
+/// 512 MiB (use LinearSolverConstraintCorrection there). With an iterative
+/// linear solver the columns are as accurate as its tolerance (SOFA
+/// tightens CGLinearSolver's to 1e-20 for this); with a direct one, to
+/// round-off. SOFA computes it at init from the initial positions (in its
+/// scenes the rest ones) and the scene's dt; flexgraph at the first
+/// constrained step, from the rest positions and that step's h.
 ///
 /// C0 is the exact compliance of a linear elastic body; for a body far from
 /// its rest configuration (a corotational FEM turned over) it is the rest
