@@ -242,9 +242,9 @@ TEST(SofaSyntax, LineAxisIsDisplayOnly) {
 }
 
 TEST(SofaSyntax, UnknownSofaComponentsAndOldAttributeNames) {
-    const std::string e = errorOf("<Node name=\"root\">\n<PrecomputedConstraintCorrection/>\n<CGImplicit/>\n</Node>");
-    EXPECT_NE(e.find("scene.xml:2: error: /root/PrecomputedConstraintCorrection: unknown component "
-                     "<PrecomputedConstraintCorrection>: a SOFA "
+    const std::string e = errorOf("<Node name=\"root\">\n<MultiStepAnimationLoop/>\n<CGImplicit/>\n</Node>");
+    EXPECT_NE(e.find("scene.xml:2: error: /root/MultiStepAnimationLoop: unknown component "
+                     "<MultiStepAnimationLoop>: a SOFA "
                      "component flexgraph does not provide"),
               std::string::npos)
         << e;

@@ -1,4 +1,4 @@
-<!-- expect: unknown component <PrecomputedConstraintCorrection>: a SOFA component flexgraph does not provide -->
+<!-- expect: unknown component <MultiStepAnimationLoop>: a SOFA component flexgraph does not provide -->
 <Node name="root">
-  <PrecomputedConstraintCorrection recompute="true"/>
+  <MultiStepAnimationLoop collisionSteps="2"/>
 </Node>
