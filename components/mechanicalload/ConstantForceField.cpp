@@ -20,6 +20,19 @@ void ConstantForceField<Types>::init(InitContext& ctx) {
         if (d_indexFromEnd.value())
             i = static_cast<Index>(n - 1 - static_cast<int>(i));
     }
+    readForces();
+}
+
+template <class Types>
+bool ConstantForceField<Types>::applyFieldChange(const BaseData& field) {
+    if (&field != &d_forces && &field != &d_force && &field != &d_totalForce)
+        return false;
+    readForces();
+    return true;
+}
+
+template <class Types>
+void ConstantForceField<Types>::readForces() {
     const int given = d_forces.isSet() + d_force.isSet() + d_totalForce.isSet();
     if (given != 1)
         throw ComponentError(given == 0 ? "no force given: set forces, force or totalForce"

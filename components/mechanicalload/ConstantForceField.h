@@ -26,6 +26,8 @@ public:
                                   "MechanicalState"};
 
     void init(InitContext& ctx) override;
+    /// forces, force and totalForce may change during a run (a Python controller's load).
+    bool applyFieldChange(const BaseData& field) override;
 
     double energy(const Configuration& q) const override;
     void addForce(const Configuration& q, DofVector& f) const override;
@@ -34,6 +36,9 @@ public:
     std::vector<const MechanicalState*> states() const override { return {state_}; }
 
 private:
+    /// forces_ from whichever of forces, force and totalForce is set.
+    void readForces();
+
     const MechanicalState* state_ = nullptr;
     std::vector<Index> points_;
     /// The dual of a point's generalized coordinates: its 3-D position, or

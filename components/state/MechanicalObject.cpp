@@ -210,6 +210,7 @@ void MechanicalObject<Types>::init(InitContext& ctx) {
         throw ComponentError("velocity has " + std::to_string(velocity.size()) + " values but position has " +
                              std::to_string(n));
     d_velocity.setValue(std::move(velocity));
+    initialSize_ = n;
 }
 
 template <class Types>
@@ -231,6 +232,17 @@ void MechanicalObject<Types>::writeRestPositions(double* q) const {
     const auto& x = d_restPosition.value();
     for (std::size_t i = 0; i < x.size(); ++i)
         Types::write(x[i], q + Types::coordSize * i);
+}
+
+template <class Types>
+bool MechanicalObject<Types>::applyFieldChange(const BaseData& field) {
+    if (&field != &d_position && &field != &d_velocity)
+        return false;
+    const std::size_t written = &field == &d_position ? d_position.value().size() : d_velocity.value().size();
+    if (written != initialSize_)
+        throw ComponentError("'" + field.name() + "' has " + std::to_string(written) +
+                             " values; during a run it keeps the state's " + std::to_string(initialSize_));
+    return true;
 }
 
 template <class Types>

@@ -98,6 +98,9 @@ public:
     int size() const override { return static_cast<int>(d_position.value().size()); }
 
     void init(InitContext& ctx) override;
+    /// position and velocity may be written during a run, at the state's
+    /// size: the ODE solvers read them at each step's start.
+    bool applyFieldChange(const BaseData& field) override;
 
     void writePositions(double* q) const override;
     void readPositions(const double* q) override;
@@ -119,6 +122,8 @@ private:
         Vec3 translation, rotation, scale;
     };
     Placement placement() const;
+
+    std::size_t initialSize_ = 0; ///< the points at init: a run keeps them
 };
 
 using MechanicalObject3 = MechanicalObject<Vec3Types>;

@@ -45,6 +45,16 @@ public:
     virtual void init(InitContext& ctx) { (void)ctx; }
     /// Declares the component's roles to the system being compiled.
     virtual void compileInto(SystemBuilder& builder) { (void)builder; }
+    /// Called when code writes `field` after init (the Python module: between
+    /// steps, or from a controller at a step's start or end). Returns true
+    /// once the component evaluates with the new value; false (the default)
+    /// when it reads that field at init only: the write is then refused, so
+    /// that no change is silently without effect. Throw ComponentError for a
+    /// value the running component cannot take.
+    virtual bool applyFieldChange(const BaseData& field) {
+        (void)field;
+        return false;
+    }
 
     /// A file path from the scene, resolved along the data search path
     /// (DataSearchPath.h: beside the scene file that declared this component,

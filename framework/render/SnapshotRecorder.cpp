@@ -70,14 +70,14 @@ SnapshotRecorder::SnapshotRecorder(const Simulation& simulation, std::string dir
 
 SnapshotRecorder::~SnapshotRecorder() = default;
 
-RenderScene SnapshotRecorder::gatherScene() const {
+RenderScene gatherRenderScene(const Simulation& sim) {
     RenderScene scene;
-    const Vec3 g = sim_.root().gravity();
+    const Vec3 g = sim.root().gravity();
     if (g.norm() > 0)
         scene.up = -g.normalized();
-    else if (!sim_.compiled().cameras.empty()) // no gravity: the first camera's up
-        scene.up = sim_.compiled().cameras.front()->view().up.normalized();
-    for (const VisualModel* model : sim_.compiled().visualModels) {
+    else if (!sim.compiled().cameras.empty()) // no gravity: the first camera's up
+        scene.up = sim.compiled().cameras.front()->view().up.normalized();
+    for (const VisualModel* model : sim.compiled().visualModels) {
         try {
             model->draw(scene);
         } catch (const ComponentError& e) {
@@ -87,14 +87,16 @@ RenderScene SnapshotRecorder::gatherScene() const {
     return scene;
 }
 
+CameraView snapshotView(const RenderScene& scene, const RenderCamera* camera) {
+    return camera == nullptr ? framingView(scene.bounds(), scene.up, defaultWidth, defaultHeight) : camera->view();
+}
+
 void SnapshotRecorder::record(long number) {
     const auto start = std::chrono::steady_clock::now();
     const RenderScene scene = gatherScene();
     const CompiledScene& compiled = sim_.compiled();
     for (std::size_t k = 0; k < targets_.size(); ++k) {
-        const CameraView view = compiled.cameras.empty()
-                                    ? framingView(scene.bounds(), scene.up, defaultWidth, defaultHeight)
-                                    : compiled.cameras[k]->view();
+        const CameraView view = snapshotView(scene, compiled.cameras.empty() ? nullptr : compiled.cameras[k]);
         const std::string file = (fs::path(targets_[k].folder) / frameName(number)).string();
         writePng(file, renderer_->render(scene, view), Durability::AtCommit); // synced at the run's commit
         written_.push_back(file);

@@ -14,12 +14,22 @@
 #include <string>
 #include <vector>
 
+#include "framework/render/Camera.h"
 #include "framework/render/RenderScene.h"
 
 namespace flexgraph {
 
 class Simulation;
 class Renderer;
+class RenderCamera;
+
+/// The geometry of the simulation's visual models at its current state, as
+/// a snapshot draws it (up = -gravity; without gravity the first camera's
+/// up, else +y). Throws SceneError naming a model that cannot draw.
+RenderScene gatherRenderScene(const Simulation& simulation);
+/// The view of a snapshot by `camera`, or (nullptr) the framing view of
+/// 1280 x 720 px that frames the whole scene.
+CameraView snapshotView(const RenderScene& scene, const RenderCamera* camera);
 
 struct SnapshotSchedule {
     long every = 0;            ///< a frame every N steps, from step 0 (0: see times)
@@ -43,7 +53,7 @@ public:
     const std::vector<std::string>& written() const { return written_; }
     double renderSeconds() const { return renderSeconds_; }
     /// The geometry at the current state, as drawn (for tests).
-    RenderScene gatherScene() const;
+    RenderScene gatherScene() const { return gatherRenderScene(sim_); }
 
 private:
     struct Target {

@@ -1,4 +1,4 @@
-add_executable(flexgraph main.cpp RunCommand.cpp PlanCommand.cpp DocCommand.cpp RenderCommand.cpp Snapshots.cpp ReplayTrajectory.cpp)
+add_executable(flexgraph main.cpp RunCommand.cpp PlanCommand.cpp DocCommand.cpp RenderCommand.cpp Snapshots.cpp)
 target_link_libraries(flexgraph PRIVATE flexgraph_components CLI11::CLI11 nlohmann_json::nlohmann_json)
 flexgraph_precompile_headers(flexgraph)
 set_target_properties(flexgraph PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

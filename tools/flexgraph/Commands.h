@@ -6,11 +6,6 @@
 #include <string>
 #include <vector>
 
-namespace flexgraph {
-class Simulation;
-struct Keyframes;
-} // namespace flexgraph
-
 namespace flexgraph::cli {
 
 /// Snapshot frames of a run (flexgraph run --snapshots DIR ...; Snapshots.cpp).
@@ -47,9 +42,6 @@ struct RenderOptions {
 };
 
 int run(const RunOptions& options);
-/// The hands of `sim` follow the planned keyframes `plan` read from `file`
-/// (ReplayTrajectory.cpp); throws std::runtime_error naming the file.
-void replaceHandTrajectories(Simulation& sim, const std::string& file, const std::vector<Keyframes>& plan);
 int render(const RenderOptions& options);
 int plan(const PlanOptions& options);
 int check(const std::string& scene, bool quiet);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "components/controller/TrajectoryReplay.h"
 #include "components/trajectory/TrajectoryFile.h"
 #include "framework/core/Messages.h"
 #include "framework/io/AtomicFile.h"

@@ -7,7 +7,8 @@ set(FLEXGRAPH_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/flexgraph)
 
 pybind11_add_module(_flexgraph NO_EXTRAS
   bindings/Module.cpp bindings/Scene.cpp bindings/Errors.cpp bindings/FieldValues.cpp bindings/Graph.cpp
-  bindings/SimulationBindings.cpp)
+  bindings/SimulationBindings.cpp bindings/PythonController.cpp
+  bindings/PlanAndRender.cpp)
 target_link_libraries(_flexgraph PRIVATE flexgraph_components)
 target_include_directories(_flexgraph PRIVATE ${FLEXGRAPH_ROOT})
 set_target_properties(_flexgraph PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLEXGRAPH_PYTHON_PACKAGE_DIR})

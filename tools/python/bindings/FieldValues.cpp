@@ -236,39 +236,98 @@ py::object fieldValue(BaseData& field, const ScenePtr& scene) {
     return py::str(field.text());
 }
 
+namespace {
+
+void assign(BaseData& field, const std::string& text) {
+    Diagnostics notices;
+    try {
+        setFieldFromText(*field.owner(), field.name(), text, callerLocation(), notices);
+    } catch (const SceneError& e) {
+        throw FieldFailure{e};
+    }
+    emitNotices(notices);
+}
+
+/// A state's fields change during a run only on the independent states of
+/// the compiled systems: a mapped state follows its mapping, a state that no
+/// solver animates keeps what init read.
+void requireAnimatedState(const BaseData& field, const Simulation& sim) {
+    const auto* state = dynamic_cast<const MechanicalState*>(field.owner());
+    if (state == nullptr)
+        return;
+    for (const auto& system : sim.compiled().systems)
+        for (const MechanicalState* s : system->states)
+            if (s == state)
+                return;
+    throwUsage(state->path() +
+               " is not animated by an ODE solver of its own (a mapped state, or one no solver "
+               "moves): its '" +
+               field.name() + "' cannot change during a run");
+}
+
+/// During a run: the write, then the component's applyFieldChange, or the
+/// old value back. A viewed state vector keeps its storage: the new values
+/// are copied into it, so that numpy views taken earlier show them.
+void assignDuringRun(BaseData& field, const std::string& text, const Simulation& sim) {
+    requireAnimatedState(field, sim);
+    auto* component = dynamic_cast<Component*>(field.owner());
+    Data<std::vector<Vec3>>* viewed = stateVector(field);
+    std::vector<Vec3> storage;
+    std::string previous;
+    if (viewed != nullptr)
+        storage = viewed->value(); // a copy; the viewed buffer stays in place below
+    else
+        previous = field.text();
+    const auto restore = [&] {
+        if (viewed != nullptr)
+            std::copy(storage.begin(), storage.end(), viewed->edit().begin());
+        else
+            field.parse(previous);
+    };
+    std::vector<Vec3>* buffer = viewed != nullptr ? &viewed->edit() : nullptr;
+    std::vector<Vec3> original;
+    if (buffer != nullptr)
+        original.swap(*buffer); // the viewed storage, set aside while the text is parsed
+    try {
+        assign(field, text);
+    } catch (...) {
+        if (buffer != nullptr)
+            buffer->swap(original);
+        throw;
+    }
+    if (buffer != nullptr) {
+        if (const std::size_t points = original.size(); buffer->size() != points) {
+            buffer->swap(original);
+            throw FieldFailure{
+                SceneError(callerLocation(), field.owner()->path(),
+                           "'" + field.name() + "' keeps its " + std::to_string(points) + " points during a run")};
+        }
+        std::copy(buffer->begin(), buffer->end(), original.begin());
+        buffer->swap(original);
+    }
+    bool applied = false;
+    try {
+        applied = component != nullptr && component->applyFieldChange(field);
+    } catch (const ComponentError& e) {
+        restore();
+        throw FieldFailure{SceneError(callerLocation(), field.owner()->path(), e.what())};
+    }
+    if (!applied) {
+        restore();
+        throwUsage(field.owner()->path() + " reads '" + field.name() +
+                   "' at init only: a change during a run would have no effect");
+    }
+}
+
+} // namespace
+
 void setFieldValue(BaseData& field, const py::handle& value, const ScenePtr& scene) {
     scene->requireEditable(false);
     const std::string text = valueText(value, targetOf(field));
-    Diagnostics notices;
-    Data<std::vector<Vec3>>* viewed = scene->initialized() ? stateVector(field) : nullptr;
-    const auto assign = [&] {
-        try {
-            setFieldFromText(*field.owner(), field.name(), text, callerLocation(), notices);
-        } catch (const SceneError& e) {
-            throw FieldFailure{e};
-        }
-        emitNotices(notices);
-    };
-    if (viewed == nullptr) {
-        assign();
-        return;
-    }
-    // Views of the old vector may exist: keep its storage, and reuse it when the length is the same.
-    std::vector<Vec3> old;
-    old.swap(viewed->edit());
-    try {
-        assign();
-    } catch (...) {
-        viewed->edit().swap(old);
-        throw;
-    }
-    std::vector<Vec3>& fresh = viewed->edit();
-    if (fresh.size() == old.size()) {
-        std::copy(fresh.begin(), fresh.end(), old.begin());
-        fresh.swap(old);
-    } else {
-        scene->retire(std::move(old));
-    }
+    if (scene->initialized())
+        assignDuringRun(field, text, *scene->simulation());
+    else
+        assign(field, text);
 }
 
 } // namespace flexgraph::python

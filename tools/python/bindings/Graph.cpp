@@ -156,6 +156,7 @@ void bindNode(py::module_& m) {
         .def("addChild", &addChild, py::arg("name"), "Adds a child node; keywords set its fields")
         .def("addObject", &addObject, py::arg("type"),
              "Adds a component by its XML tag; keywords are its attributes, as in a scene file")
+        .def("addObject", &addController, py::arg("controller"), "Adds a flexgraph.Controller")
         .def("getChild",
              [](const NodeHandle& h, const std::string& n) -> py::object {
                  Node* c = h.node->child(n);

@@ -39,6 +39,7 @@ PYBIND11_MODULE(_flexgraph, m) {
     fp::bindErrors(m);
     fp::bindGraph(m);
     fp::bindSimulation(m);
+    fp::bindPlanning(m);
     m.def("load", &fp::load, pybind11::arg("path"), "Loads a scene file; returns its root node");
     m.def("loads", &fp::loads, pybind11::arg("xml"), pybind11::arg("name") = "<string>",
           "Loads a scene from XML text; `name` names it in messages and anchors relative paths");

@@ -12,8 +12,10 @@ Simulation& Scene::makeSimulation() {
 }
 
 void Scene::requireEditable(bool structure) const {
-    if (stepping_)
+    if (stepping_ && std::this_thread::get_id() != steppingThread_)
         throwUsage("the scene is being stepped in another thread; its fields are read-only until the step ends");
+    if (structure && stepping_)
+        throwUsage("nodes and objects cannot be added while the scene is stepped");
     if (structure && simulation_ != nullptr && simulation_->initialized())
         throwUsage("the simulation is initialised: nodes and objects are added before Simulation.init()");
 }

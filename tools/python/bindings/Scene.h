@@ -6,13 +6,18 @@
 /// handle can outlive what it points to.
 
 #include <memory>
-#include <mutex>
+#include <optional>
 #include <pybind11/pybind11.h>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "framework/core/Node.h"
 #include "framework/simulation/Simulation.h"
+
+namespace flexgraph {
+class Renderer;
+}
 
 namespace flexgraph::python {
 
@@ -29,26 +34,22 @@ public:
     Simulation* simulation() { return simulation_.get(); }
     bool initialized() const { return simulation_ != nullptr && simulation_->initialized(); }
 
-    /// True while a step runs (the GIL released): fields are then read-only.
-    bool stepping() const { return stepping_; }
-    void setStepping(bool s) { stepping_ = s; }
+    /// While a step runs (the GIL released), fields are read-only but for
+    /// the stepping thread itself: its Python controllers may set them.
+    void setStepping(bool s) {
+        stepping_ = s;
+        steppingThread_ = std::this_thread::get_id();
+    }
     /// Raises flexgraph.UsageError when the graph is being stepped, or
     /// (`structure`) when it is compiled and nodes or objects may no longer
     /// be added.
     void requireEditable(bool structure) const;
 
-    /// Keeps a field's old storage alive when an assignment replaces it, so
-    /// that numpy views taken earlier stay readable (they show the old values).
-    template <class T>
-    void retire(T&& old) {
-        retired_.push_back(std::make_shared<std::decay_t<T>>(std::forward<T>(old)));
-    }
-
 private:
     std::unique_ptr<Node> root_;
     std::unique_ptr<Simulation> simulation_;
-    std::vector<std::shared_ptr<void>> retired_;
     bool stepping_ = false;
+    std::thread::id steppingThread_;
 };
 
 using ScenePtr = std::shared_ptr<Scene>;
@@ -81,8 +82,16 @@ void bindErrors(py::module_& m);
 /// Raises flexgraph.UsageError.
 [[noreturn]] void throwUsage(const std::string& message);
 
-void bindFields(py::module_& m);
+/// node.addObject(controller): a flexgraph.Controller's callbacks in the node.
+py::object addController(const NodeHandle& node, const py::object& controller);
+
+/// Simulation.replay: the hands follow `trajectory` (as plan() returns, or a trajectory file's path).
+void replay(Simulation& simulation, const py::object& trajectory);
+/// Simulation.render: the current state through `camera` (default: the first; none: a framing view).
+py::object render(const Simulation& simulation, Renderer& renderer, const std::optional<std::string>& camera);
+
 void bindGraph(py::module_& m);
+void bindPlanning(py::module_& m);
 void bindSimulation(py::module_& m);
 
 } // namespace flexgraph::python

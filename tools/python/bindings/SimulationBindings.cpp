@@ -13,6 +13,7 @@
 
 #include "framework/core/Messages.h"
 #include "framework/io/RunSummary.h"
+#include "framework/render/Renderer.h"
 
 #include "FieldValues.h"
 
@@ -72,6 +73,16 @@ public:
         return py::module_::import("json").attr("loads")(json);
     }
 
+    void replayTrajectory(const py::object& trajectory) { replay(*simulation_, trajectory); }
+
+    py::object renderFrame(const std::optional<std::string>& camera, int supersample) {
+        if (renderer_ == nullptr || rendererSupersample_ != supersample) {
+            renderer_ = std::make_unique<Renderer>(supersample);
+            rendererSupersample_ = supersample;
+        }
+        return render(*simulation_, *renderer_, camera);
+    }
+
     NodeHandle root() const { return {scene_, &scene_->root()}; }
     double time() const { return simulation_->time(); }
     double dt() const { return simulation_->dt(); }
@@ -82,6 +93,8 @@ private:
     ScenePtr scene_;
     Simulation* simulation_;
     double wallSeconds_ = 0;
+    std::unique_ptr<Renderer> renderer_; ///< its off-screen context, made at the first render
+    int rendererSupersample_ = 0;
 };
 
 } // namespace
@@ -94,6 +107,11 @@ void bindSimulation(py::module_& m) {
         .def("init", &PySimulation::init, "Resolves links, initialises every component and compiles the graph")
         .def("step", &PySimulation::step, py::arg("n") = 1, "Advances n time steps (the GIL is released)")
         .def("summary", &PySimulation::summary, "The run's summary.json, as a dict")
+        .def("replay", &PySimulation::replayTrajectory, py::arg("trajectory"),
+             "Before the first step: the hands follow a planned trajectory (plan()'s, or a file's path)")
+        .def("render", &PySimulation::renderFrame, py::arg("camera") = py::none(), py::arg("supersample") = 1,
+             "The current state as an H x W x 3 uint8 array, through a camera of the scene (default: its first; "
+             "without one, a 1280 x 720 view framing the scene)")
         .def_property_readonly("root", &PySimulation::root)
         .def_property_readonly("time", &PySimulation::time, "simulated time (s)")
         .def_property_readonly("dt", &PySimulation::dt, "time step (s)")

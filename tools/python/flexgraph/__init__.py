@@ -23,9 +23,33 @@ from ._flexgraph import (  # noqa: F401
     components,
     load,
     loads,
+    plan,
+    save_trajectory,
 )
 
+
+
+class Controller:
+    """A Python controller (SofaPython3's Sofa.Core.Controller): subclass it,
+    define onAnimateBeginEvent(self, event) and/or onAnimateEndEvent(self,
+    event), and add an instance with node.addObject(MyController(name="c")).
+    `event` is a dict: type, time (s), dt (s), step (steps completed).
+    Keywords other than `name` become attributes of the controller."""
+
+    def __init__(self, name="controller", **attributes):
+        self.name = name
+        for key, value in attributes.items():
+            setattr(self, key, value)
+
+    def onAnimateBeginEvent(self, event):
+        pass
+
+    def onAnimateEndEvent(self, event):
+        pass
+
+
 __all__ = [
+    "Controller",
     "Data",
     "Error",
     "FieldError",
@@ -38,4 +62,6 @@ __all__ = [
     "components",
     "load",
     "loads",
+    "plan",
+    "save_trajectory",
 ]

@@ -1,10 +1,4 @@
-/// `flexgraph run SCENE --trajectory plan.json`: the hands follow a planned
-/// trajectory file instead of the scene's keyframes. Each hand of the file
-/// is matched to the HandController whose label (or whose Trajectory's name)
-/// is the hand's name; the controllers are those of the compiled systems, so
-/// nothing walks the graph. Every hand in the file must match one controller
-/// of its template, and its first pose must be the scene's start pose: a plan
-/// for another scene is an error, not a jump.
+#include "components/controller/TrajectoryReplay.h"
 
 #include <stdexcept>
 #include <string>
@@ -15,9 +9,7 @@
 #include "framework/core/Text.h"
 #include "framework/simulation/Simulation.h"
 
-#include "Commands.h"
-
-namespace flexgraph::cli {
+namespace flexgraph {
 
 namespace {
 
@@ -62,4 +54,4 @@ void replaceHandTrajectories(Simulation& sim, const std::string& file, const std
     }
 }
 
-} // namespace flexgraph::cli
+} // namespace flexgraph
