@@ -52,6 +52,11 @@ struct PairCollector : btDbvt::ICollide {
     }
 };
 
+struct LeafCollector : btDbvt::ICollide {
+    std::vector<int>* out = nullptr;
+    void Process(const btDbvtNode* leaf) override { out->push_back(leaf->dataAsInt); }
+};
+
 } // namespace
 
 struct BoxTree::Impl {
@@ -114,6 +119,15 @@ void BoxTree::selfOverlaps(std::vector<IndexPair>& out) {
     impl_->tree.collideTTpersistentStack(impl_->tree.m_root, impl_->tree.m_root, collect);
     collect.check();
     std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+}
+
+void BoxTree::rayCandidates(const Vec3& from, const Vec3& to, std::vector<int>& out) const {
+    out.clear();
+    LeafCollector collect;
+    collect.out = &out;
+    btDbvt::rayTest(impl_->tree.m_root, btVector3(from.x(), from.y(), from.z()), btVector3(to.x(), to.y(), to.z()),
+                    collect);
+    std::sort(out.begin(), out.end());
 }
 
 } // namespace flexgraph::collision

@@ -64,6 +64,9 @@ public:
     /// Appends the pairs (i, j), i < j, of this tree's overlapping boxes;
     /// sorted. Throws std::length_error past maxOverlapPairs.
     void selfOverlaps(std::vector<IndexPair>& out);
+    /// Replaces `out` by the leaves whose (grown) boxes the segment from
+    /// `from` to `to` crosses (btDbvt's ray test); sorted.
+    void rayCandidates(const Vec3& from, const Vec3& to, std::vector<int>& out) const;
 
 private:
     struct Impl;

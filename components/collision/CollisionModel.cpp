@@ -1,4 +1,4 @@
-/// The four collision models: see CollisionModel.h.
+/// The collision models: see CollisionModel.h.
 
 #include "components/collision/CollisionModel.h"
 
@@ -64,8 +64,11 @@ void CollisionModel::init(InitContext& ctx) {
     proximity_ = d_proximity.value();
     selfCollision_ = d_selfCollision.value();
     static_ = !d_moving.value() || !d_simulated.value();
+    normalTriangles_.clear();
+    normalQuads_.clear();
+    rayTraced_ = false;
     readPrimitives(ctx);
-    initShape();
+    initShape(ctx);
     staticPositions_.clear();
     if (static_)
         staticPositions_ = state.centers();
@@ -78,6 +81,41 @@ void CollisionModel::init(InitContext& ctx) {
         return;
     ctx.require(*pipeline_);
     pipeline_->join(*this);
+    if (kind_ == Kind::Tetrahedron)
+        ctx.diagnostics().notice(
+            location(), path(),
+            pipeline_->distances().discrete
+                ? "tetrahedra meet only PointCollisionModels with computeNormals (SOFA's "
+                  "TetrahedronDiscreteIntersection): a point with a normal inside a tetrahedron is pushed out along "
+                  "its normal; other models, and points without normals, give no contact with them"
+                : "the proximity intersections (MinProximityIntersection, NewProximityIntersection, "
+                  "LocalMinDistance) have no intersector for tetrahedra, as in SOFA: this model takes part in no "
+                  "contact (DiscreteIntersection has one, with PointCollisionModels)");
+}
+
+const Topology& CollisionModel::topology(InitContext& ctx) {
+    return resolveDependency(ctx, *this, l_topology, "topology");
+}
+
+void CollisionModel::setNormalFaces(const Topology& topology) {
+    normalTriangles_.clear();
+    normalQuads_.clear();
+    if (!topology.tetrahedra().empty()) {
+        normalTriangles_ = extractBoundarySurface(topology.tetrahedra()).triangles;
+    } else {
+        normalTriangles_ = topology.triangles();
+        normalQuads_ = topology.quads();
+    }
+    if (normalTriangles_.empty() && normalQuads_.empty())
+        throw ComponentError("computeNormals: the topology " + topology.path() +
+                             " has no tetrahedra, triangles or quads to take the points' normals from");
+    requireElementsIn(normalTriangles_, "triangle", topology.path(), *state_);
+    requireElementsIn(normalQuads_, "quad", topology.path(), *state_);
+}
+
+void CollisionModel::setRayTraced() {
+    rayTraced_ = true;
+    normalTriangles_ = triangles_;
 }
 
 void CollisionModel::findPipeline(InitContext& ctx) {
@@ -111,6 +149,8 @@ void CollisionModel::readPrimitives(InitContext& ctx) {
     points_.clear();
     edges_.clear();
     triangles_.clear();
+    tetrahedra_.clear();
+    firstTriangles_.clear();
     if (kind_ == Kind::Point || kind_ == Kind::Sphere) {
         points_.resize(static_cast<std::size_t>(state_->size()));
         for (std::size_t i = 0; i < points_.size(); ++i)
@@ -118,11 +158,23 @@ void CollisionModel::readPrimitives(InitContext& ctx) {
         return;
     }
     const Topology& topology = resolveDependency(ctx, *this, l_topology, "topology");
+    if (kind_ == Kind::Tetrahedron) {
+        tetrahedra_ = topology.tetrahedra();
+        if (tetrahedra_.empty())
+            throw ComponentError("the topology " + topology.path() + " has no tetrahedra");
+        requireElementsIn(tetrahedra_, "tetrahedron", topology.path(), *state_);
+        points_ = verticesOf(tetrahedra_);
+        return;
+    }
     if (kind_ == Kind::Triangle) {
         readTriangles(topology);
         requireElementsIn(triangles_, "triangle", topology.path(), *state_);
         edges_ = edgesOf(triangles_);
         points_ = verticesOf(triangles_);
+        firstTriangles_.assign(pointCount_, -1);
+        for (std::size_t t = triangles_.size(); t-- > 0;)
+            for (Index p : triangles_[t])
+                firstTriangles_[p] = static_cast<int>(t);
         return;
     }
     edges_ = topology.edges();
@@ -174,6 +226,27 @@ public:
         : CollisionModel(Kind::Triangle) {}
 };
 
+/// SOFA's TriangleCollisionModel with an octree that accelerates ray casts.
+/// flexgraph's btDbvt trees do that for every model, so it is the triangle
+/// model, and RayTraceNarrowPhase traces its vertices (DeepContacts.h).
+class TriangleOctreeCollisionModel final : public CollisionModel {
+public:
+    TriangleOctreeCollisionModel()
+        : CollisionModel(Kind::Triangle) {}
+
+    Data<bool> d_drawOctree{this, "drawOctree", false, "SOFA: draw the octree (display only; flexgraph draws none)"};
+
+protected:
+    void initShape(InitContext&) override { setRayTraced(); }
+};
+
+/// The tetrahedra of a topology, as volumes (DeepContacts.h).
+class TetrahedronCollisionModel final : public CollisionModel {
+public:
+    TetrahedronCollisionModel()
+        : CollisionModel(Kind::Tetrahedron) {}
+};
+
 class LineCollisionModel final : public CollisionModel {
 public:
     LineCollisionModel()
@@ -184,6 +257,17 @@ class PointCollisionModel final : public CollisionModel {
 public:
     PointCollisionModel()
         : CollisionModel(Kind::Point) {}
+
+    Data<bool> d_computeNormals{this, "computeNormals", false,
+                                "give the points normals, from the faces of the topology (the boundary of its "
+                                "tetrahedra, else its triangles and quads): TetrahedronCollisionModel meets only "
+                                "points with normals"};
+
+protected:
+    void initShape(InitContext& ctx) override {
+        if (d_computeNormals.value())
+            setNormalFaces(topology(ctx));
+    }
 };
 
 /// Spheres at the state's points: point-point contact with the radii as thickness.
@@ -200,7 +284,7 @@ public:
                                            rules::allNonNegative<double>()};
 
 protected:
-    void initShape() override {
+    void initShape(InitContext&) override {
         const std::vector<double>& list = d_listRadius.value();
         const std::size_t n = points().size();
         if (list.empty()) {
@@ -232,6 +316,18 @@ const bool registeredPoint =
                                             .templateName = "Vec3d",
                                             .aliases = {"PointModel", "PointCollision", "Point"},
                                             .templateFromContext = false});
+const bool registeredOctree = registerComponent<TriangleOctreeCollisionModel>(
+    {.tag = "TriangleOctreeCollisionModel",
+     .description = "Contact on a surface's triangles; RayTraceNarrowPhase traces its vertices",
+     .templateName = "Vec3d",
+     .aliases = {"TriangleOctreeModel"},
+     .templateFromContext = false});
+const bool registeredTetrahedron = registerComponent<TetrahedronCollisionModel>(
+    {.tag = "TetrahedronCollisionModel",
+     .description = "Contact of points penetrating a topology's tetrahedra (DiscreteIntersection)",
+     .templateName = "Vec3d",
+     .aliases = {"TetrahedronModel"},
+     .templateFromContext = false});
 const bool registeredSphere =
     registerComponent<SphereCollisionModel>({.tag = "SphereCollisionModel",
                                              .description = "Contact on spheres centred at a state's points",

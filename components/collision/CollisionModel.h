@@ -1,7 +1,8 @@
 #pragma once
-/// A collision model: the surface primitives of one state that take part in
-/// contact, SOFA's TriangleCollisionModel, LineCollisionModel,
-/// PointCollisionModel and SphereCollisionModel.
+/// A collision model: the primitives of one state that take part in
+/// contact, SOFA's TriangleCollisionModel (and TriangleOctreeCollisionModel),
+/// LineCollisionModel, PointCollisionModel, SphereCollisionModel and
+/// TetrahedronCollisionModel.
 ///
 /// A model finds its state (Vec3d, independent or mapped: a collision
 /// surface is usually mapped from a volume) and, for triangles and lines,
@@ -15,8 +16,15 @@
 ///   Point     every point of the state
 ///   Sphere    every point of the state, each a sphere of radius `radius`
 ///             (or `listRadius`, one per point)
+///   Tetrahedron  the topology's tetrahedra: volumes that points (with
+///             normals) penetrate, under DiscreteIntersection only
+///             (DeepContacts.h)
 /// Contact acts between the primitives of two models, or of one model with
 /// itself (`selfCollision`), as SurfaceContact.h describes.
+///
+/// Some models have point normals (DeepContacts.h, pointNormals): a Point
+/// model with `computeNormals` (from its topology's surface faces, SOFA's
+/// rule) and a TriangleOctreeCollisionModel (from its triangles).
 ///
 /// A model with `moving` or `simulated` false is static: an obstacle whose
 /// positions are read once, at init, and which contact does not push.
@@ -36,7 +44,7 @@ class CollisionPipelineBase;
 
 class CollisionModel : public Component {
 public:
-    enum class Kind { Triangle, Line, Point, Sphere };
+    enum class Kind { Triangle, Line, Point, Sphere, Tetrahedron };
     explicit CollisionModel(Kind kind)
         : kind_(kind) {
         addAlias(d_proximity, "contactDistance"); // SOFA's newer name of the same distance
@@ -75,6 +83,8 @@ public:
     bool isStatic() const { return static_; }
     bool hasTriangles() const { return kind_ == Kind::Triangle; }
     bool hasEdges() const { return kind_ == Kind::Triangle || kind_ == Kind::Line; }
+    /// A model of points (or spheres) alone.
+    bool pointsOnly() const { return kind_ == Kind::Point || kind_ == Kind::Sphere; }
 
     /// The state's number of points, read at init (evaluation reads no Data).
     std::size_t pointCount() const { return pointCount_; }
@@ -82,6 +92,15 @@ public:
     const std::vector<Index>& points() const { return points_; }
     const std::vector<Edge>& edges() const { return edges_; }
     const std::vector<Triangle>& triangles() const { return triangles_; }
+    const std::vector<Tetrahedron>& tetrahedra() const { return tetrahedra_; }
+    /// Per point, the first triangle holding it (-1 for none).
+    const std::vector<int>& firstTriangles() const { return firstTriangles_; }
+    /// The faces whose normals give the point normals; none: no normals.
+    const std::vector<Triangle>& normalTriangles() const { return normalTriangles_; }
+    const std::vector<Quad>& normalQuads() const { return normalQuads_; }
+    bool hasNormals() const { return !normalTriangles_.empty() || !normalQuads_.empty(); }
+    /// A TriangleOctreeCollisionModel: RayTraceNarrowPhase traces its vertices.
+    bool rayTraced() const { return rayTraced_; }
     /// The sphere radius at a point (m); 0 but for spheres.
     double radius(Index point) const { return radii_.empty() ? 0.0 : radii_[point]; }
     double largestRadius() const;
@@ -103,7 +122,15 @@ protected:
     /// Sphere radii, one per point; the Sphere model sets them.
     void setRadii(std::vector<double> radii) { radii_ = std::move(radii); }
     /// After the primitives are read: model-specific checks and data.
-    virtual void initShape() {}
+    virtual void initShape(InitContext& ctx) { (void)ctx; }
+    /// Point normals from the faces of `topology`: its tetrahedra's boundary
+    /// (SOFA sums every tetrahedron's outward faces, whose inner ones cancel),
+    /// else its triangles and quads.
+    void setNormalFaces(const Topology& topology);
+    /// Point normals from the model's own triangles, which the ray trace follows.
+    void setRayTraced();
+    /// The topology of l_topology, or in the model's context (init only).
+    const Topology& topology(InitContext& ctx);
 
 private:
     /// The pipeline this model joins: the sub-pipeline of the composite in
@@ -121,6 +148,11 @@ private:
     std::vector<Index> points_;
     std::vector<Edge> edges_;
     std::vector<Triangle> triangles_;
+    std::vector<Tetrahedron> tetrahedra_;
+    std::vector<int> firstTriangles_;
+    std::vector<Triangle> normalTriangles_;
+    std::vector<Quad> normalQuads_;
+    bool rayTraced_ = false;
     std::vector<double> radii_;
     std::vector<Vec3> staticPositions_;
     double stiffness_ = 0, proximity_ = 0;

@@ -79,16 +79,26 @@ T& requirePart(InitContext& ctx, const Component& pipeline, std::string_view wha
     return *part;
 }
 
+/// SOFA's RayTraceDetection: see DeepContacts.h. Its pairs add to the
+/// proximity pairs of the same models; the penalty response refuses them
+/// (a vertex deep inside a surface is beyond its barrier: SurfaceContact.h).
+class RayTraceNarrowPhase final : public NarrowPhase {
+public:
+    bool rayTrace() const override { return true; }
+};
+
 } // namespace
 
 void CollisionPipeline::init(InitContext& ctx) {
     requirePart<BroadPhase>(ctx, *this, "broad phase", "<BruteForceBroadPhase/>");
-    requirePart<NarrowPhase>(ctx, *this, "narrow phase", "<BVHNarrowPhase/>");
+    const NarrowPhase& narrow = requirePart<NarrowPhase>(ctx, *this, "narrow phase", "<BVHNarrowPhase/>");
     const CollisionResponse& response = requirePart<CollisionResponse>(
         ctx, *this, "collision response", "<CollisionResponse response=\"PenalityContactForceField\"/>");
     const IntersectionMethod& intersection = requirePart<IntersectionMethod>(
         ctx, *this, "intersection method", "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>");
-    setParts(response, intersection.distances(), ctx);
+    ContactDistances distances = intersection.distances();
+    distances.rayTrace = narrow.rayTrace();
+    setParts(response, distances, ctx);
 }
 
 void CollisionPipelineBase::setParts(const CollisionResponse& response, const ContactDistances& distances,
@@ -110,6 +120,22 @@ void CollisionPipelineBase::join(const CollisionModel& model) {
     models_.push_back(&model);
 }
 
+namespace {
+
+/// Whether SOFA has an intersector for the two models' primitives that can
+/// find contacts: a tetrahedron model meets only point models with
+/// normals, under DiscreteIntersection.
+bool canIntersect(const CollisionModel& a, const CollisionModel& b, const ContactDistances& distances) {
+    const bool ta = a.kind() == CollisionModel::Kind::Tetrahedron;
+    const bool tb = b.kind() == CollisionModel::Kind::Tetrahedron;
+    if (!ta && !tb)
+        return true;
+    const CollisionModel& other = ta ? b : a;
+    return distances.discrete && !(ta && tb) && other.kind() == CollisionModel::Kind::Point && other.hasNormals();
+}
+
+} // namespace
+
 PairResponse CollisionPipelineBase::responseOf(const CollisionModel& a, const CollisionModel& b) const {
     const auto it = responses_.find(std::minmax(&a, &b));
     return it == responses_.end() ? PairResponse{.kind = PairResponse::Kind::None} : it->second;
@@ -126,7 +152,11 @@ void CollisionPipelineBase::plan() {
             if ((a.isStatic() && b.isStatic()) || (oneState && !(a.selfCollision() && b.selfCollision())) ||
                 (!oneState && a.sharesGroupWith(b)) || (i == j && !a.selfCollision()))
                 continue;
+            if (!canIntersect(a, b, distances_))
+                continue; // the model's notice says so
             const PairResponse r = response_->responseFor(a, b);
+            if (r.kind == PairResponse::Kind::Penalty)
+                refusePenaltyWithTetrahedra(a, b);
             if (r.kind != PairResponse::Kind::None)
                 responses_[std::minmax(&a, &b)] = r;
         }
@@ -149,6 +179,20 @@ void CollisionPipelineBase::plan() {
                 parent[root(j)] = root(i);
     for (std::size_t i = 0; i < moving.size(); ++i)
         groupOf_[moving[i]] = root(i);
+}
+
+void CollisionPipelineBase::refusePenaltyWithTetrahedra(const CollisionModel& a, const CollisionModel& b) const {
+    const CollisionModel& tetrahedra = a.kind() == CollisionModel::Kind::Tetrahedron ? a : b;
+    const CollisionModel& points = &tetrahedra == &a ? b : a;
+    if (tetrahedra.kind() != CollisionModel::Kind::Tetrahedron)
+        return;
+    throw SceneError(tetrahedra.location(), tetrahedra.path(),
+                     "the penalty response (PenalityContactForceField) cannot push " + points.path() +
+                         " out of these tetrahedra: its contact is a log-barrier between surfaces that never "
+                         "touch, and a point inside a tetrahedron has gone through; SOFA's depth (to the "
+                         "tetrahedron's own boundary, inner faces included) jumps as the point crosses an inner "
+                         "face, so it is no potential to add to it. Use FrictionContactConstraint under "
+                         "FreeMotionAnimationLoop (docs/contact.md)");
 }
 
 void CollisionPipelineBase::compileModel(const CollisionModel& model, SystemBuilder& builder) {
@@ -270,6 +314,10 @@ const bool registeredNarrowPhase =
     registerComponent<NarrowPhase>({.tag = "BVHNarrowPhase",
                                     .description = "Narrow phase: the primitives' boxes in Bullet's btDbvt trees",
                                     .aliases = {"ParallelBVHNarrowPhase"}});
+const bool registeredRayTrace = registerComponent<RayTraceNarrowPhase>(
+    {.tag = "RayTraceNarrowPhase",
+     .description = "Narrow phase: btDbvt trees, plus the vertices of triangle-octree models deep inside another",
+     .aliases = {"RayTraceDetection"}});
 const bool registeredIntersection = registerComponent<ProximityIntersection>(
     {.tag = "MinProximityIntersection",
      .description = "Proximity detection: alarm and contact distances of the contact potential",

@@ -5,7 +5,10 @@
 /// It reads, in its own node or an ancestor:
 ///   a broad phase    BruteForceBroadPhase: models whose overall boxes are
 ///                    apart are not compared
-///   a narrow phase   BVHNarrowPhase: the primitives' boxes in btDbvt trees
+///   a narrow phase   BVHNarrowPhase: the primitives' boxes in btDbvt trees;
+///                    RayTraceNarrowPhase adds the vertices of
+///                    TriangleOctreeCollisionModels deep inside another
+///                    (DeepContacts.h)
 ///   an intersection  MinProximityIntersection, NewProximityIntersection or
 ///                    LocalMinDistance: alarmDistance and contactDistance (m)
 ///   a response       CollisionResponse (DefaultContactManager):
@@ -140,7 +143,11 @@ public:
 
 /// The two detection phases name the algorithms the pipeline runs.
 class BroadPhase final : public Component {};
-class NarrowPhase final : public Component {};
+class NarrowPhase : public Component {
+public:
+    /// RayTraceNarrowPhase: deep penetrations of triangle-octree models are contacts too.
+    virtual bool rayTrace() const { return false; }
+};
 
 /// What the collision pipelines share: their models, the contact force
 /// fields and constraints built for them, and the response per model pair.
@@ -186,6 +193,9 @@ private:
     /// The responses of every model pair, then the moving models that may
     /// collide by penalty, directly or through others, grouped.
     void plan();
+    /// The penalty response between a tetrahedron model and a point model
+    /// with normals: a located error (see the message).
+    void refusePenaltyWithTetrahedra(const CollisionModel& a, const CollisionModel& b) const;
     void buildLagrangian(SystemBuilder& builder);
     void buildPenalty(const CollisionModel& model, SystemBuilder& builder);
 

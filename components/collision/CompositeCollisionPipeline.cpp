@@ -31,7 +31,7 @@ bool isAtOrBelow(const Node* node, const Node* ancestor) {
 
 void SubCollisionPipeline::init(InitContext& ctx) {
     linkedPart(ctx, l_broadPhase, "the broad phase, e.g. a BruteForceBroadPhase");
-    linkedPart(ctx, l_narrowPhase, "the narrow phase, e.g. a BVHNarrowPhase");
+    const NarrowPhase& narrow = linkedPart(ctx, l_narrowPhase, "the narrow phase, e.g. a BVHNarrowPhase");
     const IntersectionMethod& intersection =
         linkedPart(ctx, l_intersectionMethod, "the intersection method, e.g. a MinProximityIntersection");
     const CollisionResponse& response =
@@ -43,7 +43,9 @@ void SubCollisionPipeline::init(InitContext& ctx) {
         if (std::find(models.begin(), models.begin() + static_cast<std::ptrdiff_t>(i), models[i]) !=
             models.begin() + static_cast<std::ptrdiff_t>(i))
             throw ComponentError("collisionModels lists " + models[i]->path() + " twice");
-    setParts(response, intersection.distances(), ctx);
+    ContactDistances distances = intersection.distances();
+    distances.rayTrace = narrow.rayTrace();
+    setParts(response, distances, ctx);
     composite_ = nullptr;
 }
 

@@ -75,6 +75,12 @@ void buildBoxes(const CollisionModel& model, ModelGeometry& g, double reach, con
         b.grow(grow);
         g.triangleBoxes.push_back(b);
     }
+    g.tetrahedronBoxes.clear();
+    for (const Tetrahedron& t : model.tetrahedra()) {
+        Box b = sweep(boxOf({g.x[t[0]], g.x[t[1]], g.x[t[2]], g.x[t[3]]}, 0), {t[0], t[1], t[2], t[3]});
+        b.grow(grow);
+        g.tetrahedronBoxes.push_back(b);
+    }
     // The model's overall box, for the broad phase.
     g.bounds = g.pointBoxes.empty() ? Box{} : g.pointBoxes.front();
     for (const Box& b : g.pointBoxes)
@@ -82,6 +88,7 @@ void buildBoxes(const CollisionModel& model, ModelGeometry& g, double reach, con
     g.points.assign(g.pointBoxes);
     g.edges.assign(g.edgeBoxes);
     g.triangles.assign(g.triangleBoxes);
+    g.tetrahedra.assign(g.tetrahedronBoxes);
 }
 
 bool candidateVertices(PairKind kind, const Side& s, int i, const Side& o, int j, bool self, PairVertices<4>& out,

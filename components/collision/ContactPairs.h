@@ -16,7 +16,7 @@
 
 namespace flexgraph {
 
-/// The detection settings of a pipeline's intersection method.
+/// The detection settings of a pipeline's intersection method (and narrow phase).
 struct ContactDistances {
     double alarm = 0;   ///< SOFA's alarmDistance (m): pairs nearer than this are reported as proximities
     double contact = 0; ///< d_c (m): pairs nearer than this push apart
@@ -25,6 +25,9 @@ struct ContactDistances {
     /// thickness and its gap the bare distance: the spheres push apart as
     /// soon as they overlap, and the barrier is at coincident centres.
     bool discrete = false;
+    /// RayTraceNarrowPhase: the vertices of TriangleOctreeCollisionModels
+    /// deep inside another one are contacts too (DeepContacts.h).
+    bool rayTrace = false;
 };
 
 namespace collision {
@@ -33,13 +36,14 @@ namespace collision {
 struct ModelGeometry {
     std::vector<Vec3> x;  ///< by state point index (m)
     std::vector<int> dof; ///< the first DOF of each point; -1 on a static model
-    std::vector<Box> pointBoxes, edgeBoxes, triangleBoxes;
-    BoxTree points, edges, triangles;
+    std::vector<Box> pointBoxes, edgeBoxes, triangleBoxes, tetrahedronBoxes;
+    BoxTree points, edges, triangles, tetrahedra;
     Box bounds;
     explicit ModelGeometry(double margin)
         : points(margin)
         , edges(margin)
-        , triangles(margin) {}
+        , triangles(margin)
+        , tetrahedra(margin) {}
 };
 
 /// The geometry of one pass, and of the CCD's swept boxes.
@@ -80,7 +84,7 @@ void forEachCandidate(Side a, Side b, bool self, std::vector<IndexPair>& buffer,
             visit(kind, s, i, o, j);
     };
     const auto pointsOnly = [](const CollisionModel& m) {
-        return !m.hasEdges();
+        return m.pointsOnly();
     };
     const auto linesOnly = [](const CollisionModel& m) {
         return m.kind() == CollisionModel::Kind::Line;

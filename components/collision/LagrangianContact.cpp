@@ -27,6 +27,7 @@ LagrangianContact::LagrangianContact(const Component& pipeline, std::vector<cons
         stateId_.push_back(static_cast<std::int64_t>(first));
         geometry_.models.push_back(std::make_unique<ModelGeometry>(margin));
         trianglesAt_.emplace_back(models_[m]->pointCount());
+        deepPoint_.emplace_back(models_[m]->pointCount(), 0);
         const auto& triangles = models_[m]->triangles();
         for (std::size_t t = 0; t < triangles.size(); ++t)
             for (Index p : triangles[t])
@@ -88,11 +89,33 @@ void LagrangianContact::beginConstraintStep() {
         if (!a.geometry->bounds.overlaps(b.geometry->bounds))
             continue;
         const bool oneBody = &a.model->state() == &b.model->state();
+        if (a.model->kind() == CollisionModel::Kind::Tetrahedron ||
+            b.model->kind() == CollisionModel::Kind::Tetrahedron) {
+            if (a.model->kind() == CollisionModel::Kind::Point)
+                addTetrahedronContacts(a, b, oneBody);
+            else if (b.model->kind() == CollisionModel::Kind::Point)
+                addTetrahedronContacts(b, a, oneBody);
+            continue;
+        }
+        const bool deep = distances_.rayTrace && !oneBody && a.model->rayTraced() && b.model->rayTraced();
+        if (deep) {
+            addDeepContacts(a, b);
+            addDeepContacts(b, a);
+        }
+        const auto isDeep = [&](const PairVertices<4>& pv, int n) {
+            for (int k = 0; k < n; ++k)
+                if (deepPoint_[static_cast<std::size_t>(pv.model[static_cast<std::size_t>(k)])]
+                              [pv.index[static_cast<std::size_t>(k)]] != 0)
+                    return true;
+            return false;
+        };
         try {
             forEachCandidate(a, b, mp.a == mp.b, geometry_.pairs,
                              [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
                                  if (!candidateVertices(kind, s, i, o, j, oneBody, v, count))
                                      return;
+                                 if (deep && isDeep(v, count))
+                                     return; // the ray trace's contact holds it
                                  if (kind == PairKind::PointTriangle && leftToNeighbour(v, j, o.index))
                                      return;
                                  if (kind == PairKind::EdgeEdge && a.model->hasTriangles() && b.model->hasTriangles() &&
@@ -105,6 +128,9 @@ void LagrangianContact::beginConstraintStep() {
                              "between " + a.model->path() + " and " + b.model->path() + ": " + e.what() +
                                  "; lower the intersection's distances");
         }
+        if (deep)
+            for (std::size_t m : {ia, ib})
+                std::fill(deepPoint_[m].begin(), deepPoint_[m].end(), 0);
     }
     removeDuplicates();
 }
@@ -114,8 +140,75 @@ bool LagrangianContact::endsAtVertex(const PairVertices<4>& v) {
     return st[0] == 0 || st[0] == 1 || st[1] == 0 || st[1] == 1;
 }
 
+namespace {
+
+/// Two unit tangents across the unit normal n.
+void tangentsOf(const Vec3& n, Vec3& t1, Vec3& t2) {
+    const Vec3 helper = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    t1 = n.cross(helper).normalized();
+    t2 = n.cross(t1);
+}
+
+} // namespace
+
+void LagrangianContact::addTetrahedronContacts(const Side& points, const Side& volume, bool oneBody) {
+    const CollisionModel& pm = *points.model;
+    const CollisionModel& tm = *volume.model;
+    if (!pm.hasNormals())
+        return; // SOFA: a point without a normal meets no tetrahedron
+    pointNormals(pm, points.geometry->x, normals_);
+    geometry_.pairs.clear();
+    points.geometry->points.overlaps(volume.geometry->tetrahedra, geometry_.pairs);
+    TetrahedronHit hit;
+    for (const auto& [i, j] : geometry_.pairs) {
+        const Index p = pm.points()[static_cast<std::size_t>(i)];
+        const Tetrahedron& t = tm.tetrahedra()[static_cast<std::size_t>(j)];
+        if (normals_[p].isZero(0))
+            continue; // an interior point
+        if (oneBody && (t[0] == p || t[1] == p || t[2] == p || t[3] == p))
+            continue;
+        const auto& x = volume.geometry->x;
+        if (!pointInTetrahedron(points.geometry->x[p], normals_[p], x[t[0]], x[t[1]], x[t[2]], x[t[3]], hit))
+            continue;
+        Contact contact;
+        contact.kind = Kind::PointTetrahedron;
+        contact.count = 5;
+        contact.model = {points.index, volume.index, volume.index, volume.index, volume.index};
+        contact.point = {p, t[0], t[1], t[2], t[3]};
+        contact.c << 1, -hit.weights[0], -hit.weights[1], -hit.weights[2], -hit.weights[3];
+        contact.n = -normals_[p];
+        tangentsOf(contact.n, contact.t1, contact.t2);
+        contact.r0 = points.geometry->x[p] - hit.contact;
+        contact.target = pm.proximity() + tm.proximity(); // SOFA's d0, the intersection's distance being 0
+        contacts_.push_back(contact);
+    }
+}
+
+void LagrangianContact::addDeepContacts(const Side& a, const Side& b) {
+    pointNormals(*a.model, a.geometry->x, normals_);
+    deep_.clear();
+    findDeepPenetrations(*a.model, *a.geometry, normals_, *b.model, *b.geometry, rayBuffer_, deep_);
+    for (const DeepPointTriangle& d : deep_) {
+        const Triangle& t = b.model->triangles()[static_cast<std::size_t>(d.triangle)];
+        Contact contact;
+        contact.kind = Kind::DeepPointTriangle;
+        contact.count = 4;
+        contact.model = {a.index, b.index, b.index, b.index, 0};
+        contact.point = {d.point, t[0], t[1], t[2], 0};
+        contact.c << 1, -d.weights[0], -d.weights[1], -d.weights[2], 0;
+        contact.n = -d.normal; // P - Q = depth n_P: the violation is -depth
+        tangentsOf(contact.n, contact.t1, contact.t2);
+        contact.r0 = d.depth * d.normal;
+        contact.target = a.model->proximity() + b.model->proximity() + distances_.contact;
+        contacts_.push_back(contact);
+        deepPoint_[static_cast<std::size_t>(a.index)][d.point] = 1;
+    }
+}
+
 void LagrangianContact::addContact(PairKind kind, const PairVertices<4>& v, int count, double alarm) {
-    const Eigen::Vector4d c = closestCoefficients(kind, v);
+    const Eigen::Vector4d c4 = closestCoefficients(kind, v);
+    Eigen::Matrix<double, 5, 1> c = Eigen::Matrix<double, 5, 1>::Zero();
+    c.head<4>() = c4;
     Vec3 r = Vec3::Zero();
     for (int k = 0; k < count; ++k)
         r += c[k] * v.x(k);
@@ -123,7 +216,7 @@ void LagrangianContact::addContact(PairKind kind, const PairVertices<4>& v, int 
     if (!(distance > 0) || distance - v.thickness >= alarm)
         return;
     Contact contact;
-    contact.kind = kind;
+    contact.kind = static_cast<Kind>(static_cast<int>(kind)); // the same order
     contact.count = count;
     for (int k = 0; k < count; ++k) {
         const auto at = static_cast<std::size_t>(k);
@@ -132,10 +225,7 @@ void LagrangianContact::addContact(PairKind kind, const PairVertices<4>& v, int 
     }
     contact.c = c;
     contact.n = r / distance;
-    // Tangents: any orthonormal pair across n.
-    const Vec3 helper = std::abs(contact.n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    contact.t1 = contact.n.cross(helper).normalized();
-    contact.t2 = contact.n.cross(contact.t1);
+    tangentsOf(contact.n, contact.t1, contact.t2); // any orthonormal pair across n
     contact.r0 = r;
     contact.target = v.thickness + (distances_.discrete ? 0.0 : distances_.contact);
     contacts_.push_back(contact);

@@ -21,6 +21,18 @@
 /// cones): on a flat surface a point beside one triangle and above the
 /// next must be held along the next one's normal, not pushed sideways. Its rows carry c_i n (c_i t) on the
 /// vertices of the moving models; static models do not move.
+///
+/// Penetrated pairs (DeepContacts.h) are contacts of five or four vertices
+/// with a negative violation at detection:
+///   point in tetrahedron  (DiscreteIntersection) c = (1, -w_0..-w_3) on
+///                         the point and the tetrahedron's vertices, w the
+///                         weights of X = P - l n, normal -n: violation -l
+///                         less the models' proximities;
+///   ray trace             (RayTraceNarrowPhase) c = (1, -w) on the vertex
+///                         and the triangle it left, normal -n_P: violation
+///                         -depth - (d_c + thickness). The proximity pairs of a
+///                         vertex deep in the other model are dropped: they
+///                         would hold it on the wrong side.
 
 #include <array>
 #include <cstdint>
@@ -30,6 +42,7 @@
 
 #include "components/collision/CollisionModel.h"
 #include "components/collision/ContactPairs.h"
+#include "components/collision/DeepContacts.h"
 #include "framework/lagrangian/LagrangianConstraint.h"
 
 namespace flexgraph {
@@ -53,12 +66,14 @@ public:
     std::size_t contactCount() const { return contacts_.size(); }
 
 private:
+    /// The pair kinds, and the two penetrated ones.
+    enum class Kind { PointTriangle, EdgeEdge, PointEdge, PointPoint, PointTetrahedron, DeepPointTriangle };
     struct Contact {
-        collision::PairKind kind = collision::PairKind::PointTriangle;
-        int count = 0;              ///< vertices (2, 3 or 4)
-        std::array<int, 4> model{}; ///< into models_
-        std::array<Index, 4> point{};
-        Eigen::Vector4d c = Eigen::Vector4d::Zero();
+        Kind kind = Kind::PointTriangle;
+        int count = 0;              ///< vertices (2 to 5)
+        std::array<int, 5> model{}; ///< into models_
+        std::array<Index, 5> point{};
+        Eigen::Matrix<double, 5, 1> c = Eigen::Matrix<double, 5, 1>::Zero();
         Vec3 n, t1, t2, r0;
         double target = 0; ///< d_c + thickness (m)
     };
@@ -73,7 +88,11 @@ private:
     /// One contact per pair of primitives: a state's Triangle, Line and
     /// Point models find the same ones (sorted, so the order is the same run after run).
     void removeDuplicates();
-    using Key = std::array<std::int64_t, 9>;
+    /// A point with a normal inside a tetrahedron of the other model.
+    void addTetrahedronContacts(const collision::Side& points, const collision::Side& volume, bool oneBody);
+    /// The ray trace's contacts of a's vertices in b (DeepContacts.h).
+    void addDeepContacts(const collision::Side& a, const collision::Side& b);
+    using Key = std::array<std::int64_t, 11>;
     /// The pair's kind and its vertices' (state, point): the same across steps and runs.
     Key keyOf(const Contact& c) const;
     /// Every moving model's positions from its state (static ones keep theirs).
@@ -91,6 +110,10 @@ private:
     collision::Geometry geometry_;
     std::vector<double> coords_;
     std::vector<Contact> contacts_;
+    std::vector<Vec3> normals_;                              ///< scratch: one model's point normals
+    std::vector<int> rayBuffer_;                             ///< scratch: ray candidates
+    std::vector<collision::DeepPointTriangle> deep_;         ///< scratch: one model pair's
+    std::vector<std::vector<char>> deepPoint_;               ///< per model: its points deep in the pair's other model
     std::vector<std::vector<std::vector<int>>> trianglesAt_; ///< per model, per point: its triangles
     std::vector<std::int64_t> stateId_;                      ///< per model, the first model of its state
     int firstRow_ = 0, rowsPerContact_ = 1;                  ///< this step's rows in the problem

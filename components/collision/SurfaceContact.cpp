@@ -12,6 +12,7 @@
 #include "components/collision/AdditiveCCD.h"
 #include "components/collision/ContactPairs.h"
 #include "components/collision/ContactPotential.h"
+#include "components/collision/DeepContacts.h"
 #include "components/collision/PrimitiveDistance.h"
 #include "framework/core/Error.h"
 #include "framework/core/Text.h"
@@ -244,6 +245,8 @@ double SurfaceContact::addFrictionTerms(const Workspace& ws, const Pass& pass) c
 void SurfaceContact::beginStep(const Configuration& q0, double h) {
     eps_ = velocityEps_ * h;
     friction_.clear(); // keeps its capacity: no allocation once grown
+    if (distances_.rayTrace)
+        refuseDeepPenetrations(q0);
     if (mu_ == 0)
         return;
     Workspace& ws = workspace();
@@ -276,6 +279,34 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
             fp.anchor.projector = Mat3::Identity() - n0 * n0.transpose();
             friction_.push_back(fp);
         });
+        return true;
+    });
+}
+
+void SurfaceContact::refuseDeepPenetrations(const Configuration& q0) const {
+    Workspace& ws = workspace();
+    Geometry& g = ws.pass;
+    prepare(g, q0, 0.0, nullptr);
+    std::vector<Vec3> normals;
+    std::vector<int> buffer;
+    std::vector<DeepPointTriangle> deep;
+    forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
+        if (mp.oneBody || !a.model->rayTraced() || !b.model->rayTraced())
+            return true;
+        for (const auto& [s, o] : {std::pair{a, b}, std::pair{b, a}}) {
+            pointNormals(*s.model, s.geometry->x, normals);
+            findDeepPenetrations(*s.model, *s.geometry, normals, *o.model, *o.geometry, buffer, deep);
+            if (deep.empty())
+                continue;
+            throw SceneError(location(), path_,
+                             "RayTraceNarrowPhase: point " + std::to_string(deep.front().point) + " of " +
+                                 s.model->path() + " is " + text::formatDouble(deep.front().depth) + " m inside " +
+                                 o.model->path() + " (" + std::to_string(deep.size()) +
+                                 " such points); the penalty response (PenalityContactForceField) keeps surfaces "
+                                 "apart by a barrier and cannot push a point back out of a closed surface it is "
+                                 "inside. Start the bodies apart, or use FrictionContactConstraint under "
+                                 "FreeMotionAnimationLoop (docs/contact.md)");
+        }
         return true;
     });
 }

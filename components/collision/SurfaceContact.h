@@ -35,6 +35,13 @@
 /// u = (I - n0 n0^T)(r - r0), so that sliding pairs feel mu lambda against
 /// their relative tangential motion and slower ones a stiff spring.
 ///
+/// Under RayTraceNarrowPhase every dynamic step start looks for the vertices
+/// of one triangle-octree model deep inside another (DeepContacts.h) and
+/// refuses them with a located error: the log-barrier and the CCD keep
+/// surfaces from ever crossing, so they cannot push such a vertex back out
+/// through the surface it is inside. From an intersection-free start there
+/// is never one, and the ray trace adds nothing to the proximity pairs.
+///
 /// Evaluation is const and reads no Data field; its trees and buffers live
 /// in a per-thread workspace, reused, so that a solve allocates nothing once
 /// the pair lists have reached their size.
@@ -137,6 +144,8 @@ private:
     double run(const Configuration& q, const Pass& pass) const;
     /// The friction potential at the pass's positions, with its force and stiffness.
     double addFrictionTerms(const Workspace& ws, const Pass& pass) const;
+    /// RayTraceNarrowPhase's deep penetrations at q0: a located error naming the first.
+    void refuseDeepPenetrations(const Configuration& q0) const;
     Workspace& workspace() const;
 
     std::string path_;

@@ -99,11 +99,13 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"PreconditionedMatrixFreeSystem", "assemblingRate"},
     {"SphereCollisionModel", "group"},
     {"StaticSolver", "newton_iterations"},
+    {"TetrahedronCollisionModel", "group"},
     {"TrajectoryOptimizer", "iterations"},
     {"TrajectoryOptimizer", "nbSamples"},
     {"TrajectoryOptimizer", "staticIterations"},
     {"TrajectoryOptimizer", "threads"},
     {"TriangleCollisionModel", "group"},
+    {"TriangleOctreeCollisionModel", "group"},
     {"VTKExporter", "exportEveryNumberOfSteps"},
 };
 
