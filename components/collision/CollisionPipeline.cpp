@@ -10,6 +10,7 @@
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/mechanics/SystemBuilder.h"
+#include "framework/solvers/OdeSolver.h"
 
 namespace flexgraph {
 
@@ -155,8 +156,6 @@ void CollisionPipelineBase::plan() {
             if (!canIntersect(a, b, distances_))
                 continue; // the model's notice says so
             const PairResponse r = response_->responseFor(a, b);
-            if (r.kind == PairResponse::Kind::Penalty)
-                refusePenaltyWithTetrahedra(a, b);
             if (r.kind != PairResponse::Kind::None)
                 responses_[std::minmax(&a, &b)] = r;
         }
@@ -181,18 +180,25 @@ void CollisionPipelineBase::plan() {
         groupOf_[moving[i]] = root(i);
 }
 
-void CollisionPipelineBase::refusePenaltyWithTetrahedra(const CollisionModel& a, const CollisionModel& b) const {
-    const CollisionModel& tetrahedra = a.kind() == CollisionModel::Kind::Tetrahedron ? a : b;
-    const CollisionModel& points = &tetrahedra == &a ? b : a;
-    if (tetrahedra.kind() != CollisionModel::Kind::Tetrahedron)
+void CollisionPipelineBase::requireDynamicSolverForTetrahedra(const CollisionModel& model) const {
+    bool tetrahedra = false;
+    for (const CollisionModel* other : models_)
+        if (responseOf(model, *other).kind == PairResponse::Kind::Penalty)
+            tetrahedra = tetrahedra || model.kind() == CollisionModel::Kind::Tetrahedron ||
+                         other->kind() == CollisionModel::Kind::Tetrahedron;
+    if (!tetrahedra)
         return;
-    throw SceneError(tetrahedra.location(), tetrahedra.path(),
-                     "the penalty response (PenalityContactForceField) cannot push " + points.path() +
-                         " out of these tetrahedra: its contact is a log-barrier between surfaces that never "
-                         "touch, and a point inside a tetrahedron has gone through; SOFA's depth (to the "
-                         "tetrahedron's own boundary, inner faces included) jumps as the point crosses an inner "
-                         "face, so it is no potential to add to it. Use FrictionContactConstraint under "
-                         "FreeMotionAnimationLoop (docs/contact.md)");
+    // The points in tetrahedra are found at each step start, which only the implicit dynamic solvers have.
+    for (const auto& c : model.solverNode()->components())
+        if (dynamic_cast<const OdeSolver*>(c.get()) != nullptr) {
+            if (c->tag() == "EulerImplicitSolver" || c->tag() == "BDFOdeSolver")
+                return;
+            throw SceneError(model.location(), model.path(),
+                             "the penalty response between points and tetrahedra finds its contacts at each step "
+                             "start of EulerImplicitSolver or BDFOdeSolver; " +
+                                 c->path() + " (" + c->tag() +
+                                 ") has no step start: use one of those, or FrictionContactConstraint");
+        }
 }
 
 void CollisionPipelineBase::compileModel(const CollisionModel& model, SystemBuilder& builder) {
@@ -211,6 +217,7 @@ void CollisionPipelineBase::compileModel(const CollisionModel& model, SystemBuil
         throw SceneError(model.location(), model.path(),
                          "no ODE solver animates " + model.state().path() +
                              "; an obstacle's model needs moving=\"false\" (or simulated=\"false\")");
+    requireDynamicSolverForTetrahedra(model);
     buildPenalty(model, builder);
 }
 

@@ -193,9 +193,10 @@ private:
     /// The responses of every model pair, then the moving models that may
     /// collide by penalty, directly or through others, grouped.
     void plan();
-    /// The penalty response between a tetrahedron model and a point model
-    /// with normals: a located error (see the message).
-    void refusePenaltyWithTetrahedra(const CollisionModel& a, const CollisionModel& b) const;
+    /// A moving model in penalty contact with tetrahedra (or a tetrahedron
+    /// model in penalty contact) needs a solver with step starts, where
+    /// SurfaceContact finds them; else a located error.
+    void requireDynamicSolverForTetrahedra(const CollisionModel& model) const;
     void buildLagrangian(SystemBuilder& builder);
     void buildPenalty(const CollisionModel& model, SystemBuilder& builder);
 

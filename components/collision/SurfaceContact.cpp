@@ -59,7 +59,10 @@ SurfaceContact::SurfaceContact(const Component& owner, std::vector<const Collisi
                 continue;
             if (filter && !filter(ma, mb))
                 continue;
-            if (distances_.discrete)
+            const bool tetrahedra =
+                ma.kind() == CollisionModel::Kind::Tetrahedron || mb.kind() == CollisionModel::Kind::Tetrahedron;
+            hasTetrahedra_ = hasTetrahedra_ || tetrahedra;
+            if (distances_.discrete && !tetrahedra)
                 requireThickness(ma, mb);
             pairs_.push_back({static_cast<int>(a), static_cast<int>(b), oneBody});
         }
@@ -209,6 +212,8 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
     });
     if (touching)
         return invalidEnergy;
+    if (!tetrahedronPairs_.empty())
+        energy += addTetrahedronTerms(ws, pass);
     if (eps_ > 0 && !friction_.empty())
         energy += addFrictionTerms(ws, pass);
     return energy;
@@ -245,14 +250,19 @@ double SurfaceContact::addFrictionTerms(const Workspace& ws, const Pass& pass) c
 void SurfaceContact::beginStep(const Configuration& q0, double h) {
     eps_ = velocityEps_ * h;
     friction_.clear(); // keeps its capacity: no allocation once grown
+    tetrahedronPairs_.clear();
     if (distances_.rayTrace)
         refuseDeepPenetrations(q0);
-    if (mu_ == 0)
+    if (mu_ == 0 && !hasTetrahedra_)
         return;
     Workspace& ws = workspace();
     Geometry& g = ws.pass;
     const double reach = 0.5 * distances_.contact;
     prepare(g, q0, reach, nullptr);
+    if (hasTetrahedra_)
+        anchorTetrahedronPairs(g);
+    if (mu_ == 0)
+        return;
     PairVertices<4> v;
     int count = 0;
     forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
@@ -265,7 +275,7 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
                 return;
             FrictionPair fp;
             fp.count = count;
-            fp.weights = closestCoefficients(kind, v);
+            fp.weights.head<4>() = closestCoefficients(kind, v);
             Vec3 r0 = Vec3::Zero();
             for (int k = 0; k < count; ++k) {
                 fp.index[static_cast<std::size_t>(k)] = v.index[static_cast<std::size_t>(k)];
@@ -281,6 +291,91 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
         });
         return true;
     });
+}
+
+void SurfaceContact::anchorTetrahedronPairs(Geometry& g) {
+    std::vector<Vec3> normals;
+    TetrahedronHit hit;
+    for (const ModelPair& mp : pairs_) {
+        const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
+        const bool aTetrahedra = models_[ia]->kind() == CollisionModel::Kind::Tetrahedron;
+        const bool bTetrahedra = models_[ib]->kind() == CollisionModel::Kind::Tetrahedron;
+        if (aTetrahedra == bTetrahedra)
+            continue; // the pipeline pairs tetrahedra with point models only
+        const int pi = aTetrahedra ? mp.b : mp.a, ti = aTetrahedra ? mp.a : mp.b;
+        const CollisionModel& pm = *models_[static_cast<std::size_t>(pi)];
+        const CollisionModel& tm = *models_[static_cast<std::size_t>(ti)];
+        ModelGeometry& gp = *g.models[static_cast<std::size_t>(pi)];
+        ModelGeometry& gt = *g.models[static_cast<std::size_t>(ti)];
+        if (!pm.hasNormals() || !gp.bounds.overlaps(gt.bounds))
+            continue;
+        pointNormals(pm, gp.x, normals);
+        g.pairs.clear();
+        gp.points.overlaps(gt.tetrahedra, g.pairs);
+        const double offset = pm.proximity() + tm.proximity(); // SOFA's d0, the intersection's distance being 0
+        const double product = pm.contactStiffness() * tm.contactStiffness();
+        for (const auto& [i, j] : g.pairs) {
+            const Index p = pm.points()[static_cast<std::size_t>(i)];
+            const Tetrahedron& t = tm.tetrahedra()[static_cast<std::size_t>(j)];
+            if (normals[p].isZero(0) || (mp.oneBody && std::find(t.begin(), t.end(), p) != t.end()))
+                continue;
+            if (!pointInTetrahedron(gp.x[p], normals[p], gt.x[t[0]], gt.x[t[1]], gt.x[t[2]], gt.x[t[3]], hit))
+                continue;
+            TetrahedronPair tp;
+            tp.index = {p, t[0], t[1], t[2], t[3]};
+            tp.model = {pi, ti, ti, ti, ti};
+            tp.c << 1, -hit.weights[0], -hit.weights[1], -hit.weights[2], -hit.weights[3];
+            tp.normal = -normals[p];
+            tp.offset = offset;
+            tp.stiffness = offset > 0 ? product / offset : product;
+            tetrahedronPairs_.push_back(tp);
+            if (mu_ == 0)
+                continue;
+            // Friction anchors on the same vector r = P - X.
+            FrictionPair fp;
+            fp.count = 5;
+            fp.index = tp.index;
+            fp.model = tp.model;
+            fp.weights = tp.c;
+            fp.anchor.active = true;
+            fp.anchor.normalForce = tp.stiffness * (offset + hit.depth);
+            fp.anchor.start = gp.x[p] - hit.contact;
+            fp.anchor.projector = Mat3::Identity() - tp.normal * tp.normal.transpose();
+            friction_.push_back(fp);
+        }
+    }
+}
+
+double SurfaceContact::addTetrahedronTerms(const Workspace& ws, const Pass& pass) const {
+    double energy = 0;
+    const auto& models = ws.pass.models;
+    for (const TetrahedronPair& tp : tetrahedronPairs_) {
+        Vec3 r = Vec3::Zero();
+        for (int k = 0; k < 5; ++k)
+            r += tp.c[k] * models[static_cast<std::size_t>(tp.model[static_cast<std::size_t>(k)])]->x[tp.index[k]];
+        // Out of contact the blocks are still written (zero): the matrix keeps its pattern over the step.
+        const double penetration = std::max(0.0, tp.offset - tp.normal.dot(r));
+        const double active = penetration > 0 ? 1.0 : 0.0;
+        energy += 0.5 * tp.stiffness * penetration * penetration;
+        // dp/dx_k = -c_k normal: the force on x_k is k p c_k normal, the Hessian k c_k c_l normal normal^T.
+        const Mat3 nn = active * tp.stiffness * tp.normal * tp.normal.transpose();
+        for (int k = 0; k < 5; ++k) {
+            const int dk = models[static_cast<std::size_t>(tp.model[static_cast<std::size_t>(k)])]->dof[tp.index[k]];
+            if (dk < 0)
+                continue;
+            if (pass.force != nullptr)
+                pass.force->segment<3>(dk) += tp.stiffness * penetration * tp.c[k] * tp.normal;
+            if (pass.stiffness == nullptr)
+                continue;
+            for (int l = 0; l < 5; ++l) {
+                const int dl =
+                    models[static_cast<std::size_t>(tp.model[static_cast<std::size_t>(l)])]->dof[tp.index[l]];
+                if (dl >= 0)
+                    pass.stiffness->addBlock(dk, dl, pass.scale * tp.c[k] * tp.c[l] * nn);
+            }
+        }
+    }
+    return energy;
 }
 
 void SurfaceContact::refuseDeepPenetrations(const Configuration& q0) const {

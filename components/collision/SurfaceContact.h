@@ -35,6 +35,22 @@
 /// u = (I - n0 n0^T)(r - r0), so that sliding pairs feel mu lambda against
 /// their relative tangential motion and slower ones a stiff spring.
 ///
+/// Points in tetrahedra (TetrahedronCollisionModel against points with
+/// normals, under DiscreteIntersection) are SOFA's penalty contacts, lagged
+/// as friction is: at each dynamic step start every point with a normal
+/// inside a tetrahedron of the other model freezes its contact
+/// (DeepContacts.h): the weights w of X = P - l n on the tetrahedron, the
+/// normal -n and its SOFA stiffness k = k_A k_B / d0 (k_A k_B when the
+/// models' proximities d0 are 0). During the step it adds
+///     E = k/2 max(0, p)^2,   p = d0 + n . (P - sum w_i x_i)
+/// (p = d0 + l at the step start), linear in x: its gradient and Hessian
+/// k c c^T (x) n n^T, c = (1, -w), are exact. These contacts have no
+/// barrier and no CCD; the step's solve is smooth because the contact set,
+/// the weights and the normal stay as the step start found them (SOFA's
+/// depth, to the tetrahedron's own boundary, jumps as a point crosses an
+/// inner face, so it is frozen, not followed). Only dynamic steps anchor
+/// them: the pipeline refuses them under other solvers.
+///
 /// Under RayTraceNarrowPhase every dynamic step start looks for the vertices
 /// of one triangle-octree model deep inside another (DeepContacts.h) and
 /// refuses them with a located error: the log-barrier and the CCD keep
@@ -127,9 +143,9 @@ public:
     /// A pair in contact at the step start, as friction sees it.
     struct FrictionPair {
         int count = 0;
-        std::array<Index, 4> index{};
-        std::array<int, 4> model{}; ///< into models_
-        Eigen::Vector4d weights = Eigen::Vector4d::Zero();
+        std::array<Index, 5> index{};
+        std::array<int, 5> model{}; ///< into models_
+        Eigen::Matrix<double, 5, 1> weights = Eigen::Matrix<double, 5, 1>::Zero();
         FrictionAnchor anchor;
     };
 
@@ -146,6 +162,21 @@ private:
     double addFrictionTerms(const Workspace& ws, const Pass& pass) const;
     /// RayTraceNarrowPhase's deep penetrations at q0: a located error naming the first.
     void refuseDeepPenetrations(const Configuration& q0) const;
+    /// A point in a tetrahedron, frozen at the step start (see above).
+    struct TetrahedronPair {
+        std::array<Index, 5> index{}; ///< the point, then the tetrahedron's vertices
+        std::array<int, 5> model{};   ///< into models_
+        Eigen::Matrix<double, 5, 1> c = Eigen::Matrix<double, 5, 1>::Zero();
+        Vec3 normal = Vec3::Zero(); ///< -n
+        double offset = 0;          ///< d0 (m)
+        double stiffness = 0;       ///< k (N/m)
+    };
+    /// Freezes the points in tetrahedra at the geometry g of the step start.
+    void anchorTetrahedronPairs(collision::Geometry& g);
+    /// Their penalty at the pass's positions, with its force and stiffness.
+    double addTetrahedronTerms(const Workspace& ws, const Pass& pass) const;
+    std::vector<TetrahedronPair> tetrahedronPairs_;
+    bool hasTetrahedra_ = false;
     Workspace& workspace() const;
 
     std::string path_;

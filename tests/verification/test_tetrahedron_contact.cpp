@@ -8,7 +8,11 @@
 //                         is pushed out and rests at its surface, its weight
 //                         carried by the multipliers; under
 //                         MinProximityIntersection there is no contact (and
-//                         a notice says so); the penalty response is refused;
+//                         a notice says so); under the penalty response
+//                         (SOFA's quadratic penalty frozen at each step
+//                         start) the force field passes the finite-difference
+//                         harness and the plate rests at the depth where
+//                         sum k l = m g; StaticSolver is refused;
 //   ray trace             SOFA's RayTraceNarrowPhase: a box's corner pushed
 //                         into another box is found on the right triangle,
 //                         at the depth computed by hand; under the penalty
@@ -22,12 +26,14 @@
 
 #include "components/collision/CollisionPipeline.h"
 #include "components/collision/DeepContacts.h"
+#include "components/collision/SurfaceContact.h"
 #include "framework/core/BaseData.h"
 #include "framework/core/Data.h"
 #include "framework/core/Error.h"
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/BoundarySurface.h"
 
+#include "support/DerivativeChecks.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -146,6 +152,48 @@ TEST(RayTraceNarrowPhase, CornerInsideABoxIsFoundOnTheRightTriangleAtItsDepth) {
                     e.depth, e.weights[0], e.weights[1], e.weights[2]);
 }
 
+TEST(RayTraceNarrowPhase, LagrangianContactPushesAPenetratingBoxOut) {
+    // A rigid box (A's shape, 100 g) whose four bottom corners start 0.1 m
+    // inside the static box B, no gravity: one step of contact constraints
+    // pushes them out, each along its normal to the contact distance.
+    std::string corners;
+    for (int k = 0; k < 8; ++k) {
+        const Vec3 p((k % 4 == 1 || k % 4 == 2) ? 0.2 : -0.2, (k % 4 >= 2) ? 0.25 : -0.25, k >= 4 ? 0.35 : -0.35);
+        corners += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "  ";
+    }
+    const std::string scene = R"(<Node name="root" dt="0.01" gravity="0 0 0">
+  <FreeMotionAnimationLoop/> <BlockGaussSeidelConstraintSolver maxIterations="1000" tolerance="1e-14"/>
+  <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <RayTraceNarrowPhase/>
+  <NewProximityIntersection alarmDistance="0.02" contactDistance="0.01"/>
+  <CollisionResponse response="FrictionContactConstraint" responseParams="mu=0"/>
+  <Node name="a">
+    <EulerImplicitSolver/> <SparseLDLSolver/>
+    <MechanicalObject name="dofs" template="Rigid3" position="0.4 0.55 1.25  0 0 0 1"/>
+    <UniformMass vertexMass="0.1 0.1 0.003 0 0 0 0.003 0 0 0 0.003"/>
+    <UncoupledConstraintCorrection/>
+    <Node name="surface">
+      <MechanicalObject name="corners" position=")" +
+                              corners + R"("/>
+      <MeshTopology triangles="0 2 1  0 3 2  4 5 6  4 6 7  0 1 5  0 5 4  3 7 6  3 6 2  0 4 7  0 7 3  1 2 6  1 6 5"/>
+      <TriangleOctreeCollisionModel/>
+      <RigidMapping/>
+    </Node>
+  </Node>
+  )" + boxNode("b", {-1, -1, -1}, {1, 1, 1}, R"(<TriangleOctreeCollisionModel moving="0" simulated="0"/>)") +
+                              "\n</Node>";
+    auto sim = test::makeSimulation(scene);
+    sim->step();
+    const std::size_t contacts = test::componentAt<CollisionPipeline>(*sim, "/root/pipeline").result()["contacts"];
+    const std::vector<Vec3> x = test::componentAt<MechanicalState>(*sim, "/root/a/surface/corners").centers();
+    double lowest = 10;
+    for (const Vec3& p : x)
+        lowest = std::min(lowest, p.z());
+    std::printf("ray-traced box: %zu contacts at the step start, lowest corner after the step at z = %.6f m\n",
+                contacts, lowest);
+    EXPECT_EQ(contacts, 4u); // the four bottom corners, deep; their proximity pairs are dropped
+    EXPECT_GT(lowest, 1.0);  // out of B
+}
+
 // ---------------------------------------------------------------------------
 // A rigid plate of points dropped onto a soft tetrahedral block
 
@@ -203,7 +251,8 @@ std::string pointPlate() {
   </Node>)";
 }
 
-std::string dropScene(const std::string& intersection, const std::string& response = "FrictionContactConstraint") {
+std::string dropScene(const std::string& intersection, const std::string& response = "FrictionContactConstraint",
+                      const std::string& params = "mu=0") {
     return R"(<Node name="root" dt="0.005" gravity="0 0 -9.81">
   <FreeMotionAnimationLoop/>
   <BlockGaussSeidelConstraintSolver name="solver" maxIterations="2000" tolerance="1e-14" computeConstraintForces="1"/>
@@ -211,8 +260,8 @@ std::string dropScene(const std::string& intersection, const std::string& respon
   )" + intersection +
            R"(
   <CollisionResponse response=")" +
-           response + R"(" responseParams="mu=0"/>)" + softBlock(R"(<TetrahedronCollisionModel topology="@tets"/>)") +
-           pointPlate() + "\n</Node>";
+           response + R"(" responseParams=")" + params + R"("/>)" +
+           softBlock(R"(<TetrahedronCollisionModel topology="@tets"/>)") + pointPlate() + "\n</Node>";
 }
 
 std::vector<double> constraintForces(Simulation& sim) {
@@ -220,14 +269,15 @@ std::vector<double> constraintForces(Simulation& sim) {
     return dynamic_cast<Data<std::vector<double>>&>(*field).value();
 }
 
-/// The deepest of the plate's points below the block's top surface (m): the
-/// upward ray's hit on the block's boundary, when it leaves it upward.
-double deepestPoint(Simulation& sim) {
+/// The depths of the plate's points below the block's top surface (m): the
+/// upward ray's hit on the block's boundary, when it leaves it upward; 0
+/// for a point above it.
+std::vector<double> depthsBelowSurface(Simulation& sim) {
     const std::vector<Vec3> points = test::componentAt<MechanicalState>(sim, "/root/plate/points/points").centers();
     const std::vector<Vec3> x = test::componentAt<MechanicalState>(sim, "/root/block/dofs").centers();
     const auto& tets = test::componentAt<CollisionModel>(sim, "/root/block/TetrahedronCollisionModel").tetrahedra();
     const std::vector<Triangle> surface = extractBoundarySurface(tets).triangles;
-    double deepest = 0;
+    std::vector<double> depths;
     for (const Vec3& p : points) {
         double first = -1, t = 0, u = 0, v = 0;
         Vec3 normal = Vec3::Zero();
@@ -236,10 +286,14 @@ double deepestPoint(Simulation& sim) {
                 first = t;
                 normal = (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]);
             }
-        if (first > 0 && normal.z() > 0)
-            deepest = std::max(deepest, first);
+        depths.push_back(first > 0 && normal.z() > 0 ? first : 0.0);
     }
-    return deepest;
+    return depths;
+}
+
+double deepestPoint(Simulation& sim) {
+    const std::vector<double> depths = depthsBelowSurface(sim);
+    return *std::max_element(depths.begin(), depths.end());
 }
 
 double plateHeight(Simulation& sim) {
@@ -323,16 +377,93 @@ TEST(TetrahedronContact, NoContactUnderProximityIntersection) {
     EXPECT_NEAR(plateHeight(*sim), expected, 1e-9);
 }
 
-TEST(TetrahedronContact, PenaltyResponseIsALocatedError) {
-    try {
-        auto sim = test::makeSimulation(dropScene("<DiscreteIntersection/>", "PenalityContactForceField"));
+const ForceField& surfaceContactOf(MechanicalSystem& system) {
+    for (const ForceField* f : system.forceFields)
+        if (dynamic_cast<const SurfaceContact*>(f) != nullptr)
+            return *f;
+    throw std::runtime_error("no SurfaceContact in the system");
+}
+
+/// Three points of a small triangle (normal +z) 0.1 m inside the unit
+/// tetrahedron, above its face z = 0; contactStiffness 10 each: k = 100 N/m.
+std::string pointsInATetrahedron(const std::string& responseParams) {
+    return R"(<Node name="root" gravity="0 0 0">
+  <EulerImplicitSolver/> <SparseLDLSolver/>
+  <CollisionPipeline contactHessian="exact"/> <BruteForceBroadPhase/> <BVHNarrowPhase/> <DiscreteIntersection/>
+  <CollisionResponse response="PenalityContactForceField" responseParams=")" +
+           responseParams + R"("/>
+  <Node name="volume">
+    <MechanicalObject position="0 0 0  1 0 0  0 1 0  0 0 1"/> <UniformMass totalMass="1"/>
+    <MeshTopology tetrahedra="0 1 2 3"/>
+    <TetrahedronCollisionModel/>
+  </Node>
+  <Node name="points">
+    <MechanicalObject position="0.2 0.2 0.1  0.3 0.2 0.1  0.2 0.3 0.1"/> <UniformMass totalMass="1"/>
+    <MeshTopology triangles="0 1 2"/>
+    <PointCollisionModel computeNormals="1"/>
+  </Node>
+</Node>)";
+}
+
+TEST(TetrahedronPenalty, DerivativesMatchFiniteDifferences) {
+    for (const std::string params : {"", "mu=0.4"}) {
+        auto sim = test::makeSimulation(pointsInATetrahedron(params));
+        MechanicalSystem& system = test::firstSystem(*sim);
+        Configuration q;
+        DofVector v;
+        system.gather(q, v);
+        auto& contact = const_cast<SurfaceContact&>(dynamic_cast<const SurfaceContact&>(surfaceContactOf(system)));
+        contact.beginStep(q, 0.01); // anchors the three points, depth 0.1 m each
+        DofVector f = DofVector::Zero(system.dofCount());
+        const double energy = contact.energyAndForce(q, f);
+        // E = 3 k/2 l^2 = 1.5 J; each point pushed down (along -n) by k l = 10 N.
+        std::printf("three points 0.1 m deep (%s): energy %.15f J, force on point 0 %.15f N\n",
+                    params.empty() ? "no friction" : params.c_str(), energy, f[3 * 4 + 2]);
+        const double friction = params.empty() ? 0.0 : 3 * 0.4 * 10 * 1e-5 / 3; // mu lambda f0(0), eps = 1e-5 m
+        EXPECT_NEAR(energy, 1.5 + friction, 1e-12);
+        EXPECT_NEAR(f[3 * 4 + 2], -10, 1e-12);
+        test::expectDerivativesMatch(contact, system, q, 0.01, {.step = 1e-7, .tolerance = 1e-5}, 5);
+        if (!params.empty()) // sticking: below eps = 1e-5 m
+            test::expectDerivativesMatch(contact, system, q, 2e-6, {.step = 1e-9, .tolerance = 1e-4}, 5);
+    }
+}
+
+TEST(TetrahedronPenalty, PlateOfPointsRestsOnASoftBlock) {
+    // Friction (mu = 0.5) holds the plate where the soft block's uneven sag tilts it.
+    auto sim = test::makeSimulation(dropScene("<DiscreteIntersection/>", "PenalityContactForceField", "mu=0.5"));
+    for (int s = 0; s < 300; ++s) // 1.5 s
         sim->step();
-        FAIL() << "the penalty response with tetrahedra was accepted";
+    // At rest sum k l_i = m g, k = 10 x 10 N/m (SOFA's k_A k_B, the proximities being 0).
+    const std::vector<double> depths = depthsBelowSurface(*sim);
+    double force = 0;
+    int touching = 0;
+    for (double l : depths) {
+        force += 100 * l;
+        touching += l > 0 ? 1 : 0;
+    }
+    std::vector<double> velocity(6);
+    test::componentAt<MechanicalState>(*sim, "/root/plate/dofs").writeVelocities(velocity.data());
+    const Vec3 v(velocity[0], velocity[1], velocity[2]);
+    std::printf("penalty: %d points in the block, depths %.4e .. %.4e m, sum k l = %.6f N (weight %.6f N), plate "
+                "velocity %.2e %.2e %.2e m/s\n",
+                touching, *std::min_element(depths.begin(), depths.end()),
+                *std::max_element(depths.begin(), depths.end()), force, 0.1 * g, v.x(), v.y(), v.z());
+    EXPECT_EQ(touching, 16);
+    EXPECT_NEAR(force, 0.1 * g, 0.01 * 0.1 * g);
+    EXPECT_LT(v.norm(), 1e-4);
+}
+
+TEST(TetrahedronPenalty, StaticSolverIsALocatedError) {
+    std::string xml = pointsInATetrahedron("");
+    xml.replace(xml.find("<EulerImplicitSolver/>"), 22, "<StaticSolver/>");
+    try {
+        auto sim = test::makeSimulation(xml);
+        sim->step();
+        FAIL() << "tetrahedron penalty contact under StaticSolver was accepted";
     } catch (const SceneError& e) {
         const std::string what = e.what();
         std::printf("%s\n", what.c_str());
-        EXPECT_NE(what.find("/root/block/TetrahedronCollisionModel"), std::string::npos);
-        EXPECT_NE(what.find("FrictionContactConstraint"), std::string::npos);
+        EXPECT_NE(what.find("StaticSolver"), std::string::npos);
     }
 }
 
