@@ -80,8 +80,6 @@ void LagrangianContact::beginConstraintStep() {
     for (std::size_t m = 0; m < models_.size(); ++m)
         buildBoxes(*models_[m], *geometry_.models[m], 0.5 * alarm, nullptr);
     contacts_.clear();
-    PairVertices<4> v;
-    int count = 0;
     for (const ModelPair& mp : pairs_) {
         const auto ia = static_cast<std::size_t>(mp.a), ib = static_cast<std::size_t>(mp.b);
         const Side a{models_[ia], geometry_.models[ia].get(), nullptr, mp.a};
@@ -102,37 +100,42 @@ void LagrangianContact::beginConstraintStep() {
             addDeepContacts(a, b);
             addDeepContacts(b, a);
         }
-        const auto isDeep = [&](const PairVertices<4>& pv, int n) {
-            for (int k = 0; k < n; ++k)
-                if (deepPoint_[static_cast<std::size_t>(pv.model[static_cast<std::size_t>(k)])]
-                              [pv.index[static_cast<std::size_t>(k)]] != 0)
-                    return true;
-            return false;
-        };
-        try {
-            forEachCandidate(a, b, mp.a == mp.b, geometry_.pairs,
-                             [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
-                                 if (!candidateVertices(kind, s, i, o, j, oneBody, v, count))
-                                     return;
-                                 if (deep && isDeep(v, count))
-                                     return; // the ray trace's contact holds it
-                                 if (kind == PairKind::PointTriangle && leftToNeighbour(v, j, o.index))
-                                     return;
-                                 if (kind == PairKind::EdgeEdge && a.model->hasTriangles() && b.model->hasTriangles() &&
-                                     endsAtVertex(v))
-                                     return;
-                                 addContact(kind, v, count, alarm);
-                             });
-        } catch (const std::length_error& e) {
-            throw SceneError(owner_.location(), owner_.path(),
-                             "between " + a.model->path() + " and " + b.model->path() + ": " + e.what() +
-                                 "; lower the intersection's distances");
-        }
+        addProximityContacts(a, b, mp.a == mp.b, oneBody, deep, alarm);
         if (deep)
             for (std::size_t m : {ia, ib})
                 std::fill(deepPoint_[m].begin(), deepPoint_[m].end(), 0);
     }
     removeDuplicates();
+}
+
+void LagrangianContact::addProximityContacts(const Side& a, const Side& b, bool self, bool oneBody, bool deep,
+                                             double alarm) {
+    const auto isDeep = [&](const PairVertices<4>& pv, int n) {
+        for (int k = 0; k < n; ++k)
+            if (deepPoint_[static_cast<std::size_t>(pv.model[static_cast<std::size_t>(k)])]
+                          [pv.index[static_cast<std::size_t>(k)]] != 0)
+                return true;
+        return false;
+    };
+    PairVertices<4> v;
+    int count = 0;
+    try {
+        forEachCandidate(a, b, self, geometry_.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
+            if (!candidateVertices(kind, s, i, o, j, oneBody, v, count))
+                return;
+            if (deep && isDeep(v, count))
+                return; // the ray trace's contact holds it
+            if (kind == PairKind::PointTriangle && leftToNeighbour(v, j, o.index))
+                return;
+            if (kind == PairKind::EdgeEdge && a.model->hasTriangles() && b.model->hasTriangles() && endsAtVertex(v))
+                return;
+            addContact(kind, v, count, alarm);
+        });
+    } catch (const std::length_error& e) {
+        throw SceneError(owner_.location(), owner_.path(),
+                         "between " + a.model->path() + " and " + b.model->path() + ": " + e.what() +
+                             "; lower the intersection's distances");
+    }
 }
 
 bool LagrangianContact::endsAtVertex(const PairVertices<4>& v) {

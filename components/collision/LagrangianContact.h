@@ -88,6 +88,10 @@ private:
     /// One contact per pair of primitives: a state's Triangle, Line and
     /// Point models find the same ones (sorted, so the order is the same run after run).
     void removeDuplicates();
+    /// The pairs of a and b nearer than the alarm distance; with `deep`,
+    /// not those holding a vertex the ray trace found inside the other model.
+    void addProximityContacts(const collision::Side& a, const collision::Side& b, bool self, bool oneBody, bool deep,
+                              double alarm);
     /// A point with a normal inside a tetrahedron of the other model.
     void addTetrahedronContacts(const collision::Side& points, const collision::Side& volume, bool oneBody);
     /// The ray trace's contacts of a's vertices in b (DeepContacts.h).
