@@ -10,6 +10,7 @@
 #include "framework/core/ObjectFactory.h"
 #include "framework/core/Text.h"
 #include "framework/mechanics/SystemBuilder.h"
+#include "framework/solvers/OdeSolver.h"
 
 namespace flexgraph {
 
@@ -79,16 +80,26 @@ T& requirePart(InitContext& ctx, const Component& pipeline, std::string_view wha
     return *part;
 }
 
+/// SOFA's RayTraceDetection: see DeepContacts.h. Its pairs add to the
+/// proximity pairs of the same models; the penalty response refuses them
+/// (a vertex deep inside a surface is beyond its barrier: SurfaceContact.h).
+class RayTraceNarrowPhase final : public NarrowPhase {
+public:
+    bool rayTrace() const override { return true; }
+};
+
 } // namespace
 
 void CollisionPipeline::init(InitContext& ctx) {
     requirePart<BroadPhase>(ctx, *this, "broad phase", "<BruteForceBroadPhase/>");
-    requirePart<NarrowPhase>(ctx, *this, "narrow phase", "<BVHNarrowPhase/>");
+    const NarrowPhase& narrow = requirePart<NarrowPhase>(ctx, *this, "narrow phase", "<BVHNarrowPhase/>");
     const CollisionResponse& response = requirePart<CollisionResponse>(
         ctx, *this, "collision response", "<CollisionResponse response=\"PenalityContactForceField\"/>");
     const IntersectionMethod& intersection = requirePart<IntersectionMethod>(
         ctx, *this, "intersection method", "<MinProximityIntersection alarmDistance=\"...\" contactDistance=\"...\"/>");
-    setParts(response, intersection.distances(), ctx);
+    ContactDistances distances = intersection.distances();
+    distances.rayTrace = narrow.rayTrace();
+    setParts(response, distances, ctx);
 }
 
 void CollisionPipelineBase::setParts(const CollisionResponse& response, const ContactDistances& distances,
@@ -110,6 +121,22 @@ void CollisionPipelineBase::join(const CollisionModel& model) {
     models_.push_back(&model);
 }
 
+namespace {
+
+/// Whether SOFA has an intersector for the two models' primitives that can
+/// find contacts: a tetrahedron model meets only point models with
+/// normals, under DiscreteIntersection.
+bool canIntersect(const CollisionModel& a, const CollisionModel& b, const ContactDistances& distances) {
+    const bool ta = a.kind() == CollisionModel::Kind::Tetrahedron;
+    const bool tb = b.kind() == CollisionModel::Kind::Tetrahedron;
+    if (!ta && !tb)
+        return true;
+    const CollisionModel& other = ta ? b : a;
+    return distances.discrete && !(ta && tb) && other.kind() == CollisionModel::Kind::Point && other.hasNormals();
+}
+
+} // namespace
+
 PairResponse CollisionPipelineBase::responseOf(const CollisionModel& a, const CollisionModel& b) const {
     const auto it = responses_.find(std::minmax(&a, &b));
     return it == responses_.end() ? PairResponse{.kind = PairResponse::Kind::None} : it->second;
@@ -126,6 +153,8 @@ void CollisionPipelineBase::plan() {
             if ((a.isStatic() && b.isStatic()) || (oneState && !(a.selfCollision() && b.selfCollision())) ||
                 (!oneState && a.sharesGroupWith(b)) || (i == j && !a.selfCollision()))
                 continue;
+            if (!canIntersect(a, b, distances_))
+                continue; // the model's notice says so
             const PairResponse r = response_->responseFor(a, b);
             if (r.kind != PairResponse::Kind::None)
                 responses_[std::minmax(&a, &b)] = r;
@@ -151,6 +180,27 @@ void CollisionPipelineBase::plan() {
         groupOf_[moving[i]] = root(i);
 }
 
+void CollisionPipelineBase::requireDynamicSolverForTetrahedra(const CollisionModel& model) const {
+    bool tetrahedra = false;
+    for (const CollisionModel* other : models_)
+        if (responseOf(model, *other).kind == PairResponse::Kind::Penalty)
+            tetrahedra = tetrahedra || model.kind() == CollisionModel::Kind::Tetrahedron ||
+                         other->kind() == CollisionModel::Kind::Tetrahedron;
+    if (!tetrahedra)
+        return;
+    // The points in tetrahedra are found at each step start, which only the implicit dynamic solvers have.
+    for (const auto& c : model.solverNode()->components())
+        if (dynamic_cast<const OdeSolver*>(c.get()) != nullptr) {
+            if (c->tag() == "EulerImplicitSolver" || c->tag() == "BDFOdeSolver")
+                return;
+            throw SceneError(model.location(), model.path(),
+                             "the penalty response between points and tetrahedra finds its contacts at each step "
+                             "start of EulerImplicitSolver or BDFOdeSolver; " +
+                                 c->path() + " (" + c->tag() +
+                                 ") has no step start: use one of those, or FrictionContactConstraint");
+        }
+}
+
 void CollisionPipelineBase::compileModel(const CollisionModel& model, SystemBuilder& builder) {
     if (!planned_) {
         plan();
@@ -167,6 +217,7 @@ void CollisionPipelineBase::compileModel(const CollisionModel& model, SystemBuil
         throw SceneError(model.location(), model.path(),
                          "no ODE solver animates " + model.state().path() +
                              "; an obstacle's model needs moving=\"false\" (or simulated=\"false\")");
+    requireDynamicSolverForTetrahedra(model);
     buildPenalty(model, builder);
 }
 
@@ -270,6 +321,10 @@ const bool registeredNarrowPhase =
     registerComponent<NarrowPhase>({.tag = "BVHNarrowPhase",
                                     .description = "Narrow phase: the primitives' boxes in Bullet's btDbvt trees",
                                     .aliases = {"ParallelBVHNarrowPhase"}});
+const bool registeredRayTrace = registerComponent<RayTraceNarrowPhase>(
+    {.tag = "RayTraceNarrowPhase",
+     .description = "Narrow phase: btDbvt trees, plus the vertices of triangle-octree models deep inside another",
+     .aliases = {"RayTraceDetection"}});
 const bool registeredIntersection = registerComponent<ProximityIntersection>(
     {.tag = "MinProximityIntersection",
      .description = "Proximity detection: alarm and contact distances of the contact potential",
