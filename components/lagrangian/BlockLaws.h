@@ -14,7 +14,7 @@
 /// Gauss-Seidel gives each block the residual of the multipliers updated so
 /// far in its sweep, Jacobi the residual of the iteration's start. Blocks
 /// whose rows move nothing (W_BB singular: both sides static) keep their
-/// multipliers.
+/// multipliers. W is read through ComplianceOperator, formed or unbuilt.
 
 #include <algorithm>
 #include <optional>
@@ -30,11 +30,12 @@ class BlockLaws {
 public:
     /// W with a regularisation epsilon (m/N): on its diagonal, or with `svd`
     /// as a floor on its eigenvalues (W is symmetric: its SVD is its
-    /// eigendecomposition).
+    /// eigendecomposition; W formed only).
     static void regularize(ConstraintProblem& problem, double epsilon, bool svd);
 
-    /// Each block's W_BB^-1 (for contacts, the tangent step I / w); empty when singular.
-    void factor(const ConstraintProblem& problem);
+    /// Each block's W_BB^-1 (for contacts, the tangent step I / w; empty when
+    /// singular) and its first row's W_ii.
+    void factor(ConstraintProblem& problem);
 
     /// Solves block b's law. `residual(row)` is the row's residual with the
     /// block's updates so far; `set(row, value)` writes a new multiplier
@@ -46,13 +47,13 @@ public:
 
 private:
     std::vector<Eigen::MatrixXd> inverses_;
+    std::vector<double> firstDiagonal_; ///< W_ii of each block's first row (m/N)
     Eigen::VectorXd residual_, step_;
 };
 
 template <class Residual, class Set>
 void BlockLaws::resolve(std::size_t b, const ConstraintProblem& problem, const Eigen::VectorXd& lambda,
                         Residual&& residual, Set&& set, double omega, const std::optional<double>& mu) {
-    const Eigen::MatrixXd& w = problem.compliance();
     const ConstraintBlock& block = problem.blocks()[b];
     const Eigen::MatrixXd& inverse = inverses_[b];
     const int first = block.firstRow;
@@ -67,9 +68,10 @@ void BlockLaws::resolve(std::size_t b, const ConstraintProblem& problem, const E
             set(first + k, lambda[first + k] - omega * step_[k]);
         return;
     }
-    if (!(w(first, first) > 0))
+    const double wii = firstDiagonal_[b];
+    if (!(wii > 0))
         return;
-    const double normal = std::max(0.0, lambda[first] - omega * residual(first) / w(first, first));
+    const double normal = std::max(0.0, lambda[first] - omega * residual(first) / wii);
     set(first, normal);
     if (block.law != ConstraintLaw::FrictionContact)
         return;

@@ -1,11 +1,13 @@
 /// SOFA's constraint solvers: by projected block Gauss-Seidel
 /// (ProjectedGaussSeidel.h)
-///   BlockGaussSeidelConstraintSolver (GenericConstraintSolver,
-///   UnbuiltGaussSeidelConstraintSolver: the same iterates; SOFA's unbuilt
-///   variant only avoids forming W), NNCGConstraintSolver (the sweeps
+///   BlockGaussSeidelConstraintSolver (GenericConstraintSolver),
+///   UnbuiltGaussSeidelConstraintSolver (the same iterates without forming
+///   W: ComplianceOperator.h), NNCGConstraintSolver (the sweeps
 ///   accelerated as nonlinear conjugate gradients) and LCPConstraintSolver,
 ///   whose friction coefficient replaces the contacts' own; and by
 ///   projected block Jacobi (ProjectedJacobi.h), ImprovedJacobiConstraintSolver.
+/// The Gauss-Seidel solvers go unbuilt by themselves above
+/// unbuiltAboveRows rows, where W's m^2 costs more than the columns' n m.
 
 #include "components/lagrangian/ProjectedGaussSeidel.h"
 #include "components/lagrangian/ProjectedJacobi.h"
@@ -16,6 +18,9 @@
 namespace flexgraph {
 
 namespace {
+
+/// Above this many rows a step, the Gauss-Seidel solvers do not form W.
+constexpr int unbuiltAboveRows = 2048;
 
 Rule<bool> mustBeFalse(const char* why) {
     return {"must be 0", [why](const bool& v) {
@@ -107,15 +112,32 @@ class BlockGaussSeidelConstraintSolver : public BuiltConstraintSolver {
 public:
     Data<std::string> d_method{
         this, "resolutionMethod", "ProjectedGaussSeidel",
-        "GenericConstraintSolver's method: ProjectedGaussSeidel, UnbuiltGaussSeidel (the "
-        "same iterates) or NonsmoothNonlinearConjugateGradient",
+        "GenericConstraintSolver's method: ProjectedGaussSeidel, UnbuiltGaussSeidel (the same iterates, W not "
+        "formed) or NonsmoothNonlinearConjugateGradient",
         rules::oneOf({"ProjectedGaussSeidel", "UnbuiltGaussSeidel", "NonsmoothNonlinearConjugateGradient"})};
 
     BlockGaussSeidelConstraintSolver()
         : BuiltConstraintSolver(gaussSeidelTolerance) {}
 
+    void init(InitContext&) override {
+        if (asksUnbuilt() && svdRegularized())
+            throw ComponentError("useSVDForRegularization needs W formed, which the unbuilt Gauss-Seidel does not "
+                                 "form; use BlockGaussSeidelConstraintSolver");
+    }
+
+    /// Unbuilt when asked, or above unbuiltAboveRows rows; W formed when
+    /// its SVD regularisation needs it.
+    ComplianceForm complianceForm(int rows) const override {
+        if (svdRegularized())
+            return ComplianceForm::dense;
+        return asksUnbuilt() || rows > unbuiltAboveRows ? ComplianceForm::unbuilt : ComplianceForm::dense;
+    }
+
 protected:
     ConstraintSolveReport run(ConstraintProblem& problem) override { return kernel_.solve(problem, settings()); }
+
+    virtual bool asksUnbuilt() const { return d_method.value() == "UnbuiltGaussSeidel"; }
+    bool svdRegularized() const { return d_svd.value() && d_regularization.value() > 0; }
 
     virtual GaussSeidelSettings settings() const {
         GaussSeidelSettings s;
@@ -134,6 +156,13 @@ private:
     ProjectedGaussSeidel kernel_;
 };
 
+/// SOFA's UnbuiltGaussSeidelConstraintSolver: BlockGaussSeidel's sweeps on
+/// the compliance's columns, W never formed, at every size.
+class UnbuiltGaussSeidelConstraintSolver final : public BlockGaussSeidelConstraintSolver {
+protected:
+    bool asksUnbuilt() const override { return true; }
+};
+
 class NNCGConstraintSolver final : public BlockGaussSeidelConstraintSolver {
 protected:
     GaussSeidelSettings settings() const override {
@@ -148,7 +177,8 @@ public:
     Data<double> d_mu{this, "mu", 0.6, "Coulomb's friction coefficient of every contact (it replaces theirs)",
                       rules::nonNegative<double>()};
     Data<bool> d_buildLcp{this, "build_lcp", true,
-                          "SOFA may solve without forming W; flexgraph always forms it, which gives the same result"};
+                          "form W (up to 2048 rows; above, the sweeps run unbuilt); 0: never form it, the same "
+                          "iterates from the compliance's columns"};
     Data<bool> d_initialGuess{this, "initial_guess", true,
                               "start from the last step's forces of the contacts that persist (else from zero; the "
                               "solution is the same to the tolerance)"};
@@ -159,6 +189,9 @@ public:
         : IterativeConstraintSolver(gaussSeidelTolerance) {}
 
     bool warmStart() const override { return d_initialGuess.value(); }
+    ComplianceForm complianceForm(int rows) const override {
+        return !d_buildLcp.value() || rows > unbuiltAboveRows ? ComplianceForm::unbuilt : ComplianceForm::dense;
+    }
 
     ConstraintSolveReport solve(ConstraintProblem& problem) override {
         for (const ConstraintBlock& b : problem.blocks())
@@ -236,8 +269,11 @@ const bool registeredBlock = registerComponent<BlockGaussSeidelConstraintSolver>
     {.tag = "BlockGaussSeidelConstraintSolver",
      .description = "Lagrangian constraints by projected block Gauss-Seidel (contacts with Coulomb friction, "
                     "bilateral constraints)",
-     .aliases = {"GenericConstraintSolver", "UnbuiltGaussSeidelConstraintSolver",
-                 "ProjectedGaussSeidelConstraintSolver"}});
+     .aliases = {"GenericConstraintSolver", "ProjectedGaussSeidelConstraintSolver"}});
+const bool registeredUnbuilt = registerComponent<UnbuiltGaussSeidelConstraintSolver>(
+    {.tag = "UnbuiltGaussSeidelConstraintSolver",
+     .description = "Lagrangian constraints by projected block Gauss-Seidel on the compliance's columns, W never "
+                    "formed (large constraint problems)"});
 const bool registeredNncg = registerComponent<NNCGConstraintSolver>(
     {.tag = "NNCGConstraintSolver",
      .description = "Lagrangian constraints by Gauss-Seidel sweeps accelerated as nonsmooth nonlinear conjugate "

@@ -4,18 +4,19 @@
 
 namespace flexgraph {
 
-double ProjectedGaussSeidel::sweep(ConstraintProblem& problem, const GaussSeidelSettings& settings) {
-    const Eigen::MatrixXd& w = problem.compliance();
+double ProjectedGaussSeidel::sweep(ConstraintProblem& problem, ComplianceOperator& w,
+                                   const GaussSeidelSettings& settings) {
     Eigen::VectorXd& lambda = problem.lambda();
-    const std::vector<double>& delta = problem.violation();
     const auto residual = [&](int row) {
-        return delta[static_cast<std::size_t>(row)] + w.col(row).dot(lambda);
+        return w.residual(row);
     };
     double total = 0, blockChange = 0;
     largestBlockChange_ = 0;
     const auto set = [&](int row, double value) {
-        blockChange += w(row, row) * std::abs(value - lambda[row]);
+        const double change = value - lambda[row];
+        blockChange += w.diagonal(row) * std::abs(change);
         lambda[row] = value;
+        w.changed(row, change);
     };
     for (std::size_t b = 0; b < problem.blocks().size(); ++b) {
         blockChange = 0;
@@ -26,25 +27,11 @@ double ProjectedGaussSeidel::sweep(ConstraintProblem& problem, const GaussSeidel
     return total;
 }
 
-void ProjectedGaussSeidel::compressRows(const ConstraintProblem& problem) {
-    const Eigen::MatrixXd& w = problem.compliance();
-    rowStart_.assign(1, 0);
-    columns_.clear();
-    values_.clear();
-    for (int i = 0; i < w.rows(); ++i) {
-        for (int j = 0; j < w.cols(); ++j)
-            if (w(j, i) != 0) { // W is symmetric: column i is row i, and contiguous
-                columns_.push_back(j);
-                values_.push_back(w(j, i));
-            }
-        rowStart_.push_back(static_cast<int>(columns_.size()));
-    }
-}
-
 ConstraintSolveReport ProjectedGaussSeidel::solve(ConstraintProblem& problem, const GaussSeidelSettings& settings) {
     BlockLaws::regularize(problem, settings.regularization, settings.svdRegularization);
     laws_.factor(problem);
-    compressRows(problem);
+    ComplianceOperator w(problem);
+    w.synchronize(); // the warm start's multipliers
     const double tolerance =
         settings.tolerance *
         (settings.scaleTolerance && !settings.allVerified ? static_cast<double>(problem.blocks().size()) : 1.0);
@@ -54,7 +41,7 @@ ConstraintSolveReport ProjectedGaussSeidel::solve(ConstraintProblem& problem, co
     ConstraintSolveReport report;
     for (report.iterations = 1; report.iterations <= settings.maxIterations; ++report.iterations) {
         previous_ = lambda;
-        report.error = sweep(problem, settings);
+        report.error = sweep(problem, w, settings);
         const double measure = settings.allVerified ? largestBlockChange_ : report.error;
         if (measure <= tolerance) {
             report.converged = true;
@@ -69,6 +56,7 @@ ConstraintSolveReport ProjectedGaussSeidel::solve(ConstraintProblem& problem, co
             } else {
                 lambda += beta * direction_;
                 direction_ = beta * direction_ + step_;
+                w.synchronize();
             }
             previousStepNorm = stepNorm;
         }

@@ -26,6 +26,10 @@
 /// step r_k = PGS(lambda_k) - lambda_k, beta = |r_k|^2 / |r_(k-1)|^2, the
 /// iterate moves on by beta p_(k-1) and p_k = beta p_(k-1) + r_k, restarting
 /// (p = 0) whenever beta > 1.
+///
+/// The same sweeps run on W formed or unbuilt (ComplianceOperator.h): the
+/// unbuilt ones keep each system's motion dq_s = C_s H_s^T lambda current
+/// after every update, O(m n) a sweep and n m memory instead of m^2.
 
 #include <optional>
 #include <vector>
@@ -33,6 +37,7 @@
 #include <Eigen/Dense>
 
 #include "components/lagrangian/BlockLaws.h"
+#include "components/lagrangian/ComplianceOperator.h"
 #include "framework/lagrangian/ConstraintSolver.h"
 
 namespace flexgraph {
@@ -54,14 +59,10 @@ public:
     ConstraintSolveReport solve(ConstraintProblem& problem, const GaussSeidelSettings& settings);
 
 private:
-    /// W's non-zeros row by row (rowStart_, columns_, values_), for the sweeps.
-    void compressRows(const ConstraintProblem& problem);
     /// One sweep; returns its total change, and sets largestBlockChange_.
-    double sweep(ConstraintProblem& problem, const GaussSeidelSettings& settings);
+    double sweep(ConstraintProblem& problem, ComplianceOperator& w, const GaussSeidelSettings& settings);
 
     BlockLaws laws_;
-    std::vector<int> rowStart_, columns_;
-    std::vector<double> values_;
     Eigen::VectorXd residual_, previous_, step_, direction_;
     double largestBlockChange_ = 0;
 };

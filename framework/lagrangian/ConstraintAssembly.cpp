@@ -24,14 +24,16 @@ ConstraintAssembly::ConstraintAssembly(const CompiledScene& scene) {
     rowBuffers_.resize(parts_.size());
 }
 
-void ConstraintAssembly::assemble(ConstraintProblem& problem, double h) {
-    if (problem.rowCount() > maxConstraintRows) {
+void ConstraintAssembly::assemble(ConstraintProblem& problem, double h, ComplianceForm form) {
+    if (form == ComplianceForm::dense && problem.rowCount() > maxConstraintRows) {
         const Component& c = *problem.blocks().front().owner;
         const double megabytes = 8.0 * problem.rowCount() * problem.rowCount() / (1 << 20);
         throw SceneError(c.location(), c.path(),
                          std::to_string(problem.rowCount()) + " constraint rows this step, above the " +
                              std::to_string(maxConstraintRows) + " whose compliance W fits in 512 MiB (it would take " +
-                             text::formatDouble(megabytes) + " MiB); lower the contacts' alarm distance");
+                             text::formatDouble(megabytes) +
+                             " MiB); lower the contacts' alarm distance, or use a Gauss-Seidel solver, which "
+                             "solves without forming W");
     }
     for (Part& part : parts_)
         part.touched = false;
@@ -58,7 +60,11 @@ void ConstraintAssembly::assemble(ConstraintProblem& problem, double h) {
     buildRows(problem);
     requireCoverage(problem);
     prepareCorrections(h);
-    assembleCompliance(problem);
+    problem.setUnbuilt(form == ComplianceForm::unbuilt);
+    if (form == ComplianceForm::unbuilt)
+        assembleColumns(problem);
+    else
+        assembleCompliance(problem);
 }
 
 void ConstraintAssembly::scatter(const ConstraintEntry& e, Part& part, DofVector& dense) const {
@@ -183,6 +189,78 @@ void ConstraintAssembly::applyCompliance(Part& part, DofVector& dq, DofVector* d
     }
 }
 
+void ConstraintAssembly::complianceColumn(Part& part, std::size_t i) {
+    MechanicalSystem& system = *part.system;
+    part.force.setZero(system.dofCount());
+    for (const auto& [dof, value] : part.h[i])
+        part.force[dof] += value;
+    system.reduce(part.q, part.force);
+    applyCompliance(part, part.column, nullptr, 0);
+    system.expand(part.q, part.column);
+}
+
+void ConstraintAssembly::assembleColumns(ConstraintProblem& problem) {
+    const int m = problem.rowCount();
+    ComplianceColumns& cc = problem.columns();
+    problem.compliance().resize(0, 0);
+    double bytes = 0;
+    int systems = 0;
+    for (Part& part : parts_) {
+        part.columnSystem = part.touched ? systems++ : -1;
+        if (part.touched)
+            bytes += 8.0 * part.system->dofCount() * static_cast<double>(part.rows.size());
+    }
+    const Component& owner = *problem.blocks().front().owner;
+    const std::string size = std::to_string(m) + " constraint rows (" + text::formatDouble(bytes / (1 << 20)) + " MiB)";
+    if (bytes > maxColumnBytes)
+        throw SceneError(owner.location(), owner.path(),
+                         "the compliance columns C H^T of " + size +
+                             " exceed 512 MiB; lower the contacts' alarm distance");
+    try {
+        cc.systems.resize(static_cast<std::size_t>(systems));
+        cc.diagonal.setZero(m);
+        std::vector<int> count(static_cast<std::size_t>(m) + 1, 0);
+        for (Part& part : parts_) {
+            if (!part.touched)
+                continue;
+            ComplianceColumns::System& out = cc.systems[static_cast<std::size_t>(part.columnSystem)];
+            out.rows = part.rows;
+            out.h = part.h;
+            out.columns.resize(part.system->dofCount(), static_cast<Eigen::Index>(part.rows.size()));
+            out.dq.setZero(part.system->dofCount());
+            for (std::size_t i = 0; i < part.rows.size(); ++i) {
+                complianceColumn(part, i);
+                out.columns.col(static_cast<Eigen::Index>(i)) = part.column;
+                for (const ConstraintCorrection* c : part.system->corrections)
+                    cc.diagonal[part.rows[i]] += c->regularization();
+                ++count[static_cast<std::size_t>(part.rows[i]) + 1];
+            }
+        }
+        // Each row's slots, in the systems' order.
+        for (int r = 0; r < m; ++r)
+            count[static_cast<std::size_t>(r) + 1] += count[static_cast<std::size_t>(r)];
+        cc.slotStart = count;
+        cc.slots.resize(static_cast<std::size_t>(count.back()));
+        for (int s = 0; s < systems; ++s) {
+            const ComplianceColumns::System& sys = cc.systems[static_cast<std::size_t>(s)];
+            for (std::size_t i = 0; i < sys.rows.size(); ++i)
+                cc.slots[static_cast<std::size_t>(count[static_cast<std::size_t>(sys.rows[i])]++)] = {
+                    s, static_cast<int>(i)};
+        }
+    } catch (const std::bad_alloc&) {
+        throw SceneError(owner.location(), owner.path(), "out of memory for the compliance columns of " + size);
+    }
+}
+
+bool ConstraintAssembly::usesColumns(const ConstraintProblem& problem, const Part& part, double h) const {
+    if (!problem.unbuilt())
+        return false;
+    for (const ConstraintCorrection* c : part.system->corrections)
+        if (c->velocityFactor(h) != part.system->corrections.front()->velocityFactor(h))
+            return false;
+    return true;
+}
+
 void ConstraintAssembly::assembleCompliance(ConstraintProblem& problem) {
     const int m = problem.rowCount();
     Eigen::MatrixXd& w = problem.compliance();
@@ -197,16 +275,9 @@ void ConstraintAssembly::assembleCompliance(ConstraintProblem& problem) {
     for (Part& part : parts_) {
         if (!part.touched)
             continue;
-        MechanicalSystem& system = *part.system;
-        const int n = system.dofCount();
+        const MechanicalSystem& system = *part.system;
         for (std::size_t i = 0; i < part.rows.size(); ++i) {
-            // column = P C P^T H_i^T: the motion that a unit multiplier of row i causes.
-            part.force.setZero(n);
-            for (const auto& [dof, value] : part.h[i])
-                part.force[dof] += value;
-            system.reduce(part.q, part.force);
-            applyCompliance(part, part.column, nullptr, 0);
-            system.expand(part.q, part.column);
+            complianceColumn(part, i);
             for (std::size_t j = 0; j < part.rows.size(); ++j) {
                 double sum = 0;
                 for (const auto& [dof, value] : part.h[j])
@@ -251,14 +322,20 @@ void ConstraintAssembly::correct(const ConstraintProblem& problem, double h, Lev
         MechanicalSystem& system = *part.system;
         if (level == Level::velocity)
             requireVelocityIntegration(part, h);
-        part.force.setZero(system.dofCount());
-        for (std::size_t i = 0; i < part.rows.size(); ++i)
-            for (const auto& [dof, value] : part.h[i])
-                part.force[dof] += value * lambda[part.rows[i]];
-        system.reduce(part.q, part.force);
-        applyCompliance(part, part.dq, &part.dv, h);
-        system.expand(part.q, part.dq);
-        system.expand(part.q, part.dv);
+        if (usesColumns(problem, part, h)) {
+            // The solver kept dq = sum_i c_i lambda_i; one velocity factor turns it into dv.
+            part.dq = problem.columns().systems[static_cast<std::size_t>(part.columnSystem)].dq;
+            part.dv = system.corrections.front()->velocityFactor(h) * part.dq;
+        } else {
+            part.force.setZero(system.dofCount());
+            for (std::size_t i = 0; i < part.rows.size(); ++i)
+                for (const auto& [dof, value] : part.h[i])
+                    part.force[dof] += value * lambda[part.rows[i]];
+            system.reduce(part.q, part.force);
+            applyCompliance(part, part.dq, &part.dv, h);
+            system.expand(part.q, part.dq);
+            system.expand(part.q, part.dv);
+        }
         part.v += part.dv;
         if (level == Level::position) {
             system.zeroFixed(part.v);

@@ -9,6 +9,10 @@
 /// the velocities only, v = v_free + dv, and integrates the positions from
 /// the step's start, q = q_0 (+) h v, as SOFA does.
 ///
+/// Unbuilt (ComplianceForm::unbuilt) it keeps each system's columns
+/// C_s H_i^T instead of W (ConstraintProblem::columns), and the correction
+/// is the dq_s that the solver accumulated.
+///
 /// Entries on states that no ODE solver animates (obstacles) are dropped:
 /// such a body does not move.
 
@@ -17,21 +21,24 @@
 #include <vector>
 
 #include "framework/lagrangian/ConstraintProblem.h"
+#include "framework/lagrangian/ConstraintSolver.h"
 #include "framework/mechanics/SystemBuilder.h"
 
 namespace flexgraph {
 
 class ConstraintAssembly {
 public:
-    /// The most rows a step may have: W is dense, 8 m^2 bytes (512 MiB here).
+    /// The most rows a step may have with W formed: W is dense, 8 m^2 bytes (512 MiB here).
     static constexpr int maxConstraintRows = 1 << 13;
+    /// The most memory of the unbuilt form's columns, 8 sum_s n_s m_s bytes (512 MiB, as W's).
+    static constexpr double maxColumnBytes = 512.0 * (1 << 20);
 
     explicit ConstraintAssembly(const CompiledScene& scene);
 
     /// H_s, the corrections' preparation and W, at the states' free
     /// positions (the systems' published values). Throws SceneError when a
     /// constrained system has no constraint correction, or it fails.
-    void assemble(ConstraintProblem& problem, double h);
+    void assemble(ConstraintProblem& problem, double h, ComplianceForm form = ComplianceForm::dense);
     /// The level at which the multipliers correct the free motion.
     enum class Level { position, velocity };
 
@@ -59,6 +66,7 @@ private:
         DofVector force, dq, dv, column, single; ///< work vectors (dofCount)
         bool touched = false;
         bool pullBackPending = false; ///< the row has mapped entries waiting in the workspace
+        int columnSystem = -1;        ///< its index in the problem's columns (unbuilt)
     };
 
     /// Adds `e` to the row being built: on an independent DOF at once, on a
@@ -74,6 +82,12 @@ private:
     /// their velocity factors times their parts.
     void applyCompliance(Part& part, DofVector& dq, DofVector* dv, double h);
     void assembleCompliance(ConstraintProblem& problem);
+    /// The unbuilt form: each system's columns, rows and H; the rows' slots.
+    void assembleColumns(ConstraintProblem& problem);
+    /// c = P C P^T H_i^T into part.column: the motion a unit multiplier of row i causes.
+    void complianceColumn(Part& part, std::size_t i);
+    /// Whether `part`'s correction is the unbuilt dq (one velocity factor for all its corrections).
+    bool usesColumns(const ConstraintProblem& problem, const Part& part, double h) const;
     /// Throws unless part.q = part.start (+) h part.v, to round-off.
     void requireVelocityIntegration(Part& part, double h);
 

@@ -18,7 +18,13 @@
 ///
 /// A constraint writes its rows on the DOFs of its own states, mapped ones
 /// included; FreeMotionAnimationLoop carries them to the independent DOFs.
+///
+/// The loop hands the compliance over in one of two forms: W itself (dense,
+/// 8 m^2 bytes), or unbuilt (ComplianceColumns): per system s, its rows'
+/// H_i and columns c_i = C_s H_i^T (n_s m_s doubles), from which any entry
+/// of W, or W lambda, follows without forming W.
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -49,6 +55,29 @@ struct ConstraintEntry {
     double value = 0;
 };
 
+/// W without forming it: W_ij = sum_s H_i^s . c_j^s + d_i delta_ij, with
+/// c_j^s = C_s H_j^s^T (expanded onto the system's DOFs) and d the rows'
+/// regularisation (m/N). `dq` of a system holds sum_j c_j lambda_j, kept up
+/// to date by whoever changes lambda (the unbuilt Gauss-Seidel): it is then
+/// the system's correction.
+struct ComplianceColumns {
+    using SparseRow = std::vector<std::pair<int, double>>; ///< (system DOF, coefficient)
+    struct System {
+        std::vector<int> rows;    ///< the problem's rows on this system, ascending
+        std::vector<SparseRow> h; ///< each one's H on the system's DOFs
+        Eigen::MatrixXd columns;  ///< n_s x rows.size(): c_i in column i (m/N)
+        Eigen::VectorXd dq;       ///< sum_i c_i lambda_rows[i] (m)
+    };
+    /// A row's place in a system: (system, its column there).
+    struct Slot {
+        int system = 0, column = 0;
+    };
+    std::vector<System> systems;
+    std::vector<int> slotStart; ///< row r's slots are slots[slotStart[r] .. slotStart[r + 1])
+    std::vector<Slot> slots;
+    Eigen::VectorXd diagonal; ///< d: added to W's diagonal (m/N)
+};
+
 class ConstraintProblem {
 public:
     /// Empties the problem for a new step (keeps the capacity).
@@ -70,6 +99,11 @@ public:
     /// W = H C H^T, m x m, set by the loop before the solve.
     Eigen::MatrixXd& compliance() { return compliance_; }
     const Eigen::MatrixXd& compliance() const { return compliance_; }
+    /// Whether the compliance is unbuilt: `columns()` holds it, `compliance()` is empty.
+    bool unbuilt() const { return unbuilt_; }
+    void setUnbuilt(bool unbuilt) { unbuilt_ = unbuilt; }
+    ComplianceColumns& columns() { return columns_; }
+    const ComplianceColumns& columns() const { return columns_; }
     /// The multipliers: the solver's start guess on entry (zero, or the last
     /// step's where it warm-starts), its solution on return.
     Eigen::VectorXd& lambda() { return lambda_; }
@@ -80,6 +114,8 @@ private:
     std::vector<ConstraintEntry> entries_;
     std::vector<double> violation_;
     Eigen::MatrixXd compliance_;
+    ComplianceColumns columns_;
+    bool unbuilt_ = false;
     Eigen::VectorXd lambda_;
 };
 

@@ -7,6 +7,9 @@
 
 namespace flexgraph {
 
+/// The form in which a solver takes the compliance (ConstraintProblem.h).
+enum class ComplianceForm { dense, unbuilt };
+
 struct ConstraintSolveReport {
     int iterations = 0;
     double error = 0; ///< the solver's last change measure (m)
@@ -22,6 +25,10 @@ public:
     /// constraints persist) instead of zero: fewer sweeps, the same solution
     /// to the tolerance.
     virtual bool warmStart() const { return true; }
+    /// The form of the compliance for a step of `rows` rows: W (the
+    /// default), or its columns per system for the solvers that need only
+    /// W's diagonal blocks and W lambda (ConstraintProblem::unbuilt).
+    virtual ComplianceForm complianceForm(int /*rows*/) const { return ComplianceForm::dense; }
 
     void compileInto(SystemBuilder& builder) override;
 };

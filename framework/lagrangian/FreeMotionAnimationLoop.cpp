@@ -86,7 +86,7 @@ private:
             throw SceneError(location(), path(),
                              "the scene has Lagrangian constraints but no constraint solver; add one to the root "
                              "(<BlockGaussSeidelConstraintSolver/> or <LCPConstraintSolver/>)");
-        assembly(scene).assemble(problem_, dt);
+        assembly(scene).assemble(problem_, dt, scene.constraintSolver->complianceForm(problem_.rowCount()));
         problem_.lambda().setZero(problem_.rowCount());
         if (scene.constraintSolver->warmStart())
             for (const LagrangianConstraint* c : scene.lagrangianConstraints)
