@@ -4,18 +4,20 @@
 //   same sweeps  on the incline (a block sliding at Coulomb's rate, mu = 0.3,
 //                and sticking, mu = 0.7; deformable with the exact
 //                correction, rigid with the diagonal one) and the hanging
-//                cube's attachment: the same multipliers to 1e-12 relative,
-//                the same sweeps every step, the same positions; the
-//                slide at g (sin 30 - mu cos 30) within 1 %;
+//                cube's attachment: from the same state the same multipliers
+//                to 1e-12 relative in the same sweeps; over the run the same
+//                positions to 1e-12 m, the multipliers to 1e-8 relative and
+//                the mean sweeps within 2 % (expectSameSolve says why not
+//                closer); the slide at g (sin 30 - mu cos 30) within 1 %;
 //   large        a rigid 1 kg plate resting on 3136 mapped points, 9408
-//                rows (above the 8192 a formed W may have): the normal
+//                rows (above the 8192 a formed W may have; the Gauss-Seidel
+//                solver goes unbuilt by itself above 2048): the normal
 //                forces carry its weight within 1 %; a solver that needs W
 //                formed is refused there, as is a problem whose columns
 //                exceed 512 MiB, each with a located error.
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 
 #include <gtest/gtest.h>
