@@ -6,6 +6,13 @@
 //                  all), dropped 2 cm onto a static floor side by side; 40
 //                  steps of 10 ms from the start, through the impacts and the
 //                  resting contact (mu = 0.5, BlockGaussSeidelConstraintSolver)
+//   RigidCubesUnbuilt/N  the same under UnbuiltGaussSeidelConstraintSolver:
+//                  the same sweeps from the compliance's columns, W never
+//                  formed (ComplianceOperator.h)
+//   RestingPlate/S, RestingPlateUnbuilt/S  a rigid 1 kg plate on S x S
+//                  mapped points 1 cm apart (one UncoupledConstraintCorrection,
+//                  n = 6), resting at the contact distance on the floor: 3 S^2
+//                  rows, 20 steps; W formed (m^2) against unbuilt (6 m)
 //   SlidingBlock   the incline test's deformable cube (8 nodes, exact
 //                  LinearSolverConstraintCorrection) sliding on a 30 degree
 //                  floor, mu = 0.3, solved to 1e-13: 50 steps
@@ -41,19 +48,20 @@ const std::string floor = R"(
     <TriangleCollisionModel moving="false" simulated="false"/>
   </Node>)";
 
-std::string header(const std::string& gravity, double mu, const std::string& tolerance) {
+std::string header(const std::string& gravity, double mu, const std::string& tolerance,
+                   const std::string& solver = "BlockGaussSeidelConstraintSolver") {
     return R"(<Node name="root" dt="0.01" gravity=")" + gravity + R"(">
   <FreeMotionAnimationLoop/>
-  <BlockGaussSeidelConstraintSolver maxIterations="5000" tolerance=")" +
-           tolerance + R"("/>
+  <)" + solver +
+           R"( maxIterations="5000" tolerance=")" + tolerance + R"("/>
   <CollisionPipeline/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
   <MinProximityIntersection alarmDistance="0.01" contactDistance="0.001"/>
   <CollisionResponse response="FrictionContactConstraint" responseParams="mu=)" +
            std::to_string(mu) + R"("/>)" + floor;
 }
 
-std::string rigidCubes(int count) {
-    std::string xml = header("0 0 -9.81", 0.5, "1e-8") + R"(
+std::string rigidCubes(int count, const std::string& solver = "BlockGaussSeidelConstraintSolver") {
+    std::string xml = header("0 0 -9.81", 0.5, "1e-8", solver) + R"(
   <Node name="cubes">
     <EulerImplicitSolver/> <SparseLDLSolver/>)";
     for (int k = 0; k < count; ++k) {
@@ -95,6 +103,31 @@ std::string slidingBlock() {
 </Node>)";
 }
 
+std::string restingPlate(int side, const std::string& solver) {
+    const double a = 0.01 * side;
+    std::string points;
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            points += std::to_string(0.01 * (i - 0.5 * (side - 1))) + " " +
+                      std::to_string(0.01 * (j - 0.5 * (side - 1))) + " 0 ";
+    const std::string ixx = std::to_string(a * a / 12), izz = std::to_string(a * a / 6);
+    return header("0 0 -9.81", 0.5, "1e-8", solver) + R"(
+  <Node name="plate">
+    <EulerImplicitSolver/> <SparseLDLSolver/>
+    <MechanicalObject template="Rigid3" position="0 0 0.001  0 0 0 1"/>
+    <UniformMass vertexMass="1 1 )" +
+           ixx + " 0 0 0 " + ixx + " 0 0 0 " + izz + R"("/>
+    <UncoupledConstraintCorrection/>
+    <Node name="points">
+      <MechanicalObject position=")" +
+           points + R"("/>
+      <PointCollisionModel/>
+      <RigidMapping/>
+    </Node>
+  </Node>
+</Node>)";
+}
+
 void runSteps(benchmark::State& state, const std::string& xml, int steps) {
     double stepping = 0, rows = 0;
     for (auto _ : state) {
@@ -118,11 +151,26 @@ void RigidCubes(benchmark::State& state) {
     runSteps(state, rigidCubes(static_cast<int>(state.range(0))), 40);
 }
 
+void RigidCubesUnbuilt(benchmark::State& state) {
+    runSteps(state, rigidCubes(static_cast<int>(state.range(0)), "UnbuiltGaussSeidelConstraintSolver"), 40);
+}
+
+void RestingPlate(benchmark::State& state) {
+    runSteps(state, restingPlate(static_cast<int>(state.range(0)), "BlockGaussSeidelConstraintSolver"), 20);
+}
+
+void RestingPlateUnbuilt(benchmark::State& state) {
+    runSteps(state, restingPlate(static_cast<int>(state.range(0)), "UnbuiltGaussSeidelConstraintSolver"), 20);
+}
+
 void SlidingBlock(benchmark::State& state) {
     runSteps(state, slidingBlock(), 50);
 }
 
-BENCHMARK(RigidCubes)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(RigidCubes)->Arg(4)->Arg(16)->Arg(48)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(RigidCubesUnbuilt)->Arg(16)->Arg(48)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(RestingPlate)->Arg(24)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(RestingPlateUnbuilt)->Arg(24)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(SlidingBlock)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 
 } // namespace
