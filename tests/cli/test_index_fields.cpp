@@ -106,6 +106,7 @@ const std::set<std::pair<std::string, std::string>> countFields = {
     {"TrajectoryOptimizer", "threads"},
     {"TriangleCollisionModel", "group"},
     {"TriangleOctreeCollisionModel", "group"},
+    {"UnbuiltGaussSeidelConstraintSolver", "maxIterations"},
     {"VTKExporter", "exportEveryNumberOfSteps"},
 };
 
