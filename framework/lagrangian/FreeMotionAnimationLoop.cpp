@@ -4,8 +4,9 @@
 ///      positions (contacts, their normals);
 ///   2. the free motion: every ODE solver's step without the constraints;
 ///   3. the constraint problem at the free positions (ConstraintProblem.h),
-///      its compliance W from the constraint corrections, and its
-///      multipliers from the scene's constraint solver;
+///      its compliance W from the constraint corrections (formed, or
+///      unbuilt as its columns, as the solver asks), and its multipliers
+///      from the scene's constraint solver;
 ///   4. the correction q = q_free + C H^T lambda, v = v_free + dq / h; or,
 ///      with solveVelocityConstraintFirst, SOFA's velocity level:
 ///      v = v_free + dv and q = q_0 + h v from the step's start.

@@ -9,6 +9,10 @@
 //                positions to 1e-12 m, the multipliers to 1e-8 relative and
 //                the mean sweeps within 2 % (expectSameSolve says why not
 //                closer); the slide at g (sin 30 - mu cos 30) within 1 %;
+//   LCP          LCPConstraintSolver build_lcp="0" moves the blocks as with
+//                W formed, to 1e-12 m; the tag and GenericConstraintSolver's
+//                resolutionMethod="UnbuiltGaussSeidel" are the same solve,
+//                bit for bit;
 //   large        a rigid 1 kg plate resting on 3136 mapped points, 9408
 //                rows (above the 8192 a formed W may have; the Gauss-Seidel
 //                solver goes unbuilt by itself above 2048): the normal
@@ -114,7 +118,7 @@ std::string attachedCube(const std::string& solver) {
 
 std::vector<double> constraintForces(Simulation& sim) {
     BaseData* field = test::findByPath(sim.root(), "/root/solver")->findField("constraintForces");
-    return dynamic_cast<Data<std::vector<double>>&>(*field).value();
+    return field == nullptr ? std::vector<double>() : dynamic_cast<Data<std::vector<double>>&>(*field).value();
 }
 
 struct SolveRun {
@@ -243,6 +247,20 @@ TEST(LagrangianUnbuilt, TheResolutionMethodAndTheTagAreTheSameSolve) {
     const SolveRun b = run(onIncline(0.3, unbuiltMethod, deformableBlock), 20);
     EXPECT_EQ(a.lambdas, b.lambdas);
     EXPECT_EQ(a.sweeps, b.sweeps);
+}
+
+TEST(LagrangianUnbuilt, LcpWithoutBuildingWMovesAsWithIt) {
+    // LCPConstraintSolver exports no multipliers: its positions and sweeps are compared.
+    const std::string lcp = R"(<LCPConstraintSolver name="solver" mu="0.3" tolerance="1e-13" maxIt="5000")";
+    for (const std::string& block : {deformableBlock, rigidBlock}) {
+        const SolveRun built = run(onIncline(0.3, lcp + "/>", block), 50);
+        const SolveRun unbuiltRun = run(onIncline(0.3, lcp + R"( build_lcp="0"/>)", block), 50);
+        const Comparison c = compare(built, unbuiltRun);
+        std::printf("LCP, %s: positions apart by %.2e m after 50 steps, the same sweeps in %d steps\n",
+                    block == deformableBlock ? "deformable" : "rigid", c.position, c.sameSweeps);
+        EXPECT_LT(c.position, 1e-12);
+        EXPECT_EQ(built.sweeps.front(), unbuiltRun.sweeps.front());
+    }
 }
 
 /// A rigid 1 kg plate, `side` x `side` points 1 cm apart mapped on it
