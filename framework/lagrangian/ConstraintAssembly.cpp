@@ -61,10 +61,12 @@ void ConstraintAssembly::assemble(ConstraintProblem& problem, double h, Complian
     requireCoverage(problem);
     prepareCorrections(h);
     problem.setUnbuilt(form == ComplianceForm::unbuilt);
-    if (form == ComplianceForm::unbuilt)
+    if (form == ComplianceForm::unbuilt) {
         assembleColumns(problem);
-    else
+    } else {
+        problem.columns() = {}; // a last unbuilt step's memory
         assembleCompliance(problem);
+    }
 }
 
 void ConstraintAssembly::scatter(const ConstraintEntry& e, Part& part, DofVector& dense) const {

@@ -7,8 +7,9 @@
 //                cube's attachment: from the same state the same multipliers
 //                to 1e-12 relative in the same sweeps; over the run the same
 //                positions to 1e-12 m, the multipliers to 1e-8 relative and
-//                the mean sweeps within 2 % (expectSameSolve says why not
-//                closer); the slide at g (sin 30 - mu cos 30) within 1 %;
+//                the mean sweeps within 2 % or 0.1 a step (expectSameSolve
+//                says why not closer), at the position and the velocity
+//                level; the slide at g (sin 30 - mu cos 30) within 1 %;
 //   LCP          LCPConstraintSolver build_lcp="0" moves the blocks as with
 //                W formed, to 1e-12 m; the tag and GenericConstraintSolver's
 //                resolutionMethod="UnbuiltGaussSeidel" are the same solve,
@@ -74,10 +75,11 @@ const std::string rigidBlock = R"(
     </Node>
   </Node>)";
 
-std::string contactScene(const std::string& gravity, double mu, const std::string& solver, const std::string& body) {
+std::string contactScene(const std::string& gravity, double mu, const std::string& solver, const std::string& body,
+                         const std::string& loop = "<FreeMotionAnimationLoop/>") {
     return R"(<Node name="root" dt="0.01" gravity=")" + gravity + R"(">
-  <FreeMotionAnimationLoop/> )" +
-           solver + R"(
+  )" + loop +
+           " " + solver + R"(
   <CollisionPipeline/> <BruteForceBroadPhase/> <BVHNarrowPhase/>
   <MinProximityIntersection alarmDistance="0.01" contactDistance="0.001"/>
   <CollisionResponse response="FrictionContactConstraint" responseParams="mu=)" +
@@ -90,9 +92,10 @@ std::string contactScene(const std::string& gravity, double mu, const std::strin
            body + "\n</Node>";
 }
 
-std::string onIncline(double mu, const std::string& solver, const std::string& block) {
+std::string onIncline(double mu, const std::string& solver, const std::string& block,
+                      const std::string& loop = "<FreeMotionAnimationLoop/>") {
     const std::string gravity = std::to_string(g * std::sin(incline)) + " 0 " + std::to_string(-g * std::cos(incline));
-    return contactScene(gravity, mu, solver, block);
+    return contactScene(gravity, mu, solver, block, loop);
 }
 
 /// The hanging cube of test_lagrangian_contact.cpp, held at its corner 7.
@@ -210,7 +213,8 @@ void expectSameSolve(const std::string& name, const std::string& denseXml, const
     EXPECT_LT(c.firstLambda, 1e-12) << name;
     EXPECT_TRUE(c.firstSweepsSame) << name;
     EXPECT_LT(c.lambda, 1e-8) << name;
-    EXPECT_NEAR(unbuiltSweeps, sweeps, 0.02 * sweeps) << name;
+    // Within 2 %, or one sweep apart in at most a tenth of the steps where a solve takes a couple.
+    EXPECT_NEAR(unbuiltSweeps, sweeps, std::max(0.02 * sweeps, 0.1)) << name;
     EXPECT_LT(c.position, 1e-12) << name;
     EXPECT_GT(sweeps, 1.0) << name; // a real iterative solve
     if (unbuiltRun != nullptr)
@@ -228,6 +232,13 @@ TEST(LagrangianUnbuilt, SlidesAsTheDenseSolveAtCoulombsRate) {
         std::printf("slide, %s: unbuilt acceleration %.5f m/s^2 (Coulomb %.5f)\n", name.c_str(), measured, expected);
         EXPECT_NEAR(measured, expected, 0.01 * expected);
     }
+}
+
+TEST(LagrangianUnbuilt, SlidesAsTheDenseSolveAtTheVelocityLevel) {
+    const std::string loop = R"(<FreeMotionAnimationLoop solveVelocityConstraintFirst="1"/>)";
+    for (const std::string& block : {deformableBlock, rigidBlock})
+        expectSameSolve(std::string("velocity level, ") + (block == deformableBlock ? "deformable" : "rigid"),
+                        onIncline(0.3, dense, block, loop), onIncline(0.3, unbuilt, block, loop), 50);
 }
 
 TEST(LagrangianUnbuilt, SticksAsTheDenseSolve) {
