@@ -81,8 +81,8 @@ T& requirePart(InitContext& ctx, const Component& pipeline, std::string_view wha
 }
 
 /// SOFA's RayTraceDetection: see DeepContacts.h. Its pairs add to the
-/// proximity pairs of the same models; the penalty response refuses them
-/// (a vertex deep inside a surface is beyond its barrier: SurfaceContact.h).
+/// proximity pairs of the same models, whose pairs at a deep vertex they
+/// replace (under the penalty response, for the step: SurfaceContact.h).
 class RayTraceNarrowPhase final : public NarrowPhase {
 public:
     bool rayTrace() const override { return true; }
@@ -181,21 +181,25 @@ void CollisionPipelineBase::plan() {
 }
 
 void CollisionPipelineBase::requireDynamicSolverForTetrahedra(const CollisionModel& model) const {
-    bool tetrahedra = false;
+    bool tetrahedra = false, deep = false;
     for (const CollisionModel* other : models_)
-        if (responseOf(model, *other).kind == PairResponse::Kind::Penalty)
+        if (responseOf(model, *other).kind == PairResponse::Kind::Penalty) {
             tetrahedra = tetrahedra || model.kind() == CollisionModel::Kind::Tetrahedron ||
                          other->kind() == CollisionModel::Kind::Tetrahedron;
-    if (!tetrahedra)
+            deep = deep || (distances_.rayTrace && model.rayTraced() && other->rayTraced());
+        }
+    if (!tetrahedra && !deep)
         return;
-    // The points in tetrahedra are found at each step start, which only the implicit dynamic solvers have.
+    // Points in tetrahedra and ray-traced deep vertices are found at each
+    // step start, which only the implicit dynamic solvers have.
     for (const auto& c : model.solverNode()->components())
         if (dynamic_cast<const OdeSolver*>(c.get()) != nullptr) {
             if (c->tag() == "EulerImplicitSolver" || c->tag() == "BDFOdeSolver")
                 return;
             throw SceneError(model.location(), model.path(),
-                             "the penalty response between points and tetrahedra finds its contacts at each step "
-                             "start of EulerImplicitSolver or BDFOdeSolver; " +
+                             std::string(tetrahedra ? "the penalty response between points and tetrahedra"
+                                                    : "the penalty response to RayTraceNarrowPhase's deep vertices") +
+                                 " finds its contacts at each step start of EulerImplicitSolver or BDFOdeSolver; " +
                                  c->path() + " (" + c->tag() +
                                  ") has no step start: use one of those, or FrictionContactConstraint");
         }

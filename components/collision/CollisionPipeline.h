@@ -194,7 +194,8 @@ private:
     /// collide by penalty, directly or through others, grouped.
     void plan();
     /// A moving model in penalty contact with tetrahedra (or a tetrahedron
-    /// model in penalty contact) needs a solver with step starts, where
+    /// model in penalty contact, or a ray-traced model in penalty contact
+    /// under RayTraceNarrowPhase) needs a solver with step starts, where
     /// SurfaceContact finds them; else a located error.
     void requireDynamicSolverForTetrahedra(const CollisionModel& model) const;
     void buildLagrangian(SystemBuilder& builder);

@@ -15,7 +15,6 @@
 #include "components/collision/DeepContacts.h"
 #include "components/collision/PrimitiveDistance.h"
 #include "framework/core/Error.h"
-#include "framework/core/Text.h"
 
 namespace flexgraph {
 
@@ -182,7 +181,7 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
     forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
         const double stiffnessProduct = a.model->contactStiffness() * b.model->contactStiffness();
         forEachCandidate(a, b, mp.a == mp.b, g.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
-            if (touching || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
+            if (touching || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count) || involvesDeep(mp, v, count))
                 return;
             const PairBand pb = bandOf(kind, v, stiffnessProduct, distances_);
             const double gap = pb.gap;
@@ -212,8 +211,8 @@ double SurfaceContact::run(const Configuration& q, const Pass& pass) const {
     });
     if (touching)
         return invalidEnergy;
-    if (!tetrahedronPairs_.empty())
-        energy += addTetrahedronTerms(ws, pass);
+    if (!penaltyPairs_.empty())
+        energy += addPenaltyTerms(ws, pass);
     if (eps_ > 0 && !friction_.empty())
         energy += addFrictionTerms(ws, pass);
     return energy;
@@ -250,10 +249,11 @@ double SurfaceContact::addFrictionTerms(const Workspace& ws, const Pass& pass) c
 void SurfaceContact::beginStep(const Configuration& q0, double h) {
     eps_ = velocityEps_ * h;
     friction_.clear(); // keeps its capacity: no allocation once grown
-    tetrahedronPairs_.clear();
-    if (distances_.rayTrace)
-        refuseDeepPenetrations(q0);
-    if (mu_ == 0 && !hasTetrahedra_)
+    penaltyPairs_.clear();
+    for (auto& sides : deep_)
+        for (std::vector<char>& flags : sides)
+            flags.clear();
+    if (mu_ == 0 && !hasTetrahedra_ && !distances_.rayTrace)
         return;
     Workspace& ws = workspace();
     Geometry& g = ws.pass;
@@ -261,6 +261,8 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
     prepare(g, q0, reach, nullptr);
     if (hasTetrahedra_)
         anchorTetrahedronPairs(g);
+    if (distances_.rayTrace)
+        anchorDeepPairs(g);
     if (mu_ == 0)
         return;
     PairVertices<4> v;
@@ -268,7 +270,7 @@ void SurfaceContact::beginStep(const Configuration& q0, double h) {
     forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
         const double stiffnessProduct = a.model->contactStiffness() * b.model->contactStiffness();
         forEachCandidate(a, b, mp.a == mp.b, g.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
-            if (!candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
+            if (!candidateVertices(kind, s, i, o, j, mp.oneBody, v, count) || involvesDeep(mp, v, count))
                 return;
             const PairBand pb = bandOf(kind, v, stiffnessProduct, distances_);
             if (!(pb.gap > 0) || pb.gap >= pb.band)
@@ -321,37 +323,97 @@ void SurfaceContact::anchorTetrahedronPairs(Geometry& g) {
                 continue;
             if (!pointInTetrahedron(gp.x[p], normals[p], gt.x[t[0]], gt.x[t[1]], gt.x[t[2]], gt.x[t[3]], hit))
                 continue;
-            TetrahedronPair tp;
+            PenaltyPair tp;
             tp.index = {p, t[0], t[1], t[2], t[3]};
             tp.model = {pi, ti, ti, ti, ti};
             tp.c << 1, -hit.weights[0], -hit.weights[1], -hit.weights[2], -hit.weights[3];
             tp.normal = -normals[p];
             tp.offset = offset;
             tp.stiffness = offset > 0 ? product / offset : product;
-            tetrahedronPairs_.push_back(tp);
-            if (mu_ == 0)
-                continue;
-            // Friction anchors on the same vector r = P - X.
-            FrictionPair fp;
-            fp.count = 5;
-            fp.index = tp.index;
-            fp.model = tp.model;
-            fp.weights = tp.c;
-            fp.anchor.active = true;
-            fp.anchor.normalForce = tp.stiffness * (offset + hit.depth);
-            fp.anchor.start = gp.x[p] - hit.contact;
-            fp.anchor.projector = Mat3::Identity() - tp.normal * tp.normal.transpose();
-            friction_.push_back(fp);
+            addPenaltyPair(tp, g);
         }
     }
 }
 
-double SurfaceContact::addTetrahedronTerms(const Workspace& ws, const Pass& pass) const {
+void SurfaceContact::addPenaltyPair(const PenaltyPair& pp, const Geometry& g) {
+    penaltyPairs_.push_back(pp);
+    if (mu_ == 0)
+        return;
+    // r0 summed as addFrictionTerms sums r: at q0 the friction sees u = 0 exactly.
+    Vec3 r0 = Vec3::Zero();
+    for (int k = 0; k < pp.count; ++k)
+        r0 += pp.c[k] * g.models[static_cast<std::size_t>(pp.model[static_cast<std::size_t>(k)])]->x[pp.index[k]];
+    // Friction anchors on the same vector r = P - X, under the penalty's normal force k p0.
+    FrictionPair fp;
+    fp.count = pp.count;
+    fp.index = pp.index;
+    fp.model = pp.model;
+    fp.weights = pp.c;
+    fp.anchor.active = true;
+    fp.anchor.normalForce = pp.stiffness * std::max(0.0, pp.offset - pp.normal.dot(r0));
+    fp.anchor.start = r0;
+    fp.anchor.projector = Mat3::Identity() - pp.normal * pp.normal.transpose();
+    friction_.push_back(fp);
+}
+
+void SurfaceContact::anchorDeepPairs(Geometry& g) {
+    std::vector<Vec3> normals;
+    std::vector<int> buffer;
+    std::vector<DeepPointTriangle> deep;
+    deep_.resize(pairs_.size());
+    forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
+        if (mp.oneBody || !a.model->rayTraced() || !b.model->rayTraced())
+            return true;
+        // SOFA's d0 and stiffness for a ray-traced contact: the intersection's contact distance counts.
+        const double offset = distances_.contact + a.model->proximity() + b.model->proximity();
+        const double product = a.model->contactStiffness() * b.model->contactStiffness();
+        auto& flags = deep_[static_cast<std::size_t>(&mp - pairs_.data())];
+        for (int side = 0; side < 2; ++side) {
+            const Side& s = side == 0 ? a : b;
+            const Side& o = side == 0 ? b : a;
+            pointNormals(*s.model, s.geometry->x, normals);
+            deep.clear();
+            findDeepPenetrations(*s.model, *s.geometry, normals, *o.model, *o.geometry, buffer, deep);
+            if (!deep.empty())
+                flags[static_cast<std::size_t>(side)].assign(s.geometry->x.size(), 0);
+            for (const DeepPointTriangle& d : deep) {
+                const Triangle& t = o.model->triangles()[static_cast<std::size_t>(d.triangle)];
+                PenaltyPair pp;
+                pp.count = 4;
+                pp.index = {d.point, t[0], t[1], t[2], 0};
+                pp.model = {s.index, o.index, o.index, o.index, 0};
+                pp.c << 1, -d.weights[0], -d.weights[1], -d.weights[2], 0;
+                pp.normal = -d.normal; // P - Q = t n: p0 = d0 + t
+                pp.offset = offset;
+                pp.stiffness = offset > 0 ? product / offset : product;
+                addPenaltyPair(pp, g); // r0 = t n, to rounding
+                flags[static_cast<std::size_t>(side)][d.point] = 1;
+            }
+        }
+        return true;
+    });
+}
+
+bool SurfaceContact::involvesDeep(const ModelPair& mp, const PairVertices<4>& v, int count) const {
+    if (deep_.empty())
+        return false;
+    const auto& flags = deep_[static_cast<std::size_t>(&mp - pairs_.data())];
+    if (flags[0].empty() && flags[1].empty())
+        return false;
+    for (int k = 0; k < count; ++k) {
+        const std::vector<char>& f = flags[v.model[static_cast<std::size_t>(k)] == mp.a ? 0 : 1];
+        if (!f.empty() && f[v.index[static_cast<std::size_t>(k)]] != 0)
+            return true;
+    }
+    return false;
+}
+
+double SurfaceContact::addPenaltyTerms(const Workspace& ws, const Pass& pass) const {
     double energy = 0;
     const auto& models = ws.pass.models;
-    for (const TetrahedronPair& tp : tetrahedronPairs_) {
+    for (const PenaltyPair& tp : penaltyPairs_) {
         Vec3 r = Vec3::Zero();
-        for (int k = 0; k < 5; ++k)
+        for (int k = 0; k < tp.count; ++k)
             r += tp.c[k] * models[static_cast<std::size_t>(tp.model[static_cast<std::size_t>(k)])]->x[tp.index[k]];
         // Out of contact the blocks are still written (zero): the matrix keeps its pattern over the step.
         const double penetration = std::max(0.0, tp.offset - tp.normal.dot(r));
@@ -359,7 +421,7 @@ double SurfaceContact::addTetrahedronTerms(const Workspace& ws, const Pass& pass
         energy += 0.5 * tp.stiffness * penetration * penetration;
         // dp/dx_k = -c_k normal: the force on x_k is k p c_k normal, the Hessian k c_k c_l normal normal^T.
         const Mat3 nn = active * tp.stiffness * tp.normal * tp.normal.transpose();
-        for (int k = 0; k < 5; ++k) {
+        for (int k = 0; k < tp.count; ++k) {
             const int dk = models[static_cast<std::size_t>(tp.model[static_cast<std::size_t>(k)])]->dof[tp.index[k]];
             if (dk < 0)
                 continue;
@@ -367,7 +429,7 @@ double SurfaceContact::addTetrahedronTerms(const Workspace& ws, const Pass& pass
                 pass.force->segment<3>(dk) += tp.stiffness * penetration * tp.c[k] * tp.normal;
             if (pass.stiffness == nullptr)
                 continue;
-            for (int l = 0; l < 5; ++l) {
+            for (int l = 0; l < tp.count; ++l) {
                 const int dl =
                     models[static_cast<std::size_t>(tp.model[static_cast<std::size_t>(l)])]->dof[tp.index[l]];
                 if (dl >= 0)
@@ -376,34 +438,6 @@ double SurfaceContact::addTetrahedronTerms(const Workspace& ws, const Pass& pass
         }
     }
     return energy;
-}
-
-void SurfaceContact::refuseDeepPenetrations(const Configuration& q0) const {
-    Workspace& ws = workspace();
-    Geometry& g = ws.pass;
-    prepare(g, q0, 0.0, nullptr);
-    std::vector<Vec3> normals;
-    std::vector<int> buffer;
-    std::vector<DeepPointTriangle> deep;
-    forEachNearModelPair(g, nullptr, [&](const ModelPair& mp, const Side& a, const Side& b) {
-        if (mp.oneBody || !a.model->rayTraced() || !b.model->rayTraced())
-            return true;
-        for (const auto& [s, o] : {std::pair{a, b}, std::pair{b, a}}) {
-            pointNormals(*s.model, s.geometry->x, normals);
-            findDeepPenetrations(*s.model, *s.geometry, normals, *o.model, *o.geometry, buffer, deep);
-            if (deep.empty())
-                continue;
-            throw SceneError(location(), path_,
-                             "RayTraceNarrowPhase: point " + std::to_string(deep.front().point) + " of " +
-                                 s.model->path() + " is " + text::formatDouble(deep.front().depth) + " m inside " +
-                                 o.model->path() + " (" + std::to_string(deep.size()) +
-                                 " such points); the penalty response (PenalityContactForceField) keeps surfaces "
-                                 "apart by a barrier and cannot push a point back out of a closed surface it is "
-                                 "inside. Start the bodies apart, or use FrictionContactConstraint under "
-                                 "FreeMotionAnimationLoop (docs/contact.md)");
-        }
-        return true;
-    });
 }
 
 double SurfaceContact::energy(const Configuration& q) const {
@@ -472,8 +506,8 @@ double SurfaceContact::safeFraction(const Configuration& x0, const Configuration
     forEachNearModelPair(start, &end, [&](const ModelPair& mp, const Side& a, const Side& b) {
         forEachCandidate(
             a, b, mp.a == mp.b, start.pairs, [&](PairKind kind, const Side& s, int i, const Side& o, int j) {
-                if (t == 0 || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count))
-                    return;
+                if (t == 0 || !candidateVertices(kind, s, i, o, j, mp.oneBody, v, count) || involvesDeep(mp, v, count))
+                    return; // a deep vertex may cross back out
                 if (distances_.discrete)
                     v.thickness = 0; // the barrier is at zero distance
                 std::array<Vec3, 4> x{}, dx{};

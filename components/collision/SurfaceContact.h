@@ -51,12 +51,19 @@
 /// inner face, so it is frozen, not followed). Only dynamic steps anchor
 /// them: the pipeline refuses them under other solvers.
 ///
-/// Under RayTraceNarrowPhase every dynamic step start looks for the vertices
-/// of one triangle-octree model deep inside another (DeepContacts.h) and
-/// refuses them with a located error: the log-barrier and the CCD keep
-/// surfaces from ever crossing, so they cannot push such a vertex back out
-/// through the surface it is inside. From an intersection-free start there
-/// is never one, and the ray trace adds nothing to the proximity pairs.
+/// Under RayTraceNarrowPhase every dynamic step start also looks for the
+/// vertices P of one triangle-octree model deep inside another (DeepContacts.h)
+/// and gives each the same lagged penalty: the weights w of the ray's exit
+/// point Q on the hit triangle and the normal -n (n P's vertex normal, the
+/// ray P - t n) are frozen, and during the step
+///     E = k/2 max(0, p)^2,   p = d0 + n . (P - sum w_i x_i)
+/// with d0 = d_c + the proximities, k = k_A k_B / d0 (p = d0 + t at the step
+/// start), which pushes P back out along the ray to d0 beyond the surface.
+/// For the step such a vertex has no barrier pair with that model (a pair
+/// any of whose vertices is deep is dropped: its unsigned distance would push
+/// P deeper) and no CCD bound against it (which would freeze P inside). The
+/// barrier's no-crossing guarantee holds for the pairs that start apart; a
+/// vertex that starts inside is pushed out, SOFA's way, with no guarantee.
 ///
 /// Evaluation is const and reads no Data field; its trees and buffers live
 /// in a per-thread workspace, reused, so that a solve allocates nothing once
@@ -150,6 +157,10 @@ public:
     };
 
 private:
+    struct ModelPair {
+        int a = 0, b = 0;     ///< indices into models_; a == b for self-contact
+        bool oneBody = false; ///< the models share a state: pairs sharing a vertex are skipped
+    };
     /// Every model's positions at q and its primitive boxes grown by
     /// `reach` (swept to the positions of `end`, for the CCD).
     void prepare(collision::Geometry& g, const Configuration& q, double reach, const collision::Geometry* end) const;
@@ -160,23 +171,33 @@ private:
     double run(const Configuration& q, const Pass& pass) const;
     /// The friction potential at the pass's positions, with its force and stiffness.
     double addFrictionTerms(const Workspace& ws, const Pass& pass) const;
-    /// RayTraceNarrowPhase's deep penetrations at q0: a located error naming the first.
-    void refuseDeepPenetrations(const Configuration& q0) const;
-    /// A point in a tetrahedron, frozen at the step start (see above).
-    struct TetrahedronPair {
-        std::array<Index, 5> index{}; ///< the point, then the tetrahedron's vertices
+    /// A point in a tetrahedron, or a ray-traced deep vertex on a triangle,
+    /// frozen at the step start (see above): r = sum c_k x_k = P - X.
+    struct PenaltyPair {
+        int count = 5;                ///< 5 (tetrahedron) or 4 (triangle)
+        std::array<Index, 5> index{}; ///< the point, then the tetrahedron's or triangle's vertices
         std::array<int, 5> model{};   ///< into models_
         Eigen::Matrix<double, 5, 1> c = Eigen::Matrix<double, 5, 1>::Zero();
         Vec3 normal = Vec3::Zero(); ///< -n
         double offset = 0;          ///< d0 (m)
         double stiffness = 0;       ///< k (N/m)
     };
+    /// Adds a penalty pair, and its friction anchor at r0 = r at the step start's geometry g.
+    void addPenaltyPair(const PenaltyPair& pp, const collision::Geometry& g);
     /// Freezes the points in tetrahedra at the geometry g of the step start.
     void anchorTetrahedronPairs(collision::Geometry& g);
+    /// Freezes RayTraceNarrowPhase's deep vertices at the geometry g of the
+    /// step start, and marks them (deep_) for the step.
+    void anchorDeepPairs(collision::Geometry& g);
+    /// Whether the pair's primitive pair has a vertex marked deep.
+    bool involvesDeep(const ModelPair& mp, const collision::PairVertices<4>& v, int count) const;
     /// Their penalty at the pass's positions, with its force and stiffness.
-    double addTetrahedronTerms(const Workspace& ws, const Pass& pass) const;
-    std::vector<TetrahedronPair> tetrahedronPairs_;
+    double addPenaltyTerms(const Workspace& ws, const Pass& pass) const;
+    std::vector<PenaltyPair> penaltyPairs_;
     bool hasTetrahedra_ = false;
+    /// Per model pair (as pairs_), for its two models: the vertices deep in
+    /// the other at the step start; empty when there is none.
+    std::vector<std::array<std::vector<char>, 2>> deep_;
     Workspace& workspace() const;
 
     std::string path_;
@@ -185,10 +206,6 @@ private:
     std::vector<const MechanicalState*> states_; ///< of the moving models, each once
     ContactDistances distances_;
     Hessian hessian_ = Hessian::Exact;
-    struct ModelPair {
-        int a = 0, b = 0;     ///< indices into models_; a == b for self-contact
-        bool oneBody = false; ///< the models share a state: pairs sharing a vertex are skipped
-    };
     /// Under DiscreteIntersection, that every pair of a and b has a thickness.
     static void requireThickness(const CollisionModel& a, const CollisionModel& b);
     std::vector<ModelPair> pairs_;

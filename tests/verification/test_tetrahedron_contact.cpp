@@ -15,8 +15,8 @@
 //                         sum k l = m g; StaticSolver is refused;
 //   ray trace             SOFA's RayTraceNarrowPhase: a box's corner pushed
 //                         into another box is found on the right triangle,
-//                         at the depth computed by hand; under the penalty
-//                         response such a penetration is a located error.
+//                         at the depth computed by hand (its penalty
+//                         response: test_raytrace_penalty.cpp).
 
 #include <cmath>
 #include <cstdio>
@@ -33,6 +33,7 @@
 #include "framework/mechanics/MechanicalState.h"
 #include "framework/topology/BoundarySurface.h"
 
+#include "support/ClosedBox.h"
 #include "support/DerivativeChecks.h"
 #include "support/TestScene.h"
 
@@ -88,25 +89,7 @@ TEST(RayTriangle, HitParametersByHand) {
 // ---------------------------------------------------------------------------
 // The ray trace: a box's corner inside another box
 
-/// A closed box surface, outward triangles (two per face), corners numbered
-/// x fastest at z = lo then at z = hi.
-std::string boxNode(const std::string& name, const Vec3& lo, const Vec3& hi, const std::string& model) {
-    std::string position;
-    for (int k = 0; k < 8; ++k) {
-        const Vec3 p((k % 4 == 1 || k % 4 == 2) ? hi.x() : lo.x(), (k % 4 >= 2) ? hi.y() : lo.y(),
-                     k >= 4 ? hi.z() : lo.z());
-        char buffer[96];
-        std::snprintf(buffer, sizeof buffer, "%.17g %.17g %.17g  ", p.x(), p.y(), p.z());
-        position += buffer;
-    }
-    return R"(<Node name=")" + name + R"(">
-    <MechanicalObject name="dofs" position=")" +
-           position + R"("/>
-    <MeshTopology triangles="0 2 1  0 3 2  4 5 6  4 6 7  0 1 5  0 5 4  3 7 6  3 6 2  0 4 7  0 7 3  1 2 6  1 6 5"/>
-    )" + model +
-           R"(
-  </Node>)";
-}
+using test::boxNode;
 
 TEST(RayTraceNarrowPhase, CornerInsideABoxIsFoundOnTheRightTriangleAtItsDepth) {
     // B = [-1, 1]^3; A = [0.2, 0.6] x [0.3, 0.8] x [0.9, 1.6] crosses B's top face z = 1.
@@ -464,31 +447,6 @@ TEST(TetrahedronPenalty, StaticSolverIsALocatedError) {
         const std::string what = e.what();
         std::printf("%s\n", what.c_str());
         EXPECT_NE(what.find("StaticSolver"), std::string::npos);
-    }
-}
-
-TEST(RayTraceNarrowPhase, PenetrationUnderThePenaltyResponseIsALocatedError) {
-    // A moving box whose corner is inside a static one.
-    const std::string scene =
-        R"(<Node name="root" dt="0.01" gravity="0 0 0">
-  <CollisionPipeline name="pipeline"/> <BruteForceBroadPhase/> <RayTraceNarrowPhase/>
-  <NewProximityIntersection alarmDistance="0.02" contactDistance="0.01"/>
-  <CollisionResponse response="PenalityContactForceField"/>
-  <EulerImplicitSolver/> <SparseLDLSolver/>
-  )" +
-        boxNode("a", {0.2, 0.3, 0.9}, {0.6, 0.8, 1.6},
-                R"(<UniformMass totalMass="1"/> <TriangleOctreeCollisionModel name="m"/>)") +
-        boxNode("b", {-1, -1, -1}, {1, 1, 1}, R"(<TriangleOctreeCollisionModel name="m" moving="0" simulated="0"/>)") +
-        "\n</Node>";
-    try {
-        auto sim = test::makeSimulation(scene);
-        sim->step();
-        FAIL() << "a penetration under the penalty response was accepted";
-    } catch (const SceneError& e) {
-        const std::string what = e.what();
-        std::printf("%s\n", what.c_str());
-        EXPECT_NE(what.find("/root/pipeline"), std::string::npos);
-        EXPECT_NE(what.find("point 0 of /root/a/m is 0.17320508075688"), std::string::npos);
     }
 }
 
