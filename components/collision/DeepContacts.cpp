@@ -11,6 +11,9 @@ namespace flexgraph::collision {
 
 namespace {
 
+/// Ray parameters closer than this fraction of the ray's reach are one point.
+constexpr double coincident = 1e-9;
+
 Vec3 unitNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
     const Vec3 n = (b - a).cross(c - a);
     const double length = n.norm();
@@ -28,11 +31,11 @@ bool inside(const Box& box, const Vec3& p) {
     return (p.array() >= box.lo.array()).all() && (p.array() <= box.hi.array()).all();
 }
 
-/// The first hit of the ray origin + t dir (t > 0) on the model's
+/// The first hit of the ray origin + t dir (t > tMin >= 0) on the model's
 /// candidate triangles, skipping those holding `skip` (>= 0); -1 for none.
 /// Equal parameters go to the lower triangle index.
 int firstHit(const CollisionModel& model, const ModelGeometry& g, const std::vector<int>& candidates,
-             const Vec3& origin, const Vec3& dir, long skip, double& t, double& u, double& v) {
+             const Vec3& origin, const Vec3& dir, long skip, double tMin, double& t, double& u, double& v) {
     int best = -1;
     for (int j : candidates) {
         const Triangle& tri = model.triangles()[static_cast<std::size_t>(j)];
@@ -40,7 +43,7 @@ int firstHit(const CollisionModel& model, const ModelGeometry& g, const std::vec
                           tri[2] == static_cast<Index>(skip)))
             continue;
         double tj = 0, uj = 0, vj = 0;
-        if (!rayTriangle(origin, dir, g.x[tri[0]], g.x[tri[1]], g.x[tri[2]], tj, uj, vj))
+        if (!rayTriangle(origin, dir, g.x[tri[0]], g.x[tri[1]], g.x[tri[2]], tj, uj, vj) || tj <= tMin)
             continue;
         if (best < 0 || tj < t) {
             best = j;
@@ -48,6 +51,13 @@ int firstHit(const CollisionModel& model, const ModelGeometry& g, const std::vec
         }
     }
     return best;
+}
+
+/// A length past which no ray from A's points hits B: the diagonal of both models' bounds.
+double rayReach(const CollisionModel& a, const ModelGeometry& ga, const CollisionModel& b, const ModelGeometry& gb) {
+    Box both = exactBounds(a, ga);
+    both.merge(exactBounds(b, gb));
+    return 1.01 * (both.hi - both.lo).norm() + 1e-12;
 }
 
 Vec3 triangleNormal(const CollisionModel& model, const ModelGeometry& g, int j) {
@@ -134,9 +144,7 @@ void findDeepPenetrations(const CollisionModel& a, const ModelGeometry& ga, cons
     if (a.points().empty() || b.points().empty())
         return;
     const Box boundsB = exactBounds(b, gb);
-    Box both = exactBounds(a, ga);
-    both.merge(boundsB);
-    const double reach = 1.01 * (both.hi - both.lo).norm() + 1e-12; // every hit lies within
+    const double reach = rayReach(a, ga, b, gb);
     for (Index p : a.points()) {
         const Vec3& x = ga.x[p];
         const Vec3& n = normalsA[p];
@@ -146,20 +154,53 @@ void findDeepPenetrations(const CollisionModel& a, const ModelGeometry& ga, cons
         const Vec3 end = x + reach * dir;
         double t = 0, u = 0, v = 0;
         gb.triangles.rayCandidates(x, end, buffer);
-        const int hit = firstHit(b, gb, buffer, x, dir, -1, t, u, v);
+        const int hit = firstHit(b, gb, buffer, x, dir, -1, 0.0, t, u, v);
         if (hit < 0)
             continue;
         // B's surface must face A's where the ray leaves it.
         const Vec3 own = triangleNormal(a, ga, a.firstTriangles()[p]);
         if (own.dot(triangleNormal(b, gb, hit)) > 0)
             continue;
-        // A's own far side comes after B's exit: P is inside B.
+        // A's own far side comes after B's exit: P is inside B. Hits within
+        // rounding of P are A's own surface at P (another triangle through a
+        // vertex at P: SOFA's torus collision meshes are two coincident shells).
         double t2 = 0, u2 = 0, v2 = 0;
         ga.triangles.rayCandidates(x, end, buffer);
-        const int back = firstHit(a, ga, buffer, x, dir, static_cast<long>(p), t2, u2, v2);
+        const int back = firstHit(a, ga, buffer, x, dir, static_cast<long>(p), coincident * reach, t2, u2, v2);
         if (back < 0 || t2 < t || own.dot(triangleNormal(a, ga, back)) > 0)
             continue;
         out.push_back({.point = p, .triangle = hit, .weights = Vec3(1 - u - v, u, v), .normal = n, .depth = t});
+    }
+}
+
+void markPointsInside(const CollisionModel& a, const ModelGeometry& ga, const std::vector<Vec3>& normalsA,
+                      const CollisionModel& b, const ModelGeometry& gb, std::vector<int>& buffer,
+                      std::vector<char>& marks) {
+    if (a.points().empty() || b.points().empty())
+        return;
+    const Box boundsB = exactBounds(b, gb);
+    const double reach = rayReach(a, ga, b, gb);
+    const Vec3 oblique = Vec3(0.5377, -0.3112, 0.7835).normalized();
+    std::vector<double> hitParameters;
+    for (Index p : a.points()) {
+        const Vec3& x = ga.x[p];
+        if (marks[p] != 0 || !inside(boundsB, x))
+            continue;
+        const Vec3 dir = normalsA[p].isZero(0) ? oblique : Vec3(-normalsA[p]);
+        gb.triangles.rayCandidates(x, x + reach * dir, buffer);
+        hitParameters.clear();
+        for (int j : buffer) {
+            const Triangle& t = b.triangles()[static_cast<std::size_t>(j)];
+            double tj = 0, u = 0, v = 0;
+            if (rayTriangle(x, dir, gb.x[t[0]], gb.x[t[1]], gb.x[t[2]], tj, u, v))
+                hitParameters.push_back(tj);
+        }
+        // Equal parameters are one crossing: a shared edge, or coincident shells.
+        std::sort(hitParameters.begin(), hitParameters.end());
+        int crossings = 0;
+        for (std::size_t k = 0; k < hitParameters.size(); ++k)
+            crossings += k == 0 || hitParameters[k] - hitParameters[k - 1] > coincident * reach ? 1 : 0;
+        marks[p] = static_cast<char>(crossings % 2);
     }
 }
 

@@ -66,4 +66,15 @@ void findDeepPenetrations(const CollisionModel& a, const ModelGeometry& ga, cons
                           const CollisionModel& b, const ModelGeometry& gb, std::vector<int>& buffer,
                           std::vector<DeepPointTriangle>& out);
 
+/// Marks (inside[p] = 1) the vertices p of A, inside B's bounding box, that
+/// lie inside B's closed surface by the parity of the hits of the ray
+/// P - t n on B (n A's normal at p; a fixed oblique direction where it has
+/// none), hits at equal parameters counting once (a shared edge, coincident
+/// shells): SOFA's ray trace skips some of them (its facing tests), yet
+/// their barrier pairs with B would push them deeper. `inside` is sized by
+/// A's positions; a ray grazing B's surface may misjudge one.
+void markPointsInside(const CollisionModel& a, const ModelGeometry& ga, const std::vector<Vec3>& normalsA,
+                      const CollisionModel& b, const ModelGeometry& gb, std::vector<int>& buffer,
+                      std::vector<char>& inside);
+
 } // namespace flexgraph::collision

@@ -374,8 +374,10 @@ void SurfaceContact::anchorDeepPairs(Geometry& g) {
             pointNormals(*s.model, s.geometry->x, normals);
             deep.clear();
             findDeepPenetrations(*s.model, *s.geometry, normals, *o.model, *o.geometry, buffer, deep);
-            if (!deep.empty())
-                flags[static_cast<std::size_t>(side)].assign(s.geometry->x.size(), 0);
+            std::vector<char>& marks = flags[static_cast<std::size_t>(side)];
+            if (deep.empty())
+                continue; // no crossing found: the surfaces are apart, their barrier holds
+            marks.assign(s.geometry->x.size(), 0);
             for (const DeepPointTriangle& d : deep) {
                 const Triangle& t = o.model->triangles()[static_cast<std::size_t>(d.triangle)];
                 PenaltyPair pp;
@@ -387,8 +389,10 @@ void SurfaceContact::anchorDeepPairs(Geometry& g) {
                 pp.offset = offset;
                 pp.stiffness = offset > 0 ? product / offset : product;
                 addPenaltyPair(pp, g); // r0 = t n, to rounding
-                flags[static_cast<std::size_t>(side)][d.point] = 1;
+                marks[d.point] = 1;
             }
+            // The other vertices inside lose their barrier too, with no penalty (SOFA's ray trace skips them).
+            markPointsInside(*s.model, *s.geometry, normals, *o.model, *o.geometry, buffer, marks);
         }
         return true;
     });

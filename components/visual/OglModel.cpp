@@ -18,7 +18,7 @@
 /// Colour: `color` (VisualColor.h), or SOFA's `material` (VisualMaterial.h),
 /// or a colour map of `colorField` (ScalarColoring.h); `texturename`, a PNG,
 /// is sampled at `texcoords` and multiplies the colour (white when neither
-/// color nor material is written). `lighting="false"` draws the colours
+/// color nor material is written); without texcoords it is not drawn (a notice). `lighting="false"` draws the colours
 /// unshaded, exactly as given.
 
 #include <algorithm>
@@ -143,7 +143,7 @@ public:
             initMappedVertices(ctx, std::move(mapped));
         else
             initStateVertices(ctx);
-        initTexture();
+        initTexture(ctx);
         initShading(ctx);
         glState_.report(ctx, *this);
     }
@@ -420,17 +420,25 @@ private:
             texcoords_.push_back(t.cwiseProduct(scale).cast<float>() + shift.cast<float>());
     }
 
-    void initTexture() {
+    void initTexture(InitContext& ctx) {
         if (d_texture.value().text.empty())
             return;
-        if (texcoords_.empty())
-            throw ComponentError("texturename is given but there are no texcoords (give texcoords, or a loader "
-                                 "whose file has texture coordinates)");
+        std::shared_ptr<const Image> image;
         try {
-            texture_ = std::make_shared<const Image>(readTextureFile(resolveFile(d_texture.value())));
+            image = std::make_shared<const Image>(readTextureFile(resolveFile(d_texture.value())));
         } catch (const std::runtime_error& e) {
             throw ComponentError(std::string("texturename: ") + e.what());
         }
+        // SOFA binds the texture and points its texture coordinate array at a
+        // buffer holding none (OglModel::internalDraw): undefined reads. Drawn
+        // untextured instead, said.
+        if (texcoords_.empty()) {
+            ctx.diagnostics().notice(location(), path(),
+                                     "texturename is given but there are no texcoords: drawn untextured, in its "
+                                     "colour (give texcoords, or a loader whose file has texture coordinates)");
+            return;
+        }
+        texture_ = std::move(image);
     }
 
     void initShading(InitContext& ctx) {

@@ -4,7 +4,8 @@
 // numerically against an independent composition, the MappingOutput
 // interface a mapping uses, normals recomputed from the vertices a mapping
 // gives, and a textured surface whose frame shows the texture's bytes where
-// its texture coordinates put them.
+// its texture coordinates put them (without texture coordinates: drawn in
+// its colour, with a notice).
 
 #include <cmath>
 #include <filesystem>
@@ -397,6 +398,31 @@ TEST(OglModelSofa, ATexturedSurfaceShowsTheImageWhereItsTexcoordsPutIt) {
     EXPECT_GT(shaded.pixel(bx, by)[2], shaded.pixel(bx, by)[1] + 80);
     // Equal scenes, equal bytes.
     EXPECT_EQ(encodePng(renderer.render(gather(*lit), view)), encodePng(shaded));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(OglModelSofa, ATextureWithoutTexcoordsIsDrawnInItsColourWithANotice) {
+    const std::string dir = test::temporaryFolder("oglmodel-texture-no-uv");
+    const std::string scene = dir + "/scene.xml";
+    std::string xml = texturedSquare(dir, R"(lighting="false" color="0.5 1 1")");
+    xml.replace(xml.find(R"(texcoords="0 0  1 0  1 1  0 1")"), 30, "");
+    test::writeFile(scene, xml);
+    auto sim = test::makeSimulation(test::readFile(scene), scene);
+    sim->init();
+    bool noticed = false;
+    for (const Diagnostic& d : sim->notices())
+        noticed =
+            noticed || (d.componentPath == "/root/visual" && d.message.find("drawn untextured") != std::string::npos);
+    EXPECT_TRUE(noticed);
+    const CameraView view = test::componentAt<RenderCamera>(*sim, "/root/camera").view();
+    const Image image = Renderer().render(gather(*sim), view);
+    // Every quadrant in the colour (0.5, 1, 1): 0.5 in linear light is byte 186 (sRGB-like power 2.2).
+    for (const Vec3& where : {Vec3(0.25, 0.75, 0), Vec3(0.75, 0.75, 0), Vec3(0.25, 0.25, 0), Vec3(0.75, 0.25, 0)}) {
+        const auto [x, y] = project(view, where);
+        EXPECT_NEAR(image.pixel(x, y)[0], 186, 1) << where.transpose();
+        EXPECT_EQ(image.pixel(x, y)[1], 255);
+        EXPECT_EQ(image.pixel(x, y)[2], 255);
+    }
     std::filesystem::remove_all(dir);
 }
 
