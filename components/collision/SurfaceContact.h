@@ -61,7 +61,9 @@
 /// start), which pushes P back out along the ray to d0 beyond the surface.
 /// For the step such a vertex has no barrier pair with that model (a pair
 /// any of whose vertices is deep is dropped: its unsigned distance would push
-/// P deeper) and no CCD bound against it (which would freeze P inside). The
+/// P deeper) and no CCD bound against it (which would freeze P inside); so
+/// do the vertices inside the other surface by ray parity that SOFA's ray
+/// trace skips (markPointsInside), without a penalty. The
 /// barrier's no-crossing guarantee holds for the pairs that start apart; a
 /// vertex that starts inside is pushed out, SOFA's way, with no guarantee.
 ///
