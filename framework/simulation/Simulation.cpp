@@ -26,7 +26,14 @@ void AnimationLoop::advanceSystems(Simulation& sim, double dt, bool parallel) {
     reports_.resize(systems.size());
     std::vector<StepReport>& reports = reports_;
     const auto solveOne = [&](std::size_t i) {
-        reports[i] = systems[i]->solver->solve(sim.time(), dt);
+        try {
+            reports[i] = systems[i]->solver->solve(sim.time(), dt);
+        } catch (const std::bad_alloc&) { // a located error, not an unnamed crash of the run
+            reports[i] = StepReport{};
+            reports[i].converged = false;
+            reports[i].failure = "out of memory in this system's step (" + std::to_string(systems[i]->dofCount()) +
+                                 " DOFs): the process could not allocate what the step needed";
+        }
     };
     if (parallel && systems.size() > 1) {
         try {
