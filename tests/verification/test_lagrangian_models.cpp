@@ -32,6 +32,7 @@
 #include "framework/core/Error.h"
 #include "framework/mechanics/MechanicalState.h"
 
+#include "support/LagrangianScenes.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -283,23 +284,8 @@ TEST(PrecomputedConstraintCorrection, MatchesTheExactCorrectionOnALinearBody) {
 /// A soft cube hung by its corner 7 from a fixed point: its diagonal swings
 /// down from 54.7 degrees to the vertical (corotational FEM).
 std::string hangingCube(const std::string& correction) {
-    return R"(<Node name="root" dt="0.01" gravity="0 0 -9.81">
-  <FreeMotionAnimationLoop/> <BlockGaussSeidelConstraintSolver name="solver" maxIterations="1000" tolerance="1e-14"/>
-  <Node name="anchor"> <MechanicalObject name="point" position="0.05 0.05 0.1"/> </Node>
-  <Node name="cube">
-    <EulerImplicitSolver rayleighMass="1"/> <SparseLDLSolver/>
-    <RegularGridTopology name="grid" n="2 2 2" min="-0.05 -0.05 0" max="0.05 0.05 0.1"/>
-    <TetrahedronSetTopologyContainer name="tets"/>
-    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
-    <MechanicalObject name="dofs" position="@grid.position"/>
-    <UniformMass vertexMass="0.125"/>
-    <TetrahedronFEMForceField youngModulus="1e5" poissonRatio="0.3" topology="@tets"/>
-    )" + correction +
-           R"(
-  </Node>
-  <BilateralLagrangianConstraint template="Vec3" object1="@anchor/point" object2="@cube/dofs"
-                                 first_point="0" second_point="7"/>
-</Node>)";
+    return test::hangingCubeScene(
+        R"(<BlockGaussSeidelConstraintSolver name="solver" maxIterations="1000" tolerance="1e-14"/>)", correction);
 }
 
 TEST(PrecomputedConstraintCorrection, DiffersFromTheExactOneUnderALargeRotation) {

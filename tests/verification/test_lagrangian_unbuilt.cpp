@@ -31,6 +31,7 @@
 #include "framework/io/ResultReporter.h"
 #include "framework/mechanics/MechanicalState.h"
 
+#include "support/LagrangianScenes.h"
 #include "support/TestScene.h"
 
 namespace flexgraph {
@@ -98,25 +99,9 @@ std::string onIncline(double mu, const std::string& solver, const std::string& b
     return contactScene(gravity, mu, solver, block, loop);
 }
 
-/// The hanging cube of test_lagrangian_contact.cpp, held at its corner 7.
+/// The hanging cube (LagrangianScenes.h), in node "block" as the other scenes here.
 std::string attachedCube(const std::string& solver) {
-    return R"(<Node name="root" dt="0.01" gravity="0 0 -9.81">
-  <FreeMotionAnimationLoop/> )" +
-           solver + R"(
-  <Node name="anchor"> <MechanicalObject name="point" position="0.05 0.05 0.1"/> </Node>
-  <Node name="block">
-    <EulerImplicitSolver rayleighMass="1"/> <SparseLDLSolver/>
-    <RegularGridTopology name="grid" n="2 2 2" min="-0.05 -0.05 0" max="0.05 0.05 0.1"/>
-    <TetrahedronSetTopologyContainer name="tets"/>
-    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
-    <MechanicalObject name="dofs" position="@grid.position"/>
-    <UniformMass vertexMass="0.125"/>
-    <TetrahedronFEMForceField youngModulus="1e5" poissonRatio="0.3" topology="@tets"/>
-    <LinearSolverConstraintCorrection/>
-  </Node>
-  <BilateralLagrangianConstraint template="Vec3" object1="@anchor/point" object2="@block/dofs"
-                                 first_point="0" second_point="7"/>
-</Node>)";
+    return test::hangingCubeScene(solver, "<LinearSolverConstraintCorrection/>", "block");
 }
 
 std::vector<double> constraintForces(Simulation& sim) {
