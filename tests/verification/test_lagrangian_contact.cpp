@@ -39,22 +39,7 @@ namespace {
 constexpr double g = 9.81;
 constexpr double incline = std::numbers::pi / 6; // 30 degrees
 
-/// A 10 cm, 1 kg stiff cube of 8 nodes (125 g each), its correction given.
-std::string deformableBlock(const std::string& correction) {
-    return R"(
-  <Node name="block">
-    <EulerImplicitSolver/> <SparseLDLSolver/>
-    <RegularGridTopology name="grid" n="2 2 2" min="-0.05 -0.05 0.001" max="0.05 0.05 0.101"/>
-    <TetrahedronSetTopologyContainer name="tets"/>
-    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
-    <MechanicalObject name="dofs" position="@grid.position"/>
-    <UniformMass vertexMass="0.125"/>
-    <TetrahedronFEMForceField youngModulus="1e7" poissonRatio="0.3" topology="@tets"/>
-    <PointCollisionModel/>
-    )" + correction +
-           R"(
-  </Node>)";
-}
+using test::deformableBlock; // LagrangianScenes.h
 
 /// The same cube as one rigid frame (1 kg, a cube's inertia a^2/6 per unit
 /// mass) with its corners mapped (RigidMapping, local coordinates), SOFA's

@@ -47,19 +47,8 @@ const std::string unbuilt =
 const std::string unbuiltMethod = R"(<BlockGaussSeidelConstraintSolver name="solver" maxIterations="5000"
     tolerance="1e-13" computeConstraintForces="1" resolutionMethod="UnbuiltGaussSeidel"/>)";
 
-/// A 10 cm, 1 kg cube of 8 nodes with the exact correction.
-const std::string deformableBlock = R"(
-  <Node name="block">
-    <EulerImplicitSolver/> <SparseLDLSolver/>
-    <RegularGridTopology name="grid" n="2 2 2" min="-0.05 -0.05 0.001" max="0.05 0.05 0.101"/>
-    <TetrahedronSetTopologyContainer name="tets"/>
-    <Hexa2TetraTopologicalMapping input="@grid" output="@tets"/>
-    <MechanicalObject name="dofs" position="@grid.position"/>
-    <UniformMass vertexMass="0.125"/>
-    <TetrahedronFEMForceField youngModulus="1e7" poissonRatio="0.3" topology="@tets"/>
-    <PointCollisionModel/>
-    <LinearSolverConstraintCorrection/>
-  </Node>)";
+/// The 10 cm, 1 kg cube of 8 nodes (LagrangianScenes.h) with the exact correction.
+const std::string deformableBlock = test::deformableBlock("<LinearSolverConstraintCorrection/>");
 
 /// The same cube as a rigid frame with mapped corners and the diagonal correction.
 const std::string rigidBlock = R"(
